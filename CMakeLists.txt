@@ -1,0 +1,51 @@
+# noisefarm: procedural noise and turbulence as OpenCL kernels, rendered to OpenEXR sequences.
+cmake_minimum_required(VERSION 3.25)
+project(noisefarm VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Procedural noise and turbulence on every OpenCL device, rendered to OpenEXR")
+
+option(NOISEFARM_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(NOISEFARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(NOISEFARM_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_library(noisefarm_warnings INTERFACE)
+target_compile_options(noisefarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion
+                       # designated initialisers leave the defaulted members out on purpose
+                       -Wno-missing-field-initializers
+                       $<$<BOOL:${NOISEFARM_WERROR}>:-Werror>)
+
+find_package(OpenCL REQUIRED)
+find_package(OpenEXR 3.1 REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+find_package(toml11 REQUIRED CONFIG)
+find_package(nlohmann_json REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_file(NOISEFARM_CLHPP CL/opencl.hpp REQUIRED)
+
+include(cmake/EmbedKernels.cmake)
+
+add_subdirectory(runtime)
+add_subdirectory(cli)
+
+if(NOISEFARM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NOISEFARM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,137 @@
+// `noisefarm sample`: evaluates a noise at points read from stdin, one value per line.
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "commands/commands.h"
+#include "noisefarm/device.h"
+#include "noisefarm/error.h"
+#include "noisefarm/noise_registry.h"
+#include "noisefarm/pattern.h"
+#include "noisefarm/renderer.h"
+
+namespace noisefarm::cli {
+namespace {
+
+struct SampleOptions {
+  std::string noise;
+  std::uint32_t seed = 0;
+  std::vector<std::string> params;
+};
+
+// Splits "a,b,c" into numbers; false when any field is not a finite number.
+bool parseFields(std::string_view line, std::vector<double>& fields) {
+  fields.clear();
+  while (true) {
+    std::size_t comma = line.find(',');
+    std::string_view field = line.substr(0, comma);
+    while (!field.empty() && (field.front() == ' ' || field.front() == '\t')) field.remove_prefix(1);
+    while (!field.empty() && (field.back() == ' ' || field.back() == '\t' || field.back() == '\r')) {
+      field.remove_suffix(1);
+    }
+    if (!field.empty() && field.front() == '+') field.remove_prefix(1);
+    double value = 0;
+    auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (field.empty() || error != std::errc() || end != field.data() + field.size() ||
+        !std::isfinite(value)) {
+      return false;
+    }
+    fields.push_back(value);
+    if (comma == std::string_view::npos) return true;
+    line.remove_prefix(comma + 1);
+  }
+}
+
+// Reads the points: '#' lines and blank lines are skipped, and so is a first line that is not
+// numeric (a CSV header). Every point must have the same number of coordinates, 1 to 4.
+std::vector<double> readPoints(std::istream& in, int& dimensions) {
+  std::vector<double> coordinates;
+  std::vector<double> fields;
+  std::string line;
+  int line_number = 0;
+  bool first = true;
+  dimensions = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    std::string_view text = line;
+    while (!text.empty() && (text.back() == '\r' || text.back() == ' ')) text.remove_suffix(1);
+    if (text.empty() || text.front() == '#') continue;
+    const bool numeric = parseFields(text, fields);
+    const bool was_first = first;
+    first = false;
+    if (!numeric) {
+      if (was_first) continue;  // a header such as "x,y,z"
+      throw JobError(fmt::format("stdin:{}", line_number), "point",
+                     fmt::format("'{}' is not 1 to 4 comma-separated finite numbers", text));
+    }
+    const int count = static_cast<int>(fields.size());
+    if (count > 4) {
+      throw JobError(fmt::format("stdin:{}", line_number), "point",
+                     fmt::format("{} coordinates; noise has 1 to 4 dimensions", count));
+    }
+    if (dimensions == 0) dimensions = count;
+    if (count != dimensions) {
+      throw JobError(fmt::format("stdin:{}", line_number), "point",
+                     fmt::format("{} coordinates, but earlier points have {}", count, dimensions));
+    }
+    coordinates.insert(coordinates.end(), fields.begin(), fields.end());
+  }
+  return coordinates;
+}
+
+}  // namespace
+
+Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
+  auto options = std::make_shared<SampleOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "sample", "Evaluate a noise at points read from stdin (one x[,y[,z[,w]]] per line)");
+  app->add_option("--noise", options->noise, "noise type: " + noiseNamesText())
+      ->required()
+      ->type_name("NAME");
+  app->add_option("--seed", options->seed, "seed (0 is each noise's reference variant)")
+      ->default_val(0)
+      ->type_name("N");
+  app->add_option("--param", options->params, "a noise parameter, repeatable")
+      ->type_name("KEY=VALUE");
+  app->footer(
+      "\nPrints one value per input point, in input order, with %.9g. Lines starting with '#'\n"
+      "and a non-numeric first line (a CSV header) are skipped.\n"
+      "\nExamples:\n"
+      "  echo 0.5,1.25,3 | noisefarm sample --noise perlin-improved\n"
+      "  noisefarm sample --noise white --seed 7 < points.csv > values.txt");
+  return {app, [options, &global] {
+            std::map<std::string, std::string> params;
+            for (const std::string& assignment : options->params) {
+              const std::size_t equals = assignment.find('=');
+              if (equals == std::string::npos || equals == 0) {
+                throw JobError("", "--param", fmt::format("expected KEY=VALUE, got '{}'", assignment));
+              }
+              params[assignment.substr(0, equals)] = assignment.substr(equals + 1);
+            }
+            // Validate the noise before reading anything, so a typo fails at once.
+            const NoiseInfo* noise = findNoise(options->noise);
+            if (noise == nullptr) {
+              throw JobError("", "--noise", fmt::format("unknown noise '{}': must be {}",
+                                                        options->noise, noiseNamesText()));
+            }
+            int dimensions = 0;
+            std::vector<double> coordinates = readPoints(std::cin, dimensions);
+            if (coordinates.empty()) return 0;
+            NoiseSpec spec = makeNoiseSpec(options->noise, dimensions, options->seed, params);
+            std::vector<Device> devices = openDevices(global.devices);
+            global.trace(fmt::format("sampling {} points on {}", coordinates.size() / dimensions,
+                                     devices.front().info().id));
+            std::vector<float> values = sampleNoise(devices.front(), spec, coordinates);
+            std::string out;
+            out.reserve(values.size() * 14);
+            for (float value : values) out += fmt::format("{:.9g}\n", value);
+            std::fwrite(out.data(), 1, out.size(), stdout);
+            return 0;
+          }};
+}
+
+}  // namespace noisefarm::cli

@@ -1,0 +1,54 @@
+// `noisefarm schema`: every job key with its type, default and allowed values, from the same
+// tables the validator uses (docs/jobs.md is this command's Markdown output).
+#include <fmt/format.h>
+
+#include "commands/commands.h"
+#include "noisefarm/job.h"
+#include "noisefarm/noise_registry.h"
+
+namespace noisefarm::cli {
+namespace {
+
+std::string defaultText(const KeySpec& key) {
+  if (key.required) return "required";
+  return toTomlLiteral(key.default_value);
+}
+
+void printTable(const std::string& title, const std::vector<KeySpec>& keys, bool markdown) {
+  if (markdown) {
+    fmt::print("## {}\n\n| key | default | allowed | meaning |\n|---|---|---|---|\n", title);
+    for (const KeySpec& key : keys) {
+      fmt::print("| `{}` | `{}` | {} | {} |\n", key.name, defaultText(key), key.allowedText(),
+                 key.summary);
+    }
+    fmt::print("\n");
+    return;
+  }
+  fmt::print("{}\n", title);
+  for (const KeySpec& key : keys) {
+    fmt::print("  {:<12} {:<22} {}\n  {:<12} {:<22} allowed: {}\n", key.name, defaultText(key),
+               key.summary, "", "", key.allowedText());
+  }
+  fmt::print("\n");
+}
+
+}  // namespace
+
+Command addSchemaCommand(CLI::App& parent, const GlobalOptions&) {
+  auto markdown = std::make_shared<bool>(false);
+  CLI::App* app = parent.add_subcommand("schema", "List every job key, its default and its values");
+  app->add_flag("--markdown", *markdown, "print Markdown tables (as in docs/jobs.md)");
+  return {app, [markdown] {
+            for (const TableSpec& table : jobSchema()) {
+              printTable(fmt::format("[{}]: {}", table.name, table.summary), table.keys, *markdown);
+            }
+            for (const NoiseInfo& noise : noiseRegistry()) {
+              if (noise.params.empty()) continue;
+              printTable(fmt::format("[pattern] keys of type = \"{}\"", noise.name), noise.params,
+                         *markdown);
+            }
+            return 0;
+          }};
+}
+
+}  // namespace noisefarm::cli

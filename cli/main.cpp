@@ -1,0 +1,83 @@
+// The `noisefarm` executable: parses the command line and runs one subcommand. This is the only
+// place that catches every exception, printing `noisefarm: <message>` with the documented code.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "commands/commands.h"
+#include "noisefarm/error.h"
+#include "noisefarm/noise_registry.h"
+#include "noisefarm/version.h"
+
+namespace {
+
+std::string footer() {
+  std::string text =
+      "\nExamples:\n"
+      "  noisefarm render                                 render the built-in default job to "
+      "./out/\n"
+      "  noisefarm render examples/perlin.toml --set output.width=1920 --set pattern.seed=7\n"
+      "  noisefarm validate examples/perlin.toml          check a job without rendering\n"
+      "  echo 0.5,1.25,3 | noisefarm sample --noise perlin-improved\n"
+      "  noisefarm devices --json                         list OpenCL devices for scripts\n"
+      "\nExit codes: 0 success, 1 render failure, 2 bad arguments or job, 3 output I/O failure.\n"
+      "\nNoise types in this build:\n";
+  for (const noisefarm::NoiseInfo& noise : noisefarm::noiseRegistry()) {
+    text += fmt::format("  {:<18} {}D  {}\n", noise.name, noise.dimensionsText(), noise.summary);
+  }
+  text += "\nDevices: run `noisefarm devices`. Job keys: run `noisefarm schema`.";
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using noisefarm::ExitCode;
+  noisefarm::cli::GlobalOptions global;
+  CLI::App app{fmt::format("noisefarm {}: procedural noise and turbulence rendered on every "
+                           "OpenCL device to OpenEXR sequences",
+                           noisefarm::kVersion),
+               "noisefarm"};
+  app.footer(footer());
+  app.set_version_flag("--version", noisefarm::kVersion);
+  app.require_subcommand(1);
+  app.fallthrough();
+  app.add_option("--device", global.devices,
+                 "OpenCL device id to use (repeatable; see `noisefarm devices`); default: all")
+      ->type_name("ID");
+  app.add_flag("-v,--verbose", global.verbose, "print timings and details on stderr");
+  app.add_flag("-q,--quiet", global.quiet, "print nothing but errors");
+
+  std::vector<noisefarm::cli::Command> commands = {
+      addRenderCommand(app, global),   addSampleCommand(app, global),
+      addValidateCommand(app, global), addDevicesCommand(app, global),
+      addSchemaCommand(app, global),
+  };
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForVersion& version) {
+    return app.exit(version);
+  } catch (const CLI::ParseError& error) {
+    std::fprintf(stderr, "noisefarm: %s\nRun `noisefarm --help` for usage.\n", error.what());
+    return static_cast<int>(ExitCode::kBadInput);
+  }
+
+  try {
+    for (const noisefarm::cli::Command& command : commands) {
+      if (command.app->parsed()) return command.run();
+    }
+    return static_cast<int>(ExitCode::kBadInput);
+  } catch (const noisefarm::Error& error) {
+    std::fprintf(stderr, "noisefarm: %s\n", error.what());
+    return static_cast<int>(error.exitCode());
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "noisefarm: %s\n", error.what());
+    return static_cast<int>(ExitCode::kRenderFailure);
+  }
+}

@@ -1,0 +1,17 @@
+// Lets the plain-C headers under kernels/common compile both as OpenCL C and as host C++.
+#ifndef NF_COMMON_COMPAT_H
+#define NF_COMMON_COMPAT_H
+
+#ifdef __OPENCL_C_VERSION__
+// PoCL 3.1 keeps plain `inline` helpers as calls, which stops it vectorising the work-item loop.
+#define NF_INLINE inline __attribute__((always_inline))
+typedef int4 nf_int4;
+typedef float4 nf_float4;
+#else
+#include <CL/cl_platform.h>
+#define NF_INLINE inline
+typedef cl_int4 nf_int4;
+typedef cl_float4 nf_float4;
+#endif
+
+#endif  // NF_COMMON_COMPAT_H

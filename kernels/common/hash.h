@@ -1,0 +1,43 @@
+// Stateless integer hashes of (lattice coordinate, seed): the only source of randomness in every
+// kernel, so a result depends on neither the device nor the launch shape.
+#ifndef NF_COMMON_HASH_H
+#define NF_COMMON_HASH_H
+
+#include "common/compat.h"
+
+// Chris Wellons' "lowbias32" (hash-prospector, 2020): a 32-bit bijection whose output bits each
+// flip with probability 0.5 +- 0.0025 when one input bit flips.
+NF_INLINE uint nf_hash_u32(uint x) {
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+// Coordinates are chained from the last axis to the first, the seed innermost; with a literal
+// seed the compiler folds the innermost hash away.
+NF_INLINE uint nf_hash1(int x, uint seed) { return nf_hash_u32((uint)x + nf_hash_u32(seed)); }
+
+NF_INLINE uint nf_hash2(int2 c, uint seed) {
+  return nf_hash_u32((uint)c.x + nf_hash_u32((uint)c.y + nf_hash_u32(seed)));
+}
+
+NF_INLINE uint nf_hash3(int3 c, uint seed) {
+  return nf_hash_u32(
+      (uint)c.x + nf_hash_u32((uint)c.y + nf_hash_u32((uint)c.z + nf_hash_u32(seed))));
+}
+
+NF_INLINE uint nf_hash4(int4 c, uint seed) {
+  return nf_hash_u32((uint)c.x + nf_hash_u32((uint)c.y + nf_hash_u32((uint)c.z + nf_hash_u32(
+                                                                   (uint)c.w + nf_hash_u32(seed)))));
+}
+
+// Maps the top 24 bits of a hash evenly onto [-1, 1], both ends included; 24 bits are exactly
+// representable in float, so every value is computed without rounding bias.
+NF_INLINE float nf_hash_to_signed(uint h) {
+  return (float)(h >> 8) * (2.0f / 16777215.0f) - 1.0f;
+}
+
+#endif  // NF_COMMON_HASH_H

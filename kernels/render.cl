@@ -1,0 +1,23 @@
+// The generic entry points. The program generator defines, before including this file:
+//   float  nf_value(int4 cell, float4 frac)  -- the job's pattern at one split point
+//   float4 nf_pixel(int4 cell, float4 frac)  -- the same, shaded to linear RGBA
+#include "common/domain.h"
+
+// Renders one frame into `out` (row pitch `pitch` float4s). The global size is padded to the
+// work-group size and the buffer with it: a per-item bounds check costs PoCL its vectorisation.
+__kernel void nf_render(__global float4* out, int pitch, nf_domain domain) {
+  int px = (int)get_global_id(0);
+  int py = (int)get_global_id(1);
+  float4 offset =
+      domain.origin_frac + ((float)px + 0.5f) * domain.step_x + ((float)py + 0.5f) * domain.step_y;
+  float4 whole = floor(offset);
+  int4 cell = domain.origin_cell + convert_int4(whole);
+  out[py * pitch + px] = nf_pixel(cell, offset - whole);
+}
+
+// Evaluates the pattern at points already split on the host into cells and fractions.
+__kernel void nf_sample(__global const int4* cells, __global const float4* fracs,
+                        __global float* out) {
+  size_t i = get_global_id(0);
+  out[i] = nf_value(cells[i], fracs[i]);
+}

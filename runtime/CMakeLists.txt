@@ -1,0 +1,28 @@
+# libnoisefarm: device discovery, program generation and caching, jobs, rendering and output.
+configure_file(include/noisefarm/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/noisefarm/version.h)
+
+add_library(noisefarm_runtime
+  cl/device.cpp
+  error.cpp
+  frame_set.cpp
+  hash.cpp
+  job.cpp
+  kernel_sources.cpp
+  noise_registry.cpp
+  output/atomic_file.cpp
+  output/exr_writer.cpp
+  output/png_writer.cpp
+  pattern.cpp
+  renderer.cpp
+  schema.cpp)
+add_library(noisefarm::runtime ALIAS noisefarm_runtime)
+set_target_properties(noisefarm_runtime PROPERTIES OUTPUT_NAME noisefarm)
+noisefarm_embed_kernels(noisefarm_runtime)
+
+target_include_directories(noisefarm_runtime
+  PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include
+  PRIVATE . ${NOISEFARM_KERNEL_DIR})
+target_compile_definitions(noisefarm_runtime PRIVATE CL_TARGET_OPENCL_VERSION=120)
+target_link_libraries(noisefarm_runtime
+  PRIVATE noisefarm_warnings fmt::fmt OpenCL::OpenCL OpenEXR::OpenEXR toml11::toml11 PNG::PNG
+          Threads::Threads)

@@ -1,0 +1,141 @@
+// Device discovery over every OpenCL platform, device selection, and the per-device program cache.
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "cl/device_impl.h"
+#include "hash.h"
+#include "noisefarm/error.h"
+
+namespace noisefarm {
+namespace {
+
+std::string typeName(cl_device_type type) {
+  if (type & CL_DEVICE_TYPE_GPU) return "gpu";
+  if (type & CL_DEVICE_TYPE_CPU) return "cpu";
+  if (type & CL_DEVICE_TYPE_ACCELERATOR) return "accelerator";
+  return "other";
+}
+
+struct Found {
+  DeviceInfo info;
+  cl::Device device;
+};
+
+std::vector<Found> discover() {
+  std::vector<cl::Platform> platforms;
+  try {
+    cl::Platform::get(&platforms);
+  } catch (const cl::Error& error) {
+    // The ICD loader reports "no platform" as an error; for us it is an empty machine.
+    if (error.err() == CL_PLATFORM_NOT_FOUND_KHR) return {};
+    throw;
+  }
+  std::vector<Found> found;
+  for (std::size_t p = 0; p < platforms.size(); ++p) {
+    std::vector<cl::Device> devices;
+    try {
+      platforms[p].getDevices(CL_DEVICE_TYPE_ALL, &devices);
+    } catch (const cl::Error&) {
+      continue;  // a platform with no usable device (CL_DEVICE_NOT_FOUND)
+    }
+    const std::string platform_name = platforms[p].getInfo<CL_PLATFORM_NAME>();
+    for (std::size_t d = 0; d < devices.size(); ++d) {
+      const cl::Device& device = devices[d];
+      DeviceInfo info;
+      info.id = fmt::format("{}:{}", p, d);
+      info.platform = platform_name;
+      info.name = device.getInfo<CL_DEVICE_NAME>();
+      info.type = typeName(device.getInfo<CL_DEVICE_TYPE>());
+      info.vendor = device.getInfo<CL_DEVICE_VENDOR>();
+      info.driver_version = device.getInfo<CL_DRIVER_VERSION>();
+      info.opencl_c_version = device.getInfo<CL_DEVICE_OPENCL_C_VERSION>();
+      info.compute_units = device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
+      info.global_memory = device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
+      info.max_allocation = device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+      info.max_work_group_size = device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+      // Some drivers pad names with spaces or NULs.
+      for (std::string* text : {&info.platform, &info.name, &info.vendor, &info.driver_version,
+                                &info.opencl_c_version}) {
+        while (!text->empty() && (text->back() == '\0' || text->back() == ' ')) text->pop_back();
+      }
+      found.push_back({std::move(info), device});
+    }
+  }
+  return found;
+}
+
+std::shared_ptr<Device::Impl> open(Found found) {
+  return cl_util::checked(fmt::format("opening device {}", found.info.id), [&] {
+    auto impl = std::make_shared<Device::Impl>();
+    impl->info = std::move(found.info);
+    impl->device = found.device;
+    impl->context = cl::Context(impl->device);
+    impl->queue = cl::CommandQueue(impl->context, impl->device, CL_QUEUE_PROFILING_ENABLE);
+    return impl;
+  });
+}
+
+}  // namespace
+
+const DeviceInfo& Device::info() const { return impl_->info; }
+
+std::vector<DeviceInfo> listDevices() {
+  return cl_util::checked("listing OpenCL devices", [] {
+    std::vector<DeviceInfo> infos;
+    for (Found& found : discover()) infos.push_back(std::move(found.info));
+    return infos;
+  });
+}
+
+std::vector<Device> openDevices(std::span<const std::string> ids) {
+  std::vector<Found> found = cl_util::checked("listing OpenCL devices", discover);
+  if (found.empty()) {
+    throw Error(
+        "no OpenCL device found: install an OpenCL driver (scripts/setup.sh installs PoCL, "
+        "pocl-opencl-icd) and check with `clinfo -l`",
+        ExitCode::kRenderFailure);
+  }
+  std::vector<Device> devices;
+  if (ids.empty()) {
+    for (Found& f : found) devices.emplace_back(open(std::move(f)));
+    return devices;
+  }
+  for (const std::string& id : ids) {
+    auto it = std::find_if(found.begin(), found.end(),
+                           [&](const Found& f) { return f.info.id == id; });
+    if (it == found.end()) {
+      std::string known;
+      for (const Found& f : found) known += (known.empty() ? "" : " | ") + f.info.id;
+      throw JobError("", "--device", fmt::format("no device '{}': the devices are {} (see "
+                                                 "`noisefarm devices`)",
+                                                 id, known));
+    }
+    bool duplicate = std::any_of(devices.begin(), devices.end(),
+                                 [&](const Device& d) { return d.info().id == id; });
+    if (!duplicate) devices.emplace_back(open(*it));
+  }
+  return devices;
+}
+
+cl::Program Device::Impl::program(const std::string& source, const std::string& options) {
+  const std::uint64_t key = detail::fnv1a64(options, detail::fnv1a64(source));
+  std::lock_guard lock(programs_mutex_);
+  if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+  cl::Program built = cl_util::checked(
+      fmt::format("building the OpenCL program for device {}", info.id), [&] {
+        cl::Program program(context, source);
+        try {
+          program.build(std::vector<cl::Device>{device}, options.c_str());
+        } catch (const cl::BuildError& error) {
+          std::string log;
+          for (const auto& [_, text] : error.getBuildLog()) log += text;
+          throw BuildError(fmt::format("{} ({})", info.id, info.name), options, log);
+        }
+        return program;
+      });
+  programs_.emplace(key, built);
+  return built;
+}
+
+}  // namespace noisefarm

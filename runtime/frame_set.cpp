@@ -1,0 +1,79 @@
+// Parsing of frame specifications.
+#include "noisefarm/frame_set.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <stdexcept>
+
+namespace noisefarm {
+namespace {
+
+constexpr std::int64_t kMaxFrameNumber = 999'999'999;
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  return text;
+}
+
+std::int64_t parseNumber(std::string_view text, std::string_view part) {
+  std::int64_t value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
+    throw std::invalid_argument(fmt::format("'{}' is not a frame number or range", part));
+  }
+  if (value < -kMaxFrameNumber || value > kMaxFrameNumber) {
+    throw std::invalid_argument(
+        fmt::format("'{}': frame numbers lie in [-{}, {}]", part, kMaxFrameNumber, kMaxFrameNumber));
+  }
+  return value;
+}
+
+}  // namespace
+
+FrameSet FrameSet::parse(std::string_view spec) {
+  FrameSet set;
+  set.spec_ = std::string(trim(spec));
+  if (set.spec_.empty()) {
+    throw std::invalid_argument("empty frame spec (expected e.g. \"7\", \"1-48\", \"1-48x2\")");
+  }
+  std::string_view rest = set.spec_;
+  while (true) {
+    std::size_t comma = rest.find(',');
+    std::string_view part = trim(rest.substr(0, comma));
+    // A leading '-' belongs to a negative first frame, not to the range.
+    std::size_t dash = part.find('-', 1);
+    std::int64_t first = 0, last = 0, step = 1;
+    if (dash == std::string_view::npos) {
+      first = last = parseNumber(part, part);
+    } else {
+      first = parseNumber(trim(part.substr(0, dash)), part);
+      std::string_view tail = part.substr(dash + 1);
+      std::size_t step_at = tail.find_first_of("x:");
+      last = parseNumber(trim(tail.substr(0, step_at)), part);
+      if (step_at != std::string_view::npos) {
+        step = parseNumber(trim(tail.substr(step_at + 1)), part);
+        if (step <= 0) throw std::invalid_argument(fmt::format("'{}': the step must be >= 1", part));
+      }
+      if (last < first) {
+        throw std::invalid_argument(
+            fmt::format("'{}' runs backwards: write {}-{}", part, last, first));
+      }
+    }
+    std::int64_t count = (last - first) / step + 1;
+    if (count > kMaxFrames || static_cast<std::int64_t>(set.frames_.size()) + count > kMaxFrames) {
+      throw std::invalid_argument(
+          fmt::format("'{}' has more than {} frames; split the job", set.spec_, kMaxFrames));
+    }
+    for (std::int64_t frame = first; frame <= last; frame += step) set.frames_.push_back(frame);
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  std::sort(set.frames_.begin(), set.frames_.end());
+  set.frames_.erase(std::unique(set.frames_.begin(), set.frames_.end()), set.frames_.end());
+  return set;
+}
+
+}  // namespace noisefarm

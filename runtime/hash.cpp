@@ -1,0 +1,10 @@
+// Formatting of content hashes.
+#include "hash.h"
+
+#include <fmt/format.h>
+
+namespace noisefarm::detail {
+
+std::string hexDigits(std::uint64_t value) { return fmt::format("{:016x}", value); }
+
+}  // namespace noisefarm::detail

@@ -1,0 +1,48 @@
+// OpenCL device discovery and the devices a job runs on.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace noisefarm {
+
+struct DeviceInfo {
+  std::string id;  // "P:D", platform and device index: stable while the installed ICDs are
+  std::string platform;
+  std::string name;
+  std::string type;  // "cpu", "gpu", "accelerator" or "other"
+  std::string vendor;
+  std::string driver_version;
+  std::string opencl_c_version;  // e.g. "OpenCL C 1.2 pocl"
+  unsigned compute_units = 0;
+  std::uint64_t global_memory = 0;   // bytes
+  std::uint64_t max_allocation = 0;  // bytes
+  std::size_t max_work_group_size = 0;
+};
+
+// Every device of every OpenCL platform, in platform then device order. An empty list when no
+// platform is installed.
+std::vector<DeviceInfo> listDevices();
+
+// One opened device: its context, an in-order queue and the programs built for it. Cheap to
+// copy; copies share the device.
+class Device {
+ public:
+  const DeviceInfo& info() const;
+
+  struct Impl;
+  Impl& impl() const { return *impl_; }
+  explicit Device(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+ private:
+  std::shared_ptr<Impl> impl_;
+};
+
+// Opens the devices with the given ids, or every device when `ids` is empty. Throws JobError
+// naming `--device` and the ids that exist when an id is unknown, Error when there is none.
+std::vector<Device> openDevices(std::span<const std::string> ids = {});
+
+}  // namespace noisefarm

@@ -1,0 +1,61 @@
+// The exceptions the runtime throws; each maps to one of the CLI's documented exit codes.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace noisefarm {
+
+// Exit codes shared by the CLI, farm scripts and docs/farm.md.
+enum class ExitCode : int {
+  kSuccess = 0,
+  kRenderFailure = 1,  // device or kernel failure: worth retrying elsewhere
+  kBadInput = 2,       // bad arguments or job: retrying cannot help
+  kOutputFailure = 3,  // the output could not be written (disk full, permissions)
+};
+
+class Error : public std::runtime_error {
+ public:
+  Error(const std::string& message, ExitCode code) : std::runtime_error(message), code_(code) {}
+  ExitCode exitCode() const noexcept { return code_; }
+
+ private:
+  ExitCode code_;
+};
+
+// A failed OpenCL call: the call, its status name and what was being done.
+class ClError : public Error {
+ public:
+  ClError(int status, const std::string& call, const std::string& context);
+  int status() const noexcept { return status_; }
+
+ private:
+  int status_;
+};
+
+// A program that did not build: the device, the options and the compiler's log.
+class BuildError : public Error {
+ public:
+  BuildError(const std::string& device, const std::string& options, const std::string& log);
+};
+
+// A bad job file, key or command-line value. `where` is "file:line" when known.
+class JobError : public Error {
+ public:
+  JobError(const std::string& where, const std::string& key, const std::string& message);
+  const std::string& key() const noexcept { return key_; }
+
+ private:
+  std::string key_;
+};
+
+// An output file that could not be written.
+class IoError : public Error {
+ public:
+  IoError(const std::string& path, const std::string& what);
+};
+
+// The name of an OpenCL status code, e.g. "CL_OUT_OF_RESOURCES".
+const char* clStatusName(int status);
+
+}  // namespace noisefarm

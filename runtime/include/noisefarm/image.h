@@ -1,0 +1,20 @@
+// A rendered frame in host memory: linear-light RGBA floats, rows `pitch` pixels apart.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace noisefarm {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  int pitch = 0;  // pixels from one row to the next (>= width: device rows are padded)
+  std::vector<float> rgba;
+
+  const float* pixel(int x, int y) const {
+    return rgba.data() + (static_cast<std::size_t>(y) * pitch + x) * 4;
+  }
+};
+
+}  // namespace noisefarm

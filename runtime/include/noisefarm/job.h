@@ -1,0 +1,80 @@
+// A render job: parsed from TOML, overridden with `--set key=value`, validated completely before
+// any device work or file creation, and reduced to a canonical text whose hash names the job.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "noisefarm/frame_set.h"
+#include "noisefarm/schema.h"
+
+namespace noisefarm {
+
+enum class PixelType { kHalf, kFloat };
+enum class Channels { kY, kRgb, kRgba };
+enum class Compression { kNone, kZip, kZips, kPiz, kDwaa, kDwab };
+
+// Limits that keep a job from exhausting memory before any error can be reported.
+inline constexpr std::int64_t kMaxDimension = 65536;
+inline constexpr std::int64_t kMaxPixels = std::int64_t{1} << 28;  // 268 Mpixels: 4 GiB RGBA
+
+struct OutputSettings {
+  std::string path;  // "out/noise.####.exr": #### or %04d is the frame number
+  int width = 0;
+  int height = 0;
+  FrameSet frames;
+  double fps = 24.0;
+  PixelType pixel = PixelType::kHalf;
+  Channels channels = Channels::kRgba;
+  Compression compression = Compression::kZip;
+
+  // The file of frame `frame`: the placeholder replaced by the zero-padded number.
+  std::filesystem::path framePath(std::int64_t frame) const;
+};
+
+struct PreviewSettings {
+  bool png = true;        // a PNG of the first frame beside the sequence
+  double exposure = 0.0;  // stops applied before the sRGB transfer
+};
+
+struct PatternSettings {
+  std::string type;  // a registered noise
+  std::uint32_t seed = 0;
+  int dimensions = 3;
+  double frequency = 4.0;  // lattice cells across the frame's width
+  std::array<double, 4> offset{};    // noise-space position of the frame's centre at time 0
+  std::array<double, 4> velocity{};  // noise-space units per second
+  std::map<std::string, Value> params;  // the noise's own parameters, validated by the registry
+};
+
+struct Job {
+  std::string source;  // the job file's path, or "<built-in default>"
+  OutputSettings output;
+  PatternSettings pattern;
+  PreviewSettings preview;
+  std::string canonical;  // every key with its resolved value, as TOML
+  std::string hash;       // 16 hex digits of FNV-1a 64 over `canonical`
+};
+
+// The tables and keys a job file accepts; `pattern` grows by the keys of its `type`.
+std::vector<TableSpec> jobSchema();
+
+// The TOML text of the built-in default job.
+std::string_view defaultJobText();
+
+// Parses, overrides (each "table.key=value", the value a TOML literal or a bare string) and
+// validates. Throws JobError naming the key, the allowed values and, where known, file:line.
+Job parseJob(std::string_view toml_text, const std::string& source_name,
+             std::span<const std::string> overrides = {});
+Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides = {});
+
+// Checks that the output folder exists or can be created, and is writable; creates nothing.
+void checkOutputLocation(const Job& job);
+
+}  // namespace noisefarm

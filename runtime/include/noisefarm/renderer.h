@@ -1,0 +1,42 @@
+// Renders frames of a job on one device and evaluates noises at given points.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "noisefarm/device.h"
+#include "noisefarm/image.h"
+#include "noisefarm/job.h"
+#include "noisefarm/pattern.h"
+
+namespace noisefarm {
+
+class FrameRenderer {
+ public:
+  // Builds (or takes from the device's cache) the job's program.
+  FrameRenderer(Device device, const Job& job);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // Renders `frame` and reads it back; blocks until done.
+  Image render(std::int64_t frame);
+
+  const Device& device() const;
+  // When the first kernel of this renderer was enqueued (for start-up measurements).
+  std::chrono::steady_clock::time_point firstLaunch() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Evaluates `spec` at `count` points given as consecutive groups of spec.dimensions doubles.
+// The host splits each coordinate into a lattice cell and a float fraction before upload.
+std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
+                               std::span<const double> coordinates);
+
+}  // namespace noisefarm

@@ -1,0 +1,59 @@
+// Typed, documented keys: the one description of every job key and noise parameter that the
+// validator, `--help`, `noisefarm schema` and docs/jobs.md all read.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace noisefarm {
+
+// kFrames is a frame spec (see frame_set.h), written as a string or a single integer.
+enum class ValueType { kInteger, kNumber, kString, kBoolean, kNumberList, kFrames };
+
+// A validated value: integers as int64, numbers as double, lists of numbers as vectors.
+using Value = std::variant<std::int64_t, double, std::string, bool, std::vector<double>>;
+
+struct KeySpec {
+  std::string name;  // within its table, e.g. "width"
+  ValueType type = ValueType::kNumber;
+  Value default_value;
+  std::string summary;
+  std::optional<double> min;         // numbers, integers and each list element
+  std::optional<double> max;         // likewise
+  std::vector<std::string> choices;  // strings: the allowed values, when enumerated
+  std::size_t max_length = 0;        // number lists: at most this many elements (0: any)
+  bool required = false;
+  // Whether the key changes the rendered pixels, and so belongs in the job's hash: the output
+  // path, frame range and previews do not, so a resumed or re-chunked job keeps its identity.
+  bool affects_image = true;
+
+  // What `value` may be, e.g. "an integer in [1, 65536]" or one of "none | zip".
+  std::string allowedText() const;
+};
+
+// A TOML table of the job file and the keys it accepts.
+struct TableSpec {
+  std::string name;  // e.g. "output"
+  std::string summary;
+  std::vector<KeySpec> keys;
+  const KeySpec* find(const std::string& key) const;
+};
+
+// Formats a value as a TOML literal ("960", "4.0", "\"zip\"", "[0.0, 0.5]").
+std::string toTomlLiteral(const Value& value);
+
+// Checks a value of the right type against the spec's range, choices and length. `path` is the
+// full key ("output.width"), `where` is "file:line" or empty. Throws JobError.
+void checkValue(const KeySpec& spec, const Value& value, const std::string& path,
+                const std::string& where);
+
+// Parses command-line text ("1920", "0.5", "zip", "true", "0.5,1,2") as a value of the spec's
+// type and checks it. Throws JobError.
+Value parseValueText(const KeySpec& spec, std::string_view text, const std::string& path,
+                     const std::string& where);
+
+}  // namespace noisefarm

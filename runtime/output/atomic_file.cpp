@@ -1,0 +1,67 @@
+// Temporary-file-and-rename writing with every POSIX call checked.
+#include "output/atomic_file.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "noisefarm/error.h"
+
+namespace noisefarm::detail {
+
+AtomicFile::AtomicFile(std::filesystem::path final_path) : final_path_(std::move(final_path)) {
+  std::string pattern = (final_path_.parent_path() /
+                         ("." + final_path_.filename().string() + kTemporaryMarker + "XXXXXX"))
+                            .string();
+  fd_ = ::mkstemp(pattern.data());
+  if (fd_ < 0) fail("cannot create a temporary file");
+  temporary_path_ = pattern;
+  // mkstemp creates 0600; frames are meant to be read by others, as with any file we create.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd_, 0666 & ~mask);
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!temporary_path_.empty()) ::unlink(temporary_path_.c_str());
+}
+
+void AtomicFile::fail(const char* what) const {
+  throw IoError(final_path_.string(), fmt::format("{}: {}", what, std::strerror(errno)));
+}
+
+void AtomicFile::write(const void* data, std::size_t size) {
+  const char* bytes = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t written = ::write(fd_, bytes, size);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      fail("write failed");
+    }
+    bytes += written;
+    size -= static_cast<std::size_t>(written);
+    position_ += static_cast<std::uint64_t>(written);
+  }
+}
+
+void AtomicFile::seek(std::uint64_t position) {
+  if (::lseek(fd_, static_cast<off_t>(position), SEEK_SET) < 0) fail("seek failed");
+  position_ = position;
+}
+
+void AtomicFile::commit() {
+  if (::fsync(fd_) != 0) fail("fsync failed");
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) fail("close failed");
+  if (::rename(temporary_path_.c_str(), final_path_.c_str()) != 0) fail("rename failed");
+  temporary_path_.clear();
+}
+
+}  // namespace noisefarm::detail

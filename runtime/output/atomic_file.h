@@ -1,0 +1,39 @@
+// A file written under a temporary name in its destination folder and renamed into place only
+// when complete, so readers never see a partial file under the final name.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+
+namespace noisefarm::detail {
+
+// The temporary files of a final path share this marker: ".<name>.nftmp-XXXXXX".
+inline constexpr const char* kTemporaryMarker = ".nftmp-";
+
+class AtomicFile {
+ public:
+  // Creates the temporary file. Throws IoError.
+  explicit AtomicFile(std::filesystem::path final_path);
+  ~AtomicFile();  // removes the temporary file unless committed
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(const void* data, std::size_t size);  // throws IoError (disk full: ENOSPC)
+  void seek(std::uint64_t position);
+  std::uint64_t position() const { return position_; }
+  // Flushes to disk and renames onto the final path. Throws IoError.
+  void commit();
+
+  const std::filesystem::path& finalPath() const { return final_path_; }
+
+ private:
+  [[noreturn]] void fail(const char* what) const;
+
+  std::filesystem::path final_path_;
+  std::filesystem::path temporary_path_;
+  int fd_ = -1;
+  std::uint64_t position_ = 0;
+};
+
+}  // namespace noisefarm::detail

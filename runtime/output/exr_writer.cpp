@@ -1,0 +1,137 @@
+// OpenEXR output through the general interface (Header + ChannelList + FrameBuffer), streamed
+// into an AtomicFile.
+#include <ImfChannelList.h>
+#include <ImfCompression.h>
+#include <ImfFrameBuffer.h>
+#include <ImfFramesPerSecond.h>
+#include <ImfHeader.h>
+#include <ImfIO.h>
+#include <ImfIntAttribute.h>
+#include <ImfOutputFile.h>
+#include <ImfStandardAttributes.h>
+#include <ImfStringAttribute.h>
+#include <half.h>
+
+#include <cstdlib>
+#include <ctime>
+#include <fmt/format.h>
+
+#include "noisefarm/error.h"
+#include "noisefarm/output.h"
+#include "noisefarm/version.h"
+#include "output/atomic_file.h"
+
+namespace noisefarm {
+namespace {
+
+class AtomicStream final : public Imf::OStream {
+ public:
+  explicit AtomicStream(detail::AtomicFile& file)
+      : Imf::OStream(file.finalPath().c_str()), file_(file) {}
+  void write(const char c[], int n) override { file_.write(c, static_cast<std::size_t>(n)); }
+  std::uint64_t tellp() override { return file_.position(); }
+  void seekp(std::uint64_t position) override { file_.seek(position); }
+
+ private:
+  detail::AtomicFile& file_;
+};
+
+Imf::Compression exrCompression(Compression compression) {
+  switch (compression) {
+    case Compression::kNone: return Imf::NO_COMPRESSION;
+    case Compression::kZip: return Imf::ZIP_COMPRESSION;
+    case Compression::kZips: return Imf::ZIPS_COMPRESSION;
+    case Compression::kPiz: return Imf::PIZ_COMPRESSION;
+    case Compression::kDwaa: return Imf::DWAA_COMPRESSION;
+    case Compression::kDwab: return Imf::DWAB_COMPRESSION;
+  }
+  return Imf::ZIP_COMPRESSION;
+}
+
+// "YYYY:MM:DD HH:MM:SS" local time, as capDate requires; SOURCE_DATE_EPOCH, when set, fixes it
+// so that rendering the same job twice can give byte-identical files.
+std::string captureDate() {
+  std::time_t now = std::time(nullptr);
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr) {
+    now = static_cast<std::time_t>(std::strtoll(epoch, nullptr, 10));
+  }
+  std::tm local{};
+  localtime_r(&now, &local);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y:%m:%d %H:%M:%S", &local);
+  return text;
+}
+
+// The file's channels, interleaved in the file's pixel type: OpenEXR's OutputFile converts no
+// pixel types, so half output is converted here (luminance with Rec. 709 weights).
+template <class T>
+std::vector<T> interleave(const Image& image, Channels channels, int& count) {
+  count = channels == Channels::kY ? 1 : channels == Channels::kRgb ? 3 : 4;
+  std::vector<T> data(static_cast<std::size_t>(image.width) * image.height * count);
+  T* out = data.data();
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = image.pixel(x, y);
+      if (count == 1) {
+        *out++ = T(0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]);
+      } else {
+        for (int c = 0; c < count; ++c) *out++ = T(p[c]);
+      }
+    }
+  }
+  return data;
+}
+
+template <class T>
+void writeChannels(detail::AtomicFile& file, Imf::Header header, const Image& image,
+                   Channels channels, Imf::PixelType type) {
+  int count = 0;
+  std::vector<T> data = interleave<T>(image, channels, count);
+  static constexpr const char* kNames[] = {"R", "G", "B", "A"};
+  const std::size_t x_stride = sizeof(T) * count;
+  const std::size_t y_stride = x_stride * image.width;
+  Imf::FrameBuffer frame_buffer;
+  for (int c = 0; c < count; ++c) {
+    const char* name = count == 1 ? "Y" : kNames[c];
+    header.channels().insert(name, Imf::Channel(type));
+    frame_buffer.insert(name, Imf::Slice(type, reinterpret_cast<char*>(data.data() + c), x_stride,
+                                         y_stride));
+  }
+  AtomicStream stream(file);
+  Imf::OutputFile output(stream, header);
+  output.setFrameBuffer(frame_buffer);
+  output.writePixels(image.height);
+}
+
+}  // namespace
+
+void writeExr(const std::filesystem::path& path, const Image& image, const Job& job,
+              std::int64_t frame) {
+  try {
+    Imf::Header header(image.width, image.height);
+    header.compression() = exrCompression(job.output.compression);
+    Imf::addFramesPerSecond(header, Imf::guessExactFps(job.output.fps));
+    Imf::addCapDate(header, captureDate());
+    if (const char* user = std::getenv("USER"); user != nullptr) Imf::addOwner(header, user);
+    header.insert("software", Imf::StringAttribute(fmt::format("noisefarm {}", kVersion)));
+    header.insert(kJobAttribute, Imf::StringAttribute(job.canonical));
+    header.insert(kJobHashAttribute, Imf::StringAttribute(job.hash));
+    header.insert(kFrameAttribute, Imf::IntAttribute(static_cast<int>(frame)));
+
+    detail::AtomicFile file(path);
+    if (job.output.pixel == PixelType::kHalf) {
+      writeChannels<half>(file, header, image, job.output.channels, Imf::PixelType::HALF);
+    } else {
+      writeChannels<float>(file, header, image, job.output.channels, Imf::PixelType::FLOAT);
+    }
+    file.commit();
+  } catch (const IoError&) {
+    throw;
+  } catch (const std::exception& error) {
+    // OpenEXR rewraps our stream's IoError in its own exception: keep the message, and the
+    // meaning, that the output could not be written.
+    throw IoError(path.string(), error.what());
+  }
+}
+
+}  // namespace noisefarm

@@ -1,0 +1,52 @@
+// 8-bit sRGB PNG previews through libpng's simplified API, written into an AtomicFile.
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "noisefarm/error.h"
+#include "noisefarm/output.h"
+#include "output/atomic_file.h"
+
+namespace noisefarm {
+namespace {
+
+std::uint8_t toSrgb8(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  const float encoded = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  return static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
+}
+
+}  // namespace
+
+void writePng(const std::filesystem::path& path, const Image& image, double exposure) {
+  // Colour is premultiplied, so dropping alpha composites over black.
+  const float gain = static_cast<float>(std::exp2(exposure));
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = image.pixel(x, y);
+      std::uint8_t* out = &rgb[(static_cast<std::size_t>(y) * image.width + x) * 3];
+      for (int c = 0; c < 3; ++c) out[c] = toSrgb8(p[c] * gain);
+    }
+  }
+
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB;
+  png_alloc_size_t size = 0;
+  if (!png_image_write_get_memory_size(png, size, 0, rgb.data(), 0, nullptr)) {
+    throw IoError(path.string(), png.message);
+  }
+  std::vector<std::uint8_t> encoded(size);
+  if (!png_image_write_to_memory(&png, encoded.data(), &size, 0, rgb.data(), 0, nullptr)) {
+    throw IoError(path.string(), png.message);
+  }
+  detail::AtomicFile file(path);
+  file.write(encoded.data(), size);
+  file.commit();
+}
+
+}  // namespace noisefarm

@@ -1,0 +1,176 @@
+// Formatting of key specifications and values for messages, help and docs.
+#include "noisefarm/schema.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "noisefarm/error.h"
+#include "noisefarm/frame_set.h"
+
+namespace noisefarm {
+namespace {
+
+std::string formatNumber(double value) {
+  if (std::isfinite(value) && value == std::floor(value) && std::fabs(value) < 1e15) {
+    return fmt::format("{:.1f}", value);
+  }
+  return fmt::format("{}", value);
+}
+
+std::string formatBound(double value, ValueType type) {
+  return type == ValueType::kInteger ? fmt::format("{}", static_cast<std::int64_t>(value))
+                                     : fmt::format("{}", value);
+}
+
+std::string rangeText(const KeySpec& spec, ValueType element_type) {
+  if (spec.min && spec.max) {
+    return fmt::format(" in [{}, {}]", formatBound(*spec.min, element_type),
+                       formatBound(*spec.max, element_type));
+  }
+  if (spec.min) return fmt::format(" >= {}", formatBound(*spec.min, element_type));
+  if (spec.max) return fmt::format(" <= {}", formatBound(*spec.max, element_type));
+  return "";
+}
+
+}  // namespace
+
+std::string KeySpec::allowedText() const {
+  switch (type) {
+    case ValueType::kInteger:
+      return "an integer" + rangeText(*this, ValueType::kInteger);
+    case ValueType::kNumber:
+      return "a finite number" + rangeText(*this, ValueType::kNumber);
+    case ValueType::kBoolean:
+      return "true | false";
+    case ValueType::kFrames:
+      return "a frame spec: N, A-B, A-BxS, A-B:S or a comma list of those";
+    case ValueType::kNumberList:
+      return fmt::format("a list of {} finite numbers{}",
+                         max_length ? fmt::format("at most {}", max_length) : "any",
+                         rangeText(*this, ValueType::kNumber));
+    case ValueType::kString:
+      if (choices.empty()) return "a string";
+      std::string text;
+      for (const std::string& choice : choices) text += (text.empty() ? "" : " | ") + choice;
+      return text;
+  }
+  return "";
+}
+
+const KeySpec* TableSpec::find(const std::string& key) const {
+  for (const KeySpec& spec : keys) {
+    if (spec.name == key) return &spec;
+  }
+  return nullptr;
+}
+
+std::string toTomlLiteral(const Value& value) {
+  struct Visitor {
+    std::string operator()(std::int64_t v) const { return fmt::format("{}", v); }
+    std::string operator()(double v) const { return formatNumber(v); }
+    std::string operator()(bool v) const { return v ? "true" : "false"; }
+    std::string operator()(const std::string& v) const {
+      std::string quoted = "\"";
+      for (char c : v) {
+        if (c == '"' || c == '\\') quoted += '\\';
+        quoted += c;
+      }
+      return quoted + "\"";
+    }
+    std::string operator()(const std::vector<double>& v) const {
+      std::string text = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) text += (i ? ", " : "") + formatNumber(v[i]);
+      return text + "]";
+    }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+void checkValue(const KeySpec& spec, const Value& value, const std::string& path,
+                const std::string& where) {
+  auto fail = [&](const std::string& got) {
+    throw JobError(where, path, fmt::format("must be {}, got {}", spec.allowedText(), got));
+  };
+  auto checkNumber = [&](double number, const std::string& got) {
+    if (!std::isfinite(number) || (spec.min && number < *spec.min) ||
+        (spec.max && number > *spec.max)) {
+      fail(got);
+    }
+  };
+  if (const auto* integer = std::get_if<std::int64_t>(&value)) {
+    checkNumber(static_cast<double>(*integer), fmt::format("{}", *integer));
+  } else if (const auto* number = std::get_if<double>(&value)) {
+    checkNumber(*number, fmt::format("{}", *number));
+  } else if (const auto* list = std::get_if<std::vector<double>>(&value)) {
+    if (spec.max_length != 0 && list->size() > spec.max_length) fail(toTomlLiteral(value));
+    for (double element : *list) checkNumber(element, toTomlLiteral(value));
+  } else if (const auto* text = std::get_if<std::string>(&value)) {
+    if (spec.type == ValueType::kFrames) {
+      try {
+        FrameSet::parse(*text);
+      } catch (const std::invalid_argument& error) {
+        throw JobError(where, path, fmt::format("{}: must be {}", error.what(), spec.allowedText()));
+      }
+    } else if (!spec.choices.empty() &&
+               std::find(spec.choices.begin(), spec.choices.end(), *text) == spec.choices.end()) {
+      fail(toTomlLiteral(value));
+    }
+  }
+}
+
+Value parseValueText(const KeySpec& spec, std::string_view text, const std::string& path,
+                     const std::string& where) {
+  auto fail = [&] {
+    throw JobError(where, path, fmt::format("must be {}, got '{}'", spec.allowedText(), text));
+  };
+  auto toDouble = [&](std::string_view part) {
+    double number = 0;
+    auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), number);
+    if (part.empty() || error != std::errc() || end != part.data() + part.size()) fail();
+    return number;
+  };
+  Value value;
+  switch (spec.type) {
+    case ValueType::kInteger: {
+      std::int64_t integer = 0;
+      auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), integer);
+      if (text.empty() || error != std::errc() || end != text.data() + text.size()) fail();
+      value = integer;
+      break;
+    }
+    case ValueType::kNumber:
+      value = toDouble(text);
+      break;
+    case ValueType::kBoolean:
+      if (text != "true" && text != "false") fail();
+      value = text == "true";
+      break;
+    case ValueType::kNumberList: {
+      std::vector<double> list;
+      std::string_view rest = text;
+      if (rest.starts_with('[') && rest.ends_with(']')) rest = rest.substr(1, rest.size() - 2);
+      while (!rest.empty()) {
+        std::size_t comma = rest.find(',');
+        std::string_view part = rest.substr(0, comma);
+        while (part.starts_with(' ')) part.remove_prefix(1);
+        while (part.ends_with(' ')) part.remove_suffix(1);
+        list.push_back(toDouble(part));
+        if (comma == std::string_view::npos) break;
+        rest.remove_prefix(comma + 1);
+      }
+      value = std::move(list);
+      break;
+    }
+    case ValueType::kString:
+    case ValueType::kFrames:
+      value = std::string(text);
+      break;
+  }
+  checkValue(spec, value, path, where);
+  return value;
+}
+
+}  // namespace noisefarm
