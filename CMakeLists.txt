@@ -22,10 +22,14 @@ endif()
 
 add_library(noisefarm_warnings INTERFACE)
 target_compile_options(noisefarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-                       -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion
+                       -Wnon-virtual-dtor
                        # designated initialisers leave the defaulted members out on purpose
                        -Wno-missing-field-initializers
                        $<$<BOOL:${NOISEFARM_WERROR}>:-Werror>)
+# The library and the CLI also reject silent narrowing; tests mix int and float freely.
+add_library(noisefarm_strict_warnings INTERFACE)
+target_compile_options(noisefarm_strict_warnings INTERFACE -Wconversion -Wno-sign-conversion)
+target_link_libraries(noisefarm_strict_warnings INTERFACE noisefarm_warnings)
 
 find_package(OpenCL REQUIRED)
 find_package(OpenEXR 3.1 REQUIRED CONFIG)

@@ -9,5 +9,5 @@ add_executable(noisefarm
   commands/schema.cpp
   commands/validate.cpp)
 target_include_directories(noisefarm PRIVATE .)
-target_link_libraries(noisefarm PRIVATE noisefarm::runtime noisefarm_warnings CLI11::CLI11
+target_link_libraries(noisefarm PRIVATE noisefarm::runtime noisefarm_strict_warnings CLI11::CLI11
                       fmt::fmt nlohmann_json::nlohmann_json)

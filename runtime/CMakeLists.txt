@@ -24,5 +24,5 @@ target_include_directories(noisefarm_runtime
   PRIVATE . ${NOISEFARM_KERNEL_DIR})
 target_compile_definitions(noisefarm_runtime PRIVATE CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(noisefarm_runtime
-  PRIVATE noisefarm_warnings fmt::fmt OpenCL::OpenCL OpenEXR::OpenEXR toml11::toml11 PNG::PNG
+  PRIVATE noisefarm_strict_warnings fmt::fmt OpenCL::OpenCL OpenEXR::OpenEXR toml11::toml11 PNG::PNG
           Threads::Threads)

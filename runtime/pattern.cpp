@@ -45,10 +45,17 @@ const char* swizzle(int dimensions) {
   return kSwizzles[dimensions];
 }
 
+// A float literal OpenCL C accepts: "2.0f", not "2f".
+std::string floatLiteral(double value) {
+  std::string text = fmt::format("{:.9g}", value);
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  return text + "f";
+}
+
 // A parameter value as an OpenCL C literal: enumerated strings become their index.
 std::string clLiteral(const KeySpec& spec, const Value& value) {
   if (const auto* integer = std::get_if<std::int64_t>(&value)) return fmt::format("{}", *integer);
-  if (const auto* number = std::get_if<double>(&value)) return fmt::format("{:.9g}f", *number);
+  if (const auto* number = std::get_if<double>(&value)) return floatLiteral(*number);
   if (const auto* flag = std::get_if<bool>(&value)) return *flag ? "1" : "0";
   if (const auto* text = std::get_if<std::string>(&value)) {
     auto it = std::find(spec.choices.begin(), spec.choices.end(), *text);
@@ -56,7 +63,7 @@ std::string clLiteral(const KeySpec& spec, const Value& value) {
   }
   const auto& list = std::get<std::vector<double>>(value);
   std::string text = fmt::format("(float{})(", list.size());
-  for (std::size_t i = 0; i < list.size(); ++i) text += fmt::format("{}{:.9g}f", i ? ", " : "", list[i]);
+  for (std::size_t i = 0; i < list.size(); ++i) text += (i ? ", " : "") + floatLiteral(list[i]);
   return text + ")";
 }
 
@@ -131,11 +138,11 @@ std::string generatePatternSource(const NoiseSpec& spec) {
   source += fmt::format(
       "NF_INLINE float nf_value(int4 cell, float4 frac) {{ return {}; }}\n"
       "NF_INLINE float4 nf_pixel(int4 cell, float4 frac) {{\n"
-      "  float grey = (nf_value(cell, frac) - ({:.9g}f)) * {:.9g}f;\n"
+      "  float grey = (nf_value(cell, frac) - ({})) * {};\n"
       "  return (float4)(grey, grey, grey, 1.0f);\n"
       "}}\n"
       "#include \"render.cl\"\n",
-      call, noise.range_min, scale);
+      call, floatLiteral(noise.range_min), floatLiteral(scale));
   return source;
 }
 

@@ -1,1 +1,39 @@
-# tests
+# The test suite: Catch2 v2 test cases, each one a CTest test, kernels run on an OpenCL device
+# (PoCL's CPU device in CI).
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+set(NOISEFARM_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden CACHE PATH "Golden reference CSVs")
+
+add_executable(noisefarm_tests
+  main.cpp
+  cli_test.cpp
+  exr_test.cpp
+  job_test.cpp
+  registry_test.cpp
+  render_test.cpp
+  noise/perlin_improved_test.cpp
+  noise/white_test.cpp
+  support/cli_runner.cpp
+  support/golden.cpp
+  support/test_device.cpp)
+target_include_directories(noisefarm_tests PRIVATE .)
+target_compile_definitions(noisefarm_tests PRIVATE
+  NOISEFARM_EXECUTABLE="$<TARGET_FILE:noisefarm>"
+  NOISEFARM_GOLDEN_DIR="${NOISEFARM_GOLDEN_DIR}"
+  NOISEFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(noisefarm_tests PRIVATE noisefarm::runtime noisefarm_warnings Catch2::Catch2
+                      OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json)
+add_dependencies(noisefarm_tests noisefarm)
+catch_discover_tests(noisefarm_tests)
+
+# The copies under golden/ must stay identical to the shared golden data, where it is present.
+set(shared_golden ${PROJECT_SOURCE_DIR}/../shared/golden/public)
+if(EXISTS ${shared_golden})
+  file(GLOB golden_files RELATIVE ${shared_golden} ${shared_golden}/*.csv)
+  foreach(name IN LISTS golden_files)
+    add_test(NAME golden_copy_${name}
+             COMMAND ${CMAKE_COMMAND} -E compare_files ${shared_golden}/${name}
+                     ${NOISEFARM_GOLDEN_DIR}/${name})
+  endforeach()
+endif()

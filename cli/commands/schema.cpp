@@ -14,12 +14,20 @@ std::string defaultText(const KeySpec& key) {
   return toTomlLiteral(key.default_value);
 }
 
+// Markdown table cells cannot hold a bare '|'.
+std::string cell(std::string text) {
+  for (std::size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) {
+    text.replace(at, 1, "\\|");
+  }
+  return text;
+}
+
 void printTable(const std::string& title, const std::vector<KeySpec>& keys, bool markdown) {
   if (markdown) {
     fmt::print("## {}\n\n| key | default | allowed | meaning |\n|---|---|---|---|\n", title);
     for (const KeySpec& key : keys) {
-      fmt::print("| `{}` | `{}` | {} | {} |\n", key.name, defaultText(key), key.allowedText(),
-                 key.summary);
+      fmt::print("| `{}` | `{}` | {} | {} |\n", key.name, defaultText(key),
+                 cell(key.allowedText()), cell(key.summary));
     }
     fmt::print("\n");
     return;

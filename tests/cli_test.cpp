@@ -1,0 +1,207 @@
+// The `noisefarm` executable as users and scripts run it: help, devices, sample, validate and
+// render, exit codes, and that a rejected job creates no file.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "noisefarm/noise_registry.h"
+#include "support/cli_runner.h"
+#include "support/golden.h"
+
+using namespace noisefarm;
+using Catch::Matchers::Contains;
+using test::runCli;
+
+namespace {
+
+constexpr const char* kSmallJob = R"([output]
+path = "frames/n.####.exr"
+width = 48
+height = 32
+frames = "1-3"
+[pattern]
+type = "perlin-improved"
+seed = 4
+)";
+
+void writeText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+}  // namespace
+
+TEST_CASE("--help lists commands, examples and the noise types", "[cli]") {
+  const test::CliResult help = runCli({"--help"});
+  CHECK(help.exit_code == 0);
+  for (const char* text : {"render", "sample", "devices", "validate", "Examples:", "Exit codes"}) {
+    CHECK_THAT(help.out, Contains(text));
+  }
+  for (const NoiseInfo& noise : noiseRegistry()) CHECK_THAT(help.out, Contains(noise.name));
+  for (const char* command : {"render", "sample", "validate", "devices", "schema"}) {
+    INFO(command);
+    const test::CliResult sub = runCli({command, "--help"});
+    CHECK(sub.exit_code == 0);
+    CHECK_THAT(sub.out, Contains("noisefarm"));
+  }
+}
+
+TEST_CASE("usage errors exit with code 2 and point at --help", "[cli]") {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{}, {"frobnicate"}, {"render", "--no-such-flag"},
+        {"sample"}, {"sample", "--noise", "perlin-improved", "--seed", "x"}}) {
+    const test::CliResult result = runCli(args);
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains("noisefarm"));
+  }
+}
+
+TEST_CASE("devices lists the OpenCL devices, also as JSON", "[cli]") {
+  const test::CliResult table = runCli({"devices"});
+  REQUIRE(table.exit_code == 0);
+  CHECK_THAT(table.out, Contains("0:0"));
+  const test::CliResult json = runCli({"devices", "--json"});
+  REQUIRE(json.exit_code == 0);
+  const nlohmann::json devices = nlohmann::json::parse(json.out);
+  REQUIRE(devices.is_array());
+  REQUIRE(!devices.empty());
+  for (const char* key : {"id", "platform", "name", "type", "compute_units", "global_memory_bytes",
+                          "max_allocation_bytes", "opencl_c_version"}) {
+    CHECK(devices[0].contains(key));
+  }
+  const test::CliResult unknown = runCli({"--device", "9:9", "devices"});
+  CHECK(unknown.exit_code == 2);
+  CHECK_THAT(unknown.err, Contains("--device: no device '9:9'"));
+}
+
+TEST_CASE("sample prints Perlin's reference values from stdin, in order", "[cli][golden]") {
+  const test::GoldenTable golden = test::readGolden("perlin_improved_3d.csv");
+  std::ostringstream input;
+  input.precision(17);
+  input << "# a comment\nx,y,z\n";
+  for (std::size_t i = 0; i < golden.values.size(); ++i) {
+    input << golden.points[3 * i] << "," << golden.points[3 * i + 1] << ","
+          << golden.points[3 * i + 2] << "\n";
+  }
+  const test::CliResult result = runCli({"sample", "--noise", "perlin-improved"}, input.str());
+  REQUIRE(result.exit_code == 0);
+  std::istringstream lines(result.out);
+  std::string line;
+  std::size_t row = 0;
+  while (std::getline(lines, line)) {
+    REQUIRE(row < golden.values.size());
+    INFO("row " << row + 1 << ": " << line);
+    CHECK(std::fabs(std::stod(line) - golden.values[row]) <= 1e-5);
+    ++row;
+  }
+  CHECK(row == golden.values.size());
+}
+
+TEST_CASE("sample rejects malformed input naming the line", "[cli]") {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"1,2,3\n4,5\n", "stdin:2"},
+      {"1,2,3\n4,x,6\n", "stdin:2"},
+      {"# c\n1,2,3\n\n1,2,nan\n", "stdin:4"},
+      {"1,2,3,4,5\n", "stdin:1"},
+  };
+  for (const auto& [input, expected] : cases) {
+    INFO(input);
+    const test::CliResult result = runCli({"sample", "--noise", "white"}, input);
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains(expected));
+    CHECK(result.out.empty());
+  }
+  const test::CliResult dims = runCli({"sample", "--noise", "perlin-improved"}, "1,2\n");
+  CHECK(dims.exit_code == 2);
+  CHECK_THAT(dims.err, Contains("perlin-improved noise has dimensions 3"));
+  const test::CliResult noise = runCli({"sample", "--noise", "pink"}, "1\n");
+  CHECK(noise.exit_code == 2);
+  CHECK_THAT(noise.err, Contains("--noise: unknown noise 'pink': must be white | perlin-improved"));
+  const test::CliResult param = runCli({"sample", "--noise", "white", "--param", "a=1"}, "1\n");
+  CHECK(param.exit_code == 2);
+  CHECK_THAT(param.err, Contains("--param a"));
+}
+
+TEST_CASE("render writes the EXR sequence and a PNG preview, nothing else", "[cli][render]") {
+  test::TempDir dir;
+  writeText(dir.path() / "job.toml", kSmallJob);
+  const test::CliResult result = runCli({"render", "job.toml"}, "", dir.path());
+  INFO(result.err);
+  REQUIRE(result.exit_code == 0);
+  CHECK(dir.files() == std::vector<std::string>{"frames/n.0001.exr", "frames/n.0001.png",
+                                                "frames/n.0002.exr", "frames/n.0003.exr",
+                                                "job.toml"});
+  // Not a terminal: one plain line per frame for farm logs.
+  CHECK_THAT(result.out, Contains("frame 2 device 0:0"));
+  CHECK(test::runProgram("exrheader", {(dir.path() / "frames/n.0002.exr").string()}).exit_code == 0);
+}
+
+TEST_CASE("render --frames and --set override the job", "[cli][render]") {
+  test::TempDir dir;
+  writeText(dir.path() / "job.toml", kSmallJob);
+  const test::CliResult result =
+      runCli({"--quiet", "render", "job.toml", "--frames", "7", "--set", "preview.png=false",
+              "--set", "output.path=single.exr"},
+             "", dir.path());
+  INFO(result.err);
+  REQUIRE(result.exit_code == 0);
+  CHECK(result.out.empty());
+  CHECK(dir.files() == std::vector<std::string>{"job.toml", "single.exr"});
+}
+
+TEST_CASE("a bad job exits with code 2, names the key, and creates no file", "[cli][job]") {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"[output]\nwidth = 0\n", "job.toml:2: output.width"},
+      {"[output]\nfps = -24\n", "output.fps"},
+      {"[output]\nfps = nan\n", "output.fps"},
+      {"[output]\nwidth = 60000\nheight = 60000\n", "output.width"},
+      {"[output]\nframes = \"5-1\"\n", "output.frames"},
+      {"[output]\nframes = \"1-3\"\npath = \"frames/n.exr\"\n", "output.path"},
+      {"[output]\npath = \"blocker/sub/n.####.exr\"\n", "output.path: cannot create the folder"},
+      {"[output]\nnosuch = 1\n", "output.nosuch: unknown key"},
+      {"[pattern]\nfrequency = 4\n", "pattern.type: missing"},
+      {"[pattern]\ntype = \"nope\"\n", "pattern.type: must be"},
+  };
+  for (const auto& [text, expected] : cases) {
+    INFO(text);
+    test::TempDir dir;
+    writeText(dir.path() / "blocker", "a file where a folder should be");
+    const bool has_pattern = text.find("[pattern]") != std::string::npos;
+    writeText(dir.path() / "job.toml", text + (has_pattern ? "" : "[pattern]\ntype = \"white\"\n"));
+    for (const char* command : {"validate", "render"}) {
+      const test::CliResult result = runCli({command, "job.toml"}, "", dir.path());
+      CHECK(result.exit_code == 2);
+      CHECK_THAT(result.err, Contains(expected));
+      CHECK(dir.files() == std::vector<std::string>{"blocker", "job.toml"});
+    }
+  }
+  test::TempDir dir;
+  const test::CliResult missing = runCli({"render", "missing.toml"}, "", dir.path());
+  CHECK(missing.exit_code == 2);
+  CHECK_THAT(missing.err, Contains("missing.toml"));
+  const test::CliResult set = runCli({"render", "--set", "output.width=-5"}, "", dir.path());
+  CHECK(set.exit_code == 2);
+  CHECK_THAT(set.err, Contains("--set: output.width"));
+  CHECK(dir.files().empty());
+}
+
+TEST_CASE("validate accepts the default job and prints it resolved", "[cli][job]") {
+  const test::CliResult result = runCli({"validate", "--print"});
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.out, Contains("[output]"));
+  CHECK_THAT(result.out, Contains("type = \"perlin-improved\""));
+  const test::CliResult summary = runCli({"validate"});
+  CHECK(summary.exit_code == 0);
+  CHECK_THAT(summary.out, Contains("valid"));
+}
+
+TEST_CASE("docs/jobs.md shows the schema noisefarm validates against", "[cli][docs]") {
+  const test::CliResult schema = runCli({"schema", "--markdown"});
+  REQUIRE(schema.exit_code == 0);
+  std::ifstream file(std::string(NOISEFARM_SOURCE_DIR) + "/docs/jobs.md");
+  std::ostringstream docs;
+  docs << file.rdbuf();
+  INFO("regenerate with: noisefarm schema --markdown, into docs/jobs.md");
+  CHECK_THAT(docs.str(), Contains(schema.out));
+}

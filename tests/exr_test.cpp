@@ -1,0 +1,152 @@
+// EXR and PNG output: read back with OpenEXR and libpng, pixels, channels and attributes.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfInputFile.h>
+#include <ImfIntAttribute.h>
+#include <ImfStandardAttributes.h>
+#include <ImfStringAttribute.h>
+#include <half.h>
+#include <png.h>
+
+#include <catch2/catch.hpp>
+
+#include "noisefarm/error.h"
+#include "noisefarm/output.h"
+#include "support/cli_runner.h"
+
+using namespace noisefarm;
+
+namespace {
+
+Image testImage(int width, int height, int pitch) {
+  Image image{width, height, pitch, std::vector<float>(static_cast<std::size_t>(pitch) * height * 4)};
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < pitch; ++x) {
+      float* p = image.rgba.data() + (static_cast<std::size_t>(y) * pitch + x) * 4;
+      p[0] = 0.01f * x;
+      p[1] = 0.02f * y;
+      p[2] = 1.5f + 0.001f * (x + y);  // HDR values survive
+      p[3] = 0.25f + 0.5f * ((x + y) % 2);
+    }
+  }
+  return image;
+}
+
+Job jobWith(const std::string& pixel, const std::string& channels, const std::string& compression) {
+  return parseJob("[pattern]\ntype = \"white\"\n", "<test>",
+                  std::vector<std::string>{"output.pixel=" + pixel, "output.channels=" + channels,
+                                           "output.compression=" + compression, "output.fps=25"});
+}
+
+}  // namespace
+
+TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
+  const std::string pixel = GENERATE("half", "float");
+  const std::string channels = GENERATE("y", "rgb", "rgba");
+  const std::string compression = GENERATE("none", "zip", "zips", "piz");
+  INFO(pixel << " " << channels << " " << compression);
+  test::TempDir dir;
+  const Image image = testImage(37, 23, 40);
+  const Job job = jobWith(pixel, channels, compression);
+  const auto path = dir.path() / "frame.0003.exr";
+  writeExr(path, image, job, 3);
+  CHECK(dir.files() == std::vector<std::string>{"frame.0003.exr"});  // no temporary left
+
+  Imf::InputFile file(path.c_str());
+  const Imf::Header& header = file.header();
+  const Imath::Box2i window = header.dataWindow();
+  CHECK(window.min == Imath::V2i(0, 0));
+  CHECK(window.max == Imath::V2i(36, 22));
+  CHECK(header.displayWindow() == window);
+  REQUIRE(Imf::hasFramesPerSecond(header));
+  CHECK(Imf::framesPerSecond(header) == Imf::Rational(25, 1));
+  CHECK(Imf::hasCapDate(header));
+  CHECK(header.typedAttribute<Imf::StringAttribute>(kJobAttribute).value() == job.canonical);
+  CHECK(header.typedAttribute<Imf::StringAttribute>(kJobHashAttribute).value() == job.hash);
+  CHECK(header.typedAttribute<Imf::IntAttribute>(kFrameAttribute).value() == 3);
+  CHECK_THAT(header.typedAttribute<Imf::StringAttribute>("software").value(),
+             Catch::Matchers::StartsWith("noisefarm "));
+
+  const std::vector<std::string> names =
+      channels == "y" ? std::vector<std::string>{"Y"}
+      : channels == "rgb" ? std::vector<std::string>{"B", "G", "R"}
+                          : std::vector<std::string>{"A", "B", "G", "R"};
+  std::vector<std::string> found;
+  const Imf::PixelType type = pixel == "half" ? Imf::HALF : Imf::FLOAT;
+  for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+    found.push_back(it.name());
+    CHECK(it.channel().type == type);
+  }
+  CHECK(found == names);
+
+  // Read every channel back as float and compare with what was written, rounded to the type.
+  const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
+  std::map<std::string, std::vector<float>> planes;
+  Imf::FrameBuffer frame_buffer;
+  for (const std::string& name : names) {
+    planes[name].resize(count);
+    frame_buffer.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes[name].data()),
+                                         sizeof(float), sizeof(float) * image.width));
+  }
+  file.setFrameBuffer(frame_buffer);
+  file.readPixels(0, image.height - 1);
+  auto stored = [&](float value) { return pixel == "half" ? float(half(value)) : value; };
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = image.pixel(x, y);
+      const std::size_t i = static_cast<std::size_t>(y) * image.width + x;
+      if (channels == "y") {
+        REQUIRE(planes["Y"][i] == stored(0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]));
+        continue;
+      }
+      REQUIRE(planes["R"][i] == stored(p[0]));
+      REQUIRE(planes["G"][i] == stored(p[1]));
+      REQUIRE(planes["B"][i] == stored(p[2]));
+      if (channels == "rgba") REQUIRE(planes["A"][i] == stored(p[3]));
+    }
+  }
+}
+
+TEST_CASE("exrheader reads what noisefarm writes", "[exr]") {
+  test::TempDir dir;
+  const auto path = dir.path() / "frame.exr";
+  writeExr(path, testImage(16, 8, 16), jobWith("half", "rgba", "dwaa"), 1);
+  const test::CliResult result = test::runProgram("exrheader", {path.string()});
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.out, Catch::Matchers::Contains("compression (type compression): dwa"));
+  CHECK_THAT(result.out, Catch::Matchers::Contains("noisefarm/jobHash"));
+}
+
+TEST_CASE("a failed write leaves no file under the final name", "[exr]") {
+  test::TempDir dir;
+  const auto path = dir.path() / "missing-folder" / "frame.exr";
+  CHECK_THROWS_AS(writeExr(path, testImage(8, 8, 8), jobWith("half", "rgba", "zip"), 1), IoError);
+  CHECK(dir.files().empty());
+}
+
+TEST_CASE("PNG preview: 8-bit sRGB of the colour over black", "[png]") {
+  test::TempDir dir;
+  const auto path = dir.path() / "preview.png";
+  Image image = testImage(10, 4, 12);
+  image.rgba[0] = 0.5f;  // pixel (0, 0) red: linear 0.5 is sRGB 188
+  writePng(path, image, 0.0);
+  CHECK(dir.files() == std::vector<std::string>{"preview.png"});
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  REQUIRE(png_image_begin_read_from_file(&png, path.c_str()));
+  CHECK(png.width == 10);
+  CHECK(png.height == 4);
+  png.format = PNG_FORMAT_RGB;
+  std::vector<std::uint8_t> pixels(PNG_IMAGE_SIZE(png));
+  REQUIRE(png_image_finish_read(&png, nullptr, pixels.data(), 0, nullptr));
+  CHECK(pixels[0] == 188);
+  CHECK(pixels[2] == 255);  // 1.5 clips to white
+  // One stop less exposure halves linear light: 0.25 is sRGB 137.
+  writePng(path, image, -1.0);
+  png_image again{};
+  again.version = PNG_IMAGE_VERSION;
+  REQUIRE(png_image_begin_read_from_file(&again, path.c_str()));
+  again.format = PNG_FORMAT_RGB;
+  REQUIRE(png_image_finish_read(&again, nullptr, pixels.data(), 0, nullptr));
+  CHECK(pixels[0] == 137);
+}

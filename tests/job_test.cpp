@@ -1,0 +1,118 @@
+// Job parsing, overrides, validation messages, canonical text and hash; frame specifications.
+#include <catch2/catch.hpp>
+
+#include "noisefarm/error.h"
+#include "noisefarm/job.h"
+
+using namespace noisefarm;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// The message of the JobError that parsing `text` with `overrides` throws.
+std::string errorOf(const std::string& text, std::vector<std::string> overrides = {}) {
+  try {
+    parseJob(text, "job.toml", overrides);
+  } catch (const JobError& error) {
+    return error.what();
+  }
+  FAIL("no JobError for:\n" << text);
+  return "";
+}
+
+const std::string kMinimal = "[pattern]\ntype = \"white\"\n";
+
+}  // namespace
+
+TEST_CASE("the built-in default job is a valid animated sequence", "[job]") {
+  const Job job = parseJob(defaultJobText(), "<default>");
+  CHECK(job.output.frames.size() >= 24);
+  CHECK(job.output.framePath(7) == "out/noise.0007.exr");
+  CHECK(job.hash.size() == 16);
+}
+
+TEST_CASE("defaults fill every key a job leaves out", "[job]") {
+  const Job job = parseJob(kMinimal, "job.toml");
+  CHECK(job.output.width == 960);
+  CHECK(job.output.compression == Compression::kZip);
+  CHECK(job.pattern.dimensions == 3);
+  CHECK(job.pattern.offset == std::array<double, 4>{0, 0, 0, 0});
+  CHECK_THAT(job.canonical, Contains("compression = \"zip\""));
+}
+
+TEST_CASE("overrides from --set get the same validation", "[job]") {
+  const Job job = parseJob(kMinimal, "job.toml",
+                           std::vector<std::string>{"output.width=1920", "pattern.seed=7",
+                                                    "output.path=out/x.%04d.exr"});
+  CHECK(job.output.width == 1920);
+  CHECK(job.pattern.seed == 7);
+  CHECK(job.output.framePath(12) == "out/x.0012.exr");
+  CHECK_THAT(errorOf(kMinimal, {"output.width=0"}), Contains("--set: output.width"));
+  CHECK_THAT(errorOf(kMinimal, {"output.widht=5"}), Contains("output.widht: unknown key"));
+  CHECK_THAT(errorOf(kMinimal, {"outptu.width=5"}), Contains("unknown table"));
+  CHECK_THAT(errorOf(kMinimal, {"width"}), Contains("expected table.key=value"));
+}
+
+TEST_CASE("the hash names what a frame shows, not where it goes", "[job]") {
+  const Job base = parseJob(kMinimal, "a.toml");
+  CHECK(parseJob(kMinimal, "b.toml", std::vector<std::string>{"output.frames=\"5-9\""}).hash ==
+        base.hash);
+  CHECK(parseJob(kMinimal, "b.toml", std::vector<std::string>{"output.path=o/n.####.exr"}).hash ==
+        base.hash);
+  CHECK(parseJob(kMinimal, "b.toml", std::vector<std::string>{"pattern.seed=1"}).hash != base.hash);
+  CHECK(parseJob(kMinimal, "b.toml", std::vector<std::string>{"pattern.offset=[0, 0]"}).hash ==
+        base.hash);
+}
+
+TEST_CASE("every bad key is reported with file:line, the key and the allowed values", "[job]") {
+  struct Bad {
+    std::string text;
+    std::string expected;
+  };
+  const std::vector<Bad> cases = {
+      {"[output]\nwidth = 0\n" + kMinimal, "job.toml:2: output.width: must be an integer in [1, 65536]"},
+      {"[output]\nfps = -1\n" + kMinimal, "job.toml:2: output.fps"},
+      {"[output]\nfps = nan\n" + kMinimal, "output.fps: must be a finite number"},
+      {"[output]\nwidth = \"wide\"\n" + kMinimal, "output.width: must be an integer"},
+      {"[output]\nwidth = 65536\nheight = 65536\n" + kMinimal, "output.width"},
+      {"[output]\nframes = \"10-1\"\n" + kMinimal, "output.frames: '10-1' runs backwards"},
+      {"[output]\nframes = \"1-x\"\n" + kMinimal, "output.frames"},
+      {"[output]\nframes = \"1-9\"\npath = \"out/a.exr\"\n" + kMinimal, "output.path: renders 9"},
+      {"[output]\npath = \"out/a.####.png\"\n" + kMinimal, "output.path: must end in .exr"},
+      {"[output]\ncompression = \"lzw\"\n" + kMinimal, "none | zip | zips | piz | dwaa | dwab"},
+      {"[output]\npixel = \"double\"\n" + kMinimal, "output.pixel: must be half | float"},
+      {"[output]\nchannels = \"rg\"\n" + kMinimal, "output.channels: must be y | rgb | rgba"},
+      {"[output]\ncolour = 1\n" + kMinimal, "output.colour: unknown key; [output] takes path |"},
+      {"[pattern]\ntype = \"fire\"\n", "pattern.type: must be white | perlin-improved"},
+      {"[pattern]\nseed = 1\n", "pattern.type: missing"},
+      {"[pattern]\ntype = \"perlin-improved\"\ndimensions = 2\n",
+       "pattern.dimensions: perlin-improved noise has dimensions 3, got 2"},
+      {kMinimal + "seed = -1\n", "job.toml:3: pattern.seed: must be an integer in [0, 4294967295]"},
+      {kMinimal + "frequency = 0\n", "pattern.frequency"},
+      {kMinimal + "offset = [1, 2, 3, 4, 5]\n", "pattern.offset: must be a list of at most 4"},
+      {kMinimal + "offset = [1, \"a\"]\n", "pattern.offset"},
+      {"[render]\nx = 1\n" + kMinimal, "render: unknown table or key"},
+      {"[output\n", "job.toml:1: TOML"},
+  };
+  for (const Bad& bad : cases) {
+    INFO(bad.text);
+    CHECK_THAT(errorOf(bad.text), Contains(bad.expected));
+  }
+}
+
+TEST_CASE("frame specs: single frames, ranges, steps and lists", "[job][frames]") {
+  using Frames = std::vector<std::int64_t>;
+  CHECK(FrameSet::parse("7").frames() == Frames{7});
+  CHECK(FrameSet::parse("1-4").frames() == Frames{1, 2, 3, 4});
+  CHECK(FrameSet::parse("1-9x3").frames() == Frames{1, 4, 7});
+  CHECK(FrameSet::parse("1-9:4").frames() == Frames{1, 5, 9});
+  CHECK(FrameSet::parse("1,5,10-12").frames() == Frames{1, 5, 10, 11, 12});
+  CHECK(FrameSet::parse("3-5,4-6").frames() == Frames{3, 4, 5, 6});
+  CHECK(FrameSet::parse("-2-1").frames() == Frames{-2, -1, 0, 1});
+  CHECK(FrameSet::parse("1001-1003").frames() == Frames{1001, 1002, 1003});
+  for (const char* bad : {"", "a", "5-1", "1-", "1-5x0", "1-5x-1", "1,,2", "1-2000000000",
+                          "0-1000000"}) {
+    INFO(bad);
+    CHECK_THROWS_AS(FrameSet::parse(bad), std::invalid_argument);
+  }
+}

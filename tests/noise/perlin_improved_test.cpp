@@ -1,0 +1,75 @@
+// perlin-improved: Ken Perlin's reference values, the independent reference, and its properties.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "noisefarm/noise_registry.h"
+#include "reference/perlin_improved_reference.h"
+#include "support/golden.h"
+#include "support/test_device.h"
+
+using namespace noisefarm;
+
+TEST_CASE("perlin-improved reproduces Perlin's reference implementation on every golden row",
+          "[perlin-improved][golden]") {
+  const test::GoldenTable golden = test::readGolden("perlin_improved_3d.csv");
+  REQUIRE(golden.dimensions == 3);
+  REQUIRE(golden.values.size() == 50);
+  const std::vector<float> values = test::sample("perlin-improved", 3, golden.points);
+  for (std::size_t i = 0; i < golden.values.size(); ++i) {
+    INFO("row " << i + 1 << " at (" << golden.points[3 * i] << ", " << golden.points[3 * i + 1]
+                << ", " << golden.points[3 * i + 2] << ")");
+    CHECK(std::fabs(values[i] - golden.values[i]) <= 1e-5);
+  }
+}
+
+TEST_CASE("perlin-improved agrees with the double-precision reference for several seeds",
+          "[perlin-improved][reference]") {
+  const std::uint32_t seed = GENERATE(0u, 1u, 77u, 4294967295u);
+  const std::vector<double> points = test::randomPoints(20000, 3, -300.0, 300.0, seed + 1);
+  const std::vector<float> values = test::sample("perlin-improved", 3, points, seed);
+  const std::array<int, 512> table = reference::perlinPermutation(seed);
+  double worst = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double expected =
+        reference::perlinImproved(points[3 * i], points[3 * i + 1], points[3 * i + 2], table);
+    worst = std::max(worst, std::fabs(values[i] - expected));
+  }
+  INFO("seed " << seed);
+  CHECK(worst <= 1e-5);
+}
+
+TEST_CASE("perlin-improved is exactly zero at lattice points", "[perlin-improved]") {
+  std::vector<double> points;
+  for (int i = -20; i <= 20; ++i) points.insert(points.end(), {double(i), double(3 * i), -7.0 * i});
+  for (float value : test::sample("perlin-improved", 3, points, 5)) CHECK(value == 0.0f);
+}
+
+TEST_CASE("perlin-improved stays in its documented range with mean near zero",
+          "[perlin-improved]") {
+  const NoiseInfo& info = *findNoise("perlin-improved");
+  const std::vector<double> points = test::randomPoints(1'000'000, 3, -1000.0, 1000.0);
+  const std::vector<float> values = test::sample("perlin-improved", 3, points, 3);
+  double sum = 0;
+  float lo = 1, hi = -1;
+  for (float v : values) {
+    sum += v;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  CHECK(lo >= info.range_min);
+  CHECK(hi <= info.range_max);
+  CHECK(std::fabs(sum / values.size()) < 0.02);
+  // The range is not a loose bound: random points come close to it.
+  CHECK(hi > 0.9f);
+  CHECK(lo < -0.9f);
+}
+
+TEST_CASE("perlin-improved is periodic with period 256 on every axis", "[perlin-improved]") {
+  const std::vector<double> points = test::randomPoints(1000, 3, 0.0, 256.0);
+  std::vector<double> shifted = points;
+  for (std::size_t i = 0; i < shifted.size(); ++i) shifted[i] += 256.0 * double(1 + i % 3);
+  const std::vector<float> a = test::sample("perlin-improved", 3, points, 9);
+  const std::vector<float> b = test::sample("perlin-improved", 3, shifted, 9);
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(std::fabs(a[i] - b[i]) <= 1e-6);
+}

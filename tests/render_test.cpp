@@ -1,0 +1,77 @@
+// Rendering frames: repeatability, agreement with point sampling, and precision far from origin.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+
+#include "noisefarm/job.h"
+#include "noisefarm/renderer.h"
+#include "reference/perlin_improved_reference.h"
+#include "support/test_device.h"
+
+using namespace noisefarm;
+
+namespace {
+
+Job smallJob(std::vector<std::string> overrides) {
+  overrides.insert(overrides.begin(), {"output.width=67", "output.height=45"});
+  return parseJob(defaultJobText(), "<test>", overrides);
+}
+
+bool sameBits(const Image& a, const Image& b) {
+  return a.rgba.size() == b.rgba.size() &&
+         std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("the same job renders identical bits; another seed renders other pixels", "[render]") {
+  const Job job = smallJob({});
+  FrameRenderer renderer(test::testDevice(), job);
+  const Image first = renderer.render(5);
+  CHECK(sameBits(first, renderer.render(5)));
+  FrameRenderer fresh(test::testDevice(), job);
+  CHECK(sameBits(first, fresh.render(5)));
+  CHECK(!sameBits(first, renderer.render(6)));
+
+  FrameRenderer reseeded(test::testDevice(), smallJob({"pattern.seed=2"}));
+  CHECK(!sameBits(first, reseeded.render(5)));
+}
+
+TEST_CASE("a rendered pixel is the noise at the pixel's centre in noise space", "[render]") {
+  const Job job = smallJob({"pattern.offset=[3.25, -1.5, 0.75]", "pattern.velocity=[0.5, 0, 1]",
+                            "pattern.frequency=6"});
+  const std::int64_t frame = 13;
+  const Image image = FrameRenderer(test::testDevice(), job).render(frame);
+  const std::array<int, 512> table = reference::perlinPermutation(job.pattern.seed);
+  const double time = frame / job.output.fps;
+  const double scale = job.pattern.frequency / job.output.width;
+  double worst = 0;
+  for (int py = 0; py < image.height; ++py) {
+    for (int px = 0; px < image.width; ++px) {
+      const double x = 3.25 + 0.5 * time + (px + 0.5 - 0.5 * image.width) * scale;
+      const double y = -1.5 + (0.5 * image.height - py - 0.5) * scale;
+      const double z = 0.75 + 1.0 * time;
+      const double grey = (reference::perlinImproved(x, y, z, table) + 1.04) / 2.08;
+      worst = std::max(worst, std::fabs(image.pixel(px, py)[0] - grey));
+      REQUIRE(image.pixel(px, py)[3] == 1.0f);
+    }
+  }
+  CHECK(worst <= 1e-5);
+}
+
+TEST_CASE("frames far from the origin keep full precision", "[render]") {
+  // Improved Perlin noise repeats every 256 cells, so a frame 4000 periods away must match the
+  // one at the origin. Computed naively in float32, |x| ~ 1e6 would leave only 1/16 cell steps.
+  const Job near = smallJob({"pattern.offset=[0.3, 0.6, 0.1]"});
+  const Job far = smallJob({"pattern.offset=[1024000.3, -1023999.4, 512000.1]"});
+  const Image a = FrameRenderer(test::testDevice(), near).render(1);
+  const Image b = FrameRenderer(test::testDevice(), far).render(1);
+  double worst = 0;
+  for (int py = 0; py < a.height; ++py) {
+    for (int px = 0; px < a.width; ++px) {
+      worst = std::max(worst, double(std::fabs(a.pixel(px, py)[0] - b.pixel(px, py)[0])));
+    }
+  }
+  CHECK(worst <= 1e-5);
+}

@@ -1,0 +1,40 @@
+// Runs the built `noisefarm` executable as a user would and captures what it prints.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace noisefarm::test {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs noisefarm with `args` in `working_dir` (default: the current one), feeding `input` on
+// stdin. The executable's path comes from the build (NOISEFARM_EXECUTABLE).
+CliResult runCli(const std::vector<std::string>& args, const std::string& input = "",
+                 const std::filesystem::path& working_dir = {});
+
+// Runs any program the same way (e.g. exrheader); exit code 127 when it cannot be started.
+CliResult runProgram(const std::string& program, const std::vector<std::string>& args,
+                     const std::string& input = "", const std::filesystem::path& working_dir = {});
+
+// A fresh empty folder, removed with everything in it when the object goes.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  // Every file below the folder, relative to it, sorted.
+  std::vector<std::string> files() const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace noisefarm::test

@@ -1,0 +1,48 @@
+// The device tests run on.
+#include "support/test_device.h"
+
+#include <cstdlib>
+#include <random>
+
+#include "noisefarm/renderer.h"
+
+namespace noisefarm::test {
+namespace {
+
+std::string& requestedId() {
+  static std::string id;
+  return id;
+}
+
+}  // namespace
+
+void setTestDeviceId(const std::string& id) { requestedId() = id; }
+
+const Device& testDevice() {
+  static const Device device = [] {
+    std::string id = requestedId();
+    if (id.empty()) {
+      if (const char* env = std::getenv("NOISEFARM_TEST_DEVICE")) id = env;
+    }
+    std::vector<std::string> ids;
+    if (!id.empty()) ids.push_back(id);
+    return openDevices(ids).front();
+  }();
+  return device;
+}
+
+std::vector<float> sample(const std::string& name, int dimensions, const std::vector<double>& points,
+                          std::uint32_t seed) {
+  return sampleNoise(testDevice(), makeNoiseSpec(name, dimensions, seed, {}), points);
+}
+
+std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,
+                                 unsigned seed) {
+  std::mt19937_64 generator(seed);
+  std::uniform_real_distribution<double> uniform(lo, hi);
+  std::vector<double> points(count * static_cast<std::size_t>(dimensions));
+  for (double& x : points) x = uniform(generator);
+  return points;
+}
+
+}  // namespace noisefarm::test

@@ -1,0 +1,25 @@
+// The device tests run kernels on, and small helpers for running them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "noisefarm/device.h"
+#include "noisefarm/pattern.h"
+
+namespace noisefarm::test {
+
+void setTestDeviceId(const std::string& id);
+
+// Opened on first use, once per test process. Also chosen by $NOISEFARM_TEST_DEVICE.
+const Device& testDevice();
+
+// Evaluates `name` at `points` (groups of `dimensions` coordinates) on the test device.
+std::vector<float> sample(const std::string& name, int dimensions, const std::vector<double>& points,
+                          std::uint32_t seed = 0);
+
+// `count` points with coordinates uniform in [lo, hi), from a fixed-seed generator.
+std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,
+                                 unsigned seed = 12345);
+
+}  // namespace noisefarm::test
