@@ -1,1 +1,9 @@
-# bench
+# Benchmarks (Google Benchmark): kernel throughput per registered noise and EXR encoding cost.
+# Figures and how to reproduce them: docs/performance.md.
+find_package(benchmark REQUIRED)
+
+foreach(name bench_noise bench_exr)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE noisefarm::runtime noisefarm_warnings benchmark::benchmark
+                        fmt::fmt)
+endforeach()

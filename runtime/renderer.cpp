@@ -36,6 +36,12 @@ cl::Program buildPattern(Device::Impl& device, const NoiseSpec& spec) {
   return device.program(source, kBuildOptions);
 }
 
+double eventSeconds(const cl::Event& event) {
+  const auto start = event.getProfilingInfo<CL_PROFILING_COMMAND_START>();
+  const auto end = event.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+  return static_cast<double>(end - start) * 1e-9;
+}
+
 NoiseSpec noiseSpecOf(const Job& job) {
   NoiseSpec spec;
   spec.noise = findNoise(job.pattern.type);
@@ -57,6 +63,7 @@ struct FrameRenderer::Impl {
   cl::NDRange local;
   int pitch = 0;
   std::chrono::steady_clock::time_point first_launch{};
+  FrameTimings timings;
 };
 
 FrameRenderer::FrameRenderer(Device device, const Job& job)
@@ -90,6 +97,8 @@ FrameRenderer::FrameRenderer(Device device, const Job& job)
 FrameRenderer::~FrameRenderer() = default;
 
 const Device& FrameRenderer::device() const { return impl_->device; }
+
+const FrameTimings& FrameRenderer::lastTimings() const { return impl_->timings; }
 
 std::chrono::steady_clock::time_point FrameRenderer::firstLaunch() const {
   return impl_->first_launch;
@@ -125,12 +134,16 @@ Image FrameRenderer::render(std::int64_t frame) {
     r.kernel.setArg(0, r.pixels);
     r.kernel.setArg(1, static_cast<cl_int>(r.pitch));
     r.kernel.setArg(2, domain);
-    d.queue.enqueueNDRangeKernel(r.kernel, cl::NullRange, r.global, r.local);
+    cl::Event kernel_done, read_done;
+    d.queue.enqueueNDRangeKernel(r.kernel, cl::NullRange, r.global, r.local, nullptr,
+                                 &kernel_done);
     if (r.first_launch == std::chrono::steady_clock::time_point{}) {
       r.first_launch = std::chrono::steady_clock::now();
     }
     d.queue.enqueueReadBuffer(r.pixels, CL_TRUE, 0, image.rgba.size() * sizeof(float),
-                              image.rgba.data());
+                              image.rgba.data(), nullptr, &read_done);
+    r.timings.kernel_seconds = eventSeconds(kernel_done);
+    r.timings.read_seconds = eventSeconds(read_done);
   });
   return image;
 }

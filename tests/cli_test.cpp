@@ -2,6 +2,7 @@
 // render, exit codes, and that a rejected job creates no file.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -204,4 +205,58 @@ TEST_CASE("docs/jobs.md shows the schema noisefarm validates against", "[cli][do
   docs << file.rdbuf();
   INFO("regenerate with: noisefarm schema --markdown, into docs/jobs.md");
   CHECK_THAT(docs.str(), Contains(schema.out));
+}
+
+TEST_CASE("the same job renders byte-identical files in two processes", "[cli][render]") {
+  // SOURCE_DATE_EPOCH fixes the capture date, the one attribute that changes between runs.
+  const std::vector<std::string> environment = {"SOURCE_DATE_EPOCH=1700000000"};
+  test::TempDir a, b;
+  for (const test::TempDir* dir : {&a, &b}) {
+    writeText(dir->path() / "job.toml", kSmallJob);
+    REQUIRE(runCli({"render", "job.toml"}, "", dir->path(), environment).exit_code == 0);
+  }
+  for (const char* name : {"frames/n.0001.exr", "frames/n.0003.exr", "frames/n.0001.png"}) {
+    INFO(name);
+    std::ifstream fa(a.path() / name, std::ios::binary), fb(b.path() / name, std::ios::binary);
+    std::ostringstream ta, tb;
+    ta << fa.rdbuf();
+    tb << fb.rdbuf();
+    CHECK(!ta.str().empty());
+    CHECK(ta.str() == tb.str());
+  }
+}
+
+TEST_CASE("a kernel that does not build is reported with its file:line and options", "[cli]") {
+  // A copy of the kernels with an error in noise/white.cl, loaded through NOISEFARM_KERNEL_DIR.
+  test::TempDir dir;
+  const std::filesystem::path kernels = dir.path() / "kernels";
+  std::filesystem::copy(std::string(NOISEFARM_SOURCE_DIR) + "/kernels", kernels,
+                        std::filesystem::copy_options::recursive);
+  std::ifstream original(kernels / "noise" / "white.cl");
+  std::ostringstream buffer;
+  buffer << original.rdbuf();
+  original.close();
+  const std::string text = buffer.str();
+  writeText(kernels / "noise" / "white.cl", text + "\nthis is not OpenCL C;\n");
+  const int broken_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 2;
+  const test::CliResult result = runCli({"sample", "--noise", "white"}, "1,2\n", {},
+                                        {"NOISEFARM_KERNEL_DIR=" + kernels.string()});
+  CHECK(result.exit_code == 1);
+  CHECK_THAT(result.err, Contains("did not build on device"));
+  CHECK_THAT(result.err, Contains("-cl-std=CL1.2"));
+  CHECK_THAT(result.err, Contains("noise/white.cl:" + std::to_string(broken_line)));
+}
+
+TEST_CASE("every example job validates", "[cli][examples]") {
+  std::size_t count = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(NOISEFARM_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".toml") continue;
+    ++count;
+    INFO(entry.path());
+    const test::CliResult result = runCli({"validate", entry.path().string()});
+    CHECK(result.exit_code == 0);
+    CHECK(result.err.empty());
+  }
+  CHECK(count >= 2);
 }

@@ -23,7 +23,8 @@ std::string readFile(const std::filesystem::path& path) {
 }  // namespace
 
 CliResult runProgram(const std::string& program, const std::vector<std::string>& args,
-                     const std::string& input, const std::filesystem::path& working_dir) {
+                     const std::string& input, const std::filesystem::path& working_dir,
+                     const std::vector<std::string>& environment) {
   TempDir io;
   const std::filesystem::path in = io.path() / "stdin", out = io.path() / "stdout",
                               err = io.path() / "stderr";
@@ -35,6 +36,7 @@ CliResult runProgram(const std::string& program, const std::vector<std::string>&
     ::dup2(::open(in.c_str(), O_RDONLY), 0);
     ::dup2(::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 1);
     ::dup2(::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
+    for (const std::string& variable : environment) ::putenv(const_cast<char*>(variable.c_str()));
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(program.c_str()));
     for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
@@ -52,8 +54,9 @@ CliResult runProgram(const std::string& program, const std::vector<std::string>&
 }
 
 CliResult runCli(const std::vector<std::string>& args, const std::string& input,
-                 const std::filesystem::path& working_dir) {
-  return runProgram(NOISEFARM_EXECUTABLE, args, input, working_dir);
+                 const std::filesystem::path& working_dir,
+                 const std::vector<std::string>& environment) {
+  return runProgram(NOISEFARM_EXECUTABLE, args, input, working_dir, environment);
 }
 
 TempDir::TempDir() {

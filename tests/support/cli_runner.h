@@ -14,13 +14,15 @@ struct CliResult {
 };
 
 // Runs noisefarm with `args` in `working_dir` (default: the current one), feeding `input` on
-// stdin. The executable's path comes from the build (NOISEFARM_EXECUTABLE).
+// stdin, with `environment` ("NAME=value") added. The executable's path comes from the build.
 CliResult runCli(const std::vector<std::string>& args, const std::string& input = "",
-                 const std::filesystem::path& working_dir = {});
+                 const std::filesystem::path& working_dir = {},
+                 const std::vector<std::string>& environment = {});
 
 // Runs any program the same way (e.g. exrheader); exit code 127 when it cannot be started.
 CliResult runProgram(const std::string& program, const std::vector<std::string>& args,
-                     const std::string& input = "", const std::filesystem::path& working_dir = {});
+                     const std::string& input = "", const std::filesystem::path& working_dir = {},
+                     const std::vector<std::string>& environment = {});
 
 // A fresh empty folder, removed with everything in it when the object goes.
 class TempDir {

@@ -14,6 +14,12 @@
 
 namespace noisefarm {
 
+// Where the time of one frame went, from OpenCL profiling events.
+struct FrameTimings {
+  double kernel_seconds = 0;
+  double read_seconds = 0;
+};
+
 class FrameRenderer {
  public:
   // Builds (or takes from the device's cache) the job's program.
@@ -26,6 +32,7 @@ class FrameRenderer {
   Image render(std::int64_t frame);
 
   const Device& device() const;
+  const FrameTimings& lastTimings() const;
   // When the first kernel of this renderer was enqueued (for start-up measurements).
   std::chrono::steady_clock::time_point firstLaunch() const;
 
