@@ -1,6 +1,7 @@
 // The `noisefarm` executable: parses the command line and runs one subcommand. This is the only
 // place that catches every exception, printing `noisefarm: <message>` with the documented code.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cstdio>
 #include <exception>
@@ -24,7 +25,8 @@ std::string footer() {
       "\nExit codes: 0 success, 1 render failure, 2 bad arguments or job, 3 output I/O failure.\n"
       "\nNoise types in this build:\n";
   for (const noisefarm::NoiseInfo& noise : noisefarm::noiseRegistry()) {
-    text += fmt::format("  {:<18} {}D  {}\n", noise.name, noise.dimensionsText(), noise.summary);
+    text += fmt::format("  {:<18} {:<8} {}\n", noise.name,
+                        fmt::format("{}D", fmt::join(noise.dimensions, "/")), noise.summary);
   }
   text += "\nDevices: run `noisefarm devices`. Job keys: run `noisefarm schema`.";
   return text;
@@ -44,7 +46,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();
   app.add_option("--device", global.devices,
-                 "OpenCL device id to use (repeatable; see `noisefarm devices`); default: all")
+                 "OpenCL device to use, repeatable (ids: `noisefarm devices`); default: every device")
       ->type_name("ID");
   app.add_flag("-v,--verbose", global.verbose, "print timings and details on stderr");
   app.add_flag("-q,--quiet", global.quiet, "print nothing but errors");
