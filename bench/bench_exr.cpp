@@ -39,10 +39,9 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   for (const char* pixel : {"half", "float"}) {
     for (const char* compression : {"none", "zip", "zips", "piz", "dwaa", "dwab"}) {
-      benchmark::RegisterBenchmark(fmt::format("exr/{}/{}", compression, pixel).c_str(),
-                                   [=](benchmark::State& state) {
-                                     writeFrame(state, compression, pixel);
-                                   })
+      benchmark::RegisterBenchmark(
+          fmt::format("exr/{}/{}", compression, pixel).c_str(),
+          [=](benchmark::State& state) { writeFrame(state, compression, pixel); })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }

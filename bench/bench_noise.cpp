@@ -10,8 +10,8 @@
 
 namespace {
 
-void renderFrames(benchmark::State& state, const noisefarm::Device& device, const std::string& noise,
-                  int dimensions) {
+void renderFrames(benchmark::State& state, const noisefarm::Device& device,
+                  const std::string& noise, int dimensions) {
   const noisefarm::Job job = noisefarm::parseJob(
       fmt::format("[output]\nwidth = 1920\nheight = 1080\n[pattern]\ntype = \"{}\"\n"
                   "dimensions = {}\nfrequency = 16.0\nvelocity = [0, 0, 1, 1]\n",

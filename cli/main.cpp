@@ -45,8 +45,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", noisefarm::kVersion);
   app.require_subcommand(1);
   app.fallthrough();
-  app.add_option("--device", global.devices,
-                 "OpenCL device to use, repeatable (ids: `noisefarm devices`); default: every device")
+  app.add_option(
+         "--device", global.devices,
+         "OpenCL device to use, repeatable (ids: `noisefarm devices`); default: every device")
       ->type_name("ID");
   app.add_flag("-v,--verbose", global.verbose, "print timings and details on stderr");
   app.add_flag("-q,--quiet", global.quiet, "print nothing but errors");

@@ -25,8 +25,8 @@ std::int64_t parseNumber(std::string_view text, std::string_view part) {
     throw std::invalid_argument(fmt::format("'{}' is not a frame number or range", part));
   }
   if (value < -kMaxFrameNumber || value > kMaxFrameNumber) {
-    throw std::invalid_argument(
-        fmt::format("'{}': frame numbers lie in [-{}, {}]", part, kMaxFrameNumber, kMaxFrameNumber));
+    throw std::invalid_argument(fmt::format("'{}': frame numbers lie in [-{}, {}]", part,
+                                            kMaxFrameNumber, kMaxFrameNumber));
   }
   return value;
 }
@@ -55,7 +55,8 @@ FrameSet FrameSet::parse(std::string_view spec) {
       last = parseNumber(trim(tail.substr(0, step_at)), part);
       if (step_at != std::string_view::npos) {
         step = parseNumber(trim(tail.substr(step_at + 1)), part);
-        if (step <= 0) throw std::invalid_argument(fmt::format("'{}': the step must be >= 1", part));
+        if (step <= 0)
+          throw std::invalid_argument(fmt::format("'{}': the step must be >= 1", part));
       }
       if (last < first) {
         throw std::invalid_argument(

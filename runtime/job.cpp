@@ -25,7 +25,8 @@ namespace {
 
 constexpr std::string_view kOverrideSource = "--set";
 
-constexpr std::string_view kDefaultJob = R"(# The built-in default job: improved Perlin noise drifting and evolving over 2 seconds.
+constexpr std::string_view kDefaultJob =
+    R"(# The built-in default job: improved Perlin noise drifting and evolving over 2 seconds.
 [output]
 path = "out/noise.####.exr"
 width = 960
@@ -450,9 +451,9 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
     auto spec = std::find_if(tables.begin(), tables.end(),
                              [&](const TableSpec& t) { return t.name == name; });
     if (spec == tables.end()) {
-      throw JobError(whereOf(*value), name,
-                     fmt::format("unknown table or key; a job has the tables {}",
-                                 tablesText(tables)));
+      throw JobError(
+          whereOf(*value), name,
+          fmt::format("unknown table or key; a job has the tables {}", tablesText(tables)));
     }
     if (!value->is_table()) {
       throw JobError(whereOf(*value), name, fmt::format("must be a table: [{}]", name));

@@ -37,7 +37,9 @@ bool NoiseInfo::supports(int dims) const {
   return std::find(dimensions.begin(), dimensions.end(), dims) != dimensions.end();
 }
 
-std::string NoiseInfo::dimensionsText() const { return fmt::format("{}", fmt::join(dimensions, " | ")); }
+std::string NoiseInfo::dimensionsText() const {
+  return fmt::format("{}", fmt::join(dimensions, " | "));
+}
 
 const NoiseInfo* findNoise(std::string_view name) {
   for (const NoiseInfo& noise : noiseRegistry()) {

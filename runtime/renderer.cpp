@@ -135,8 +135,7 @@ Image FrameRenderer::render(std::int64_t frame) {
     r.kernel.setArg(1, static_cast<cl_int>(r.pitch));
     r.kernel.setArg(2, domain);
     cl::Event kernel_done, read_done;
-    d.queue.enqueueNDRangeKernel(r.kernel, cl::NullRange, r.global, r.local, nullptr,
-                                 &kernel_done);
+    d.queue.enqueueNDRangeKernel(r.kernel, cl::NullRange, r.global, r.local, nullptr, &kernel_done);
     if (r.first_launch == std::chrono::steady_clock::time_point{}) {
       r.first_launch = std::chrono::steady_clock::now();
     }

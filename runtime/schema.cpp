@@ -112,7 +112,8 @@ void checkValue(const KeySpec& spec, const Value& value, const std::string& path
       try {
         FrameSet::parse(*text);
       } catch (const std::invalid_argument& error) {
-        throw JobError(where, path, fmt::format("{}: must be {}", error.what(), spec.allowedText()));
+        throw JobError(where, path,
+                       fmt::format("{}: must be {}", error.what(), spec.allowedText()));
       }
     } else if (!spec.choices.empty() &&
                std::find(spec.choices.begin(), spec.choices.end(), *text) == spec.choices.end()) {

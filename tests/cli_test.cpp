@@ -50,8 +50,11 @@ TEST_CASE("--help lists commands, examples and the noise types", "[cli]") {
 
 TEST_CASE("usage errors exit with code 2 and point at --help", "[cli]") {
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{}, {"frobnicate"}, {"render", "--no-such-flag"},
-        {"sample"}, {"sample", "--noise", "perlin-improved", "--seed", "x"}}) {
+       {std::vector<std::string>{},
+        {"frobnicate"},
+        {"render", "--no-such-flag"},
+        {"sample"},
+        {"sample", "--noise", "perlin-improved", "--seed", "x"}}) {
     const test::CliResult result = runCli(args);
     CHECK(result.exit_code == 2);
     CHECK_THAT(result.err, Contains("noisefarm"));
@@ -135,16 +138,16 @@ TEST_CASE("render writes the EXR sequence and a PNG preview, nothing else", "[cl
                                                 "job.toml"});
   // Not a terminal: one plain line per frame for farm logs.
   CHECK_THAT(result.out, Contains("frame 2 device 0:0"));
-  CHECK(test::runProgram("exrheader", {(dir.path() / "frames/n.0002.exr").string()}).exit_code == 0);
+  CHECK(test::runProgram("exrheader", {(dir.path() / "frames/n.0002.exr").string()}).exit_code ==
+        0);
 }
 
 TEST_CASE("render --frames and --set override the job", "[cli][render]") {
   test::TempDir dir;
   writeText(dir.path() / "job.toml", kSmallJob);
-  const test::CliResult result =
-      runCli({"--quiet", "render", "job.toml", "--frames", "7", "--set", "preview.png=false",
-              "--set", "output.path=single.exr"},
-             "", dir.path());
+  const test::CliResult result = runCli({"--quiet", "render", "job.toml", "--frames", "7", "--set",
+                                         "preview.png=false", "--set", "output.path=single.exr"},
+                                        "", dir.path());
   INFO(result.err);
   REQUIRE(result.exit_code == 0);
   CHECK(result.out.empty());

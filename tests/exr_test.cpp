@@ -19,7 +19,8 @@ using namespace noisefarm;
 namespace {
 
 Image testImage(int width, int height, int pitch) {
-  Image image{width, height, pitch, std::vector<float>(static_cast<std::size_t>(pitch) * height * 4)};
+  Image image{width, height, pitch,
+              std::vector<float>(static_cast<std::size_t>(pitch) * height * 4)};
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < pitch; ++x) {
       float* p = image.rgba.data() + (static_cast<std::size_t>(y) * pitch + x) * 4;
@@ -67,10 +68,10 @@ TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
   CHECK_THAT(header.typedAttribute<Imf::StringAttribute>("software").value(),
              Catch::Matchers::StartsWith("noisefarm "));
 
-  const std::vector<std::string> names =
-      channels == "y" ? std::vector<std::string>{"Y"}
-      : channels == "rgb" ? std::vector<std::string>{"B", "G", "R"}
-                          : std::vector<std::string>{"A", "B", "G", "R"};
+  const std::vector<std::string> names = channels == "y" ? std::vector<std::string>{"Y"}
+                                         : channels == "rgb"
+                                             ? std::vector<std::string>{"B", "G", "R"}
+                                             : std::vector<std::string>{"A", "B", "G", "R"};
   std::vector<std::string> found;
   const Imf::PixelType type = pixel == "half" ? Imf::HALF : Imf::FLOAT;
   for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {

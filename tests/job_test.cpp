@@ -70,7 +70,8 @@ TEST_CASE("every bad key is reported with file:line, the key and the allowed val
     std::string expected;
   };
   const std::vector<Bad> cases = {
-      {"[output]\nwidth = 0\n" + kMinimal, "job.toml:2: output.width: must be an integer in [1, 65536]"},
+      {"[output]\nwidth = 0\n" + kMinimal,
+       "job.toml:2: output.width: must be an integer in [1, 65536]"},
       {"[output]\nfps = -1\n" + kMinimal, "job.toml:2: output.fps"},
       {"[output]\nfps = nan\n" + kMinimal, "output.fps: must be a finite number"},
       {"[output]\nwidth = \"wide\"\n" + kMinimal, "output.width: must be an integer"},
@@ -110,8 +111,8 @@ TEST_CASE("frame specs: single frames, ranges, steps and lists", "[job][frames]"
   CHECK(FrameSet::parse("3-5,4-6").frames() == Frames{3, 4, 5, 6});
   CHECK(FrameSet::parse("-2-1").frames() == Frames{-2, -1, 0, 1});
   CHECK(FrameSet::parse("1001-1003").frames() == Frames{1001, 1002, 1003});
-  for (const char* bad : {"", "a", "5-1", "1-", "1-5x0", "1-5x-1", "1,,2", "1-2000000000",
-                          "0-1000000"}) {
+  for (const char* bad :
+       {"", "a", "5-1", "1-", "1-5x0", "1-5x-1", "1,,2", "1-2000000000", "0-1000000"}) {
     INFO(bad);
     CHECK_THROWS_AS(FrameSet::parse(bad), std::invalid_argument);
   }

@@ -39,8 +39,8 @@ TEST_CASE("the same job renders identical bits; another seed renders other pixel
 }
 
 TEST_CASE("a rendered pixel is the noise at the pixel's centre in noise space", "[render]") {
-  const Job job = smallJob({"pattern.offset=[3.25, -1.5, 0.75]", "pattern.velocity=[0.5, 0, 1]",
-                            "pattern.frequency=6"});
+  const Job job = smallJob(
+      {"pattern.offset=[3.25, -1.5, 0.75]", "pattern.velocity=[0.5, 0, 1]", "pattern.frequency=6"});
   const std::int64_t frame = 13;
   const Image image = FrameRenderer(test::testDevice(), job).render(frame);
   const std::array<int, 512> table = reference::perlinPermutation(job.pattern.seed);

@@ -14,8 +14,8 @@ void JobOptions::addTo(CLI::App& app) {
 Job JobOptions::load() const {
   std::vector<std::string> all = overrides;
   if (!frames.empty()) all.push_back("output.frames=\"" + frames + "\"");
-  Job job = file.empty() ? parseJob(defaultJobText(), "<built-in default>", all)
-                         : loadJob(file, all);
+  Job job =
+      file.empty() ? parseJob(defaultJobText(), "<built-in default>", all) : loadJob(file, all);
   checkOutputLocation(job);
   return job;
 }

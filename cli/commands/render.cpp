@@ -26,8 +26,8 @@ class Progress {
     ++done_;
     if (quiet_) return;
     if (!bar_) {
-      std::printf("frame %lld device %s %.3f s %s\n", static_cast<long long>(frame),
-                  device.c_str(), seconds, path.c_str());
+      std::printf("frame %lld device %s %.3f s %s\n", static_cast<long long>(frame), device.c_str(),
+                  seconds, path.c_str());
       return;
     }
     total_seconds_ += seconds;
@@ -35,8 +35,9 @@ class Progress {
     const int filled = static_cast<int>(kWidth * done_ / total_);
     const double fps = static_cast<double>(done_) / total_seconds_;
     const double eta = static_cast<double>(total_ - done_) / fps;
-    std::printf("\r[%s%s] %zu/%zu frames  %.1f frames/s  ETA %.0f s ", std::string(filled, '#').c_str(),
-                std::string(kWidth - filled, '.').c_str(), done_, total_, fps, eta);
+    std::printf("\r[%s%s] %zu/%zu frames  %.1f frames/s  ETA %.0f s ",
+                std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(), done_,
+                total_, fps, eta);
     if (done_ == total_) std::printf("\n");
     std::fflush(stdout);
   }
@@ -86,11 +87,10 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
               const std::int64_t frame = frames[i];
               Image image = renderer.render(frame);
               if (i == 0) {
-                global.trace(fmt::format(
-                    "first kernel launched at {:.1f} ms",
-                    std::chrono::duration<double, std::milli>(renderer.firstLaunch() -
-                                                              global.started)
-                        .count()));
+                global.trace(fmt::format("first kernel launched at {:.1f} ms",
+                                         std::chrono::duration<double, std::milli>(
+                                             renderer.firstLaunch() - global.started)
+                                             .count()));
               }
               const std::filesystem::path path = job.output.framePath(frame);
               writeExr(path, image, job, frame);

@@ -29,8 +29,10 @@ bool parseFields(std::string_view line, std::vector<double>& fields) {
   while (true) {
     std::size_t comma = line.find(',');
     std::string_view field = line.substr(0, comma);
-    while (!field.empty() && (field.front() == ' ' || field.front() == '\t')) field.remove_prefix(1);
-    while (!field.empty() && (field.back() == ' ' || field.back() == '\t' || field.back() == '\r')) {
+    while (!field.empty() && (field.front() == ' ' || field.front() == '\t'))
+      field.remove_prefix(1);
+    while (!field.empty() &&
+           (field.back() == ' ' || field.back() == '\t' || field.back() == '\r')) {
       field.remove_suffix(1);
     }
     if (!field.empty() && field.front() == '+') field.remove_prefix(1);
@@ -108,15 +110,17 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
             for (const std::string& assignment : options->params) {
               const std::size_t equals = assignment.find('=');
               if (equals == std::string::npos || equals == 0) {
-                throw JobError("", "--param", fmt::format("expected KEY=VALUE, got '{}'", assignment));
+                throw JobError("", "--param",
+                               fmt::format("expected KEY=VALUE, got '{}'", assignment));
               }
               params[assignment.substr(0, equals)] = assignment.substr(equals + 1);
             }
             // Validate the noise before reading anything, so a typo fails at once.
             const NoiseInfo* noise = findNoise(options->noise);
             if (noise == nullptr) {
-              throw JobError("", "--noise", fmt::format("unknown noise '{}': must be {}",
-                                                        options->noise, noiseNamesText()));
+              throw JobError(
+                  "", "--noise",
+                  fmt::format("unknown noise '{}': must be {}", options->noise, noiseNamesText()));
             }
             int dimensions = 0;
             std::vector<double> coordinates = readPoints(std::cin, dimensions);

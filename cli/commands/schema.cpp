@@ -26,8 +26,8 @@ void printTable(const std::string& title, const std::vector<KeySpec>& keys, bool
   if (markdown) {
     fmt::print("## {}\n\n| key | default | allowed | meaning |\n|---|---|---|---|\n", title);
     for (const KeySpec& key : keys) {
-      fmt::print("| `{}` | `{}` | {} | {} |\n", key.name, defaultText(key),
-                 cell(key.allowedText()), cell(key.summary));
+      fmt::print("| `{}` | `{}` | {} | {} |\n", key.name, defaultText(key), cell(key.allowedText()),
+                 cell(key.summary));
     }
     fmt::print("\n");
     return;

@@ -25,19 +25,18 @@ NF_INLINE uint nf_hash2(int2 c, uint seed) {
 }
 
 NF_INLINE uint nf_hash3(int3 c, uint seed) {
-  return nf_hash_u32(
-      (uint)c.x + nf_hash_u32((uint)c.y + nf_hash_u32((uint)c.z + nf_hash_u32(seed))));
+  return nf_hash_u32((uint)c.x +
+                     nf_hash_u32((uint)c.y + nf_hash_u32((uint)c.z + nf_hash_u32(seed))));
 }
 
 NF_INLINE uint nf_hash4(int4 c, uint seed) {
-  return nf_hash_u32((uint)c.x + nf_hash_u32((uint)c.y + nf_hash_u32((uint)c.z + nf_hash_u32(
-                                                                   (uint)c.w + nf_hash_u32(seed)))));
+  return nf_hash_u32(
+      (uint)c.x +
+      nf_hash_u32((uint)c.y + nf_hash_u32((uint)c.z + nf_hash_u32((uint)c.w + nf_hash_u32(seed)))));
 }
 
-// Maps the top 24 bits of a hash evenly onto [-1, 1], both ends included; 24 bits are exactly
-// representable in float, so every value is computed without rounding bias.
-NF_INLINE float nf_hash_to_signed(uint h) {
-  return (float)(h >> 8) * (2.0f / 16777215.0f) - 1.0f;
-}
+// Maps the top 24 bits of a hash evenly onto [-1, 1], both ends included. 24 bits convert to
+// float exactly, so the only error is the rounding of one multiply-add (< 2.5e-7).
+NF_INLINE float nf_hash_to_signed(uint h) { return (float)(h >> 8) * (2.0f / 16777215.0f) - 1.0f; }
 
 #endif  // NF_COMMON_HASH_H

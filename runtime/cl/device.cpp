@@ -102,14 +102,15 @@ std::vector<Device> openDevices(std::span<const std::string> ids) {
     return devices;
   }
   for (const std::string& id : ids) {
-    auto it = std::find_if(found.begin(), found.end(),
-                           [&](const Found& f) { return f.info.id == id; });
+    auto it =
+        std::find_if(found.begin(), found.end(), [&](const Found& f) { return f.info.id == id; });
     if (it == found.end()) {
       std::string known;
       for (const Found& f : found) known += (known.empty() ? "" : " | ") + f.info.id;
-      throw JobError("", "--device", fmt::format("no device '{}': the devices are {} (see "
-                                                 "`noisefarm devices`)",
-                                                 id, known));
+      throw JobError("", "--device",
+                     fmt::format("no device '{}': the devices are {} (see "
+                                 "`noisefarm devices`)",
+                                 id, known));
     }
     bool duplicate = std::any_of(devices.begin(), devices.end(),
                                  [&](const Device& d) { return d.info().id == id; });
@@ -122,8 +123,8 @@ cl::Program Device::Impl::program(const std::string& source, const std::string& 
   const std::uint64_t key = detail::fnv1a64(options, detail::fnv1a64(source));
   std::lock_guard lock(programs_mutex_);
   if (auto it = programs_.find(key); it != programs_.end()) return it->second;
-  cl::Program built = cl_util::checked(
-      fmt::format("building the OpenCL program for device {}", info.id), [&] {
+  cl::Program built =
+      cl_util::checked(fmt::format("building the OpenCL program for device {}", info.id), [&] {
         cl::Program program(context, source);
         try {
           program.build(std::vector<cl::Device>{device}, options.c_str());

@@ -12,9 +12,9 @@
 #include <ImfStringAttribute.h>
 #include <half.h>
 
+#include <fmt/format.h>
 #include <cstdlib>
 #include <ctime>
-#include <fmt/format.h>
 
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
@@ -38,12 +38,18 @@ class AtomicStream final : public Imf::OStream {
 
 Imf::Compression exrCompression(Compression compression) {
   switch (compression) {
-    case Compression::kNone: return Imf::NO_COMPRESSION;
-    case Compression::kZip: return Imf::ZIP_COMPRESSION;
-    case Compression::kZips: return Imf::ZIPS_COMPRESSION;
-    case Compression::kPiz: return Imf::PIZ_COMPRESSION;
-    case Compression::kDwaa: return Imf::DWAA_COMPRESSION;
-    case Compression::kDwab: return Imf::DWAB_COMPRESSION;
+    case Compression::kNone:
+      return Imf::NO_COMPRESSION;
+    case Compression::kZip:
+      return Imf::ZIP_COMPRESSION;
+    case Compression::kZips:
+      return Imf::ZIPS_COMPRESSION;
+    case Compression::kPiz:
+      return Imf::PIZ_COMPRESSION;
+    case Compression::kDwaa:
+      return Imf::DWAA_COMPRESSION;
+    case Compression::kDwab:
+      return Imf::DWAB_COMPRESSION;
   }
   return Imf::ZIP_COMPRESSION;
 }
@@ -94,8 +100,8 @@ void writeChannels(detail::AtomicFile& file, Imf::Header header, const Image& im
   for (int c = 0; c < count; ++c) {
     const char* name = count == 1 ? "Y" : kNames[c];
     header.channels().insert(name, Imf::Channel(type));
-    frame_buffer.insert(name, Imf::Slice(type, reinterpret_cast<char*>(data.data() + c), x_stride,
-                                         y_stride));
+    frame_buffer.insert(
+        name, Imf::Slice(type, reinterpret_cast<char*>(data.data() + c), x_stride, y_stride));
   }
   AtomicStream stream(file);
   Imf::OutputFile output(stream, header);

@@ -67,11 +67,11 @@ inline double perlinImproved(double x, double y, double z, const std::array<int,
       w,
       perlinLerp(v, perlinLerp(u, perlinGrad(p[AA], x, y, z), perlinGrad(p[BA], x - 1, y, z)),
                  perlinLerp(u, perlinGrad(p[AB], x, y - 1, z), perlinGrad(p[BB], x - 1, y - 1, z))),
-      perlinLerp(v,
-                 perlinLerp(u, perlinGrad(p[AA + 1], x, y, z - 1),
-                            perlinGrad(p[BA + 1], x - 1, y, z - 1)),
-                 perlinLerp(u, perlinGrad(p[AB + 1], x, y - 1, z - 1),
-                            perlinGrad(p[BB + 1], x - 1, y - 1, z - 1))));
+      perlinLerp(
+          v,
+          perlinLerp(u, perlinGrad(p[AA + 1], x, y, z - 1), perlinGrad(p[BA + 1], x - 1, y, z - 1)),
+          perlinLerp(u, perlinGrad(p[AB + 1], x, y - 1, z - 1),
+                     perlinGrad(p[BB + 1], x - 1, y - 1, z - 1))));
 }
 
 }  // namespace noisefarm::reference

@@ -31,8 +31,8 @@ const Device& testDevice() {
   return device;
 }
 
-std::vector<float> sample(const std::string& name, int dimensions, const std::vector<double>& points,
-                          std::uint32_t seed) {
+std::vector<float> sample(const std::string& name, int dimensions,
+                          const std::vector<double>& points, std::uint32_t seed) {
   return sampleNoise(testDevice(), makeNoiseSpec(name, dimensions, seed, {}), points);
 }
 

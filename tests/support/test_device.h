@@ -15,8 +15,8 @@ void setTestDeviceId(const std::string& id);
 const Device& testDevice();
 
 // Evaluates `name` at `points` (groups of `dimensions` coordinates) on the test device.
-std::vector<float> sample(const std::string& name, int dimensions, const std::vector<double>& points,
-                          std::uint32_t seed = 0);
+std::vector<float> sample(const std::string& name, int dimensions,
+                          const std::vector<double>& points, std::uint32_t seed = 0);
 
 // `count` points with coordinates uniform in [lo, hi), from a fixed-seed generator.
 std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,

@@ -47,9 +47,9 @@ struct PatternSettings {
   std::string type;  // a registered noise
   std::uint32_t seed = 0;
   int dimensions = 3;
-  double frequency = 4.0;  // lattice cells across the frame's width
-  std::array<double, 4> offset{};    // noise-space position of the frame's centre at time 0
-  std::array<double, 4> velocity{};  // noise-space units per second
+  double frequency = 4.0;               // lattice cells across the frame's width
+  std::array<double, 4> offset{};       // noise-space position of the frame's centre at time 0
+  std::array<double, 4> velocity{};     // noise-space units per second
   std::map<std::string, Value> params;  // the noise's own parameters, validated by the registry
 };
 

@@ -12,10 +12,10 @@
 namespace noisefarm {
 
 struct NoiseInfo {
-  std::string name;     // stable name used in jobs and `sample`, e.g. "perlin-improved"
-  std::string summary;  // one line for --help and docs
-  std::string source;   // kernel file under kernels/, e.g. "noise/perlin_improved.cl"
-  std::string function;  // OpenCL function prefix; the N-dimensional one is <function><N>
+  std::string name;             // stable name used in jobs and `sample`, e.g. "perlin-improved"
+  std::string summary;          // one line for --help and docs
+  std::string source;           // kernel file under kernels/, e.g. "noise/perlin_improved.cl"
+  std::string function;         // OpenCL function prefix; the N-dimensional one is <function><N>
   std::vector<int> dimensions;  // supported dimensions, ascending
   // Measured range over 1e6 random points (see tests/noise/*): what `value` can reach.
   float range_min = -1.0f;
