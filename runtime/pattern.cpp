@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "common/hash.h"
 #include "noisefarm/error.h"
 
 namespace noisefarm {
@@ -28,16 +29,6 @@ constexpr std::array<std::uint8_t, 256> kPerlinPermutation = {
     51,  145, 235, 249, 14,  239, 107, 49,  192, 214, 31,  181, 199, 106, 157, 184, 84,  204, 176,
     115, 121, 50,  45,  127, 4,   150, 254, 138, 236, 205, 93,  222, 114, 67,  29,  24,  72,  243,
     141, 128, 195, 78,  66,  215, 61,  156, 180};
-
-// The host twin of nf_hash_u32 in kernels/common/hash.h.
-std::uint32_t hashU32(std::uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
 
 const char* swizzle(int dimensions) {
   static constexpr const char* kSwizzles[] = {"", ".x", ".xy", ".xyz", ""};
@@ -71,9 +62,9 @@ std::string clLiteral(const KeySpec& spec, const Value& value) {
 std::array<std::uint8_t, 512> permutationTable(std::uint32_t seed) {
   std::array<std::uint8_t, 256> permutation = kPerlinPermutation;
   if (seed != 0) {
-    const std::uint32_t seed_hash = hashU32(seed);
+    const std::uint32_t seed_hash = nf_hash_u32(seed);
     for (std::uint32_t i = 255; i > 0; --i) {
-      std::uint32_t j = hashU32(i + seed_hash) % (i + 1);
+      std::uint32_t j = nf_hash_u32(i + seed_hash) % (i + 1);
       std::swap(permutation[i], permutation[j]);
     }
   }

@@ -6,8 +6,9 @@
 #include "common/compat.h"
 
 // Chris Wellons' "lowbias32" (hash-prospector, 2020): a 32-bit bijection whose output bits each
-// flip with probability 0.5 +- 0.0025 when one input bit flips.
-NF_INLINE uint nf_hash_u32(uint x) {
+// flip with probability 0.5 +- 0.0025 when one input bit flips. Plain C, so the host uses it too
+// (seeded permutation tables).
+NF_INLINE unsigned int nf_hash_u32(unsigned int x) {
   x ^= x >> 16;
   x *= 0x7feb352du;
   x ^= x >> 15;
@@ -16,6 +17,7 @@ NF_INLINE uint nf_hash_u32(uint x) {
   return x;
 }
 
+#ifdef __OPENCL_C_VERSION__
 // Coordinates are chained from the last axis to the first, the seed innermost; with a literal
 // seed the compiler folds the innermost hash away.
 NF_INLINE uint nf_hash1(int x, uint seed) { return nf_hash_u32((uint)x + nf_hash_u32(seed)); }
@@ -35,8 +37,12 @@ NF_INLINE uint nf_hash4(int4 c, uint seed) {
       nf_hash_u32((uint)c.y + nf_hash_u32((uint)c.z + nf_hash_u32((uint)c.w + nf_hash_u32(seed)))));
 }
 
+#endif  // __OPENCL_C_VERSION__
+
 // Maps the top 24 bits of a hash evenly onto [-1, 1], both ends included. 24 bits convert to
 // float exactly, so the only error is the rounding of one multiply-add (< 2.5e-7).
-NF_INLINE float nf_hash_to_signed(uint h) { return (float)(h >> 8) * (2.0f / 16777215.0f) - 1.0f; }
+NF_INLINE float nf_hash_to_signed(unsigned int h) {
+  return (float)(h >> 8) * (2.0f / 16777215.0f) - 1.0f;
+}
 
 #endif  // NF_COMMON_HASH_H
