@@ -1,6 +1,7 @@
 // The generic entry points. The program generator defines, before including this file:
-//   float  nf_value(int4 cell, float4 frac)  -- the job's pattern at one split point
-//   float4 nf_pixel(int4 cell, float4 frac)  -- the same, shaded to linear RGBA
+//   float  nf_value(int4 cell, float4 frac, float4* gradient)  -- the pattern at a split point,
+//                                                                 and its noise-space gradient
+//   float4 nf_pixel(int4 cell, float4 frac)                    -- the same, shaded to linear RGBA
 #include "common/domain.h"
 
 // Renders one frame into `out` (row pitch `pitch` float4s). The global size is padded to the
@@ -17,7 +18,17 @@ __kernel void nf_render(__global float4* out, int pitch, nf_domain domain) {
 
 // Evaluates the pattern at points already split on the host into cells and fractions.
 __kernel void nf_sample(__global const int4* cells, __global const float4* fracs,
-                        __global float* out) {
+                        __global float* values) {
   size_t i = get_global_id(0);
-  out[i] = nf_value(cells[i], fracs[i]);
+  float4 unused;
+  values[i] = nf_value(cells[i], fracs[i], &unused);
+}
+
+// The same, with the gradient of every point.
+__kernel void nf_sample_gradient(__global const int4* cells, __global const float4* fracs,
+                                 __global float* values, __global float4* gradients) {
+  size_t i = get_global_id(0);
+  float4 gradient;
+  values[i] = nf_value(cells[i], fracs[i], &gradient);
+  gradients[i] = gradient;
 }

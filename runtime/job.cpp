@@ -223,11 +223,13 @@ Value convert(const KeySpec& spec, const TomlValue& value, const std::string& pa
         return wrongType();
       }
       break;
-    case ValueType::kNumberList: {
+    case ValueType::kNumberList:
+    case ValueType::kIntegerList: {
       if (!value.is_array()) return wrongType();
       std::vector<double> list;
       for (const TomlValue& element : value.as_array()) {
-        if (!element.is_integer() && !element.is_floating()) return wrongType();
+        const bool integer_only = spec.type == ValueType::kIntegerList;
+        if (!element.is_integer() && (integer_only || !element.is_floating())) return wrongType();
         list.push_back(toNumber(element));
       }
       result = std::move(list);
@@ -473,7 +475,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   const auto type = std::get<std::string>(
       convert(pattern_spec.keys[0], pattern_table->at("type"), "pattern.type"));
   const NoiseInfo& noise = *findNoise(type);
-  for (const KeySpec& param : noise.params) pattern_spec.keys.push_back(param);
+  for (const KeySpec& key : noiseKeys(noise)) pattern_spec.keys.push_back(key);
 
   std::map<std::string, Resolved> values;
   for (const TableSpec& spec : tables) {
@@ -503,17 +505,20 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   checkPath(job.output, where("output", "path"));
 
   Resolved& pat = values["pattern"];
-  job.pattern.type = type;
-  job.pattern.seed = static_cast<std::uint32_t>(std::get<std::int64_t>(pat.at("seed")));
   const bool dimensions_given = pattern_table->contains("dimensions");
   if (!dimensions_given) {
     pat["dimensions"] = std::int64_t{noise.supports(3) ? 3 : noise.dimensions.back()};
   }
-  job.pattern.dimensions = static_cast<int>(std::get<std::int64_t>(pat.at("dimensions")));
-  if (!noise.supports(job.pattern.dimensions)) {
-    throw JobError(where("pattern", "dimensions"), "pattern.dimensions",
-                   fmt::format("{} noise has dimensions {}, got {}", type, noise.dimensionsText(),
-                               job.pattern.dimensions));
+  const int dimensions = static_cast<int>(std::get<std::int64_t>(pat.at("dimensions")));
+  try {
+    job.pattern.noise = makeNoiseSpec(
+        noise, dimensions, static_cast<std::uint32_t>(std::get<std::int64_t>(pat.at("seed"))), pat,
+        "pattern.");
+  } catch (const JobError& error) {
+    // makeNoiseSpec knows the key, the job knows where it was written.
+    const std::string key = error.key().substr(std::string_view("pattern.").size());
+    throw JobError(where("pattern", key), error.key(),
+                   std::string(error.what()).substr(error.key().size() + 2));
   }
   job.pattern.frequency = std::get<double>(pat.at("frequency"));
   job.pattern.offset = fourVector(pat.at("offset"));
@@ -521,7 +526,8 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   // Missing axes are zero: canonicalise, so [1, 2] and [1, 2, 0, 0] are the same job.
   pat["offset"] = std::vector<double>(job.pattern.offset.begin(), job.pattern.offset.end());
   pat["velocity"] = std::vector<double>(job.pattern.velocity.begin(), job.pattern.velocity.end());
-  for (const KeySpec& param : noise.params) job.pattern.params[param.name] = pat.at(param.name);
+  const auto& period = job.pattern.noise.period;
+  pat["period"] = std::vector<double>(period.begin(), period.end());
 
   const Resolved& preview = values["preview"];
   job.preview.png = std::get<bool>(preview.at("png"));

@@ -3,10 +3,21 @@
 #include "noisefarm/noise_registry.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 
 namespace noisefarm {
+namespace {
+
+using Params = std::map<std::string, Value>;
+
+// A range that depends on neither dimension nor parameters.
+auto fixedRange(float min, float max) {
+  return [=](int, const Params&) { return Range{min, max}; };
+}
+
+}  // namespace
 
 std::span<const NoiseInfo> noiseRegistry() {
   static const std::vector<NoiseInfo> kRegistry = {
@@ -16,18 +27,34 @@ std::span<const NoiseInfo> noiseRegistry() {
           .source = "noise/white.cl",
           .function = "white",
           .dimensions = {1, 2, 3, 4},
-          .range_min = -1.0f,
-          .range_max = 1.0f,
+          .range = fixedRange(-1.0f, 1.0f),
       },
       {
           .name = "perlin-improved",
           .summary = "Ken Perlin's improved gradient noise (2002), his reference table at seed 0",
           .source = "noise/perlin_improved.cl",
           .function = "perlin_improved",
-          .dimensions = {3},
-          .range_min = -1.04f,
-          .range_max = 1.04f,
+          .dimensions = {1, 2, 3, 4},
+          // 1D: a bound. 2D-4D: beyond the extremes of 10^6 random points and a local search.
+          .range =
+              [](int dims, const Params&) {
+                static constexpr Range kByDimension[] = {
+                    {}, {-1.0f, 1.0f}, {-1.0f, 1.0f}, {-1.04f, 1.04f}, {-1.0f, 1.0f}};
+                return kByDimension[dims];
+              },
           .uses_permutation = true,
+      },
+      {
+          .name = "simplex",
+          .summary = "Perlin's simplex noise as Gustavson's reference, his values at seed 0",
+          .source = "noise/simplex.cl",
+          .function = "simplex",
+          .dimensions = {2, 3, 4},
+          // Beyond the extremes of 10^6 random points (2D +-0.998, 3D and 4D +-0.99).
+          .range = fixedRange(-1.0f, 1.0f),
+          .uses_permutation = true,
+          .tileable = false,
+          .lattice_cells = false,
       },
   };
   return kRegistry;

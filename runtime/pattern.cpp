@@ -4,8 +4,11 @@
 #include "noisefarm/pattern.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "common/hash.h"
 #include "noisefarm/error.h"
@@ -30,9 +33,16 @@ constexpr std::array<std::uint8_t, 256> kPerlinPermutation = {
     115, 121, 50,  45,  127, 4,   150, 254, 138, 236, 205, 93,  222, 114, 67,  29,  24,  72,  243,
     141, 128, 195, 78,  66,  215, 61,  156, 180};
 
+constexpr int kMaxPeriod = 1 << 24;
+
 const char* swizzle(int dimensions) {
   static constexpr const char* kSwizzles[] = {"", ".x", ".xy", ".xyz", ""};
   return kSwizzles[dimensions];
+}
+
+// "float3" for 3, "float" for 1.
+std::string vectorType(const char* scalar, int dimensions) {
+  return dimensions == 1 ? scalar : fmt::format("{}{}", scalar, dimensions);
 }
 
 // A float literal OpenCL C accepts: "2.0f", not "2f".
@@ -57,6 +67,12 @@ std::string clLiteral(const KeySpec& spec, const Value& value) {
   return text + ")";
 }
 
+// Uniform in [0, 1) from the hash of (index, draw, seed): the gradient tables' randomness.
+double tableUniform(std::uint32_t index, std::uint32_t draw, std::uint32_t seed) {
+  const std::uint32_t h = nf_hash_u32(index + nf_hash_u32(draw + nf_hash_u32(seed)));
+  return static_cast<double>(h >> 8) / 16777216.0;
+}
+
 }  // namespace
 
 std::array<std::uint8_t, 512> permutationTable(std::uint32_t seed) {
@@ -74,67 +90,184 @@ std::array<std::uint8_t, 512> permutationTable(std::uint32_t seed) {
   return table;
 }
 
-NoiseSpec makeNoiseSpec(const std::string& name, int dimensions, std::uint32_t seed,
-                        const std::map<std::string, std::string>& params) {
+std::vector<float> gradientTable(int dimensions, std::uint32_t seed) {
+  constexpr double kTau = 2.0 * std::numbers::pi;
+  std::vector<float> table;
+  for (std::uint32_t i = 0; i < 256; ++i) {
+    const double u0 = tableUniform(i, 0, seed), u1 = tableUniform(i, 1, seed);
+    const double u2 = tableUniform(i, 2, seed);
+    std::vector<double> g;
+    switch (dimensions) {
+      case 1:  // Perlin 1985: a random slope in [-1, 1]
+        g = {2.0 * u0 - 1.0};
+        break;
+      case 2:
+        g = {std::cos(kTau * u0), std::sin(kTau * u0)};
+        break;
+      case 3: {  // Archimedes: z uniform in [-1, 1] and a uniform angle are uniform on the sphere
+        const double z = 2.0 * u0 - 1.0, r = std::sqrt(1.0 - z * z);
+        g = {r * std::cos(kTau * u1), r * std::sin(kTau * u1), z};
+        break;
+      }
+      default: {  // Shoemake's uniform unit quaternion (Graphics Gems III, 1992)
+        const double a = std::sqrt(1.0 - u0), b = std::sqrt(u0);
+        g = {a * std::sin(kTau * u1), a * std::cos(kTau * u1), b * std::sin(kTau * u2),
+             b * std::cos(kTau * u2)};
+      }
+    }
+    for (double component : g) table.push_back(static_cast<float>(component));
+  }
+  return table;
+}
+
+std::vector<KeySpec> commonNoiseKeys() {
+  return {
+      {.name = "period",
+       .type = ValueType::kIntegerList,
+       .default_value = std::vector<double>{0, 0, 0, 0},
+       .summary = "lattice cells after which the noise repeats, per axis (0: never); needs a "
+                  "tileable noise",
+       .min = 0,
+       .max = kMaxPeriod,
+       .max_length = 4},
+      {.name = "normalize",
+       .type = ValueType::kBoolean,
+       .default_value = false,
+       .summary = "map the noise's documented range onto [-1, 1]"},
+  };
+}
+
+std::vector<KeySpec> noiseKeys(const NoiseInfo& noise) {
+  std::vector<KeySpec> keys = commonNoiseKeys();
+  keys.insert(keys.end(), noise.params.begin(), noise.params.end());
+  return keys;
+}
+
+Range NoiseSpec::range() const {
+  if (normalize) return {-1.0f, 1.0f};
+  return noise->range(dimensions, params);
+}
+
+NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t seed,
+                        const std::map<std::string, Value>& values, const std::string& prefix) {
+  if (!noise.supports(dimensions)) {
+    throw JobError("", prefix + "dimensions",
+                   fmt::format("{} noise has dimensions {}, got {}", noise.name,
+                               noise.dimensionsText(), dimensions));
+  }
   NoiseSpec spec;
-  spec.noise = findNoise(name);
-  if (spec.noise == nullptr) {
+  spec.noise = &noise;
+  spec.dimensions = dimensions;
+  spec.seed = seed;
+  auto value = [&](const KeySpec& key) -> const Value& {
+    auto it = values.find(key.name);
+    return it == values.end() ? key.default_value : it->second;
+  };
+  for (const KeySpec& key : noise.params) spec.params[key.name] = value(key);
+  const std::vector<KeySpec> common = commonNoiseKeys();
+  const auto& period = std::get<std::vector<double>>(value(common[0]));
+  std::copy(period.begin(), period.end(), spec.period.begin());
+  const bool periodic =
+      std::any_of(spec.period.begin(), spec.period.end(), [](int p) { return p; });
+  if (periodic && !noise.tileable) {
+    throw JobError("", prefix + "period",
+                   fmt::format("{} noise cannot tile; the tileable noises are those listed with "
+                               "'tileable' in `noisefarm schema`",
+                               noise.name));
+  }
+  if (periodic && static_cast<int>(period.size()) > dimensions) {
+    throw JobError("", prefix + "period",
+                   fmt::format("{} entries for {}D noise", period.size(), dimensions));
+  }
+  spec.normalize = std::get<bool>(value(common[1]));
+  return spec;
+}
+
+NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t seed,
+                         const std::map<std::string, std::string>& params) {
+  const NoiseInfo* noise = findNoise(name);
+  if (noise == nullptr) {
     throw JobError("", "--noise",
                    fmt::format("unknown noise '{}': must be {}", name, noiseNamesText()));
   }
-  if (!spec.noise->supports(dimensions)) {
-    throw JobError("", "dimensions",
-                   fmt::format("{} noise has dimensions {}, got {}", name,
-                               spec.noise->dimensionsText(), dimensions));
-  }
-  spec.dimensions = dimensions;
-  spec.seed = seed;
+  const std::vector<KeySpec> keys = noiseKeys(*noise);
+  std::map<std::string, Value> values;
   for (const auto& [key, text] : params) {
-    auto param = std::find_if(spec.noise->params.begin(), spec.noise->params.end(),
-                              [&](const KeySpec& p) { return p.name == key; });
-    if (param == spec.noise->params.end()) {
+    auto spec =
+        std::find_if(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.name == key; });
+    if (spec == keys.end()) {
       std::string known;
-      for (const KeySpec& p : spec.noise->params) known += (known.empty() ? "" : " | ") + p.name;
+      for (const KeySpec& k : keys) known += (known.empty() ? "" : " | ") + k.name;
       throw JobError("", "--param " + key,
-                     fmt::format("{} noise has no parameter '{}'{}", name, key,
-                                 known.empty() ? " (it takes none)" : "; it takes " + known));
+                     fmt::format("{} noise has no parameter '{}'; it takes {}", name, key, known));
     }
-    spec.params[key] = parseValueText(*param, text, "--param " + key, "");
+    values[key] = parseValueText(*spec, text, "--param " + key, "");
   }
-  for (const KeySpec& param : spec.noise->params)
-    spec.params.try_emplace(param.name, param.default_value);
-  return spec;
+  return makeNoiseSpec(*noise, dimensions, seed, values, "--param ");
 }
 
 std::string generatePatternSource(const NoiseSpec& spec) {
   const NoiseInfo& noise = *spec.noise;
+  const int dims = spec.dimensions;
   std::string source = fmt::format(
       "// Generated by noisefarm: {} noise, {}D, seed {}.\n"
       "#include \"common/compat.h\"\n"
       "#include \"{}\"\n",
-      noise.name, spec.dimensions, spec.seed, noise.source);
+      noise.name, dims, spec.seed, noise.source);
 
-  std::string call = fmt::format("{}{}(cell{}, frac{}, {}u", noise.function, spec.dimensions,
-                                 swizzle(spec.dimensions), swizzle(spec.dimensions), spec.seed);
+  std::string call = fmt::format("{}{}(cell{}, frac{}, {}u", noise.function, dims, swizzle(dims),
+                                 swizzle(dims), spec.seed);
   if (noise.uses_permutation) {
-    const std::array<std::uint8_t, 512> table = permutationTable(spec.seed);
-    source += fmt::format("__constant uchar nf_perm[512] = {{{}}};\n", fmt::join(table, ","));
+    source += fmt::format("__constant uchar nf_perm[512] = {{{}}};\n",
+                          fmt::join(permutationTable(spec.seed), ","));
     call += ", nf_perm";
   }
-  for (const KeySpec& param : noise.params)
+  if (noise.uses_gradients) {
+    std::vector<std::string> vectors;
+    const std::vector<float> table = gradientTable(dims, spec.seed);
+    for (std::size_t i = 0; i < table.size(); i += dims) {
+      std::vector<std::string> components;
+      for (int a = 0; a < dims; ++a) components.push_back(floatLiteral(table[i + a]));
+      vectors.push_back(dims == 1 ? components[0]
+                                  : fmt::format("({})({})", vectorType("float", dims),
+                                                fmt::join(components, ", ")));
+    }
+    source += fmt::format("__constant {} nf_gradients[256] = {{{}}};\n", vectorType("float", dims),
+                          fmt::join(vectors, ",\n  "));
+    call += ", nf_gradients";
+  }
+  if (noise.tileable) {
+    const std::vector<int> period(spec.period.begin(), spec.period.begin() + dims);
+    call += dims == 1 ? fmt::format(", {}", period[0])
+                      : fmt::format(", (int{})({})", dims, fmt::join(period, ", "));
+  }
+  for (const KeySpec& param : noise.params) {
     call += ", " + clLiteral(param, spec.params.at(param.name));
-  call += ")";
+  }
+  call += ", &g)";
 
-  // Until colour ramps exist, a pattern is shown grey: its documented range maps onto [0, 1].
-  const float scale = 1.0f / (noise.range_max - noise.range_min);
+  // Normalisation maps the noise's own range onto [-1, 1]; the grey shading maps the final
+  // range onto [0, 1] until colour ramps exist.
+  const Range own = noise.range(dims, spec.params);
+  const double scale = spec.normalize ? 2.0 / (own.max - own.min) : 1.0;
+  const double shift = spec.normalize ? -0.5 * (own.max + own.min) : 0.0;
+  const Range out = spec.range();
+  const std::string zeros[] = {"", ", 0.0f, 0.0f, 0.0f", ", 0.0f, 0.0f", ", 0.0f", ""};
   source += fmt::format(
-      "NF_INLINE float nf_value(int4 cell, float4 frac) {{ return {}; }}\n"
+      "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient) {{\n"
+      "  {} g;\n"
+      "  float v = {};\n"
+      "  *gradient = (float4)(g{}) * {};\n"
+      "  return (v + {}) * {};\n"
+      "}}\n"
       "NF_INLINE float4 nf_pixel(int4 cell, float4 frac) {{\n"
-      "  float grey = (nf_value(cell, frac) - ({})) * {};\n"
+      "  float4 unused;\n"
+      "  float grey = (nf_value(cell, frac, &unused) - ({})) * {};\n"
       "  return (float4)(grey, grey, grey, 1.0f);\n"
       "}}\n"
       "#include \"render.cl\"\n",
-      call, floatLiteral(noise.range_min), floatLiteral(scale));
+      vectorType("float", dims), call, zeros[dims], floatLiteral(scale), floatLiteral(shift),
+      floatLiteral(scale), floatLiteral(out.min), floatLiteral(1.0 / (out.max - out.min)));
   return source;
 }
 

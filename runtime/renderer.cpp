@@ -42,15 +42,6 @@ double eventSeconds(const cl::Event& event) {
   return static_cast<double>(end - start) * 1e-9;
 }
 
-NoiseSpec noiseSpecOf(const Job& job) {
-  NoiseSpec spec;
-  spec.noise = findNoise(job.pattern.type);
-  spec.dimensions = job.pattern.dimensions;
-  spec.seed = job.pattern.seed;
-  spec.params = job.pattern.params;
-  return spec;
-}
-
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -70,7 +61,7 @@ FrameRenderer::FrameRenderer(Device device, const Job& job)
     : impl_(std::make_unique<Impl>(std::move(device), job)) {
   Impl& r = *impl_;
   Device::Impl& d = r.device.impl();
-  cl::Program program = buildPattern(d, noiseSpecOf(job));
+  cl::Program program = buildPattern(d, job.pattern.noise);
   cl_util::checked(fmt::format("preparing to render on device {}", d.info.id), [&] {
     r.kernel = cl::Kernel(program, "nf_render");
     // A fixed work-group shape, so PoCL compiles the kernel for one local size only.
@@ -148,7 +139,7 @@ Image FrameRenderer::render(std::int64_t frame) {
 }
 
 std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
-                               std::span<const double> coordinates) {
+                               std::span<const double> coordinates, std::vector<float>* gradients) {
   const std::size_t dims = static_cast<std::size_t>(spec.dimensions);
   const std::size_t count = coordinates.size() / dims;
   if (count == 0) return {};
@@ -164,22 +155,40 @@ std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
     }
   }
   std::vector<float> values(padded);
+  std::vector<cl_float4> gradient_values(gradients != nullptr ? padded : 0);
   cl_util::checked(fmt::format("sampling {} noise on device {}", spec.noise->name, d.info.id), [&] {
     cl::Buffer cell_buffer(d.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                            padded * sizeof(cl_int4), cells.data());
     cl::Buffer frac_buffer(d.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                            padded * sizeof(cl_float4), fracs.data());
     cl::Buffer out(d.context, CL_MEM_WRITE_ONLY, padded * sizeof(float));
-    cl::Kernel kernel(program, "nf_sample");
+    cl::Kernel kernel(program, gradients != nullptr ? "nf_sample_gradient" : "nf_sample");
     kernel.setArg(0, cell_buffer);
     kernel.setArg(1, frac_buffer);
     kernel.setArg(2, out);
+    cl::Buffer gradient_buffer;
+    if (gradients != nullptr) {
+      gradient_buffer = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, padded * sizeof(cl_float4));
+      kernel.setArg(3, gradient_buffer);
+    }
     const std::size_t limit = kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
     d.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(padded),
                                  cl::NDRange(std::min(kLocal, limit)));
     d.queue.enqueueReadBuffer(out, CL_TRUE, 0, padded * sizeof(float), values.data());
+    if (gradients != nullptr) {
+      d.queue.enqueueReadBuffer(gradient_buffer, CL_TRUE, 0, padded * sizeof(cl_float4),
+                                gradient_values.data());
+    }
   });
   values.resize(count);
+  if (gradients != nullptr) {
+    gradients->resize(count * dims);
+    for (std::size_t i = 0; i < count; ++i) {
+      for (std::size_t axis = 0; axis < dims; ++axis) {
+        (*gradients)[i * dims + axis] = gradient_values[i].s[axis];
+      }
+    }
+  }
   return values;
 }
 

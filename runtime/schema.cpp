@@ -51,6 +51,10 @@ std::string KeySpec::allowedText() const {
       return fmt::format("a list of {} finite numbers{}",
                          max_length ? fmt::format("at most {}", max_length) : "any",
                          rangeText(*this, ValueType::kNumber));
+    case ValueType::kIntegerList:
+      return fmt::format("a list of {} integers{}",
+                         max_length ? fmt::format("at most {}", max_length) : "any",
+                         rangeText(*this, ValueType::kInteger));
     case ValueType::kString:
       if (choices.empty()) return "a string";
       std::string text;
@@ -82,7 +86,12 @@ std::string toTomlLiteral(const Value& value) {
     }
     std::string operator()(const std::vector<double>& v) const {
       std::string text = "[";
-      for (std::size_t i = 0; i < v.size(); ++i) text += (i ? ", " : "") + formatNumber(v[i]);
+      // Whole elements print as integers, which lists of integers and of numbers both accept.
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const bool whole = v[i] == std::floor(v[i]) && std::fabs(v[i]) < 1e15;
+        text += (i ? ", " : "") +
+                (whole ? fmt::format("{}", static_cast<std::int64_t>(v[i])) : formatNumber(v[i]));
+      }
       return text + "]";
     }
   };
@@ -106,7 +115,12 @@ void checkValue(const KeySpec& spec, const Value& value, const std::string& path
     checkNumber(*number, fmt::format("{}", *number));
   } else if (const auto* list = std::get_if<std::vector<double>>(&value)) {
     if (spec.max_length != 0 && list->size() > spec.max_length) fail(toTomlLiteral(value));
-    for (double element : *list) checkNumber(element, toTomlLiteral(value));
+    for (double element : *list) {
+      checkNumber(element, toTomlLiteral(value));
+      if (spec.type == ValueType::kIntegerList && element != std::floor(element)) {
+        fail(toTomlLiteral(value));
+      }
+    }
   } else if (const auto* text = std::get_if<std::string>(&value)) {
     if (spec.type == ValueType::kFrames) {
       try {
@@ -149,7 +163,8 @@ Value parseValueText(const KeySpec& spec, std::string_view text, const std::stri
       if (text != "true" && text != "false") fail();
       value = text == "true";
       break;
-    case ValueType::kNumberList: {
+    case ValueType::kNumberList:
+    case ValueType::kIntegerList: {
       std::vector<double> list;
       std::string_view rest = text;
       if (rest.starts_with('[') && rest.ends_with(']')) rest = rest.substr(1, rest.size() - 2);

@@ -116,12 +116,13 @@ TEST_CASE("sample rejects malformed input naming the line", "[cli]") {
     CHECK_THAT(result.err, Contains(expected));
     CHECK(result.out.empty());
   }
-  const test::CliResult dims = runCli({"sample", "--noise", "perlin-improved"}, "1,2\n");
+  const test::CliResult dims = runCli({"sample", "--noise", "simplex"}, "1\n");
   CHECK(dims.exit_code == 2);
-  CHECK_THAT(dims.err, Contains("perlin-improved noise has dimensions 3"));
+  CHECK_THAT(dims.err, Contains("simplex noise has dimensions 2 | 3 | 4, got 1"));
   const test::CliResult noise = runCli({"sample", "--noise", "pink"}, "1\n");
   CHECK(noise.exit_code == 2);
-  CHECK_THAT(noise.err, Contains("--noise: unknown noise 'pink': must be white | perlin-improved"));
+  CHECK_THAT(noise.err,
+             Contains("--noise: unknown noise 'pink': must be white | perlin-improved | simplex"));
   const test::CliResult param = runCli({"sample", "--noise", "white", "--param", "a=1"}, "1\n");
   CHECK(param.exit_code == 2);
   CHECK_THAT(param.err, Contains("--param a"));

@@ -35,7 +35,7 @@ TEST_CASE("defaults fill every key a job leaves out", "[job]") {
   const Job job = parseJob(kMinimal, "job.toml");
   CHECK(job.output.width == 960);
   CHECK(job.output.compression == Compression::kZip);
-  CHECK(job.pattern.dimensions == 3);
+  CHECK(job.pattern.noise.dimensions == 3);
   CHECK(job.pattern.offset == std::array<double, 4>{0, 0, 0, 0});
   CHECK_THAT(job.canonical, Contains("compression = \"zip\""));
 }
@@ -45,7 +45,7 @@ TEST_CASE("overrides from --set get the same validation", "[job]") {
                            std::vector<std::string>{"output.width=1920", "pattern.seed=7",
                                                     "output.path=out/x.%04d.exr"});
   CHECK(job.output.width == 1920);
-  CHECK(job.pattern.seed == 7);
+  CHECK(job.pattern.noise.seed == 7);
   CHECK(job.output.framePath(12) == "out/x.0012.exr");
   CHECK_THAT(errorOf(kMinimal, {"output.width=0"}), Contains("--set: output.width"));
   CHECK_THAT(errorOf(kMinimal, {"output.widht=5"}), Contains("output.widht: unknown key"));
@@ -84,10 +84,15 @@ TEST_CASE("every bad key is reported with file:line, the key and the allowed val
       {"[output]\npixel = \"double\"\n" + kMinimal, "output.pixel: must be half | float"},
       {"[output]\nchannels = \"rg\"\n" + kMinimal, "output.channels: must be y | rgb | rgba"},
       {"[output]\ncolour = 1\n" + kMinimal, "output.colour: unknown key; [output] takes path |"},
-      {"[pattern]\ntype = \"fire\"\n", "pattern.type: must be white | perlin-improved"},
+      {"[pattern]\ntype = \"fire\"\n", "pattern.type: must be white | perlin-improved | simplex"},
       {"[pattern]\nseed = 1\n", "pattern.type: missing"},
-      {"[pattern]\ntype = \"perlin-improved\"\ndimensions = 2\n",
-       "pattern.dimensions: perlin-improved noise has dimensions 3, got 2"},
+      {"[pattern]\ntype = \"simplex\"\ndimensions = 1\n",
+       "job.toml:3: pattern.dimensions: simplex noise has dimensions 2 | 3 | 4, got 1"},
+      {"[pattern]\ntype = \"simplex\"\nperiod = [4, 4]\n",
+       "pattern.period: simplex noise cannot tile"},
+      {kMinimal + "period = [4, 4.5]\n", "pattern.period: must be a list of at most 4 integers"},
+      {kMinimal + "period = [4, -1]\n", "pattern.period"},
+      {kMinimal + "dimensions = 2\nperiod = [4, 4, 4]\n", "pattern.period: 3 entries for 2D"},
       {kMinimal + "seed = -1\n", "job.toml:3: pattern.seed: must be an integer in [0, 4294967295]"},
       {kMinimal + "frequency = 0\n", "pattern.frequency"},
       {kMinimal + "offset = [1, 2, 3, 4, 5]\n", "pattern.offset: must be a list of at most 4"},

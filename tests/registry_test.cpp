@@ -1,9 +1,12 @@
-// Properties every registered noise must have, in every dimension it supports.
+// Properties every registered noise must have, in every dimension and for every choice of each
+// enumerated parameter: repeatable, seeded, bounded, finite far away, stationary, periodic when
+// asked, and with gradients that match central differences of its values.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 #include "noisefarm/noise_registry.h"
+#include "noisefarm/pattern.h"
 #include "support/test_device.h"
 
 using namespace noisefarm;
@@ -13,12 +16,34 @@ namespace {
 struct Case {
   const NoiseInfo* noise;
   int dimensions;
+  std::map<std::string, std::string> params;
+
+  std::string name() const {
+    std::string text = noise->name + " " + std::to_string(dimensions) + "D";
+    for (const auto& [key, value] : params) text += " " + key + "=" + value;
+    return text;
+  }
+  std::vector<float> sample(const std::vector<double>& points, std::uint32_t seed,
+                            std::vector<float>* gradients = nullptr) const {
+    return test::sample(noise->name, dimensions, points, seed, params, gradients);
+  }
+  Range range() const { return parseNoiseSpec(noise->name, dimensions, 0, params).range(); }
 };
 
-std::vector<Case> everyNoiseAndDimension() {
+// Every noise, dimension, and choice of each enumerated parameter (the others at defaults).
+std::vector<Case> everyCase() {
   std::vector<Case> cases;
   for (const NoiseInfo& noise : noiseRegistry()) {
-    for (int dims : noise.dimensions) cases.push_back({&noise, dims});
+    for (int dims : noise.dimensions) {
+      cases.push_back({&noise, dims, {}});
+      for (const KeySpec& param : noise.params) {
+        for (const std::string& choice : param.choices) {
+          if (Value(choice) != param.default_value) {
+            cases.push_back({&noise, dims, {{param.name, choice}}});
+          }
+        }
+      }
+    }
   }
   return cases;
 }
@@ -32,39 +57,116 @@ TEST_CASE("the registry's entries are complete", "[registry]") {
     CHECK(!noise.summary.empty());
     CHECK(!noise.dimensions.empty());
     CHECK(std::is_sorted(noise.dimensions.begin(), noise.dimensions.end()));
-    CHECK(noise.range_min < noise.range_max);
     CHECK(findNoise(noise.name) == &noise);
+    for (int dims : noise.dimensions) {
+      const Range range = noise.range(dims, parseNoiseSpec(noise.name, dims, 0, {}).params);
+      CHECK(range.min < range.max);
+    }
   }
   CHECK(findNoise("no-such-noise") == nullptr);
 }
 
 TEST_CASE("every noise is repeatable, seeded, bounded and finite", "[registry]") {
-  for (const Case& c : everyNoiseAndDimension()) {
-    const std::string name = c.noise->name;
-    INFO(name << " " << c.dimensions << "D");
+  for (const Case& c : everyCase()) {
+    INFO(c.name());
+    const Range range = c.range();
     const std::vector<double> points = test::randomPoints(20000, c.dimensions, -100.0, 100.0);
-    const std::vector<float> first = test::sample(name, c.dimensions, points, 1);
-    const std::vector<float> again = test::sample(name, c.dimensions, points, 1);
-    CHECK(first == again);
+    const std::vector<float> first = c.sample(points, 1);
+    CHECK(first == c.sample(points, 1));
 
-    const std::vector<float> other = test::sample(name, c.dimensions, points, 2);
+    const std::vector<float> other = c.sample(points, 2);
     std::size_t same = 0;
     for (std::size_t i = 0; i < first.size(); ++i) same += first[i] == other[i];
     CHECK(same < first.size() / 10);
 
     for (float v : first) {
-      REQUIRE(v >= c.noise->range_min);
-      REQUIRE(v <= c.noise->range_max);
+      REQUIRE(v >= range.min);
+      REQUIRE(v <= range.max);
     }
-
     // Far from the origin: nothing breaks at |x| ~ 1e6 or beyond int32.
     for (double scale : {1e6, 1e10}) {
       const std::vector<double> far = test::randomPoints(5000, c.dimensions, -scale, scale);
-      for (float v : test::sample(name, c.dimensions, far, 3)) {
+      for (float v : c.sample(far, 3)) {
         REQUIRE(std::isfinite(v));
-        REQUIRE(v >= c.noise->range_min);
-        REQUIRE(v <= c.noise->range_max);
+        REQUIRE(v >= range.min);
+        REQUIRE(v <= range.max);
       }
     }
+  }
+}
+
+TEST_CASE("every noise is stationary: mean near 0, the same variance everywhere", "[registry]") {
+  for (const Case& c : everyCase()) {
+    INFO(c.name());
+    // Regions of 40000 lattice cells: enough independent cells for a mean within 0.01.
+    const double side = std::pow(40000.0, 1.0 / c.dimensions);
+    double variance[2];
+    for (int region = 0; region < 2; ++region) {
+      const double origin = region == 0 ? 0.0 : 123456.0;
+      const std::vector<double> points =
+          test::randomPoints(200000, c.dimensions, origin, origin + side, 17 + region);
+      double sum = 0, squares = 0;
+      for (float v : c.sample(points, 5)) {
+        sum += v;
+        squares += double(v) * v;
+      }
+      const double n = 200000.0;
+      CHECK(std::fabs(sum / n) < 0.02);
+      variance[region] = squares / n - (sum / n) * (sum / n);
+    }
+    CHECK(variance[0] > 0.0);
+    CHECK(std::fabs(variance[0] / variance[1] - 1.0) < 0.1);
+  }
+}
+
+TEST_CASE("tileable noises repeat with their period", "[registry][period]") {
+  const std::vector<int> period = {5, 7, 3, 4};
+  for (const Case& c : everyCase()) {
+    if (!c.noise->tileable) continue;
+    INFO(c.name());
+    Case tiled = c;
+    std::string text;
+    for (int a = 0; a < c.dimensions; ++a) text += (a ? "," : "") + std::to_string(period[a]);
+    tiled.params["period"] = text;
+    const std::vector<double> points = test::randomPoints(5000, c.dimensions, -20.0, 20.0);
+    std::vector<double> shifted = points;
+    for (std::size_t i = 0; i < shifted.size(); ++i) {
+      const int axis = static_cast<int>(i % c.dimensions);
+      shifted[i] += period[axis] * double(int(i % 5) - 2);
+    }
+    const std::vector<float> a = tiled.sample(points, 8), b = tiled.sample(shifted, 8);
+    for (std::size_t i = 0; i < a.size(); ++i) REQUIRE(std::fabs(a[i] - b[i]) <= 1e-6);
+    CHECK(a != c.sample(points, 8));  // the period changes the noise
+  }
+}
+
+TEST_CASE("analytic gradients match central differences away from cell faces", "[registry]") {
+  // Points stay more than kStep from every lattice cell face. Noises whose cells are not the
+  // lattice's (simplex) check their gradients in their own tests.
+  constexpr double kStep = 1e-3;
+  for (const Case& c : everyCase()) {
+    if (!c.noise->lattice_cells) continue;
+    INFO(c.name());
+    const int dims = c.dimensions;
+    std::vector<double> points = test::randomPoints(3000, dims, -50.0, 50.0);
+    for (double& x : points) x = std::floor(x) + 0.1 + 0.8 * (x - std::floor(x));
+    std::vector<float> gradients;
+    c.sample(points, 4, &gradients);
+    double worst = 0;
+    for (int axis = 0; axis < dims; ++axis) {
+      std::vector<double> ahead = points, behind = points;
+      for (std::size_t i = axis; i < points.size(); i += dims) {
+        ahead[i] += kStep;
+        behind[i] -= kStep;
+      }
+      const std::vector<float> a = c.sample(ahead, 4), b = c.sample(behind, 4);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const double difference = (double(a[i]) - b[i]) / (2 * kStep);
+        const double analytic = gradients[i * dims + axis];
+        worst =
+            std::max(worst, std::fabs(analytic - difference) / std::max(1.0, std::fabs(analytic)));
+      }
+    }
+    CHECK(worst < 1e-3);
   }
 }

@@ -21,6 +21,7 @@ struct SampleOptions {
   std::string noise;
   std::uint32_t seed = 0;
   std::vector<std::string> params;
+  bool derivatives = false;
 };
 
 // Splits "a,b,c" into numbers; false when any field is not a finite number.
@@ -97,14 +98,19 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
   app->add_option("--seed", options->seed, "seed (0 is each noise's reference variant)")
       ->default_val(0)
       ->type_name("N");
-  app->add_option("--param", options->params, "a noise parameter, repeatable")
+  app->add_option("--param", options->params,
+                  "a noise parameter, repeatable (keys: `noisefarm schema`)")
       ->type_name("KEY=VALUE");
+  app->add_flag("--derivatives", options->derivatives,
+                "also print the analytic gradient: value,d/dx[,d/dy[,d/dz[,d/dw]]]");
   app->footer(
       "\nPrints one value per input point, in input order, with %.9g. Lines starting with '#'\n"
-      "and a non-numeric first line (a CSV header) are skipped.\n"
+      "and a non-numeric first line (a CSV header) are skipped. The number of columns is the\n"
+      "noise's dimension.\n"
       "\nExamples:\n"
       "  echo 0.5,1.25,3 | noisefarm sample --noise perlin-improved\n"
-      "  noisefarm sample --noise white --seed 7 < points.csv > values.txt");
+      "  echo 0.5,1.25 | noisefarm sample --noise perlin-improved --derivatives\n"
+      "  noisefarm sample --noise white --seed 7 --param period=16,16 < points.csv");
   return {app, [options, &global] {
             std::map<std::string, std::string> params;
             for (const std::string& assignment : options->params) {
@@ -116,8 +122,7 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
               params[assignment.substr(0, equals)] = assignment.substr(equals + 1);
             }
             // Validate the noise before reading anything, so a typo fails at once.
-            const NoiseInfo* noise = findNoise(options->noise);
-            if (noise == nullptr) {
+            if (findNoise(options->noise) == nullptr) {
               throw JobError(
                   "", "--noise",
                   fmt::format("unknown noise '{}': must be {}", options->noise, noiseNamesText()));
@@ -125,14 +130,24 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
             int dimensions = 0;
             std::vector<double> coordinates = readPoints(std::cin, dimensions);
             if (coordinates.empty()) return 0;
-            NoiseSpec spec = makeNoiseSpec(options->noise, dimensions, options->seed, params);
+            NoiseSpec spec = parseNoiseSpec(options->noise, dimensions, options->seed, params);
             std::vector<Device> devices = openDevices(global.devices);
             global.trace(fmt::format("sampling {} points on {}", coordinates.size() / dimensions,
                                      devices.front().info().id));
-            std::vector<float> values = sampleNoise(devices.front(), spec, coordinates);
+            std::vector<float> gradients;
+            std::vector<float> values = sampleNoise(devices.front(), spec, coordinates,
+                                                    options->derivatives ? &gradients : nullptr);
             std::string out;
-            out.reserve(values.size() * 14);
-            for (float value : values) out += fmt::format("{:.9g}\n", value);
+            out.reserve(values.size() * 14 * (options->derivatives ? dimensions + 1 : 1));
+            for (std::size_t i = 0; i < values.size(); ++i) {
+              out += fmt::format("{:.9g}", values[i]);
+              if (options->derivatives) {
+                for (int axis = 0; axis < dimensions; ++axis) {
+                  out += fmt::format(",{:.9g}", gradients[i * dimensions + axis]);
+                }
+              }
+              out += '\n';
+            }
             std::fwrite(out.data(), 1, out.size(), stdout);
             return 0;
           }};

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "noisefarm/noise_registry.h"
+#include "noisefarm/pattern.h"
 #include "reference/perlin_improved_reference.h"
 #include "support/golden.h"
 #include "support/test_device.h"
@@ -47,7 +47,7 @@ TEST_CASE("perlin-improved is exactly zero at lattice points", "[perlin-improved
 
 TEST_CASE("perlin-improved stays in its documented range with mean near zero",
           "[perlin-improved]") {
-  const NoiseInfo& info = *findNoise("perlin-improved");
+  const Range range = parseNoiseSpec("perlin-improved", 3, 0, {}).range();
   const std::vector<double> points = test::randomPoints(1'000'000, 3, -1000.0, 1000.0);
   const std::vector<float> values = test::sample("perlin-improved", 3, points, 3);
   double sum = 0;
@@ -57,8 +57,8 @@ TEST_CASE("perlin-improved stays in its documented range with mean near zero",
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
-  CHECK(lo >= info.range_min);
-  CHECK(hi <= info.range_max);
+  CHECK(lo >= range.min);
+  CHECK(hi <= range.max);
   CHECK(std::fabs(sum / values.size()) < 0.02);
   // The range is not a loose bound: random points come close to it.
   CHECK(hi > 0.9f);

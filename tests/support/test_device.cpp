@@ -32,8 +32,11 @@ const Device& testDevice() {
 }
 
 std::vector<float> sample(const std::string& name, int dimensions,
-                          const std::vector<double>& points, std::uint32_t seed) {
-  return sampleNoise(testDevice(), makeNoiseSpec(name, dimensions, seed, {}), points);
+                          const std::vector<double>& points, std::uint32_t seed,
+                          const std::map<std::string, std::string>& params,
+                          std::vector<float>* gradients) {
+  return sampleNoise(testDevice(), parseNoiseSpec(name, dimensions, seed, params), points,
+                     gradients);
 }
 
 std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,

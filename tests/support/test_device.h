@@ -1,6 +1,7 @@
 // The device tests run kernels on, and small helpers for running them.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,9 +15,12 @@ void setTestDeviceId(const std::string& id);
 // Opened on first use, once per test process. Also chosen by $NOISEFARM_TEST_DEVICE.
 const Device& testDevice();
 
-// Evaluates `name` at `points` (groups of `dimensions` coordinates) on the test device.
+// Evaluates `name` at `points` (groups of `dimensions` coordinates) on the test device, with
+// parameters as `sample --param` takes them; with `gradients`, also the analytic gradients.
 std::vector<float> sample(const std::string& name, int dimensions,
-                          const std::vector<double>& points, std::uint32_t seed = 0);
+                          const std::vector<double>& points, std::uint32_t seed = 0,
+                          const std::map<std::string, std::string>& params = {},
+                          std::vector<float>* gradients = nullptr);
 
 // `count` points with coordinates uniform in [lo, hi), from a fixed-seed generator.
 std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,

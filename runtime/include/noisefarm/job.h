@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "noisefarm/frame_set.h"
+#include "noisefarm/pattern.h"
 #include "noisefarm/schema.h"
 
 namespace noisefarm {
@@ -44,13 +45,10 @@ struct PreviewSettings {
 };
 
 struct PatternSettings {
-  std::string type;  // a registered noise
-  std::uint32_t seed = 0;
-  int dimensions = 3;
-  double frequency = 4.0;               // lattice cells across the frame's width
-  std::array<double, 4> offset{};       // noise-space position of the frame's centre at time 0
-  std::array<double, 4> velocity{};     // noise-space units per second
-  std::map<std::string, Value> params;  // the noise's own parameters, validated by the registry
+  NoiseSpec noise;                   // the basis noise: type, seed, dimensions, parameters
+  double frequency = 4.0;            // lattice cells across the frame's width
+  std::array<double, 4> offset{};    // noise-space position of the frame's centre at time 0
+  std::array<double, 4> velocity{};  // noise-space units per second
 };
 
 struct Job {

@@ -2,6 +2,8 @@
 // is what the CLI, job validation, program generation, tests, benchmarks and docs read.
 #pragma once
 
+#include <functional>
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
@@ -11,17 +13,30 @@
 
 namespace noisefarm {
 
+// The values a noise can take, as documented: a bound where one is known, else measured over
+// 10^6 random points and checked by its tests.
+struct Range {
+  float min = -1.0f;
+  float max = 1.0f;
+};
+
 struct NoiseInfo {
   std::string name;             // stable name used in jobs and `sample`, e.g. "perlin-improved"
   std::string summary;          // one line for --help and docs
   std::string source;           // kernel file under kernels/, e.g. "noise/perlin_improved.cl"
   std::string function;         // OpenCL function prefix; the N-dimensional one is <function><N>
   std::vector<int> dimensions;  // supported dimensions, ascending
-  // Measured range over 1e6 random points (see tests/noise/*): what `value` can reach.
-  float range_min = -1.0f;
-  float range_max = 1.0f;
+  // The range for a dimension and parameters (every parameter present, defaults filled in).
+  std::function<Range(int dimensions, const std::map<std::string, Value>& params)> range;
   // The function takes `__constant uchar* perm`: a 512-entry seeded permutation table.
   bool uses_permutation = false;
+  // The function takes `__constant floatN* gradients`: 256 seeded unit vectors (N = dimensions).
+  bool uses_gradients = false;
+  // The function takes `intN period` and repeats with it: f(x + period) = f(x).
+  bool tileable = true;
+  // The noise is smooth inside each cell of the integer lattice (unlike simplex noise, whose
+  // cells are simplices), so finite differences within a cell check its gradient.
+  bool lattice_cells = true;
   std::vector<KeySpec> params;  // noise-specific parameters, appended to the call in order
 
   bool supports(int dims) const;

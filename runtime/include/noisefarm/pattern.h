@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/schema.h"
@@ -17,20 +18,40 @@ struct NoiseSpec {
   const NoiseInfo* noise = nullptr;
   int dimensions = 3;
   std::uint32_t seed = 0;
+  std::array<int, 4> period{};          // per axis; 0: not periodic
+  bool normalize = false;               // map the documented range onto [-1, 1]
   std::map<std::string, Value> params;  // every parameter of the noise, defaults filled in
+
+  // The documented range of the output, after normalisation.
+  Range range() const;
 };
 
-// Validates `name`, `dimensions` and `params` (raw "key" -> "value" text, as given on the
-// command line) against the registry. Throws JobError naming the key and the allowed values.
-NoiseSpec makeNoiseSpec(const std::string& name, int dimensions, std::uint32_t seed,
-                        const std::map<std::string, std::string>& params);
+// The keys every noise takes besides its own parameters (`period`, `normalize`).
+std::vector<KeySpec> commonNoiseKeys();
 
-// The generated OpenCL source (before includes are resolved) defining nf_value and nf_pixel,
-// followed by the entry points of kernels/render.cl.
+// The common keys followed by the noise's own.
+std::vector<KeySpec> noiseKeys(const NoiseInfo& noise);
+
+// Builds a spec from validated values of noiseKeys(noise) (missing ones take their defaults)
+// and checks what depends on the noise and dimension. `prefix` names the keys in errors
+// ("pattern." or "--param "). Throws JobError.
+NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t seed,
+                        const std::map<std::string, Value>& values, const std::string& prefix);
+
+// The same from command-line text: the noise by name, values as "key" -> "text".
+NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t seed,
+                         const std::map<std::string, std::string>& params);
+
+// The generated OpenCL source (before includes are resolved) defining nf_value (with gradient)
+// and nf_pixel, followed by the entry points of kernels/render.cl.
 std::string generatePatternSource(const NoiseSpec& spec);
 
 // The 512-entry table used by noises with a permutation: Ken Perlin's published permutation,
 // repeated, for seed 0; a Fisher-Yates shuffle of it driven by nf_hash_u32 otherwise.
 std::array<std::uint8_t, 512> permutationTable(std::uint32_t seed);
+
+// The 256 unit gradients of perlin-classic in `dimensions` (1 to 4), `dimensions` floats each,
+// uniformly distributed on the sphere (see docs/noise.md for the construction).
+std::vector<float> gradientTable(int dimensions, std::uint32_t seed);
 
 }  // namespace noisefarm

@@ -41,9 +41,11 @@ class FrameRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
-// Evaluates `spec` at `count` points given as consecutive groups of spec.dimensions doubles.
-// The host splits each coordinate into a lattice cell and a float fraction before upload.
+// Evaluates `spec` at the points given as consecutive groups of spec.dimensions doubles; with
+// `gradients`, also stores there the noise-space gradient of each (spec.dimensions floats a
+// point). The host splits each coordinate into a lattice cell and a float fraction.
 std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
-                               std::span<const double> coordinates);
+                               std::span<const double> coordinates,
+                               std::vector<float>* gradients = nullptr);
 
 }  // namespace noisefarm

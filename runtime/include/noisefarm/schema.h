@@ -11,8 +11,9 @@
 
 namespace noisefarm {
 
-// kFrames is a frame spec (see frame_set.h), written as a string or a single integer.
-enum class ValueType { kInteger, kNumber, kString, kBoolean, kNumberList, kFrames };
+// kFrames is a frame spec (see frame_set.h), written as a string or a single integer. Lists of
+// integers are held as lists of numbers whose elements are whole.
+enum class ValueType { kInteger, kNumber, kString, kBoolean, kNumberList, kIntegerList, kFrames };
 
 // A validated value: integers as int64, numbers as double, lists of numbers as vectors.
 using Value = std::variant<std::int64_t, double, std::string, bool, std::vector<double>>;

@@ -1,0 +1,31 @@
+// Gradient sets shared by the gradient noises, chosen by a hash.
+#ifndef NF_COMMON_GRADIENT_H
+#define NF_COMMON_GRADIENT_H
+
+#include "common/compat.h"
+
+// Ken Perlin's 2002 gradients, the 12 edges of the cube (1, 1, 0) ... by h & 15, 12..15
+// repeating four of them: the vector his grad(h, x, y, z) takes the dot product with. Indices
+// 0..11 are also Gustavson's grad3 table, in the same order.
+NF_INLINE float3 nf_cube_edge_gradient(uint h) {
+  h &= 15u;
+  float3 u_axis = h < 8u ? (float3)(1.0f, 0.0f, 0.0f) : (float3)(0.0f, 1.0f, 0.0f);
+  float3 v_axis = h < 4u                   ? (float3)(0.0f, 1.0f, 0.0f)
+                  : (h == 12u || h == 14u) ? (float3)(1.0f, 0.0f, 0.0f)
+                                           : (float3)(0.0f, 0.0f, 1.0f);
+  return ((h & 1u) ? -u_axis : u_axis) + ((h & 2u) ? -v_axis : v_axis);
+}
+
+// The 32 edges of the tesseract, one zero component and three of +-1, in the order of
+// Gustavson's grad4 table: the zero is component h >> 3, bits 2, 1, 0 negate the other three.
+NF_INLINE float4 nf_tesseract_edge_gradient(uint h) {
+  h &= 31u;
+  float a = (h & 4u) ? -1.0f : 1.0f, b = (h & 2u) ? -1.0f : 1.0f, c = (h & 1u) ? -1.0f : 1.0f;
+  uint zero_axis = h >> 3;
+  return zero_axis == 0u   ? (float4)(0.0f, a, b, c)
+         : zero_axis == 1u ? (float4)(a, 0.0f, b, c)
+         : zero_axis == 2u ? (float4)(a, b, 0.0f, c)
+                           : (float4)(a, b, c, 0.0f);
+}
+
+#endif  // NF_COMMON_GRADIENT_H

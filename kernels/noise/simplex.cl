@@ -1,0 +1,214 @@
+// Simplex noise (Perlin 2001) as Stefan Gustavson explains it ("Simplex noise demystified",
+// 2005) and implements it in SimplexNoise.java (2012-03-09), with its analytic gradient.
+//
+// Skew to the simplex lattice, find the simplex by ranking the fractions, and sum over its
+// corners (1 + N of them) the radial falloff (r2 - |x_k|^2)^4 times the dot product with a
+// gradient: r2 = 0.5 and scale 70 in 2D (grad3's xy parts), r2 = 0.6 and scale 32 in 3D
+// (grad3), r2 = 0.6 and scale 27 in 4D (grad4). Gradients are picked through the permutation
+// table (Perlin's at seed 0, reproducing Gustavson's values; shuffled for other seeds).
+// Range: 2D about [-1, 1], 3D and 4D within [-1, 1]; 0 at simplex vertices. Not tileable: the
+// skewed lattice does not line up with the axes.
+//
+// Precision: the skew F * sum(x) and unskew G * sum(i) of large coordinates are split into
+// integer and fraction in 64-bit fixed point, so x0 keeps full float precision at any distance.
+#include "common/gradient.h"
+
+// n * c, with c = multiplier / 2^64 in (0, 1), as floor plus fraction in [0, 1): exact but for
+// the fraction's rounding to float.
+NF_INLINE int simplex_mul_split(int n, ulong multiplier, float* frac) {
+  ulong magnitude = (ulong)(n < 0 ? -(long)n : (long)n);
+  ulong whole = mul_hi(magnitude, multiplier);
+  ulong fraction = magnitude * multiplier;
+  if (n >= 0) {
+    *frac = (float)(fraction >> 40) * 0x1p-24f;
+    return (int)whole;
+  }
+  if (fraction == 0ul) {
+    *frac = 0.0f;
+    return -(int)whole;
+  }
+  *frac = (float)((0ul - fraction) >> 40) * 0x1p-24f;
+  return -(int)whole - 1;
+}
+
+// One corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient.
+NF_INLINE float simplex_corner2(float2 x, float2 g, float2* gradient) {
+  float t = 0.5f - dot(x, x);
+  if (t <= 0.0f) {
+    *gradient = (float2)(0.0f);
+    return 0.0f;
+  }
+  float t2 = t * t, gx = dot(g, x);
+  *gradient = t2 * t * (t * g - 8.0f * gx * x);
+  return t2 * t2 * gx;
+}
+
+NF_INLINE float simplex_corner3(float3 x, float3 g, float3* gradient) {
+  float t = 0.6f - dot(x, x);
+  if (t <= 0.0f) {
+    *gradient = (float3)(0.0f);
+    return 0.0f;
+  }
+  float t2 = t * t, gx = dot(g, x);
+  *gradient = t2 * t * (t * g - 8.0f * gx * x);
+  return t2 * t2 * gx;
+}
+
+NF_INLINE float simplex_corner4(float4 x, float4 g, float4* gradient) {
+  float t = 0.6f - dot(x, x);
+  if (t <= 0.0f) {
+    *gradient = (float4)(0.0f);
+    return 0.0f;
+  }
+  float t2 = t * t, gx = dot(g, x);
+  *gradient = t2 * t * (t * g - 8.0f * gx * x);
+  return t2 * t2 * gx;
+}
+
+NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* perm,
+                         float2* gradient) {
+  (void)seed;  // the seed selects `perm`
+  const float F2 = 0.366025403784f, G2 = 0.211324865405f;
+  int sum = cell.x + cell.y;
+  float a, b;
+  int A = simplex_mul_split(sum, 0x5db3d742c265539eul, &a);  // F2 * sum
+  float2 skewed = frac + a + F2 * (frac.x + frac.y);
+  int2 d = convert_int2(floor(skewed));
+  int2 ij = cell + A + d;
+  int B = simplex_mul_split(sum + 2 * A + d.x + d.y, 0x361962e9bf338ecbul, &b);  // G2 * sum(i)
+  float2 x0 = convert_float2(B - A - d) + frac + b;
+
+  int2 i1 = x0.x > x0.y ? (int2)(1, 0) : (int2)(0, 1);
+  float2 x1 = x0 - convert_float2(i1) + G2;
+  float2 x2 = x0 - 1.0f + 2.0f * G2;
+  uint ii = (uint)ij.x & 255u, jj = (uint)ij.y & 255u;
+  uint g0 = perm[ii + perm[jj]] % 12u;
+  uint g1 = perm[ii + (uint)i1.x + perm[jj + (uint)i1.y]] % 12u;
+  uint g2 = perm[ii + 1u + perm[jj + 1u]] % 12u;
+  float2 d0, d1, d2;
+  float n = simplex_corner2(x0, nf_cube_edge_gradient(g0).xy, &d0) +
+            simplex_corner2(x1, nf_cube_edge_gradient(g1).xy, &d1) +
+            simplex_corner2(x2, nf_cube_edge_gradient(g2).xy, &d2);
+  *gradient = 70.0f * (d0 + d1 + d2);
+  return 70.0f * n;
+}
+
+NF_INLINE float simplex3(int3 cell, float3 frac, uint seed, __constant uchar* perm,
+                         float3* gradient) {
+  (void)seed;
+  const float F3 = 1.0f / 3.0f, G3 = 1.0f / 6.0f;
+  int sum = cell.x + cell.y + cell.z;
+  float a, b;
+  int A = simplex_mul_split(sum, 0x5555555555555555ul, &a);
+  float3 skewed = frac + a + F3 * (frac.x + frac.y + frac.z);
+  int3 d = convert_int3(floor(skewed));
+  int3 ijk = cell + A + d;
+  int B = simplex_mul_split(sum + 3 * A + d.x + d.y + d.z, 0x2aaaaaaaaaaaaaabul, &b);
+  float3 x0 = convert_float3(B - A - d) + frac + b;
+
+  // Gustavson's ranking of x0, y0, z0 picks the second and third corners.
+  int3 i1, i2;
+  if (x0.x >= x0.y) {
+    if (x0.y >= x0.z) {
+      i1 = (int3)(1, 0, 0);
+      i2 = (int3)(1, 1, 0);
+    } else if (x0.x >= x0.z) {
+      i1 = (int3)(1, 0, 0);
+      i2 = (int3)(1, 0, 1);
+    } else {
+      i1 = (int3)(0, 0, 1);
+      i2 = (int3)(1, 0, 1);
+    }
+  } else {
+    if (x0.y < x0.z) {
+      i1 = (int3)(0, 0, 1);
+      i2 = (int3)(0, 1, 1);
+    } else if (x0.x < x0.z) {
+      i1 = (int3)(0, 1, 0);
+      i2 = (int3)(0, 1, 1);
+    } else {
+      i1 = (int3)(0, 1, 0);
+      i2 = (int3)(1, 1, 0);
+    }
+  }
+  float3 x1 = x0 - convert_float3(i1) + G3;
+  float3 x2 = x0 - convert_float3(i2) + 2.0f * G3;
+  float3 x3 = x0 - 1.0f + 3.0f * G3;
+  uint3 k = convert_uint3(ijk) & 255u;
+  uint3 k1 = k + convert_uint3(i1), k2 = k + convert_uint3(i2), k3 = k + 1u;
+  uint g0 = perm[k.x + perm[k.y + perm[k.z]]] % 12u;
+  uint g1 = perm[k1.x + perm[k1.y + perm[k1.z]]] % 12u;
+  uint g2 = perm[k2.x + perm[k2.y + perm[k2.z]]] % 12u;
+  uint g3 = perm[k3.x + perm[k3.y + perm[k3.z]]] % 12u;
+  float3 d0, d1, d2, d3;
+  float n = simplex_corner3(x0, nf_cube_edge_gradient(g0), &d0) +
+            simplex_corner3(x1, nf_cube_edge_gradient(g1), &d1) +
+            simplex_corner3(x2, nf_cube_edge_gradient(g2), &d2) +
+            simplex_corner3(x3, nf_cube_edge_gradient(g3), &d3);
+  *gradient = 32.0f * (d0 + d1 + d2 + d3);
+  return 32.0f * n;
+}
+
+NF_INLINE float simplex4(int4 cell, float4 frac, uint seed, __constant uchar* perm,
+                         float4* gradient) {
+  (void)seed;
+  const float F4 = 0.309016994375f, G4 = 0.138196601125f;
+  int sum = cell.x + cell.y + cell.z + cell.w;
+  float a, b;
+  int A = simplex_mul_split(sum, 0x4f1bbcdcbfa53e0bul, &a);
+  float4 skewed = frac + a + F4 * (frac.x + frac.y + frac.z + frac.w);
+  int4 d = convert_int4(floor(skewed));
+  int4 ijkl = cell + A + d;
+  int B = simplex_mul_split(sum + 4 * A + d.x + d.y + d.z + d.w, 0x2360da3a401226cbul, &b);
+  float4 x0 = convert_float4(B - A - d) + frac + b;
+
+  // Each coordinate's rank among the four (ties: the later one ranks higher, as Gustavson's).
+  int4 rank = (int4)(0);
+  if (x0.x > x0.y)
+    rank.x++;
+  else
+    rank.y++;
+  if (x0.x > x0.z)
+    rank.x++;
+  else
+    rank.z++;
+  if (x0.x > x0.w)
+    rank.x++;
+  else
+    rank.w++;
+  if (x0.y > x0.z)
+    rank.y++;
+  else
+    rank.z++;
+  if (x0.y > x0.w)
+    rank.y++;
+  else
+    rank.w++;
+  if (x0.z > x0.w)
+    rank.z++;
+  else
+    rank.w++;
+  int4 i1 = select((int4)(0), (int4)(1), rank >= 3);
+  int4 i2 = select((int4)(0), (int4)(1), rank >= 2);
+  int4 i3 = select((int4)(0), (int4)(1), rank >= 1);
+  float4 x1 = x0 - convert_float4(i1) + G4;
+  float4 x2 = x0 - convert_float4(i2) + 2.0f * G4;
+  float4 x3 = x0 - convert_float4(i3) + 3.0f * G4;
+  float4 x4 = x0 - 1.0f + 4.0f * G4;
+  uint4 k = convert_uint4(ijkl) & 255u;
+  uint4 k1 = k + convert_uint4(i1), k2 = k + convert_uint4(i2), k3 = k + convert_uint4(i3);
+  uint4 k4 = k + 1u;
+  uint g0 = perm[k.x + perm[k.y + perm[k.z + perm[k.w]]]] % 32u;
+  uint g1 = perm[k1.x + perm[k1.y + perm[k1.z + perm[k1.w]]]] % 32u;
+  uint g2 = perm[k2.x + perm[k2.y + perm[k2.z + perm[k2.w]]]] % 32u;
+  uint g3 = perm[k3.x + perm[k3.y + perm[k3.z + perm[k3.w]]]] % 32u;
+  uint g4 = perm[k4.x + perm[k4.y + perm[k4.z + perm[k4.w]]]] % 32u;
+  float4 d0, d1, d2, d3, d4;
+  float n = simplex_corner4(x0, nf_tesseract_edge_gradient(g0), &d0) +
+            simplex_corner4(x1, nf_tesseract_edge_gradient(g1), &d1) +
+            simplex_corner4(x2, nf_tesseract_edge_gradient(g2), &d2) +
+            simplex_corner4(x3, nf_tesseract_edge_gradient(g3), &d3) +
+            simplex_corner4(x4, nf_tesseract_edge_gradient(g4), &d4);
+  *gradient = 27.0f * (d0 + d1 + d2 + d3 + d4);
+  return 27.0f * n;
+}
