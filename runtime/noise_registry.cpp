@@ -6,6 +6,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace noisefarm {
 namespace {
@@ -15,6 +16,21 @@ using Params = std::map<std::string, Value>;
 // A range that depends on neither dimension nor parameters.
 auto fixedRange(float min, float max) {
   return [=](int, const Params&) { return Range{min, max}; };
+}
+
+// The interpolation schemes of value noise, in the order of kernels/common/interp.h's
+// NF_FADE_* and kernels/noise/value.cl's VALUE_* numbers.
+KeySpec interpKey() {
+  return {.name = "interp",
+          .type = ValueType::kString,
+          .default_value = std::string("hermite"),
+          .summary = "interpolation across a cell: 2^N-corner blends, or cubics through 4^N values",
+          .choices = {"linear", "cosine", "hermite", "quintic", "catmull-rom", "composed"}};
+}
+
+bool cubicInterp(const Params& params) {
+  const auto& interp = std::get<std::string>(params.at("interp"));
+  return interp == "catmull-rom" || interp == "composed";
 }
 
 }  // namespace
@@ -28,6 +44,19 @@ std::span<const NoiseInfo> noiseRegistry() {
           .function = "white",
           .dimensions = {1, 2, 3, 4},
           .range = fixedRange(-1.0f, 1.0f),
+      },
+      {
+          .name = "value",
+          .summary = "random values at lattice points, interpolated (6 schemes)",
+          .source = "noise/value.cl",
+          .function = "value",
+          .dimensions = {1, 2, 3, 4},
+          .range =
+              [](int dims, const Params& params) {
+                const float bound = cubicInterp(params) ? std::pow(1.25f, float(dims)) : 1.0f;
+                return Range{-bound, bound};
+              },
+          .params = {interpKey()},
       },
       {
           .name = "perlin-improved",

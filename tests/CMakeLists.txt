@@ -14,6 +14,7 @@ add_executable(noisefarm_tests
   render_test.cpp
   noise/perlin_improved_test.cpp
   noise/simplex_test.cpp
+  noise/value_test.cpp
   noise/white_test.cpp
   support/cli_runner.cpp
   support/golden.cpp
