@@ -122,7 +122,7 @@ TEST_CASE("sample rejects malformed input naming the line", "[cli]") {
   const test::CliResult noise = runCli({"sample", "--noise", "pink"}, "1\n");
   CHECK(noise.exit_code == 2);
   CHECK_THAT(noise.err,
-             Contains("--noise: unknown noise 'pink': must be white | perlin-improved | simplex"));
+             Contains("--noise: unknown noise 'pink': must be " + noiseNamesText()));
   const test::CliResult param = runCli({"sample", "--noise", "white", "--param", "a=1"}, "1\n");
   CHECK(param.exit_code == 2);
   CHECK_THAT(param.err, Contains("--param a"));

@@ -3,6 +3,7 @@
 
 #include "noisefarm/error.h"
 #include "noisefarm/job.h"
+#include "noisefarm/noise_registry.h"
 
 using namespace noisefarm;
 using Catch::Matchers::Contains;
@@ -84,7 +85,7 @@ TEST_CASE("every bad key is reported with file:line, the key and the allowed val
       {"[output]\npixel = \"double\"\n" + kMinimal, "output.pixel: must be half | float"},
       {"[output]\nchannels = \"rg\"\n" + kMinimal, "output.channels: must be y | rgb | rgba"},
       {"[output]\ncolour = 1\n" + kMinimal, "output.colour: unknown key; [output] takes path |"},
-      {"[pattern]\ntype = \"fire\"\n", "pattern.type: must be white | perlin-improved | simplex"},
+      {"[pattern]\ntype = \"fire\"\n", "pattern.type: must be " + noiseNamesText()},
       {"[pattern]\nseed = 1\n", "pattern.type: missing"},
       {"[pattern]\ntype = \"simplex\"\ndimensions = 1\n",
        "job.toml:3: pattern.dimensions: simplex noise has dimensions 2 | 3 | 4, got 1"},
