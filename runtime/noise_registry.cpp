@@ -94,6 +94,42 @@ std::span<const NoiseInfo> noiseRegistry() {
           .uses_gradients = true,
       },
       {
+          .name = "value-gradient",
+          .summary = "(1 - w) value + w gradient noise on one lattice, or their Hermite spline",
+          .source = "noise/value_gradient.cl",
+          .function = "value_gradient",
+          .dimensions = {1, 2, 3},
+          .range = fixedRange(-1.0f, 1.0f),
+          .uses_permutation = true,
+          .uses_gradients = true,
+          .params = {{.name = "weight",
+                      .type = ValueType::kNumber,
+                      .default_value = 0.5,
+                      .summary = "w: 0 is value noise, 1 gradient noise",
+                      .min = 0.0,
+                      .max = 1.0},
+                     {.name = "mode",
+                      .type = ValueType::kString,
+                      .default_value = std::string("blend"),
+                      .summary = "blend the two noises, or a Hermite spline with values and "
+                                 "gradients as tangents",
+                      .choices = {"blend", "hermite"}}},
+      },
+      {
+          .name = "lattice-convolution",
+          .summary = "lattice values convolved with a radial Catmull-Rom filter (no axis look)",
+          .source = "noise/lattice_convolution.cl",
+          .function = "lattice_convolution",
+          .dimensions = {1, 2, 3},
+          // max over p of sum |k(|p - c|)|: a bound, not a measurement
+          .range =
+              [](int dims, const Params&) {
+                static constexpr float kBound[] = {0.0f, 1.25f, 1.55f, 2.3f};
+                return Range{-kBound[dims], kBound[dims]};
+              },
+          .lattice_cells = false,  // its filter's pieces meet on spheres |p - c| = 1 and 2
+      },
+      {
           .name = "simplex",
           .summary = "Perlin's simplex noise as Gustavson's reference, his values at seed 0",
           .source = "noise/simplex.cl",

@@ -12,9 +12,11 @@ add_executable(noisefarm_tests
   job_test.cpp
   registry_test.cpp
   render_test.cpp
+  noise/lattice_convolution_test.cpp
   noise/perlin_classic_test.cpp
   noise/perlin_improved_test.cpp
   noise/simplex_test.cpp
+  noise/value_gradient_test.cpp
   noise/value_test.cpp
   noise/white_test.cpp
   support/cli_runner.cpp

@@ -34,8 +34,9 @@ struct NoiseInfo {
   bool uses_gradients = false;
   // The function takes `intN period` and repeats with it: f(x + period) = f(x).
   bool tileable = true;
-  // The noise is smooth inside each cell of the integer lattice (unlike simplex noise, whose
-  // cells are simplices), so finite differences within a cell check its gradient.
+  // The noise is smooth inside each cell of the integer lattice, so finite differences within a
+  // cell check its gradient; simplex noise (cells are simplices) and lattice convolution (its
+  // filter's pieces meet on spheres) check theirs in their own tests.
   bool lattice_cells = true;
   std::vector<KeySpec> params;  // noise-specific parameters, appended to the call in order
 
