@@ -4,16 +4,35 @@
 //   float4 nf_pixel(int4 cell, float4 frac)                    -- the same, shaded to linear RGBA
 #include "common/domain.h"
 
-// Renders one frame into `out` (row pitch `pitch` float4s). The global size is padded to the
-// work-group size and the buffer with it: a per-item bounds check costs PoCL its vectorisation.
-__kernel void nf_render(__global float4* out, int pitch, nf_domain domain) {
-  int px = (int)get_global_id(0);
-  int py = (int)get_global_id(1);
+// The split noise-space point of pixel (px, py): its centre is origin + (px + 0.5) step_x +
+// (py + 0.5) step_y.
+NF_INLINE float4 nf_pixel_point(nf_domain domain, int px, int py, int4* cell) {
   float4 offset =
       domain.origin_frac + ((float)px + 0.5f) * domain.step_x + ((float)py + 0.5f) * domain.step_y;
   float4 whole = floor(offset);
-  int4 cell = domain.origin_cell + convert_int4(whole);
-  out[py * pitch + px] = nf_pixel(cell, offset - whole);
+  *cell = domain.origin_cell + convert_int4(whole);
+  return offset - whole;
+}
+
+// Renders one frame into `out` (row pitch `pitch` float4s). The global size is padded to the
+// work-group size and the buffer with it: a per-item bounds check costs PoCL its vectorisation.
+__kernel void nf_render(__global float4* out, int pitch, nf_domain domain) {
+  int px = (int)get_global_id(0), py = (int)get_global_id(1);
+  int4 cell;
+  float4 frac = nf_pixel_point(domain, px, py, &cell);
+  out[py * pitch + px] = nf_pixel(cell, frac);
+}
+
+// The same, and the pattern's noise-space gradient of every pixel into `gradients`.
+__kernel void nf_render_gradient(__global float4* out, __global float4* gradients, int pitch,
+                                 nf_domain domain) {
+  int px = (int)get_global_id(0), py = (int)get_global_id(1);
+  int4 cell;
+  float4 frac = nf_pixel_point(domain, px, py, &cell);
+  float4 gradient;
+  nf_value(cell, frac, &gradient);
+  out[py * pitch + px] = nf_pixel(cell, frac);
+  gradients[py * pitch + px] = gradient;
 }
 
 // Evaluates the pattern at points already split on the host into cells and fractions.

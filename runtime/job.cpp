@@ -98,6 +98,11 @@ TableSpec outputTable() {
                .default_value = std::string("zip"),
                .summary = "EXR compression (dwaa and dwab are lossy)",
                .choices = choices({"none", "zip", "zips", "piz", "dwaa", "dwab"})},
+              {.name = "derivatives",
+               .type = ValueType::kBoolean,
+               .default_value = false,
+               .summary = "add channels dx, dy[, dz[, dw]]: the pattern's analytic gradient in "
+                          "noise space (per pixel: multiply by frequency / width)"},
           }};
 }
 
@@ -497,6 +502,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   job.output.pixel = pixelType(std::get<std::string>(out.at("pixel")));
   job.output.channels = channels(std::get<std::string>(out.at("channels")));
   job.output.compression = compression(std::get<std::string>(out.at("compression")));
+  job.output.derivatives = std::get<bool>(out.at("derivatives"));
   if (static_cast<std::int64_t>(job.output.width) * job.output.height > kMaxPixels) {
     throw JobError(where("output", "width"), "output.width",
                    fmt::format("{} x {} is more than the {} pixels a frame may have",

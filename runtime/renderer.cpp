@@ -50,6 +50,7 @@ struct FrameRenderer::Impl {
   Job job;
   cl::Kernel kernel;
   cl::Buffer pixels;
+  cl::Buffer gradients;  // only when the job writes derivatives
   cl::NDRange global;
   cl::NDRange local;
   int pitch = 0;
@@ -63,7 +64,7 @@ FrameRenderer::FrameRenderer(Device device, const Job& job)
   Device::Impl& d = r.device.impl();
   cl::Program program = buildPattern(d, job.pattern.noise);
   cl_util::checked(fmt::format("preparing to render on device {}", d.info.id), [&] {
-    r.kernel = cl::Kernel(program, "nf_render");
+    r.kernel = cl::Kernel(program, job.output.derivatives ? "nf_render_gradient" : "nf_render");
     // A fixed work-group shape, so PoCL compiles the kernel for one local size only.
     const std::size_t limit = r.kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
     const std::size_t local_x = std::min<std::size_t>(32, limit);
@@ -79,6 +80,7 @@ FrameRenderer::FrameRenderer(Device device, const Job& job)
                   ExitCode::kRenderFailure);
     }
     r.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, bytes);
+    if (job.output.derivatives) r.gradients = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, bytes);
     r.global = cl::NDRange(width, height);
     r.local = cl::NDRange(local_x, local_y);
     r.pitch = static_cast<int>(width);
@@ -122,13 +124,20 @@ Image FrameRenderer::render(std::int64_t frame) {
   Device::Impl& d = r.device.impl();
   cl_util::checked(fmt::format("rendering frame {} on device {}", frame, d.info.id), [&] {
     image.rgba.resize(r.global[0] * r.global[1] * 4);
-    r.kernel.setArg(0, r.pixels);
-    r.kernel.setArg(1, static_cast<cl_int>(r.pitch));
-    r.kernel.setArg(2, domain);
+    cl_uint arg = 0;
+    r.kernel.setArg(arg++, r.pixels);
+    if (job.output.derivatives) r.kernel.setArg(arg++, r.gradients);
+    r.kernel.setArg(arg++, static_cast<cl_int>(r.pitch));
+    r.kernel.setArg(arg++, domain);
     cl::Event kernel_done, read_done;
     d.queue.enqueueNDRangeKernel(r.kernel, cl::NullRange, r.global, r.local, nullptr, &kernel_done);
     if (r.first_launch == std::chrono::steady_clock::time_point{}) {
       r.first_launch = std::chrono::steady_clock::now();
+    }
+    if (job.output.derivatives) {
+      image.gradients.resize(image.rgba.size());
+      d.queue.enqueueReadBuffer(r.gradients, CL_FALSE, 0, image.gradients.size() * sizeof(float),
+                                image.gradients.data());
     }
     d.queue.enqueueReadBuffer(r.pixels, CL_TRUE, 0, image.rgba.size() * sizeof(float),
                               image.rgba.data(), nullptr, &read_done);

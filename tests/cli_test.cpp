@@ -121,8 +121,7 @@ TEST_CASE("sample rejects malformed input naming the line", "[cli]") {
   CHECK_THAT(dims.err, Contains("simplex noise has dimensions 2 | 3 | 4, got 1"));
   const test::CliResult noise = runCli({"sample", "--noise", "pink"}, "1\n");
   CHECK(noise.exit_code == 2);
-  CHECK_THAT(noise.err,
-             Contains("--noise: unknown noise 'pink': must be " + noiseNamesText()));
+  CHECK_THAT(noise.err, Contains("--noise: unknown noise 'pink': must be " + noiseNamesText()));
   const test::CliResult param = runCli({"sample", "--noise", "white", "--param", "a=1"}, "1\n");
   CHECK(param.exit_code == 2);
   CHECK_THAT(param.err, Contains("--param a"));
@@ -263,4 +262,19 @@ TEST_CASE("every example job validates", "[cli][examples]") {
     CHECK(result.err.empty());
   }
   CHECK(count >= 2);
+}
+
+TEST_CASE("render writes derivative channels when the job asks", "[cli][render]") {
+  test::TempDir dir;
+  writeText(dir.path() / "job.toml", kSmallJob);
+  const test::CliResult result =
+      runCli({"-q", "render", "job.toml", "--frames", "2", "--set", "output.derivatives=true"}, "",
+             dir.path());
+  REQUIRE(result.exit_code == 0);
+  const test::CliResult header =
+      test::runProgram("exrheader", {(dir.path() / "frames/n.0002.exr").string()});
+  for (const char* channel : {"dx, 16-bit", "dy, 16-bit", "dz, 16-bit", "R, 16-bit"}) {
+    CHECK_THAT(header.out, Contains(channel));
+  }
+  CHECK_THAT(header.out, !Contains("dw,"));
 }

@@ -75,3 +75,31 @@ TEST_CASE("frames far from the origin keep full precision", "[render]") {
   }
   CHECK(worst <= 1e-5);
 }
+
+TEST_CASE("derivative channels hold the noise-space gradient of each pixel", "[render]") {
+  const Job job = smallJob({"output.derivatives=true", "pattern.type=\"perlin-classic\"",
+                            "pattern.dimensions=3", "pattern.offset=[2.5, 1.25, 0.5]"});
+  const Image image = FrameRenderer(test::testDevice(), job).render(0);
+  REQUIRE(image.gradients.size() == image.rgba.size());
+  std::vector<double> points;
+  const double scale = job.pattern.frequency / job.output.width;
+  for (int py = 0; py < image.height; ++py) {
+    for (int px = 0; px < image.width; ++px) {
+      points.insert(points.end(), {2.5 + (px + 0.5 - 0.5 * image.width) * scale,
+                                   1.25 + (0.5 * image.height - py - 0.5) * scale, 0.5});
+    }
+  }
+  std::vector<float> expected;
+  test::sample("perlin-classic", 3, points, job.pattern.noise.seed, {}, &expected);
+  double worst = 0;
+  for (int py = 0; py < image.height; ++py) {
+    for (int px = 0; px < image.width; ++px) {
+      const float* g = image.gradients.data() + (image.pixel(px, py) - image.rgba.data());
+      for (int axis = 0; axis < 3; ++axis) {
+        worst = std::max(worst,
+                         double(std::fabs(g[axis] - expected[(py * image.width + px) * 3 + axis])));
+      }
+    }
+  }
+  CHECK(worst < 1e-4);
+}

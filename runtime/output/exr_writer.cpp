@@ -68,21 +68,36 @@ std::string captureDate() {
   return text;
 }
 
-// The file's channels, interleaved in the file's pixel type: OpenEXR's OutputFile converts no
-// pixel types, so half output is converted here (luminance with Rec. 709 weights).
+// The file's channels: the colour channels the job asks for (luminance with Rec. 709 weights),
+// then, when the image carries gradients, dx, dy, ... for each noise axis.
+std::vector<std::string> channelNames(Channels channels, int gradient_axes) {
+  std::vector<std::string> names = channels == Channels::kY ? std::vector<std::string>{"Y"}
+                                   : channels == Channels::kRgb
+                                       ? std::vector<std::string>{"R", "G", "B"}
+                                       : std::vector<std::string>{"R", "G", "B", "A"};
+  static constexpr const char* kGradients[] = {"dx", "dy", "dz", "dw"};
+  for (int axis = 0; axis < gradient_axes; ++axis) names.push_back(kGradients[axis]);
+  return names;
+}
+
+// The channels interleaved in the file's pixel type: OpenEXR's OutputFile converts no pixel
+// types, so half output is converted here.
 template <class T>
-std::vector<T> interleave(const Image& image, Channels channels, int& count) {
-  count = channels == Channels::kY ? 1 : channels == Channels::kRgb ? 3 : 4;
-  std::vector<T> data(static_cast<std::size_t>(image.width) * image.height * count);
+std::vector<T> interleave(const Image& image, Channels channels, int gradient_axes) {
+  const int colours = channels == Channels::kY ? 1 : channels == Channels::kRgb ? 3 : 4;
+  std::vector<T> data(static_cast<std::size_t>(image.width) * image.height *
+                      (colours + gradient_axes));
   T* out = data.data();
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const float* p = image.pixel(x, y);
-      if (count == 1) {
+      if (channels == Channels::kY) {
         *out++ = T(0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]);
       } else {
-        for (int c = 0; c < count; ++c) *out++ = T(p[c]);
+        for (int c = 0; c < colours; ++c) *out++ = T(p[c]);
       }
+      const float* g = image.gradients.data() + (p - image.rgba.data());
+      for (int axis = 0; axis < gradient_axes; ++axis) *out++ = T(g[axis]);
     }
   }
   return data;
@@ -90,18 +105,16 @@ std::vector<T> interleave(const Image& image, Channels channels, int& count) {
 
 template <class T>
 void writeChannels(detail::AtomicFile& file, Imf::Header header, const Image& image,
-                   Channels channels, Imf::PixelType type) {
-  int count = 0;
-  std::vector<T> data = interleave<T>(image, channels, count);
-  static constexpr const char* kNames[] = {"R", "G", "B", "A"};
-  const std::size_t x_stride = sizeof(T) * count;
+                   Channels channels, int gradient_axes, Imf::PixelType type) {
+  const std::vector<std::string> names = channelNames(channels, gradient_axes);
+  std::vector<T> data = interleave<T>(image, channels, gradient_axes);
+  const std::size_t x_stride = sizeof(T) * names.size();
   const std::size_t y_stride = x_stride * image.width;
   Imf::FrameBuffer frame_buffer;
-  for (int c = 0; c < count; ++c) {
-    const char* name = count == 1 ? "Y" : kNames[c];
-    header.channels().insert(name, Imf::Channel(type));
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    header.channels().insert(names[c], Imf::Channel(type));
     frame_buffer.insert(
-        name, Imf::Slice(type, reinterpret_cast<char*>(data.data() + c), x_stride, y_stride));
+        names[c], Imf::Slice(type, reinterpret_cast<char*>(data.data() + c), x_stride, y_stride));
   }
   AtomicStream stream(file);
   Imf::OutputFile output(stream, header);
@@ -125,10 +138,13 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Job& 
     header.insert(kFrameAttribute, Imf::IntAttribute(static_cast<int>(frame)));
 
     detail::AtomicFile file(path);
+    const int gradient_axes = image.gradients.empty() ? 0 : job.pattern.noise.dimensions;
     if (job.output.pixel == PixelType::kHalf) {
-      writeChannels<half>(file, header, image, job.output.channels, Imf::PixelType::HALF);
+      writeChannels<half>(file, header, image, job.output.channels, gradient_axes,
+                          Imf::PixelType::HALF);
     } else {
-      writeChannels<float>(file, header, image, job.output.channels, Imf::PixelType::FLOAT);
+      writeChannels<float>(file, header, image, job.output.channels, gradient_axes,
+                           Imf::PixelType::FLOAT);
     }
     file.commit();
   } catch (const IoError&) {

@@ -11,6 +11,9 @@ struct Image {
   int height = 0;
   int pitch = 0;  // pixels from one row to the next (>= width: device rows are padded)
   std::vector<float> rgba;
+  // The noise-space gradient of the pattern, 4 floats a pixel laid out as `rgba`; empty unless
+  // the job writes derivative channels.
+  std::vector<float> gradients;
 
   const float* pixel(int x, int y) const {
     return rgba.data() + (static_cast<std::size_t>(y) * pitch + x) * 4;

@@ -34,6 +34,7 @@ struct OutputSettings {
   PixelType pixel = PixelType::kHalf;
   Channels channels = Channels::kRgba;
   Compression compression = Compression::kZip;
+  bool derivatives = false;  // also write the noise-space gradient as channels dx, dy, ...
 
   // The file of frame `frame`: the placeholder replaced by the zero-padded number.
   std::filesystem::path framePath(std::int64_t frame) const;
