@@ -7,6 +7,7 @@ set(NOISEFARM_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden CACHE PATH "Golden r
 
 add_executable(noisefarm_tests
   main.cpp
+  isotropy_test.cpp
   cli_test.cpp
   exr_test.cpp
   job_test.cpp
@@ -21,6 +22,7 @@ add_executable(noisefarm_tests
   noise/white_test.cpp
   support/cli_runner.cpp
   support/golden.cpp
+  support/spectrum.cpp
   support/test_device.cpp)
 target_include_directories(noisefarm_tests PRIVATE .)
 target_compile_definitions(noisefarm_tests PRIVATE

@@ -170,3 +170,21 @@ TEST_CASE("analytic gradients match central differences away from cell faces", "
     CHECK(worst < 1e-3);
   }
 }
+
+TEST_CASE("normalize maps the documented range onto [-1, 1]", "[registry]") {
+  for (const Case& c : everyCase()) {
+    INFO(c.name());
+    Case normalized = c;
+    normalized.params["normalize"] = "true";
+    const Range range = c.range();
+    CHECK(normalized.range().min == -1.0f);
+    CHECK(normalized.range().max == 1.0f);
+    const std::vector<double> points = test::randomPoints(2000, c.dimensions, -50, 50);
+    const std::vector<float> raw = c.sample(points, 6), mapped = normalized.sample(points, 6);
+    const double scale = 2.0 / (range.max - range.min), shift = -0.5 * (range.max + range.min);
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      REQUIRE(mapped[i] == Approx((raw[i] + shift) * scale).margin(1e-6));
+      REQUIRE(std::fabs(mapped[i]) <= 1.0f);
+    }
+  }
+}
