@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Renders the pictures under docs/images/ with noisefarm itself, from the jobs in examples/.
+# Renders the pictures under docs/images/ with noisefarm itself.
 # Usage: docs/render_images.sh [path/to/noisefarm]   (default: build/release/bin/noisefarm)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,10 +11,24 @@ render() {  # render NAME [JOB] [--set ...]: the first frame's PNG preview -> do
   local name=$1
   shift
   "$noisefarm" --quiet render "$@" --frames 1 --set output.path="$work/$name.exr" \
-    --set output.width=480 --set output.height=270 --set preview.png=true
+    --set output.width=320 --set output.height=180 --set preview.png=true
   cp "$work/$name.png" "docs/images/$name.png"
 }
 
-render default
-render white examples/white.toml --set pattern.frequency=60
-render perlin-improved examples/perlin.toml --set pattern.frequency=6
+render default --set output.width=480 --set output.height=270
+render white examples/white.toml --set pattern.frequency=40
+for noise in value perlin-classic perlin-improved perlin-wavelet value-gradient \
+             lattice-convolution simplex; do
+  render "$noise" --set pattern.type="\"$noise\"" --set pattern.frequency=6 --set pattern.seed=3
+done
+# The interpolation schemes of value noise, side by side (2D, as in the lecture).
+for interp in linear cosine hermite quintic catmull-rom composed; do
+  render "value-$interp" --set 'pattern.type="value"' --set pattern.dimensions=2 \
+    --set pattern.frequency=8 --set pattern.seed=3 --set pattern.interp="\"$interp\""
+done
+# Value -> value-gradient -> gradient noise on one lattice, as the lecture compares them.
+for weight in 0.0 0.25 0.5 0.75 1.0; do
+  render "value-gradient-$weight" --set 'pattern.type="value-gradient"' \
+    --set pattern.dimensions=2 --set pattern.frequency=8 --set pattern.seed=3 \
+    --set pattern.weight="$weight"
+done

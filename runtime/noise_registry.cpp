@@ -64,11 +64,12 @@ std::span<const NoiseInfo> noiseRegistry() {
           .source = "noise/perlin_improved.cl",
           .function = "perlin_improved",
           .dimensions = {1, 2, 3, 4},
-          // 1D: a bound. 2D-4D: beyond the extremes of 10^6 random points and a local search.
+          // 1D: a bound. 2D-4D: beyond the extremes of 10^6 random points (2D -0.89..0.98, 3D
+          // -0.94..1.00, 4D -1.06..1.08) and of a local search in 3D (+-1.036).
           .range =
               [](int dims, const Params&) {
                 static constexpr Range kByDimension[] = {
-                    {}, {-1.0f, 1.0f}, {-1.0f, 1.0f}, {-1.04f, 1.04f}, {-1.0f, 1.0f}};
+                    {}, {-1.0f, 1.0f}, {-1.0f, 1.0f}, {-1.04f, 1.04f}, {-1.2f, 1.2f}};
                 return kByDimension[dims];
               },
           .uses_permutation = true,

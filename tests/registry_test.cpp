@@ -3,6 +3,7 @@
 // asked, and with gradients that match central differences of its values.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "noisefarm/noise_registry.h"
@@ -91,6 +92,21 @@ TEST_CASE("every noise is repeatable, seeded, bounded and finite", "[registry]")
         REQUIRE(v >= range.min);
         REQUIRE(v <= range.max);
       }
+    }
+  }
+}
+
+TEST_CASE("every noise stays in its documented range over 1e6 random points", "[registry]") {
+  for (const NoiseInfo& noise : noiseRegistry()) {
+    for (int dims : noise.dimensions) {
+      const Case c{&noise, dims, {}};
+      INFO(c.name());
+      const Range range = c.range();
+      const std::vector<float> values =
+          c.sample(test::randomPoints(1'000'000, dims, -1000.0, 1000.0, 99), 7);
+      const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+      CHECK(*lo >= range.min);
+      CHECK(*hi <= range.max);
     }
   }
 }
