@@ -25,7 +25,7 @@ std::string footer() {
       "\nExit codes: 0 success, 1 render failure, 2 bad arguments or job, 3 output I/O failure.\n"
       "\nNoise types in this build:\n";
   for (const noisefarm::NoiseInfo& noise : noisefarm::noiseRegistry()) {
-    text += fmt::format("  {:<18} {:<8} {}\n", noise.name,
+    text += fmt::format("  {:<20} {:<8} {}\n", noise.name,
                         fmt::format("{}D", fmt::join(noise.dimensions, "/")), noise.summary);
   }
   text += "\nDevices: run `noisefarm devices`. Job keys: run `noisefarm schema`.";
