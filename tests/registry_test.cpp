@@ -96,14 +96,16 @@ TEST_CASE("every noise is repeatable, seeded, bounded and finite", "[registry]")
   }
 }
 
-TEST_CASE("every noise stays in its documented range over 1e6 random points", "[registry]") {
+TEST_CASE("over 1e6 random points up to |x| = 1e6, every noise is finite and in its range",
+          "[registry]") {
   for (const NoiseInfo& noise : noiseRegistry()) {
     for (int dims : noise.dimensions) {
       const Case c{&noise, dims, {}};
       INFO(c.name());
       const Range range = c.range();
       const std::vector<float> values =
-          c.sample(test::randomPoints(1'000'000, dims, -1000.0, 1000.0, 99), 7);
+          c.sample(test::randomPoints(1'000'000, dims, -1e6, 1e6, 99), 7);
+      CHECK(std::all_of(values.begin(), values.end(), [](float v) { return std::isfinite(v); }));
       const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
       CHECK(*lo >= range.min);
       CHECK(*hi <= range.max);

@@ -73,3 +73,25 @@ TEST_CASE("perlin-improved is periodic with period 256 on every axis", "[perlin-
   const std::vector<float> b = test::sample("perlin-improved", 3, shifted, 9);
   for (std::size_t i = 0; i < a.size(); ++i) CHECK(std::fabs(a[i] - b[i]) <= 1e-6);
 }
+
+TEST_CASE("perlin-improved in 1D and 4D agrees with the reference; 2D is 3D at z = 0",
+          "[perlin-improved][reference]") {
+  const std::uint32_t seed = GENERATE(0u, 13u);
+  const std::array<int, 512> table = reference::perlinPermutation(seed);
+  const std::vector<double> line = test::randomPoints(10000, 1, -500, 500, seed + 3);
+  const std::vector<float> one = test::sample("perlin-improved", 1, line, seed);
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    REQUIRE(std::fabs(one[i] - reference::perlinImproved1(line[i], table)) <= 1e-5);
+  }
+  const std::vector<double> space = test::randomPoints(10000, 4, -500, 500, seed + 4);
+  const std::vector<float> four = test::sample("perlin-improved", 4, space, seed);
+  for (std::size_t i = 0; i < four.size(); ++i) {
+    REQUIRE(std::fabs(four[i] - reference::perlinImproved4(&space[4 * i], table)) <= 1e-5);
+  }
+  const std::vector<double> plane = test::randomPoints(10000, 2, -500, 500, seed + 5);
+  std::vector<double> slice;
+  for (std::size_t i = 0; i < plane.size(); i += 2)
+    slice.insert(slice.end(), {plane[i], plane[i + 1], 0.0});
+  CHECK(test::sample("perlin-improved", 2, plane, seed) ==
+        test::sample("perlin-improved", 3, slice, seed));
+}

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "reference/simplex_reference.h"
 #include "support/golden.h"
 #include "support/test_device.h"
 
@@ -81,4 +82,19 @@ TEST_CASE("simplex is zero at simplex vertices and depends on the seed", "[simpl
   for (float value : test::sample("simplex", dims, vertices, 3)) CHECK(std::fabs(value) < 1e-6);
   const std::vector<double> points = test::randomPoints(1000, dims, -10.0, 10.0);
   CHECK(test::sample("simplex", dims, points, 1) != test::sample("simplex", dims, points, 2));
+}
+
+TEST_CASE("simplex agrees with the double-precision reference for several seeds",
+          "[simplex][reference]") {
+  const int dims = GENERATE(2, 3, 4);
+  const std::uint32_t seed = GENERATE(0u, 21u);
+  const std::vector<double> points = test::randomPoints(20000, dims, -2000, 2000, dims + seed);
+  const std::vector<float> values = test::sample("simplex", dims, points, seed);
+  double worst = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    worst = std::max(worst,
+                     std::fabs(values[i] - reference::simplexNoise(&points[i * dims], dims, seed)));
+  }
+  INFO(dims << "D seed " << seed);
+  CHECK(worst <= 1e-5);
 }

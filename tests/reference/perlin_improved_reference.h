@@ -74,4 +74,44 @@ inline double perlinImproved(double x, double y, double z, const std::array<int,
                      perlinGrad(p[BB + 1], x - 1, y - 1, z - 1))));
 }
 
+// noisefarm's extensions (docs/noise.md): 1D with slopes +-(1 + (h & 7)) / 4, h = P[X]; 4D with
+// the tesseract-edge gradient h & 31 (zero component h / 8, signs of the others from bits 2, 1,
+// 0), h = P[P[P[P[X] + Y] + Z] + W]; both with the quintic fade.
+inline double perlinImproved1(double x, const std::array<int, 512>& p) {
+  const double fx = std::floor(x);
+  const int X = static_cast<int>(static_cast<std::int64_t>(fx) & 255);
+  const double t = x - fx;
+  auto slope = [](int h) { return (1 + (h & 7)) * ((h & 8) ? -0.25 : 0.25); };
+  return perlinLerp(perlinFade(t), slope(p[X]) * t, slope(p[X + 1]) * (t - 1));
+}
+
+inline double perlinImproved4(const double* q, const std::array<int, 512>& p) {
+  std::array<int, 4> cell{};
+  std::array<double, 4> t{};
+  for (int a = 0; a < 4; ++a) {
+    cell[a] = static_cast<int>(static_cast<std::int64_t>(std::floor(q[a])) & 255);
+    t[a] = q[a] - std::floor(q[a]);
+  }
+  double sum = 0;
+  for (int corner = 0; corner < 16; ++corner) {
+    int h = 0;
+    double weight = 1;
+    std::array<double, 4> offset{};
+    for (int a = 0; a < 4; ++a) {
+      const int bit = (corner >> a) & 1;
+      h = p[h + cell[a] + bit];
+      weight *= bit ? perlinFade(t[a]) : 1 - perlinFade(t[a]);
+      offset[a] = t[a] - bit;
+    }
+    h &= 31;
+    double dot = 0;
+    for (int a = 0, sign_bit = 2; a < 4; ++a) {
+      if (a == h / 8) continue;
+      dot += ((h >> sign_bit--) & 1 ? -1.0 : 1.0) * offset[a];
+    }
+    sum += weight * dot;
+  }
+  return sum;
+}
+
 }  // namespace noisefarm::reference
