@@ -168,23 +168,7 @@ TEST_CASE("analytic gradients match central differences away from cell faces", "
     const int dims = c.dimensions;
     std::vector<double> points = test::randomPoints(3000, dims, -50.0, 50.0);
     for (double& x : points) x = std::floor(x) + 0.1 + 0.8 * (x - std::floor(x));
-    std::vector<float> gradients;
-    c.sample(points, 4, &gradients);
-    double worst = 0;
-    for (int axis = 0; axis < dims; ++axis) {
-      std::vector<double> ahead = points, behind = points;
-      for (std::size_t i = axis; i < points.size(); i += dims) {
-        ahead[i] += kStep;
-        behind[i] -= kStep;
-      }
-      const std::vector<float> a = c.sample(ahead, 4), b = c.sample(behind, 4);
-      for (std::size_t i = 0; i < a.size(); ++i) {
-        const double difference = (double(a[i]) - b[i]) / (2 * kStep);
-        const double analytic = gradients[i * dims + axis];
-        worst =
-            std::max(worst, std::fabs(analytic - difference) / std::max(1.0, std::fabs(analytic)));
-      }
-    }
+    const double worst = test::gradientError(c.noise->name, dims, points, 4, c.params, kStep);
     CHECK(worst < 1e-3);
   }
 }

@@ -49,24 +49,7 @@ TEST_CASE("lattice-convolution gradients match central differences off the filte
     if (clear) points.insert(points.end(), p, p + dims);
   }
   REQUIRE(points.size() > 1000u * dims);
-  std::vector<float> gradients;
-  test::sample("lattice-convolution", dims, points, 2, {}, &gradients);
-  double worst = 0;
-  for (int axis = 0; axis < dims; ++axis) {
-    std::vector<double> ahead = points, behind = points;
-    for (std::size_t i = axis; i < points.size(); i += dims) {
-      ahead[i] += kStep;
-      behind[i] -= kStep;
-    }
-    const std::vector<float> a = test::sample("lattice-convolution", dims, ahead, 2);
-    const std::vector<float> b = test::sample("lattice-convolution", dims, behind, 2);
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const double difference = (double(a[i]) - b[i]) / (2 * kStep);
-      const double analytic = gradients[i * dims + axis];
-      worst =
-          std::max(worst, std::fabs(analytic - difference) / std::max(1.0, std::fabs(analytic)));
-    }
-  }
+  const double worst = test::gradientError("lattice-convolution", dims, points, 2, {}, kStep);
   INFO(dims << "D");
   CHECK(worst < 1e-3);
 }

@@ -47,24 +47,7 @@ TEST_CASE("simplex gradients match central differences inside simplices", "[simp
     if (inside) points.insert(points.end(), p, p + dims);
   }
   REQUIRE(points.size() > 1000u * dims);
-  std::vector<float> gradients;
-  test::sample("simplex", dims, points, 0, {}, &gradients);
-  double worst = 0;
-  for (int axis = 0; axis < dims; ++axis) {
-    std::vector<double> ahead = points, behind = points;
-    for (std::size_t i = axis; i < points.size(); i += dims) {
-      ahead[i] += kStep;
-      behind[i] -= kStep;
-    }
-    const std::vector<float> a = test::sample("simplex", dims, ahead);
-    const std::vector<float> b = test::sample("simplex", dims, behind);
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const double difference = (double(a[i]) - b[i]) / (2 * kStep);
-      const double analytic = gradients[i * dims + axis];
-      worst =
-          std::max(worst, std::fabs(analytic - difference) / std::max(1.0, std::fabs(analytic)));
-    }
-  }
+  const double worst = test::gradientError("simplex", dims, points, 0, {}, kStep);
   INFO(dims << "D");
   CHECK(worst < 1e-3);
 }

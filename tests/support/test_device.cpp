@@ -1,6 +1,8 @@
 // The device tests run on.
 #include "support/test_device.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 
@@ -37,6 +39,30 @@ std::vector<float> sample(const std::string& name, int dimensions,
                           std::vector<float>* gradients) {
   return sampleNoise(testDevice(), parseNoiseSpec(name, dimensions, seed, params), points,
                      gradients);
+}
+
+double gradientError(const std::string& name, int dimensions, const std::vector<double>& points,
+                     std::uint32_t seed, const std::map<std::string, std::string>& params,
+                     double step) {
+  std::vector<float> gradients;
+  sample(name, dimensions, points, seed, params, &gradients);
+  double worst = 0;
+  for (int axis = 0; axis < dimensions; ++axis) {
+    std::vector<double> ahead = points, behind = points;
+    for (std::size_t i = axis; i < points.size(); i += dimensions) {
+      ahead[i] += step;
+      behind[i] -= step;
+    }
+    const std::vector<float> a = sample(name, dimensions, ahead, seed, params);
+    const std::vector<float> b = sample(name, dimensions, behind, seed, params);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const double difference = (double(a[i]) - b[i]) / (2 * step);
+      const double analytic = gradients[i * dimensions + axis];
+      worst =
+          std::max(worst, std::fabs(analytic - difference) / std::max(1.0, std::fabs(analytic)));
+    }
+  }
+  return worst;
 }
 
 std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,

@@ -22,6 +22,12 @@ std::vector<float> sample(const std::string& name, int dimensions,
                           const std::map<std::string, std::string>& params = {},
                           std::vector<float>* gradients = nullptr);
 
+// The largest error of the analytic gradient of `name` at `points` against central differences
+// of its values with `step`, relative to max(1, |gradient component|).
+double gradientError(const std::string& name, int dimensions, const std::vector<double>& points,
+                     std::uint32_t seed, const std::map<std::string, std::string>& params,
+                     double step);
+
 // `count` points with coordinates uniform in [lo, hi), from a fixed-seed generator.
 std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,
                                  unsigned seed = 12345);
