@@ -51,7 +51,6 @@ std::vector<std::string> noiseNames() {
 }
 
 TableSpec outputTable() {
-  auto choices = [](std::vector<std::string> values) { return values; };
   return {"output",
           "where and how frames are written",
           {
@@ -87,17 +86,17 @@ TableSpec outputTable() {
                .type = ValueType::kString,
                .default_value = std::string("half"),
                .summary = "EXR pixel type",
-               .choices = choices({"half", "float"})},
+               .choices = {"half", "float"}},
               {.name = "channels",
                .type = ValueType::kString,
                .default_value = std::string("rgba"),
                .summary = "EXR channels: luminance, colour, or colour and alpha",
-               .choices = choices({"y", "rgb", "rgba"})},
+               .choices = {"y", "rgb", "rgba"}},
               {.name = "compression",
                .type = ValueType::kString,
                .default_value = std::string("zip"),
                .summary = "EXR compression (dwaa and dwab are lossy)",
-               .choices = choices({"none", "zip", "zips", "piz", "dwaa", "dwab"})},
+               .choices = {"none", "zip", "zips", "piz", "dwaa", "dwab"}},
               {.name = "derivatives",
                .type = ValueType::kBoolean,
                .default_value = false,

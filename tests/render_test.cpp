@@ -94,7 +94,7 @@ TEST_CASE("derivative channels hold the noise-space gradient of each pixel", "[r
   double worst = 0;
   for (int py = 0; py < image.height; ++py) {
     for (int px = 0; px < image.width; ++px) {
-      const float* g = image.gradients.data() + (image.pixel(px, py) - image.rgba.data());
+      const float* g = image.gradient(px, py);
       for (int axis = 0; axis < 3; ++axis) {
         worst = std::max(worst,
                          double(std::fabs(g[axis] - expected[(py * image.width + px) * 3 + axis])));

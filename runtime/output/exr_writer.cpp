@@ -96,8 +96,7 @@ std::vector<T> interleave(const Image& image, Channels channels, int gradient_ax
       } else {
         for (int c = 0; c < colours; ++c) *out++ = T(p[c]);
       }
-      const float* g = image.gradients.data() + (p - image.rgba.data());
-      for (int axis = 0; axis < gradient_axes; ++axis) *out++ = T(g[axis]);
+      for (int axis = 0; axis < gradient_axes; ++axis) *out++ = T(image.gradient(x, y)[axis]);
     }
   }
   return data;

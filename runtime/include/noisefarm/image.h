@@ -7,6 +7,7 @@
 namespace noisefarm {
 
 struct Image {
+ public:
   int width = 0;
   int height = 0;
   int pitch = 0;  // pixels from one row to the next (>= width: device rows are padded)
@@ -15,9 +16,11 @@ struct Image {
   // the job writes derivative channels.
   std::vector<float> gradients;
 
-  const float* pixel(int x, int y) const {
-    return rgba.data() + (static_cast<std::size_t>(y) * pitch + x) * 4;
-  }
+  const float* pixel(int x, int y) const { return rgba.data() + offset(x, y); }
+  const float* gradient(int x, int y) const { return gradients.data() + offset(x, y); }
+
+ private:
+  std::size_t offset(int x, int y) const { return (static_cast<std::size_t>(y) * pitch + x) * 4; }
 };
 
 }  // namespace noisefarm
