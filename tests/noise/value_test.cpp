@@ -45,29 +45,41 @@ TEST_CASE("value noise interpolates: at lattice points it is the white noise of 
 
 TEST_CASE("blend functions: u + v = 1, u(0) = 1, v(1) = 1, zero end slopes where claimed",
           "[value]") {
-  // In 1D the noise between lattice values a = f(0) and b = f(1) is a + v(t) (b - a), so v and
-  // u = 1 - v are read off the kernel, and v'(t) from its gradient.
+  // In 1D the noise over the cell [0, 1] is u(t) a + v(t) b for lattice values a = f(0) and
+  // b = f(1). Two seeds give two such equations, which determine u(t) and v(t) separately, so
+  // each property below is measured, not assumed; their slopes come the same way from the
+  // kernel's gradients.
   const std::vector<double> ends = {0.0, 1.0};
+  std::vector<double> ts;
+  for (int k = 0; k <= 100; ++k) ts.push_back(k / 100.0);
   for (const std::string interp : {"linear", "cosine", "hermite", "quintic"}) {
     INFO(interp);
-    const std::vector<float> ab = value(ends, 1, interp);
-    REQUIRE(std::fabs(ab[1] - ab[0]) > 0.1f);
-    std::vector<double> ts;
-    for (int k = 0; k <= 100; ++k) ts.push_back(k / 100.0);
-    std::vector<float> slopes;
-    const std::vector<float> f = value(ts, 1, interp, &slopes);
-    const double a = ab[0], b = ab[1];
-    for (std::size_t k = 0; k < ts.size(); ++k) {
-      const double v = (f[k] - a) / (b - a);
-      const double u = 1.0 - v;
-      CHECK(std::fabs(u + v - 1.0) < 1e-12);
-      CHECK(v == Approx(reference::valueWeights(interp, ts[k])[1]).margin(2e-6));
+    std::vector<float> ab[2], f[2], slopes[2];
+    for (int s = 0; s < 2; ++s) {
+      ab[s] = value(ends, 1, interp, nullptr, 3 + s);
+      f[s] = value(ts, 1, interp, &slopes[s], 3 + s);
     }
-    CHECK(f.front() == Approx(a).margin(1e-7));  // u(0) = 1
-    CHECK(f.back() == Approx(b).margin(1e-7));   // v(1) = 1
+    const double det = double(ab[0][0]) * ab[1][1] - double(ab[1][0]) * ab[0][1];
+    REQUIRE(std::fabs(det) > 0.1);
+    auto solve = [&](double f0, double f1, double& u, double& v) {
+      u = (f0 * ab[1][1] - f1 * ab[0][1]) / det;
+      v = (ab[0][0] * f1 - ab[1][0] * f0) / det;
+    };
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+      double u, v;
+      solve(f[0][k], f[1][k], u, v);
+      CHECK(u + v == Approx(1.0).margin(1e-5));
+      CHECK(v == Approx(reference::valueWeights(interp, ts[k])[1]).margin(1e-5));
+    }
+    double u0, v0, u1, v1, du0, dv0, du1, dv1;
+    solve(f[0].front(), f[1].front(), u0, v0);
+    solve(f[0].back(), f[1].back(), u1, v1);
+    solve(slopes[0].front(), slopes[1].front(), du0, dv0);
+    solve(slopes[0].back(), slopes[1].back(), du1, dv1);
+    CHECK(u0 == Approx(1.0).margin(1e-6));
+    CHECK(v1 == Approx(1.0).margin(1e-6));
     const bool flat_ends = interp != std::string("linear");
-    CHECK((std::fabs(slopes.front()) < 1e-5) == flat_ends);  // u'(0) = v'(0) = 0
-    CHECK((std::fabs(slopes.back()) < 1e-5) == flat_ends);   // u'(1) = v'(1) = 0
+    for (double slope : {du0, dv0, du1, dv1}) CHECK((std::fabs(slope) < 1e-5) == flat_ends);
   }
 }
 
