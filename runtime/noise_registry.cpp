@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace noisefarm {
 namespace {
@@ -26,6 +27,37 @@ KeySpec interpKey() {
           .default_value = std::string("hermite"),
           .summary = "interpolation across a cell: 2^N-corner blends, or cubics through 4^N values",
           .choices = {"linear", "cosine", "hermite", "quintic", "catmull-rom", "composed"}};
+}
+
+// Bounds of worley noise. Each metric is at most the distance in the norm of the offset: to
+// the point's own feature (f1) or, for f2, the nearer of two own-and-adjacent features, with
+// every coordinate offset below 1 and 2 respectively.
+Range worleyRange(int dims, const Params& params) {
+  const std::string& output = std::get<std::string>(params.at("output"));
+  const std::string& metric = std::get<std::string>(params.at("metric"));
+  const double p = std::get<double>(params.at("exponent"));
+  auto norm = [&](std::vector<double> d) {
+    double sum = 0, maximum = 0;
+    for (double x : d) {
+      sum += metric == "manhattan" ? x : metric == "minkowski" ? std::pow(x, p) : x * x;
+      maximum = std::max(maximum, x);
+    }
+    if (metric == "chebyshev") return maximum;
+    if (metric == "manhattan" || metric == "euclidean-squared") return sum;
+    return metric == "minkowski" ? std::pow(sum, 1.0 / p) : std::sqrt(sum);
+  };
+  const float f1 = static_cast<float>(norm(std::vector<double>(dims, 1.0)));
+  std::vector<double> second(dims, 1.0);
+  second[0] = 2.0;
+  const float f2 = static_cast<float>(norm(second));
+  if (output == "cell-id") return {-1.0f, 1.0f};
+  if (output == "f1" || output == "edge") return {0.0f, f1};
+  if (output == "smooth-f1") {
+    // -s log(n) with at most 7^N features in reach, up to f1.
+    const double s = std::get<double>(params.at("smoothness"));
+    return {static_cast<float>(-s * std::log(std::pow(7.0, dims))), f1};
+  }
+  return {0.0f, f2};
 }
 
 bool cubicInterp(const Params& params) {
@@ -129,6 +161,47 @@ std::span<const NoiseInfo> noiseRegistry() {
                 return Range{-kBound[dims], kBound[dims]};
               },
           .lattice_cells = false,  // its filter's pieces meet on spheres |p - c| = 1 and 2
+      },
+      {
+          .name = "worley",
+          .summary = "Worley's cellular noise: distances to jittered feature points (Voronoi)",
+          .source = "noise/worley.cl",
+          .function = "worley",
+          .dimensions = {2, 3},
+          .range = worleyRange,
+          .lattice_cells = false,  // its value has creases along Voronoi borders
+          .params = {{.name = "output",
+                      .type = ValueType::kString,
+                      .default_value = std::string("f1"),
+                      .summary = "what is returned: nearest or second-nearest distance, their "
+                                 "difference, a value per cell, the distance to the border, or "
+                                 "a smooth minimum",
+                      .choices = {"f1", "f2", "f2-f1", "cell-id", "edge", "smooth-f1"}},
+                     {.name = "metric",
+                      .type = ValueType::kString,
+                      .default_value = std::string("euclidean"),
+                      .summary = "distance between point and feature",
+                      .choices = {"euclidean", "euclidean-squared", "manhattan", "chebyshev",
+                                  "minkowski"}},
+                     {.name = "exponent",
+                      .type = ValueType::kNumber,
+                      .default_value = 3.0,
+                      .summary = "p of the minkowski metric (sum |d|^p)^(1/p); p >= 1 keeps it a "
+                                 "metric",
+                      .min = 1.0,
+                      .max = 32.0},
+                     {.name = "jitter",
+                      .type = ValueType::kNumber,
+                      .default_value = 1.0,
+                      .summary = "how far feature points stray from their cell's centre",
+                      .min = 0.0,
+                      .max = 1.0},
+                     {.name = "smoothness",
+                      .type = ValueType::kNumber,
+                      .default_value = 0.1,
+                      .summary = "s of smooth-f1 = -s log sum exp(-d / s); 0 would be f1",
+                      .min = 0.005,
+                      .max = 1.0}},
       },
       {
           .name = "simplex",

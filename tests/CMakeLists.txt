@@ -19,6 +19,7 @@ add_executable(noisefarm_tests
   noise/simplex_test.cpp
   noise/value_gradient_test.cpp
   noise/value_test.cpp
+  noise/worley_test.cpp
   noise/white_test.cpp
   support/cli_runner.cpp
   support/golden.cpp

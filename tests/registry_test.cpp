@@ -113,12 +113,13 @@ TEST_CASE("over 1e6 random points up to |x| = 1e6, every noise is finite and in 
   }
 }
 
-TEST_CASE("every noise is stationary: mean near 0, the same variance everywhere", "[registry]") {
+TEST_CASE("every noise is stationary: the same mean and variance everywhere, 0 when symmetric",
+          "[registry]") {
   for (const Case& c : everyCase()) {
     INFO(c.name());
     // Regions of 40000 lattice cells: enough independent cells for a mean within 0.01.
     const double side = std::pow(40000.0, 1.0 / c.dimensions);
-    double variance[2];
+    double mean[2], variance[2];
     for (int region = 0; region < 2; ++region) {
       const double origin = region == 0 ? 0.0 : 123456.0;
       const std::vector<double> points =
@@ -129,9 +130,12 @@ TEST_CASE("every noise is stationary: mean near 0, the same variance everywhere"
         squares += double(v) * v;
       }
       const double n = 200000.0;
-      CHECK(std::fabs(sum / n) < 0.02);
-      variance[region] = squares / n - (sum / n) * (sum / n);
+      mean[region] = sum / n;
+      variance[region] = squares / n - mean[region] * mean[region];
     }
+    const Range range = c.range();
+    if (range.min == -range.max) CHECK(std::fabs(mean[0]) < 0.02);
+    CHECK(std::fabs(mean[0] - mean[1]) < 0.02 * (range.max - range.min));
     CHECK(variance[0] > 0.0);
     CHECK(std::fabs(variance[0] / variance[1] - 1.0) < 0.1);
   }

@@ -12,6 +12,10 @@ NF_INLINE int nf_wrap(int c, int period) {
   return m < 0 ? m + period : m;
 }
 
+NF_INLINE int3 nf_wrap3(int3 c, int3 period) {
+  return (int3)(nf_wrap(c.x, period.x), nf_wrap(c.y, period.y), nf_wrap(c.z, period.z));
+}
+
 NF_INLINE int2 nf_corner2(int2 cell, int c, int2 period) {
   return (int2)(nf_wrap(cell.x + (c & 1), period.x), nf_wrap(cell.y + ((c >> 1) & 1), period.y));
 }
