@@ -75,7 +75,18 @@ std::span<const NoiseInfo> noiseRegistry() {
           .source = "noise/white.cl",
           .function = "white",
           .dimensions = {1, 2, 3, 4},
-          .range = fixedRange(-1.0f, 1.0f),
+          .range =
+              [](int, const Params& params) {
+                // Box-Muller's largest value, from the smallest u1 = 2^-24: sqrt(48 ln 2).
+                return std::get<std::string>(params.at("distribution")) == "gaussian"
+                           ? Range{-5.77f, 5.77f}
+                           : Range{-1.0f, 1.0f};
+              },
+          .params = {{.name = "distribution",
+                      .type = ValueType::kString,
+                      .default_value = std::string("uniform"),
+                      .summary = "uniform in [-1, 1], or gaussian with mean 0 and variance 1",
+                      .choices = {"uniform", "gaussian"}}},
       },
       {
           .name = "value",

@@ -119,3 +119,34 @@ TEST_CASE("white noise depends on the seed", "[white]") {
   for (std::size_t i = 0; i < a.size(); ++i) same += a[i] == b[i];
   CHECK(same < a.size() / 1000);
 }
+
+TEST_CASE("gaussian white noise: Box-Muller of the cell hash, mean 0, variance 1, normal tails",
+          "[white]") {
+  const std::vector<double> points = test::randomPoints(1'000'000, 2, -1e5, 1e5);
+  const std::vector<float> values =
+      test::sample("white", 2, points, 4, {{"distribution", "gaussian"}});
+  double sum = 0, squares = 0, fourth = 0;
+  std::size_t within1 = 0, within2 = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double v = values[i];
+    sum += v;
+    squares += v * v;
+    fourth += v * v * v * v;
+    within1 += std::fabs(v) < 1.0;
+    within2 += std::fabs(v) < 2.0;
+    if (i < 1000) {  // the documented construction, computed independently
+      std::int64_t cell[2] = {static_cast<std::int64_t>(std::floor(points[2 * i])),
+                              static_cast<std::int64_t>(std::floor(points[2 * i + 1]))};
+      const std::uint32_t h = reference::latticeHash(cell, 2, 4);
+      const double u1 = ((h >> 8) + 1) / 16777216.0;
+      const double u2 = (reference::lowbias32(h) >> 8) / 16777216.0;
+      REQUIRE(v == Approx(std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2)).margin(2e-5));
+    }
+  }
+  const double n = static_cast<double>(values.size());
+  CHECK(std::fabs(sum / n) < 0.005);
+  CHECK(squares / n == Approx(1.0).margin(0.01));
+  CHECK(fourth / n == Approx(3.0).margin(0.05));  // a normal distribution's kurtosis
+  CHECK(within1 / n == Approx(0.6827).margin(0.003));
+  CHECK(within2 / n == Approx(0.9545).margin(0.002));
+}
