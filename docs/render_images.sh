@@ -18,9 +18,17 @@ render() {  # render NAME [JOB] [--set ...]: the first frame's PNG preview -> do
 render default --set output.width=480 --set output.height=270
 render white examples/white.toml --set pattern.frequency=40
 for noise in value perlin-classic perlin-improved perlin-wavelet value-gradient \
-             lattice-convolution simplex; do
+             lattice-convolution simplex worley; do
   render "$noise" --set pattern.type="\"$noise\"" --set pattern.frequency=6 --set pattern.seed=3
 done
+# Worley's outputs.
+for output in f2-f1 cell-id edge smooth-f1; do
+  render "worley-$output" --set 'pattern.type="worley"' --set pattern.frequency=8 \
+    --set pattern.seed=3 --set pattern.output="\"$output\""
+done
+render white-gaussian examples/white.toml --set pattern.frequency=40 \
+  --set 'pattern.distribution="gaussian"' --set pattern.normalize=true
+
 # The interpolation schemes of value noise, side by side (2D, as in the lecture).
 for interp in linear cosine hermite quintic catmull-rom composed; do
   render "value-$interp" --set 'pattern.type="value"' --set pattern.dimensions=2 \
