@@ -71,7 +71,7 @@ std::span<const NoiseInfo> noiseRegistry() {
   static const std::vector<NoiseInfo> kRegistry = {
       {
           .name = "white",
-          .summary = "independent uniform values in [-1, 1], one per lattice cell",
+          .summary = "an independent random value per lattice cell, uniform or gaussian",
           .source = "noise/white.cl",
           .function = "white",
           .dimensions = {1, 2, 3, 4},
