@@ -31,31 +31,10 @@ NF_INLINE int simplex_mul_split(int n, ulong multiplier, float* frac) {
   return -(int)whole - 1;
 }
 
-// One corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient.
-NF_INLINE float simplex_corner2(float2 x, float2 g, float2* gradient) {
-  float t = 0.5f - dot(x, x);
-  if (t <= 0.0f) {
-    *gradient = (float2)(0.0f);
-    return 0.0f;
-  }
-  float t2 = t * t, gx = dot(g, x);
-  *gradient = t2 * t * (t * g - 8.0f * gx * x);
-  return t2 * t2 * gx;
-}
-
-NF_INLINE float simplex_corner3(float3 x, float3 g, float3* gradient) {
-  float t = 0.6f - dot(x, x);
-  if (t <= 0.0f) {
-    *gradient = (float3)(0.0f);
-    return 0.0f;
-  }
-  float t2 = t * t, gx = dot(g, x);
-  *gradient = t2 * t * (t * g - 8.0f * gx * x);
-  return t2 * t2 * gx;
-}
-
-NF_INLINE float simplex_corner4(float4 x, float4 g, float4* gradient) {
-  float t = 0.6f - dot(x, x);
+// One corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient; 2D and 3D pass their
+// vectors padded with zeros, which cost nothing once the compiler folds them.
+NF_INLINE float simplex_corner(float4 x, float4 g, float r2, float4* gradient) {
+  float t = r2 - dot(x, x);
   if (t <= 0.0f) {
     *gradient = (float4)(0.0f);
     return 0.0f;
@@ -85,11 +64,14 @@ NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* pe
   uint g0 = perm[ii + perm[jj]] % 12u;
   uint g1 = perm[ii + (uint)i1.x + perm[jj + (uint)i1.y]] % 12u;
   uint g2 = perm[ii + 1u + perm[jj + 1u]] % 12u;
-  float2 d0, d1, d2;
-  float n = simplex_corner2(x0, nf_cube_edge_gradient(g0).xy, &d0) +
-            simplex_corner2(x1, nf_cube_edge_gradient(g1).xy, &d1) +
-            simplex_corner2(x2, nf_cube_edge_gradient(g2).xy, &d2);
-  *gradient = 70.0f * (d0 + d1 + d2);
+  float4 d0, d1, d2;
+  float n = simplex_corner((float4)(x0, 0.0f, 0.0f),
+                           (float4)(nf_cube_edge_gradient(g0).xy, 0.0f, 0.0f), 0.5f, &d0) +
+            simplex_corner((float4)(x1, 0.0f, 0.0f),
+                           (float4)(nf_cube_edge_gradient(g1).xy, 0.0f, 0.0f), 0.5f, &d1) +
+            simplex_corner((float4)(x2, 0.0f, 0.0f),
+                           (float4)(nf_cube_edge_gradient(g2).xy, 0.0f, 0.0f), 0.5f, &d2);
+  *gradient = 70.0f * (d0 + d1 + d2).xy;
   return 70.0f * n;
 }
 
@@ -140,12 +122,13 @@ NF_INLINE float simplex3(int3 cell, float3 frac, uint seed, __constant uchar* pe
   uint g1 = perm[k1.x + perm[k1.y + perm[k1.z]]] % 12u;
   uint g2 = perm[k2.x + perm[k2.y + perm[k2.z]]] % 12u;
   uint g3 = perm[k3.x + perm[k3.y + perm[k3.z]]] % 12u;
-  float3 d0, d1, d2, d3;
-  float n = simplex_corner3(x0, nf_cube_edge_gradient(g0), &d0) +
-            simplex_corner3(x1, nf_cube_edge_gradient(g1), &d1) +
-            simplex_corner3(x2, nf_cube_edge_gradient(g2), &d2) +
-            simplex_corner3(x3, nf_cube_edge_gradient(g3), &d3);
-  *gradient = 32.0f * (d0 + d1 + d2 + d3);
+  float4 d0, d1, d2, d3;
+  float n =
+      simplex_corner((float4)(x0, 0.0f), (float4)(nf_cube_edge_gradient(g0), 0.0f), 0.6f, &d0) +
+      simplex_corner((float4)(x1, 0.0f), (float4)(nf_cube_edge_gradient(g1), 0.0f), 0.6f, &d1) +
+      simplex_corner((float4)(x2, 0.0f), (float4)(nf_cube_edge_gradient(g2), 0.0f), 0.6f, &d2) +
+      simplex_corner((float4)(x3, 0.0f), (float4)(nf_cube_edge_gradient(g3), 0.0f), 0.6f, &d3);
+  *gradient = 32.0f * (d0 + d1 + d2 + d3).xyz;
   return 32.0f * n;
 }
 
@@ -204,11 +187,11 @@ NF_INLINE float simplex4(int4 cell, float4 frac, uint seed, __constant uchar* pe
   uint g3 = perm[k3.x + perm[k3.y + perm[k3.z + perm[k3.w]]]] % 32u;
   uint g4 = perm[k4.x + perm[k4.y + perm[k4.z + perm[k4.w]]]] % 32u;
   float4 d0, d1, d2, d3, d4;
-  float n = simplex_corner4(x0, nf_tesseract_edge_gradient(g0), &d0) +
-            simplex_corner4(x1, nf_tesseract_edge_gradient(g1), &d1) +
-            simplex_corner4(x2, nf_tesseract_edge_gradient(g2), &d2) +
-            simplex_corner4(x3, nf_tesseract_edge_gradient(g3), &d3) +
-            simplex_corner4(x4, nf_tesseract_edge_gradient(g4), &d4);
+  float n = simplex_corner(x0, nf_tesseract_edge_gradient(g0), 0.6f, &d0) +
+            simplex_corner(x1, nf_tesseract_edge_gradient(g1), 0.6f, &d1) +
+            simplex_corner(x2, nf_tesseract_edge_gradient(g2), 0.6f, &d2) +
+            simplex_corner(x3, nf_tesseract_edge_gradient(g3), 0.6f, &d3) +
+            simplex_corner(x4, nf_tesseract_edge_gradient(g4), 0.6f, &d4);
   *gradient = 27.0f * (d0 + d1 + d2 + d3 + d4);
   return 27.0f * n;
 }
