@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace noisefarm {
@@ -213,6 +214,31 @@ std::span<const NoiseInfo> noiseRegistry() {
                       .summary = "s of smooth-f1 = -s log sum exp(-d / s); 0 would be f1",
                       .min = 0.005,
                       .max = 1.0}},
+      },
+      {
+          .name = "sparse-convolution",
+          .summary = "Lewis's Poisson impulses convolved with a compact kernel, unit variance",
+          .source = "noise/sparse_convolution.cl",
+          .function = "sparse_convolution",
+          .dimensions = {2, 3},
+          // A bound: at most 24 impulses in each of the 3^N cells in reach, |weight k| <= 1,
+          // divided by the standard deviation.
+          .range =
+              [](int dims, const Params& params) {
+                const double integral = dims == 2 ? std::numbers::pi / 7 : 0.285669;
+                const double sigma =
+                    std::sqrt(std::get<double>(params.at("density")) / 3 * integral);
+                const float bound = static_cast<float>(24 * std::pow(3, dims) / sigma);
+                return Range{-bound, bound};
+              },
+          // Unit variance: +-3 holds all but the outermost fraction of a percent.
+          .display_range = fixedRange(-3.0f, 3.0f),
+          .params = {{.name = "density",
+                      .type = ValueType::kNumber,
+                      .default_value = 3.0,
+                      .summary = "mean number of impulses per lattice cell",
+                      .min = 0.05,
+                      .max = 12.0}},
       },
       {
           .name = "simplex",

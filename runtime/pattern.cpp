@@ -148,6 +148,15 @@ Range NoiseSpec::range() const {
   return noise->range(dimensions, params);
 }
 
+Range NoiseSpec::displayRange() const {
+  if (!noise->display_range) return range();
+  const Range display = noise->display_range(dimensions, params);
+  if (!normalize) return display;
+  const Range own = noise->range(dimensions, params);
+  auto map = [&](float v) { return (2.0f * v - own.max - own.min) / (own.max - own.min); };
+  return {map(display.min), map(display.max)};
+}
+
 NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t seed,
                         const std::map<std::string, Value>& values, const std::string& prefix) {
   if (!noise.supports(dimensions)) {
@@ -246,12 +255,12 @@ std::string generatePatternSource(const NoiseSpec& spec) {
   }
   call += ", &g)";
 
-  // Normalisation maps the noise's own range onto [-1, 1]; the grey shading maps the final
+  // Normalisation maps the noise's own range onto [-1, 1]; the grey shading maps the display
   // range onto [0, 1] until colour ramps exist.
   const Range own = noise.range(dims, spec.params);
   const double scale = spec.normalize ? 2.0 / (own.max - own.min) : 1.0;
   const double shift = spec.normalize ? -0.5 * (own.max + own.min) : 0.0;
-  const Range out = spec.range();
+  const Range out = spec.displayRange();
   const std::string zeros[] = {"", ", 0.0f, 0.0f, 0.0f", ", 0.0f, 0.0f", ", 0.0f", ""};
   source += fmt::format(
       "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient) {{\n"

@@ -28,6 +28,9 @@ struct NoiseInfo {
   std::vector<int> dimensions;  // supported dimensions, ascending
   // The range for a dimension and parameters (every parameter present, defaults filled in).
   std::function<Range(int dimensions, const std::map<std::string, Value>& params)> range;
+  // Where almost all values lie, when that is far inside `range` (noises that are sums of a
+  // random number of terms): what shading maps onto black..white. Empty: `range`.
+  std::function<Range(int dimensions, const std::map<std::string, Value>& params)> display_range;
   // The function takes `__constant uchar* perm`: a 512-entry seeded permutation table.
   bool uses_permutation = false;
   // The function takes `__constant floatN* gradients`: 256 seeded unit vectors (N = dimensions).

@@ -24,6 +24,8 @@ struct NoiseSpec {
 
   // The documented range of the output, after normalisation.
   Range range() const;
+  // The part of it shading maps onto black..white, after normalisation.
+  Range displayRange() const;
 };
 
 // The keys every noise takes besides its own parameters (`period`, `normalize`).

@@ -1,0 +1,83 @@
+// Sparse convolution noise (J. P. Lewis, "Algorithms for Solid Noise Synthesis", SIGGRAPH 1989),
+// 2D and 3D, with its gradient.
+//
+// Each lattice cell holds a Poisson-distributed number of impulses (mean `density`, at most
+// 24), each at a uniform random position in the cell with a uniform random weight in [-1, 1],
+// all from the cell's hash h: the count inverts the Poisson CDF at (h >> 8) / 2^24; impulse j
+// draws its coordinates and weight from successive hashes of h + (j + 1) * 0x9e3779b9. The
+// impulses are convolved with the compact kernel k(r) = (1 - r^2)^3 (r < 1 cell), so a point
+// visits its own and the neighbouring cells only. The sum is divided by its standard
+// deviation sqrt(density / 3 * integral k^2) (pi / 7 in 2D, 0.285669 in 3D): unit variance.
+// Tileable.
+#include "common/hash.h"
+#include "common/lattice.h"
+
+#define SPARSE_MAX_IMPULSES 24
+
+NF_INLINE int sparse_impulse_count(uint h, float density) {
+  float u = (float)(h >> 8) * 0x1p-24f;
+  float p = exp(-density), cdf = p;
+  int n = 0;
+  while (u > cdf && n < SPARSE_MAX_IMPULSES) {
+    ++n;
+    p *= density / (float)n;
+    cdf += p;
+  }
+  return n;
+}
+
+// The impulses of the cell at `offset` (relative to the point's cell corner) added to the sum.
+NF_INLINE void sparse_cell(int3 cell, int3 offset, int3 period, float3 frac, uint seed,
+                           float density, int planar, float* value, float3* gradient) {
+  int3 c = nf_wrap3(cell + offset, period);
+  uint h = planar ? nf_hash2(c.xy, seed) : nf_hash3(c, seed);
+  int count = sparse_impulse_count(h, density);
+  for (int j = 0; j < count; ++j) {
+    uint k = nf_hash_u32(h + (uint)(j + 1) * 0x9e3779b9u);
+    float3 x;
+    x.x = (float)(k >> 8) * 0x1p-24f;
+    k = nf_hash_u32(k);
+    x.y = (float)(k >> 8) * 0x1p-24f;
+    k = nf_hash_u32(k);
+    x.z = planar ? 0.0f : (float)(k >> 8) * 0x1p-24f;
+    float weight = nf_hash_to_signed(nf_hash_u32(k));
+    float3 d = frac - (convert_float3(offset) + x);
+    if (planar) d.z = 0.0f;
+    float r2 = dot(d, d);
+    if (r2 >= 1.0f) continue;
+    float s = 1.0f - r2;
+    *value += weight * s * s * s;
+    *gradient += weight * -6.0f * s * s * d;
+  }
+}
+
+NF_INLINE float sparse_convolution3(int3 cell, float3 frac, uint seed, int3 period, float density,
+                                    float3* gradient) {
+  float value = 0.0f;
+  float3 g = (float3)(0.0f);
+  for (int k = -1; k <= 1; ++k) {
+    for (int j = -1; j <= 1; ++j) {
+      for (int i = -1; i <= 1; ++i) {
+        sparse_cell(cell, (int3)(i, j, k), period, frac, seed, density, 0, &value, &g);
+      }
+    }
+  }
+  float scale = rsqrt(density / 3.0f * 0.285669f);
+  *gradient = g * scale;
+  return value * scale;
+}
+
+NF_INLINE float sparse_convolution2(int2 cell, float2 frac, uint seed, int2 period, float density,
+                                    float2* gradient) {
+  float value = 0.0f;
+  float3 g = (float3)(0.0f);
+  for (int j = -1; j <= 1; ++j) {
+    for (int i = -1; i <= 1; ++i) {
+      sparse_cell((int3)(cell, 0), (int3)(i, j, 0), (int3)(period, 0), (float3)(frac, 0.0f), seed,
+                  density, 1, &value, &g);
+    }
+  }
+  float scale = rsqrt(density / 3.0f * (M_PI_F / 7.0f));
+  *gradient = g.xy * scale;
+  return value * scale;
+}
