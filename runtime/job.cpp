@@ -470,14 +470,16 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   };
 
   // The pattern's type decides which further keys [pattern] takes: resolve it first.
-  TableSpec& pattern_spec = tables[1];
+  TableSpec& pattern_spec = *std::find_if(tables.begin(), tables.end(),
+                                          [](const TableSpec& t) { return t.name == "pattern"; });
+  const KeySpec type_key = *pattern_spec.find("type");
   const TomlValue* pattern_table = table("pattern");
   if (pattern_table == nullptr || !pattern_table->contains("type")) {
     throw JobError(source_name, "pattern.type",
-                   fmt::format("missing; must be {}", pattern_spec.keys[0].allowedText()));
+                   fmt::format("missing; must be {}", type_key.allowedText()));
   }
-  const auto type = std::get<std::string>(
-      convert(pattern_spec.keys[0], pattern_table->at("type"), "pattern.type"));
+  const auto type =
+      std::get<std::string>(convert(type_key, pattern_table->at("type"), "pattern.type"));
   const NoiseInfo& noise = *findNoise(type);
   for (const KeySpec& key : noiseKeys(noise)) pattern_spec.keys.push_back(key);
 
