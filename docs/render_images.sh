@@ -26,6 +26,12 @@ for output in f2-f1 cell-id edge smooth-f1; do
   render "worley-$output" --set 'pattern.type="worley"' --set pattern.frequency=8 \
     --set pattern.seed=3 --set pattern.output="\"$output\""
 done
+# Spot noise: gaussian spots, and ellipses following a flow.
+render spot --set 'pattern.type="spot"' --set pattern.dimensions=2 --set pattern.frequency=12 \
+  --set pattern.seed=3 --set pattern.density=3
+render spot-flow --set 'pattern.type="spot"' --set pattern.dimensions=2 \
+  --set pattern.frequency=12 --set pattern.seed=3 --set 'pattern.spot="ellipse"' \
+  --set pattern.size=0.9 --set pattern.aspect=0.15 --set pattern.flow=1 --set pattern.density=6
 render white-gaussian examples/white.toml --set pattern.frequency=40 \
   --set 'pattern.distribution="gaussian"' --set pattern.normalize=true
 

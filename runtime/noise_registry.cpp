@@ -61,6 +61,20 @@ Range worleyRange(int dims, const Params& params) {
   return {0.0f, f2};
 }
 
+// Spot noise has variance density / 3 * integral of h^2 (intensities uniform in [-1, 1]).
+Range spotDisplayRange(int dims, const Params& params) {
+  const double size = std::get<double>(params.at("size"));
+  const std::string& spot = std::get<std::string>(params.at("spot"));
+  const double sigma = size / 3;
+  double integral = dims == 1 ? 2 * size : std::numbers::pi * size * size;  // the disk's
+  if (spot == "gaussian")
+    integral = dims == 1 ? sigma * std::sqrt(std::numbers::pi) : std::numbers::pi * sigma * sigma;
+  if (spot == "ellipse" && dims == 2) integral *= std::get<double>(params.at("aspect"));
+  const float deviations =
+      static_cast<float>(3 * std::sqrt(std::get<double>(params.at("density")) / 3 * integral));
+  return {-deviations, deviations};
+}
+
 bool cubicInterp(const Params& params) {
   const auto& interp = std::get<std::string>(params.at("interp"));
   return interp == "catmull-rom" || interp == "composed";
@@ -239,6 +253,57 @@ std::span<const NoiseInfo> noiseRegistry() {
                       .summary = "mean number of impulses per lattice cell",
                       .min = 0.05,
                       .max = 12.0}},
+      },
+      {
+          .name = "spot",
+          .summary =
+              "van Wijk's spot noise: random disks, gaussians or ellipses, optionally in a flow",
+          .source = "noise/spot.cl",
+          .function = "spot",
+          .dimensions = {1, 2},
+          .range =
+              [](int dims, const Params&) {  // 24 spots a cell, 3^N cells, |a h| <= 1
+                const float bound = static_cast<float>(24 * std::pow(3, dims));
+                return Range{-bound, bound};
+              },
+          .display_range = spotDisplayRange,
+          .lattice_cells = false,  // disks and ellipses have edges; the gaussian a rim
+          .params = {{.name = "density",
+                      .type = ValueType::kNumber,
+                      .default_value = 2.0,
+                      .summary = "mean number of spots per lattice cell",
+                      .min = 0.05,
+                      .max = 12.0},
+                     {.name = "spot",
+                      .type = ValueType::kString,
+                      .default_value = std::string("gaussian"),
+                      .summary = "the spot function",
+                      .choices = {"disk", "gaussian", "ellipse"}},
+                     {.name = "size",
+                      .type = ValueType::kNumber,
+                      .default_value = 0.5,
+                      .summary = "spot radius (the ellipse's major semi-axis) in lattice cells",
+                      .min = 0.01,
+                      .max = 1.0},
+                     {.name = "aspect",
+                      .type = ValueType::kNumber,
+                      .default_value = 0.3,
+                      .summary = "the ellipse's minor / major axis",
+                      .min = 0.01,
+                      .max = 1.0},
+                     {.name = "orientation",
+                      .type = ValueType::kNumber,
+                      .default_value = 0.0,
+                      .summary = "the ellipses' angle in degrees, counter-clockwise from x",
+                      .min = -360.0,
+                      .max = 360.0},
+                     {.name = "flow",
+                      .type = ValueType::kNumber,
+                      .default_value = 0.0,
+                      .summary = "turn each ellipse by flow * 180 degrees * a smooth noise at it "
+                                 "(0: all alike)",
+                      .min = 0.0,
+                      .max = 4.0}},
       },
       {
           .name = "simplex",

@@ -18,6 +18,7 @@ add_executable(noisefarm_tests
   noise/perlin_improved_test.cpp
   noise/simplex_test.cpp
   noise/sparse_convolution_test.cpp
+  noise/spot_test.cpp
   noise/value_gradient_test.cpp
   noise/value_test.cpp
   noise/worley_test.cpp

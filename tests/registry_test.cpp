@@ -75,9 +75,16 @@ TEST_CASE("every noise is repeatable, seeded, bounded and finite", "[registry]")
     const std::vector<float> first = c.sample(points, 1);
     CHECK(first == c.sample(points, 1));
 
+    // Another seed changes the noise wherever it is not 0 under both (spot noise is 0 away
+    // from every spot, whatever the seed).
     const std::vector<float> other = c.sample(points, 2);
-    std::size_t same = 0;
-    for (std::size_t i = 0; i < first.size(); ++i) same += first[i] == other[i];
+    std::size_t same = 0, zero = 0;
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      const bool both_zero = first[i] == 0.0f && other[i] == 0.0f;
+      zero += both_zero;
+      same += first[i] == other[i] && !both_zero;
+    }
+    CHECK(zero < first.size() / 2);
     CHECK(same < first.size() / 10);
 
     for (float v : first) {

@@ -26,6 +26,20 @@ NF_INLINE int sparse_impulse_count(uint h, float density) {
   return n;
 }
 
+// Impulse j of the cell whose hash is h: its position within the cell (z = 0 when planar) and
+// its weight in [-1, 1].
+NF_INLINE float sparse_impulse(uint h, int j, int planar, float3* position) {
+  uint k = nf_hash_u32(h + (uint)(j + 1) * 0x9e3779b9u);
+  float3 x;
+  x.x = (float)(k >> 8) * 0x1p-24f;
+  k = nf_hash_u32(k);
+  x.y = (float)(k >> 8) * 0x1p-24f;
+  k = nf_hash_u32(k);
+  x.z = planar ? 0.0f : (float)(k >> 8) * 0x1p-24f;
+  *position = x;
+  return nf_hash_to_signed(nf_hash_u32(k));
+}
+
 // The impulses of the cell at `offset` (relative to the point's cell corner) added to the sum.
 NF_INLINE void sparse_cell(int3 cell, int3 offset, int3 period, float3 frac, uint seed,
                            float density, int planar, float* value, float3* gradient) {
@@ -33,14 +47,8 @@ NF_INLINE void sparse_cell(int3 cell, int3 offset, int3 period, float3 frac, uin
   uint h = planar ? nf_hash2(c.xy, seed) : nf_hash3(c, seed);
   int count = sparse_impulse_count(h, density);
   for (int j = 0; j < count; ++j) {
-    uint k = nf_hash_u32(h + (uint)(j + 1) * 0x9e3779b9u);
     float3 x;
-    x.x = (float)(k >> 8) * 0x1p-24f;
-    k = nf_hash_u32(k);
-    x.y = (float)(k >> 8) * 0x1p-24f;
-    k = nf_hash_u32(k);
-    x.z = planar ? 0.0f : (float)(k >> 8) * 0x1p-24f;
-    float weight = nf_hash_to_signed(nf_hash_u32(k));
+    float weight = sparse_impulse(h, j, planar, &x);
     float3 d = frac - (convert_float3(offset) + x);
     if (planar) d.z = 0.0f;
     float r2 = dot(d, d);
