@@ -1,7 +1,7 @@
 // The generic entry points. The program generator defines, before including this file:
 //   float  nf_value(int4 cell, float4 frac, float4* gradient)  -- the pattern at a split point,
 //                                                                 and its noise-space gradient
-//   float4 nf_pixel(int4 cell, float4 frac)                    -- the same, shaded to linear RGBA
+//   float4 nf_shade(float value)                               -- a value shaded to linear RGBA
 #include "common/domain.h"
 
 // The split noise-space point of pixel (px, py): its centre is origin + (px + 0.5) step_x +
@@ -20,7 +20,8 @@ __kernel void nf_render(__global float4* out, int pitch, nf_domain domain) {
   int px = (int)get_global_id(0), py = (int)get_global_id(1);
   int4 cell;
   float4 frac = nf_pixel_point(domain, px, py, &cell);
-  out[py * pitch + px] = nf_pixel(cell, frac);
+  float4 unused;
+  out[py * pitch + px] = nf_shade(nf_value(cell, frac, &unused));
 }
 
 // The same, and the pattern's noise-space gradient of every pixel into `gradients`.
@@ -30,8 +31,7 @@ __kernel void nf_render_gradient(__global float4* out, __global float4* gradient
   int4 cell;
   float4 frac = nf_pixel_point(domain, px, py, &cell);
   float4 gradient;
-  nf_value(cell, frac, &gradient);
-  out[py * pitch + px] = nf_pixel(cell, frac);
+  out[py * pitch + px] = nf_shade(nf_value(cell, frac, &gradient));
   gradients[py * pitch + px] = gradient;
 }
 

@@ -192,13 +192,18 @@ NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t se
   return spec;
 }
 
-NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t seed,
-                         const std::map<std::string, std::string>& params) {
+const NoiseInfo& noiseForOption(const std::string& name) {
   const NoiseInfo* noise = findNoise(name);
   if (noise == nullptr) {
     throw JobError("", "--noise",
                    fmt::format("unknown noise '{}': must be {}", name, noiseNamesText()));
   }
+  return *noise;
+}
+
+NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t seed,
+                         const std::map<std::string, std::string>& params) {
+  const NoiseInfo* noise = &noiseForOption(name);
   const std::vector<KeySpec> keys = noiseKeys(*noise);
   std::map<std::string, Value> values;
   for (const auto& [key, text] : params) {
@@ -269,9 +274,8 @@ std::string generatePatternSource(const NoiseSpec& spec) {
       "  *gradient = (float4)(g{}) * {};\n"
       "  return (v + {}) * {};\n"
       "}}\n"
-      "NF_INLINE float4 nf_pixel(int4 cell, float4 frac) {{\n"
-      "  float4 unused;\n"
-      "  float grey = (nf_value(cell, frac, &unused) - ({})) * {};\n"
+      "NF_INLINE float4 nf_shade(float value) {{\n"
+      "  float grey = (value - ({})) * {};\n"
       "  return (float4)(grey, grey, grey, 1.0f);\n"
       "}}\n"
       "#include \"render.cl\"\n",

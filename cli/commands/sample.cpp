@@ -122,11 +122,7 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
               params[assignment.substr(0, equals)] = assignment.substr(equals + 1);
             }
             // Validate the noise before reading anything, so a typo fails at once.
-            if (findNoise(options->noise) == nullptr) {
-              throw JobError(
-                  "", "--noise",
-                  fmt::format("unknown noise '{}': must be {}", options->noise, noiseNamesText()));
-            }
+            noiseForOption(options->noise);
             int dimensions = 0;
             std::vector<double> coordinates = readPoints(std::cin, dimensions);
             if (coordinates.empty()) return 0;

@@ -37,6 +37,19 @@ NF_INLINE uint nf_hash4(int4 c, uint seed) {
       nf_hash_u32((uint)c.y + nf_hash_u32((uint)c.z + nf_hash_u32((uint)c.w + nf_hash_u32(seed)))));
 }
 
+// Three uniform values in [0, 1) from h, H(h) and H(H(h)), the last hash left in *last: the
+// position of a feature point or an impulse within its cell.
+NF_INLINE float3 nf_hash_to_unit3(uint h, uint* last) {
+  float3 u;
+  u.x = (float)(h >> 8) * 0x1p-24f;
+  h = nf_hash_u32(h);
+  u.y = (float)(h >> 8) * 0x1p-24f;
+  h = nf_hash_u32(h);
+  u.z = (float)(h >> 8) * 0x1p-24f;
+  *last = h;
+  return u;
+}
+
 #endif  // __OPENCL_C_VERSION__
 
 // Maps the top 24 bits of a hash evenly onto [-1, 1], both ends included. 24 bits convert to

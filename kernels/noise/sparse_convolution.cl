@@ -29,15 +29,11 @@ NF_INLINE int sparse_impulse_count(uint h, float density) {
 // Impulse j of the cell whose hash is h: its position within the cell (z = 0 when planar) and
 // its weight in [-1, 1].
 NF_INLINE float sparse_impulse(uint h, int j, int planar, float3* position) {
-  uint k = nf_hash_u32(h + (uint)(j + 1) * 0x9e3779b9u);
-  float3 x;
-  x.x = (float)(k >> 8) * 0x1p-24f;
-  k = nf_hash_u32(k);
-  x.y = (float)(k >> 8) * 0x1p-24f;
-  k = nf_hash_u32(k);
-  x.z = planar ? 0.0f : (float)(k >> 8) * 0x1p-24f;
+  uint last;
+  float3 x = nf_hash_to_unit3(nf_hash_u32(h + (uint)(j + 1) * 0x9e3779b9u), &last);
+  if (planar) x.z = 0.0f;
   *position = x;
-  return nf_hash_to_signed(nf_hash_u32(k));
+  return nf_hash_to_signed(nf_hash_u32(last));
 }
 
 // The impulses of the cell at `offset` (relative to the point's cell corner) added to the sum.

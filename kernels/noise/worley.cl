@@ -70,12 +70,9 @@ NF_INLINE float3 worley_feature(int3 cell, int3 offset, int3 period, uint seed, 
                                 int planar, uint* hash) {
   uint h = nf_hash3(nf_wrap3(cell + offset, period), seed);
   *hash = h;
-  float3 u;
-  u.x = (float)(h >> 8) * 0x1p-24f;
-  h = nf_hash_u32(h);
-  u.y = (float)(h >> 8) * 0x1p-24f;
-  h = nf_hash_u32(h);
-  u.z = planar ? 0.5f : (float)(h >> 8) * 0x1p-24f;
+  uint last;
+  float3 u = nf_hash_to_unit3(h, &last);
+  if (planar) u.z = 0.5f;
   return convert_float3(offset) + 0.5f + jitter * (u - 0.5f);
 }
 

@@ -40,12 +40,15 @@ std::vector<KeySpec> noiseKeys(const NoiseInfo& noise);
 NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t seed,
                         const std::map<std::string, Value>& values, const std::string& prefix);
 
+// The noise named on the command line (`--noise`); throws JobError listing the names.
+const NoiseInfo& noiseForOption(const std::string& name);
+
 // The same from command-line text: the noise by name, values as "key" -> "text".
 NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t seed,
                          const std::map<std::string, std::string>& params);
 
 // The generated OpenCL source (before includes are resolved) defining nf_value (with gradient)
-// and nf_pixel, followed by the entry points of kernels/render.cl.
+// and nf_shade, followed by the entry points of kernels/render.cl.
 std::string generatePatternSource(const NoiseSpec& spec);
 
 // The 512-entry table used by noises with a permutation: Ken Perlin's published permutation,
