@@ -55,33 +55,34 @@ NF_INLINE void sparse_cell(int3 cell, int3 offset, int3 period, float3 frac, uin
   }
 }
 
-NF_INLINE float sparse_convolution3(int3 cell, float3 frac, uint seed, int3 period, float density,
-                                    float3* gradient) {
+// The unit-variance sum over the 3^N cells around the point (planar: the 3 x 3 of plane 0).
+NF_INLINE float sparse_convolution(int3 cell, float3 frac, uint seed, int3 period, float density,
+                                   int planar, float3* gradient) {
   float value = 0.0f;
   float3 g = (float3)(0.0f);
-  for (int k = -1; k <= 1; ++k) {
+  int depth = planar ? 0 : 1;
+  for (int k = -depth; k <= depth; ++k) {
     for (int j = -1; j <= 1; ++j) {
       for (int i = -1; i <= 1; ++i) {
-        sparse_cell(cell, (int3)(i, j, k), period, frac, seed, density, 0, &value, &g);
+        sparse_cell(cell, (int3)(i, j, k), period, frac, seed, density, planar, &value, &g);
       }
     }
   }
-  float scale = rsqrt(density / 3.0f * 0.285669f);
+  float scale = rsqrt(density / 3.0f * (planar ? M_PI_F / 7.0f : 0.285669f));
   *gradient = g * scale;
   return value * scale;
 }
 
+NF_INLINE float sparse_convolution3(int3 cell, float3 frac, uint seed, int3 period, float density,
+                                    float3* gradient) {
+  return sparse_convolution(cell, frac, seed, period, density, 0, gradient);
+}
+
 NF_INLINE float sparse_convolution2(int2 cell, float2 frac, uint seed, int2 period, float density,
                                     float2* gradient) {
-  float value = 0.0f;
-  float3 g = (float3)(0.0f);
-  for (int j = -1; j <= 1; ++j) {
-    for (int i = -1; i <= 1; ++i) {
-      sparse_cell((int3)(cell, 0), (int3)(i, j, 0), (int3)(period, 0), (float3)(frac, 0.0f), seed,
-                  density, 1, &value, &g);
-    }
-  }
-  float scale = rsqrt(density / 3.0f * (M_PI_F / 7.0f));
-  *gradient = g.xy * scale;
-  return value * scale;
+  float3 g;
+  float value = sparse_convolution((int3)(cell, 0), (float3)(frac, 0.0f), seed, (int3)(period, 0),
+                                   density, 1, &g);
+  *gradient = g.xy;
+  return value;
 }
