@@ -1,7 +1,6 @@
-// The generic entry points. The program generator defines, before including this file:
-//   float  nf_value(int4 cell, float4 frac, float4* gradient)  -- the pattern at a split point,
-//                                                                 and its noise-space gradient
-//   float4 nf_shade(float value)                               -- a value shaded to linear RGBA
+// The entry points of pointwise noises. The program generator defines, before including this file:
+//   float nf_value(int4 cell, float4 frac, float4* gradient)  -- the pattern at a split point,
+//                                                                and its noise-space gradient
 #include "common/domain.h"
 
 // The split noise-space point of pixel (px, py): its centre is origin + (px + 0.5) step_x +
@@ -14,24 +13,25 @@ NF_INLINE float4 nf_pixel_point(nf_domain domain, int px, int py, int4* cell) {
   return offset - whole;
 }
 
-// Renders one frame into `out` (row pitch `pitch` float4s). The global size is padded to the
-// work-group size and the buffer with it: a per-item bounds check costs PoCL its vectorisation.
-__kernel void nf_render(__global float4* out, int pitch, nf_domain domain) {
+// Evaluates the pattern at every pixel of a frame into `values` (row pitch `pitch`). The global
+// size is padded to the work-group size and the buffer with it: a per-item bounds check costs
+// PoCL its vectorisation.
+__kernel void nf_render(__global float* values, int pitch, nf_domain domain) {
   int px = (int)get_global_id(0), py = (int)get_global_id(1);
   int4 cell;
   float4 frac = nf_pixel_point(domain, px, py, &cell);
   float4 unused;
-  out[py * pitch + px] = nf_shade(nf_value(cell, frac, &unused));
+  values[py * pitch + px] = nf_value(cell, frac, &unused);
 }
 
 // The same, and the pattern's noise-space gradient of every pixel into `gradients`.
-__kernel void nf_render_gradient(__global float4* out, __global float4* gradients, int pitch,
+__kernel void nf_render_gradient(__global float* values, __global float4* gradients, int pitch,
                                  nf_domain domain) {
   int px = (int)get_global_id(0), py = (int)get_global_id(1);
   int4 cell;
   float4 frac = nf_pixel_point(domain, px, py, &cell);
   float4 gradient;
-  out[py * pitch + px] = nf_shade(nf_value(cell, frac, &gradient));
+  values[py * pitch + px] = nf_value(cell, frac, &gradient);
   gradients[py * pitch + px] = gradient;
 }
 

@@ -6,10 +6,14 @@ add_library(noisefarm_runtime
   error.cpp
   frame_set.cpp
   hash.cpp
+  image/convolution_stage.cpp
+  image/integral_stage.cpp
+  image/midpoint_stage.cpp
   job.cpp
   kernel_sources.cpp
   noise_registry.cpp
   output/atomic_file.cpp
+  output/csv_writer.cpp
   output/exr_writer.cpp
   output/png_writer.cpp
   pattern.cpp

@@ -131,7 +131,8 @@ TableSpec patternTable() {
               {.name = "frequency",
                .type = ValueType::kNumber,
                .default_value = 4.0,
-               .summary = "lattice cells across the frame's width",
+               .summary = "lattice cells across the frame's width (whole-image noises ignore "
+                          "frequency, offset and velocity: a pixel is their cell)",
                .min = 1e-6,
                .max = 1e6},
               {.name = "offset",
@@ -237,6 +238,28 @@ Value convert(const KeySpec& spec, const TomlValue& value, const std::string& pa
         list.push_back(toNumber(element));
       }
       result = std::move(list);
+      break;
+    }
+    case ValueType::kNumberMatrix: {
+      if (!value.is_array()) return wrongType();
+      Matrix matrix;
+      for (const TomlValue& row : value.as_array()) {
+        std::vector<double>& numbers = matrix.emplace_back();
+        if (!row.is_array()) {
+          throw JobError(where, path,
+                         fmt::format("must be {}; row {} is {}", spec.allowedText(), matrix.size(),
+                                     typeName(row)));
+        }
+        for (const TomlValue& element : row.as_array()) {
+          if (!element.is_integer() && !element.is_floating()) {
+            throw JobError(where, path,
+                           fmt::format("must be {}; row {}, column {} is {}", spec.allowedText(),
+                                       matrix.size(), numbers.size() + 1, typeName(element)));
+          }
+          numbers.push_back(toNumber(element));
+        }
+      }
+      result = std::move(matrix);
       break;
     }
   }

@@ -10,6 +10,8 @@
 #include <numbers>
 #include <vector>
 
+#include "image/image_stage.h"
+
 namespace noisefarm {
 namespace {
 
@@ -316,6 +318,97 @@ std::span<const NoiseInfo> noiseRegistry() {
           .uses_permutation = true,
           .tileable = false,
           .lattice_cells = false,
+      },
+      {
+          .name = "convolution",
+          .summary =
+              "white noise on the pixel lattice averaged by a filter, iterated (whole image)",
+          .source = "image/convolution.cl",
+          .dimensions = {2},
+          .range = detail::convolutionRange,
+          .display_range = detail::convolutionDisplayRange,
+          .tileable = false,
+          .params = {{.name = "filter",
+                      .type = ValueType::kString,
+                      .default_value = std::string("box"),
+                      .summary = "K: the 3x3 box (1/9), a gaussian of sigma, the lecture's "
+                                 "anisotropic 5x5 (1/55), or the job's weights",
+                      .choices = {"box", "gaussian", "lecture", "custom"}},
+                     {.name = "sigma",
+                      .type = ValueType::kNumber,
+                      .default_value = 1.0,
+                      .summary = "standard deviation of the gaussian filter, in pixels (it "
+                                 "spans 2 ceil(3 sigma) + 1 pixels)",
+                      .min = 0.1,
+                      .max = 5.0},
+                     {.name = "weights",
+                      .type = ValueType::kNumberMatrix,
+                      .default_value = Matrix{{1, 2, 1}, {2, 4, 2}, {1, 2, 1}},
+                      .summary = "the custom filter, rows top to bottom; odd width and height",
+                      .min = -1e6,
+                      .max = 1e6,
+                      .max_length = 31},
+                     {.name = "normalize_weights",
+                      .type = ValueType::kBoolean,
+                      .default_value = true,
+                      .summary = "divide the custom filter by the sum of its weights"},
+                     {.name = "iterations",
+                      .type = ValueType::kInteger,
+                      .default_value = std::int64_t{1},
+                      .summary = "how many times the filter is applied",
+                      .min = 1,
+                      .max = 8},
+                     {.name = "distribution",
+                      .type = ValueType::kString,
+                      .default_value = std::string("uniform"),
+                      .summary = "of the white noise: uniform in [-1, 1], or gaussian with "
+                                 "variance 1",
+                      .choices = {"uniform", "gaussian"}}},
+          .check = detail::checkConvolution,
+          .image_stage = detail::makeConvolutionStage,
+      },
+      {
+          .name = "integral",
+          .summary = "the n-th integral of white noise: prefix sums along rows (and columns in "
+                     "2D) (whole image)",
+          .source = "image/integral.cl",
+          .dimensions = {1, 2},
+          // De-trended to unit RMS: beyond the extremes of 10^6 samples (its test checks);
+          // raw sums grow without bound (their display range grows with the frame).
+          .range = fixedRange(-5.0f, 5.0f),
+          .display_range = fixedRange(-3.0f, 3.0f),
+          .tileable = false,
+          .params = {{.name = "order",
+                      .type = ValueType::kInteger,
+                      .default_value = std::int64_t{1},
+                      .summary = "n: how many times white noise is summed (1: a random walk)",
+                      .min = 1,
+                      .max = 4},
+                     {.name = "detrend",
+                      .type = ValueType::kBoolean,
+                      .default_value = true,
+                      .summary = "subtract each signal's least-squares line (1D rows) or plane "
+                                 "(2D) and divide by its RMS, so long signals stay in range"}},
+          .image_stage = detail::makeIntegralStage,
+      },
+      {
+          .name = "midpoint",
+          .summary = "midpoint displacement (diamond-square) fBm of Hurst exponent H (whole "
+                     "image)",
+          .source = "image/midpoint.cl",
+          .dimensions = {1, 2},
+          .range = [](int, const Params& params) { return detail::midpointRange(params, 5.77); },
+          .display_range = [](int,
+                              const Params& params) { return detail::midpointRange(params, 0.0); },
+          .tileable = false,
+          .params = {{.name = "hurst",
+                      .type = ValueType::kNumber,
+                      .default_value = 0.8,
+                      .summary = "H: the displacement at distance h has deviation h^H; low is "
+                                 "rough, 1 is smooth",
+                      .min = 0.05,
+                      .max = 1.0}},
+          .image_stage = detail::makeMidpointStage,
       },
   };
   return kRegistry;

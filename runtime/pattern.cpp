@@ -189,6 +189,7 @@ NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t se
                    fmt::format("{} entries for {}D noise", period.size(), dimensions));
   }
   spec.normalize = std::get<bool>(value(common[1]));
+  if (noise.check) noise.check(spec.params, prefix);
   return spec;
 }
 
@@ -229,6 +230,18 @@ std::string generatePatternSource(const NoiseSpec& spec) {
       "#include \"{}\"\n",
       noise.name, dims, spec.seed, noise.source);
 
+  // Normalisation maps the noise's own range onto [-1, 1]; the grey shading shows the display
+  // range as black..white until colour ramps exist.
+  const Range own = noise.range(dims, spec.params);
+  const double scale = spec.normalize ? 2.0 / (own.max - own.min) : 1.0;
+  const double shift = spec.normalize ? -0.5 * (own.max + own.min) : 0.0;
+  source += fmt::format(
+      "NF_INLINE float nf_normalize(float value) {{ return (value + {}) * {}; }}\n"
+      "NF_INLINE float4 nf_shade(float grey) {{ return (float4)(grey, grey, grey, 1.0f); }}\n"
+      "#include \"frame.cl\"\n",
+      floatLiteral(shift), floatLiteral(scale));
+  if (noise.wholeImage()) return source;
+
   std::string call = fmt::format("{}{}(cell{}, frac{}, {}u", noise.function, dims, swizzle(dims),
                                  swizzle(dims), spec.seed);
   if (noise.uses_permutation) {
@@ -260,27 +273,16 @@ std::string generatePatternSource(const NoiseSpec& spec) {
   }
   call += ", &g)";
 
-  // Normalisation maps the noise's own range onto [-1, 1]; the grey shading maps the display
-  // range onto [0, 1] until colour ramps exist.
-  const Range own = noise.range(dims, spec.params);
-  const double scale = spec.normalize ? 2.0 / (own.max - own.min) : 1.0;
-  const double shift = spec.normalize ? -0.5 * (own.max + own.min) : 0.0;
-  const Range out = spec.displayRange();
   const std::string zeros[] = {"", ", 0.0f, 0.0f, 0.0f", ", 0.0f, 0.0f", ", 0.0f", ""};
   source += fmt::format(
       "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient) {{\n"
       "  {} g;\n"
       "  float v = {};\n"
       "  *gradient = (float4)(g{}) * {};\n"
-      "  return (v + {}) * {};\n"
-      "}}\n"
-      "NF_INLINE float4 nf_shade(float value) {{\n"
-      "  float grey = (value - ({})) * {};\n"
-      "  return (float4)(grey, grey, grey, 1.0f);\n"
+      "  return nf_normalize(v);\n"
       "}}\n"
       "#include \"render.cl\"\n",
-      vectorType("float", dims), call, zeros[dims], floatLiteral(scale), floatLiteral(shift),
-      floatLiteral(scale), floatLiteral(out.min), floatLiteral(1.0 / (out.max - out.min)));
+      vectorType("float", dims), call, zeros[dims], floatLiteral(scale));
   return source;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cl/device_impl.h"
+#include "image/image_stage.h"
 #include "kernel_sources.h"
 #include "noisefarm/error.h"
 
@@ -27,13 +28,29 @@ void splitCoordinate(double x, cl_int& cell, cl_float& frac) {
   cell = static_cast<cl_int>(static_cast<std::uint32_t>(static_cast<std::int64_t>(wrapped)));
 }
 
-std::size_t roundUp(std::size_t value, std::size_t multiple) {
-  return (value + multiple - 1) / multiple * multiple;
-}
-
 cl::Program buildPattern(Device::Impl& device, const NoiseSpec& spec) {
   const std::string source = detail::resolveIncludes(generatePatternSource(spec), "<pattern>");
   return device.program(source, kBuildOptions);
+}
+
+// The noise-space placement of a frame's pixels at `time`. Pixel (px, py) lies at origin +
+// (px + 0.5) step_x + (py + 0.5) step_y; noise-space y points up, so that what rises in noise
+// space rises on screen.
+nf_domain frameDomain(const Job& job, double time) {
+  const double scale = job.pattern.frequency / job.output.width;
+  std::array<double, 4> origin{};
+  for (int axis = 0; axis < 4; ++axis) {
+    origin[axis] = job.pattern.offset[axis] + job.pattern.velocity[axis] * time;
+  }
+  origin[0] -= 0.5 * job.output.width * scale;
+  origin[1] += 0.5 * job.output.height * scale;
+  nf_domain domain{};
+  for (int axis = 0; axis < 4; ++axis) {
+    splitCoordinate(origin[axis], domain.origin_cell.s[axis], domain.origin_frac.s[axis]);
+  }
+  domain.step_x.s[0] = static_cast<cl_float>(scale);
+  domain.step_y.s[1] = static_cast<cl_float>(-scale);
+  return domain;
 }
 
 double eventSeconds(const cl::Event& event) {
@@ -45,12 +62,20 @@ double eventSeconds(const cl::Event& event) {
 }  // namespace
 
 struct FrameRenderer::Impl {
-  Impl(Device d, const Job& j) : device(std::move(d)), job(j) {}
+  Impl(Device d, const Job& j, RenderOptions o) : device(std::move(d)), job(j), options(o) {}
   Device device;
   Job job;
-  cl::Kernel kernel;
-  cl::Buffer pixels;
+  RenderOptions options;
+  // A pointwise noise is evaluated by `evaluate` at every pixel; a whole-image noise by its
+  // stage, followed by `normalize` when asked and `difference` for derivatives.
+  cl::Kernel evaluate;
+  std::unique_ptr<detail::ImageStage> image_stage;
+  cl::Kernel normalize;
+  cl::Kernel difference;
+  cl::Kernel shade;
+  cl::Buffer values;
   cl::Buffer gradients;  // only when the job writes derivatives
+  cl::Buffer pixels;
   cl::NDRange global;
   cl::NDRange local;
   int pitch = 0;
@@ -58,31 +83,43 @@ struct FrameRenderer::Impl {
   FrameTimings timings;
 };
 
-FrameRenderer::FrameRenderer(Device device, const Job& job)
-    : impl_(std::make_unique<Impl>(std::move(device), job)) {
+FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions options)
+    : impl_(std::make_unique<Impl>(std::move(device), job, options)) {
   Impl& r = *impl_;
   Device::Impl& d = r.device.impl();
-  cl::Program program = buildPattern(d, job.pattern.noise);
+  const NoiseSpec& spec = job.pattern.noise;
+  cl::Program program = buildPattern(d, spec);
   cl_util::checked(fmt::format("preparing to render on device {}", d.info.id), [&] {
-    r.kernel = cl::Kernel(program, job.output.derivatives ? "nf_render_gradient" : "nf_render");
-    // A fixed work-group shape, so PoCL compiles the kernel for one local size only.
-    const std::size_t limit = r.kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
-    const std::size_t local_x = std::min<std::size_t>(32, limit);
-    const std::size_t local_y = std::max<std::size_t>(1, std::min<std::size_t>(4, limit / local_x));
-    const std::size_t width = roundUp(static_cast<std::size_t>(job.output.width), local_x);
-    const std::size_t height = roundUp(static_cast<std::size_t>(job.output.height), local_y);
-    const std::size_t bytes = width * height * sizeof(cl_float4);
-    if (bytes > d.info.max_allocation) {
-      throw Error(fmt::format("a {}x{} frame needs {} MiB, more than device {} allocates at once "
-                              "({} MiB); lower output.width or output.height",
-                              job.output.width, job.output.height, bytes >> 20, d.info.id,
-                              d.info.max_allocation >> 20),
-                  ExitCode::kRenderFailure);
+    std::size_t width = static_cast<std::size_t>(job.output.width);
+    std::size_t height = static_cast<std::size_t>(job.output.height);
+    if (spec.noise->wholeImage()) {
+      // Stages write tightly packed rows (what FFTs and scans want); the frame passes run on
+      // exactly the frame.
+      r.image_stage =
+          spec.noise->image_stage({d, program, spec, job.output.width, job.output.height});
+      r.normalize = cl::Kernel(program, "nf_normalize_frame");
+      r.difference = cl::Kernel(program, "nf_difference_frame");
+      r.local = cl::NullRange;
+    } else {
+      r.evaluate = cl::Kernel(program, job.output.derivatives ? "nf_render_gradient" : "nf_render");
+      // A fixed work-group shape, so PoCL compiles the kernel for one local size only.
+      const std::size_t limit = r.evaluate.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
+      const std::size_t local_x = std::min<std::size_t>(32, limit);
+      const std::size_t local_y =
+          std::max<std::size_t>(1, std::min<std::size_t>(4, limit / local_x));
+      width = detail::roundUp(width, local_x);
+      height = detail::roundUp(height, local_y);
+      r.local = cl::NDRange(local_x, local_y);
     }
-    r.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, bytes);
-    if (job.output.derivatives) r.gradients = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, bytes);
+    r.shade = cl::Kernel(program, "nf_shade_frame");
+    d.checkAllocation(width * height * sizeof(cl_float4), "its pixels", job.output.width,
+                      job.output.height);
+    r.values = cl::Buffer(d.context, CL_MEM_READ_WRITE, width * height * sizeof(cl_float));
+    r.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, width * height * sizeof(cl_float4));
+    if (job.output.derivatives) {
+      r.gradients = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, width * height * sizeof(cl_float4));
+    }
     r.global = cl::NDRange(width, height);
-    r.local = cl::NDRange(local_x, local_y);
     r.pitch = static_cast<int>(width);
   });
 }
@@ -100,22 +137,8 @@ std::chrono::steady_clock::time_point FrameRenderer::firstLaunch() const {
 Image FrameRenderer::render(std::int64_t frame) {
   Impl& r = *impl_;
   const Job& job = r.job;
-  // Pixel (px, py) lies at origin + (px + 0.5) step_x + (py + 0.5) step_y; noise-space y points
-  // up, so that what rises in noise space rises on screen.
+  const NoiseSpec& spec = job.pattern.noise;
   const double time = static_cast<double>(frame) / job.output.fps;
-  const double scale = job.pattern.frequency / job.output.width;
-  std::array<double, 4> origin{};
-  for (int axis = 0; axis < 4; ++axis) {
-    origin[axis] = job.pattern.offset[axis] + job.pattern.velocity[axis] * time;
-  }
-  origin[0] -= 0.5 * job.output.width * scale;
-  origin[1] += 0.5 * job.output.height * scale;
-  nf_domain domain{};
-  for (int axis = 0; axis < 4; ++axis) {
-    splitCoordinate(origin[axis], domain.origin_cell.s[axis], domain.origin_frac.s[axis]);
-  }
-  domain.step_x.s[0] = static_cast<cl_float>(scale);
-  domain.step_y.s[1] = static_cast<cl_float>(-scale);
 
   Image image;
   image.width = job.output.width;
@@ -123,25 +146,63 @@ Image FrameRenderer::render(std::int64_t frame) {
   image.pitch = r.pitch;
   Device::Impl& d = r.device.impl();
   cl_util::checked(fmt::format("rendering frame {} on device {}", frame, d.info.id), [&] {
-    image.rgba.resize(r.global[0] * r.global[1] * 4);
-    cl_uint arg = 0;
-    r.kernel.setArg(arg++, r.pixels);
-    if (job.output.derivatives) r.kernel.setArg(arg++, r.gradients);
-    r.kernel.setArg(arg++, static_cast<cl_int>(r.pitch));
-    r.kernel.setArg(arg++, domain);
-    cl::Event kernel_done, read_done;
-    d.queue.enqueueNDRangeKernel(r.kernel, cl::NullRange, r.global, r.local, nullptr, &kernel_done);
+    cl::Event started, shaded, read_done;
+    const cl_int pitch = r.pitch;
+    if (r.image_stage) {
+      d.queue.enqueueMarkerWithWaitList(nullptr, &started);
+      r.image_stage->enqueue(r.values, frame, time);
+      if (spec.normalize) {
+        r.normalize.setArg(0, r.values);
+        r.normalize.setArg(1, pitch);
+        d.queue.enqueueNDRangeKernel(r.normalize, cl::NullRange, r.global, r.local);
+      }
+      if (job.output.derivatives) {
+        r.difference.setArg(0, r.values);
+        r.difference.setArg(1, r.gradients);
+        r.difference.setArg(2, pitch);
+        r.difference.setArg(3, static_cast<cl_int>(image.width));
+        r.difference.setArg(4, static_cast<cl_int>(image.height));
+        r.difference.setArg(5, static_cast<cl_int>(spec.dimensions == 2));
+        d.queue.enqueueNDRangeKernel(r.difference, cl::NullRange, r.global, r.local);
+      }
+    } else {
+      cl_uint arg = 0;
+      r.evaluate.setArg(arg++, r.values);
+      if (job.output.derivatives) r.evaluate.setArg(arg++, r.gradients);
+      r.evaluate.setArg(arg++, pitch);
+      r.evaluate.setArg(arg++, frameDomain(job, time));
+      d.queue.enqueueNDRangeKernel(r.evaluate, cl::NullRange, r.global, r.local, nullptr, &started);
+    }
     if (r.first_launch == std::chrono::steady_clock::time_point{}) {
       r.first_launch = std::chrono::steady_clock::now();
     }
+    const Range display = (r.image_stage ? r.image_stage->displayRange() : std::nullopt)
+                              .value_or(spec.displayRange());
+    r.shade.setArg(0, r.values);
+    r.shade.setArg(1, r.pixels);
+    r.shade.setArg(2, pitch);
+    r.shade.setArg(3, static_cast<cl_float>(display.min));
+    r.shade.setArg(4, static_cast<cl_float>(1.0 / (double{display.max} - display.min)));
+    d.queue.enqueueNDRangeKernel(r.shade, cl::NullRange, r.global, r.local, nullptr, &shaded);
+
+    const std::size_t pixels = r.global[0] * r.global[1];
     if (job.output.derivatives) {
-      image.gradients.resize(image.rgba.size());
-      d.queue.enqueueReadBuffer(r.gradients, CL_FALSE, 0, image.gradients.size() * sizeof(float),
+      image.gradients.resize(pixels * 4);
+      d.queue.enqueueReadBuffer(r.gradients, CL_FALSE, 0, pixels * sizeof(cl_float4),
                                 image.gradients.data());
     }
-    d.queue.enqueueReadBuffer(r.pixels, CL_TRUE, 0, image.rgba.size() * sizeof(float),
-                              image.rgba.data(), nullptr, &read_done);
-    r.timings.kernel_seconds = eventSeconds(kernel_done);
+    if (r.options.values) {
+      image.values.resize(pixels);
+      d.queue.enqueueReadBuffer(r.values, CL_FALSE, 0, pixels * sizeof(cl_float),
+                                image.values.data());
+    }
+    image.rgba.resize(pixels * 4);
+    d.queue.enqueueReadBuffer(r.pixels, CL_TRUE, 0, pixels * sizeof(cl_float4), image.rgba.data(),
+                              nullptr, &read_done);
+    r.timings.kernel_seconds =
+        static_cast<double>(shaded.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
+                            started.getProfilingInfo<CL_PROFILING_COMMAND_START>()) *
+        1e-9;
     r.timings.read_seconds = eventSeconds(read_done);
   });
   return image;
@@ -149,13 +210,19 @@ Image FrameRenderer::render(std::int64_t frame) {
 
 std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
                                std::span<const double> coordinates, std::vector<float>* gradients) {
+  if (spec.noise->wholeImage()) {
+    throw JobError("", "--noise",
+                   fmt::format("{} is a whole-image noise, computed for whole frames only: render "
+                               "it (noisefarm render --set pattern.type={})",
+                               spec.noise->name, spec.noise->name));
+  }
   const std::size_t dims = static_cast<std::size_t>(spec.dimensions);
   const std::size_t count = coordinates.size() / dims;
   if (count == 0) return {};
   Device::Impl& d = device.impl();
   cl::Program program = buildPattern(d, spec);
   constexpr std::size_t kLocal = 64;
-  const std::size_t padded = roundUp(count, kLocal);
+  const std::size_t padded = detail::roundUp(count, kLocal);
   std::vector<cl_int4> cells(padded, cl_int4{});
   std::vector<cl_float4> fracs(padded, cl_float4{});
   for (std::size_t i = 0; i < count; ++i) {

@@ -35,6 +35,25 @@ std::string rangeText(const KeySpec& spec, ValueType element_type) {
   return "";
 }
 
+// "1, 2, 3" or "[1, 2, 3]" as numbers, each converted by `toDouble` (which rejects bad text).
+template <class ToDouble>
+std::vector<double> splitNumbers(std::string_view text, ToDouble&& toDouble) {
+  while (text.starts_with(' ')) text.remove_prefix(1);
+  while (text.ends_with(' ')) text.remove_suffix(1);
+  if (text.starts_with('[') && text.ends_with(']')) text = text.substr(1, text.size() - 2);
+  std::vector<double> list;
+  while (!text.empty()) {
+    const std::size_t comma = text.find(',');
+    std::string_view part = text.substr(0, comma);
+    while (part.starts_with(' ')) part.remove_prefix(1);
+    while (part.ends_with(' ')) part.remove_suffix(1);
+    list.push_back(toDouble(part));
+    if (comma == std::string_view::npos) break;
+    text.remove_prefix(comma + 1);
+  }
+  return list;
+}
+
 }  // namespace
 
 std::string KeySpec::allowedText() const {
@@ -55,6 +74,10 @@ std::string KeySpec::allowedText() const {
       return fmt::format("a list of {} integers{}",
                          max_length ? fmt::format("at most {}", max_length) : "any",
                          rangeText(*this, ValueType::kInteger));
+    case ValueType::kNumberMatrix:
+      return fmt::format("a matrix (a list of equally long rows) of {} finite numbers{}",
+                         max_length ? fmt::format("at most {0}x{0}", max_length) : "any",
+                         rangeText(*this, ValueType::kNumber));
     case ValueType::kString:
       if (choices.empty()) return "a string";
       std::string text;
@@ -94,6 +117,11 @@ std::string toTomlLiteral(const Value& value) {
       }
       return text + "]";
     }
+    std::string operator()(const Matrix& m) const {
+      std::string text = "[";
+      for (std::size_t i = 0; i < m.size(); ++i) text += (i ? ", " : "") + (*this)(m[i]);
+      return text + "]";
+    }
   };
   return std::visit(Visitor{}, value);
 }
@@ -120,6 +148,17 @@ void checkValue(const KeySpec& spec, const Value& value, const std::string& path
       if (spec.type == ValueType::kIntegerList && element != std::floor(element)) {
         fail(toTomlLiteral(value));
       }
+    }
+  } else if (const auto* matrix = std::get_if<Matrix>(&value)) {
+    if (matrix->empty() || (spec.max_length != 0 && matrix->size() > spec.max_length)) {
+      fail(toTomlLiteral(value));
+    }
+    for (const std::vector<double>& row : *matrix) {
+      if (row.size() != matrix->front().size() || row.empty() ||
+          (spec.max_length != 0 && row.size() > spec.max_length)) {
+        fail(toTomlLiteral(value));
+      }
+      for (double element : row) checkNumber(element, toTomlLiteral(value));
     }
   } else if (const auto* text = std::get_if<std::string>(&value)) {
     if (spec.type == ValueType::kFrames) {
@@ -164,20 +203,29 @@ Value parseValueText(const KeySpec& spec, std::string_view text, const std::stri
       value = text == "true";
       break;
     case ValueType::kNumberList:
-    case ValueType::kIntegerList: {
-      std::vector<double> list;
-      std::string_view rest = text;
-      if (rest.starts_with('[') && rest.ends_with(']')) rest = rest.substr(1, rest.size() - 2);
-      while (!rest.empty()) {
-        std::size_t comma = rest.find(',');
-        std::string_view part = rest.substr(0, comma);
-        while (part.starts_with(' ')) part.remove_prefix(1);
-        while (part.ends_with(' ')) part.remove_suffix(1);
-        list.push_back(toDouble(part));
-        if (comma == std::string_view::npos) break;
-        rest.remove_prefix(comma + 1);
+    case ValueType::kIntegerList:
+      value = splitNumbers(text, toDouble);
+      break;
+    case ValueType::kNumberMatrix: {
+      // "[[1, 2], [3, 4]]" as in TOML, or rows separated by semicolons: "1,2;3,4".
+      std::string rows(text);
+      if (rows.starts_with("[[") && rows.ends_with("]]")) {
+        rows = rows.substr(2, rows.size() - 4);
+        for (std::size_t at; (at = rows.find("],")) != std::string::npos;) {
+          const std::size_t open = rows.find('[', at);
+          if (open == std::string::npos) fail();
+          rows.replace(at, open + 1 - at, ";");
+        }
       }
-      value = std::move(list);
+      Matrix matrix;
+      std::string_view rest = rows;
+      while (true) {
+        const std::size_t semicolon = rest.find(';');
+        matrix.push_back(splitNumbers(rest.substr(0, semicolon), toDouble));
+        if (semicolon == std::string_view::npos) break;
+        rest.remove_prefix(semicolon + 1);
+      }
+      value = std::move(matrix);
       break;
     }
     case ValueType::kString:

@@ -7,7 +7,7 @@ packages=(
   pocl-opencl-icd ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers clinfo
   libopenexr-dev openexr
   catch2 libbenchmark-dev
-  libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev
+  libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev libvkfft-dev
 )
 
 missing=()

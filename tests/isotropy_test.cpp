@@ -39,7 +39,7 @@ double anisotropy(const std::string& name, const std::map<std::string, std::stri
 TEST_CASE("radially filtered and simplex noise are more isotropic than value noise", "[isotropy]") {
   std::map<std::string, double> ratio;
   for (const NoiseInfo& noise : noiseRegistry()) {
-    if (noise.name == "white" || !noise.supports(2)) continue;
+    if (noise.name == "white" || !noise.supports(2) || noise.wholeImage()) continue;
     ratio[noise.name] = anisotropy(noise.name);
     std::printf("isotropy: %-20s axis/diagonal power %.3f\n", noise.name.c_str(),
                 ratio[noise.name]);

@@ -31,10 +31,12 @@ struct Case {
   Range range() const { return parseNoiseSpec(noise->name, dimensions, 0, params).range(); }
 };
 
-// Every noise, dimension, and choice of each enumerated parameter (the others at defaults).
+// Every pointwise noise, dimension, and choice of each enumerated parameter (the others at
+// defaults). Whole-image noises have their own tests (image_noise_test.cpp).
 std::vector<Case> everyCase() {
   std::vector<Case> cases;
   for (const NoiseInfo& noise : noiseRegistry()) {
+    if (noise.wholeImage()) continue;
     for (int dims : noise.dimensions) {
       cases.push_back({&noise, dims, {}});
       for (const KeySpec& param : noise.params) {
@@ -106,6 +108,7 @@ TEST_CASE("every noise is repeatable, seeded, bounded and finite", "[registry]")
 TEST_CASE("over 1e6 random points up to |x| = 1e6, every noise is finite and in its range",
           "[registry]") {
   for (const NoiseInfo& noise : noiseRegistry()) {
+    if (noise.wholeImage()) continue;
     for (int dims : noise.dimensions) {
       const Case c{&noise, dims, {}};
       INFO(c.name());

@@ -54,8 +54,12 @@ class Progress {
 
 Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
   auto options = std::make_shared<JobOptions>();
+  auto csv = std::make_shared<bool>(false);
   CLI::App* app = parent.add_subcommand("render", "Render a job's frames to OpenEXR");
   options->addTo(*app);
+  app->add_flag("--csv", *csv,
+                "Also write each frame's values as text beside it (.csv): \"x,value\" lines for "
+                "a one-row frame (a 1D signal), else a row of values per line");
   app->footer(
       "\nWithout a job file, renders the built-in default job to ./out/ (see `noisefarm validate\n"
       "--print`). Every key is validated before any device work or file is created.\n"
@@ -63,8 +67,10 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
       "  noisefarm render\n"
       "  noisefarm render examples/perlin.toml --frames 1-10\n"
       "  noisefarm render job.toml --set output.width=1920 --set output.height=1080\n"
+      "  noisefarm render --set pattern.type=colored --set pattern.dimensions=1 \\\n"
+      "      --set output.height=1 --set output.width=4096 --frames 1 --csv\n"
       "  noisefarm --device 0:0 render job.toml --set output.compression=dwaa");
-  return {app, [options, &global] {
+  return {app, [options, csv, &global] {
             const Job job = options->load();
             global.trace(fmt::format("job {} validated: {} frames, hash {}", job.source,
                                      job.output.frames.size(), job.hash));
@@ -72,15 +78,16 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
             global.trace(fmt::format("{} device(s) opened; rendering on {} ({})", devices.size(),
                                      devices.front().info().id, devices.front().info().name));
 
+            // Prepared before any file exists: a frame the device cannot hold is refused first.
+            FrameRenderer renderer(devices.front(), job, {.values = *csv});
+            global.trace("program built");
+
             const auto& frames = job.output.frames.frames();
             const std::filesystem::path folder = job.output.framePath(frames.front()).parent_path();
             std::error_code error;
             if (!folder.empty() && !std::filesystem::create_directories(folder, error) && error) {
               throw IoError(folder.string(), error.message());
             }
-
-            FrameRenderer renderer(devices.front(), job);
-            global.trace("program built");
             Progress progress(frames.size(), global.quiet);
             for (std::size_t i = 0; i < frames.size(); ++i) {
               const auto start = std::chrono::steady_clock::now();
@@ -94,6 +101,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
               }
               const std::filesystem::path path = job.output.framePath(frame);
               writeExr(path, image, job, frame);
+              if (*csv) writeCsv(std::filesystem::path(path).replace_extension(".csv"), image);
               if (i == 0 && job.preview.png) {
                 writePng(std::filesystem::path(path).replace_extension(".png"), image,
                          job.preview.exposure);

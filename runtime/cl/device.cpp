@@ -1,6 +1,8 @@
 // Device discovery over every OpenCL platform, device selection, and the per-device program cache.
 #include <fmt/format.h>
 
+#include <cstdlib>
+
 #include <algorithm>
 
 #include "cl/device_impl.h"
@@ -53,6 +55,12 @@ std::vector<Found> discover() {
       info.compute_units = device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
       info.global_memory = device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
       info.max_allocation = device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+      // $NOISEFARM_MAX_ALLOCATION_MIB lowers the limit, to see how a job fares on a smaller
+      // device (and to test it).
+      if (const char* limit = std::getenv("NOISEFARM_MAX_ALLOCATION_MIB")) {
+        const std::uint64_t mib = std::strtoull(limit, nullptr, 10);
+        if (mib > 0) info.max_allocation = std::min<std::uint64_t>(info.max_allocation, mib << 20);
+      }
       info.max_work_group_size = device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
       // Some drivers pad names with spaces or NULs.
       for (std::string* text : {&info.platform, &info.name, &info.vendor, &info.driver_version,
@@ -117,6 +125,16 @@ std::vector<Device> openDevices(std::span<const std::string> ids) {
     if (!duplicate) devices.emplace_back(open(*it));
   }
   return devices;
+}
+
+void Device::Impl::checkAllocation(std::size_t bytes, const std::string& what, int width,
+                                   int height) const {
+  if (bytes <= info.max_allocation) return;
+  throw Error(fmt::format("a {}x{} frame needs {} MiB for {}, more than device {} allocates at "
+                          "once ({} MiB); lower output.width or output.height",
+                          width, height, (bytes + (1 << 20) - 1) >> 20, what, info.id,
+                          info.max_allocation >> 20),
+              ExitCode::kRenderFailure);
 }
 
 cl::Program Device::Impl::program(const std::string& source, const std::string& options) {

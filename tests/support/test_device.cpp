@@ -6,6 +6,9 @@
 #include <cstdlib>
 #include <random>
 
+#include <fmt/format.h>
+
+#include "noisefarm/job.h"
 #include "noisefarm/renderer.h"
 
 namespace noisefarm::test {
@@ -63,6 +66,22 @@ double gradientError(const std::string& name, int dimensions, const std::vector<
     }
   }
   return worst;
+}
+
+std::vector<float> renderValues(int width, int height, const std::vector<std::string>& overrides,
+                                std::int64_t frame) {
+  std::vector<std::string> all = {fmt::format("output.width={}", width),
+                                  fmt::format("output.height={}", height)};
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  const Job job = parseJob(defaultJobText(), "<test>", all);
+  FrameRenderer renderer(testDevice(), job, {.values = true});
+  const Image image = renderer.render(frame);
+  std::vector<float> values;
+  values.reserve(static_cast<std::size_t>(width) * height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) values.push_back(image.value(x, y));
+  }
+  return values;
 }
 
 std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,

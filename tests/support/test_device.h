@@ -1,6 +1,7 @@
 // The device tests run kernels on, and small helpers for running them.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,6 +28,11 @@ std::vector<float> sample(const std::string& name, int dimensions,
 double gradientError(const std::string& name, int dimensions, const std::vector<double>& points,
                      std::uint32_t seed, const std::map<std::string, std::string>& params,
                      double step);
+
+// Frame `frame` of the built-in default job with `overrides` ("pattern.type=integral", ...),
+// rendered at width x height on the test device: the pattern's values, rows top to bottom.
+std::vector<float> renderValues(int width, int height, const std::vector<std::string>& overrides,
+                                std::int64_t frame = 0);
 
 // `count` points with coordinates uniform in [lo, hi), from a fixed-seed generator.
 std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,

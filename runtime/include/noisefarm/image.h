@@ -15,9 +15,13 @@ struct Image {
   // The noise-space gradient of the pattern, 4 floats a pixel laid out as `rgba`; empty unless
   // the job writes derivative channels.
   std::vector<float> gradients;
+  // The pattern's value at each pixel, one float a pixel laid out as `rgba`; empty unless the
+  // renderer was asked for them.
+  std::vector<float> values;
 
   const float* pixel(int x, int y) const { return rgba.data() + offset(x, y); }
   const float* gradient(int x, int y) const { return gradients.data() + offset(x, y); }
+  float value(int x, int y) const { return values[offset(x, y) / 4]; }
 
  private:
   std::size_t offset(int x, int y) const { return (static_cast<std::size_t>(y) * pitch + x) * 4; }

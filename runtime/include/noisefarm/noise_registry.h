@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -12,6 +13,11 @@
 #include "noisefarm/schema.h"
 
 namespace noisefarm {
+
+namespace detail {
+class ImageStage;
+struct ImageStageContext;
+}  // namespace detail
 
 // The values a noise can take, as documented: a bound where one is known, else measured over
 // 10^6 random points and checked by its tests.
@@ -42,6 +48,15 @@ struct NoiseInfo {
   // filter's pieces meet on spheres) check theirs in their own tests.
   bool lattice_cells = true;
   std::vector<KeySpec> params;  // noise-specific parameters, appended to the call in order
+  // Checks what the keys' own ranges cannot (a kernel's shape): throws JobError naming
+  // `prefix` + the key. Empty: nothing more to check.
+  std::function<void(const std::map<std::string, Value>& params, const std::string& prefix)> check;
+  // Whole-image noises only (white noise filtered, integrated or transformed as a whole frame,
+  // on the frame's pixel lattice): prepares the passes that compute a frame. Such a noise has
+  // no point-by-point form, so `function`, `sample` and `period` do not apply to it.
+  std::unique_ptr<detail::ImageStage> (*image_stage)(const detail::ImageStageContext&) = nullptr;
+
+  bool wholeImage() const { return image_stage != nullptr; }
 
   bool supports(int dims) const;
   std::string dimensionsText() const;  // "1, 2, 3, 4"

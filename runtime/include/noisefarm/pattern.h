@@ -47,8 +47,9 @@ const NoiseInfo& noiseForOption(const std::string& name);
 NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t seed,
                          const std::map<std::string, std::string>& params);
 
-// The generated OpenCL source (before includes are resolved) defining nf_value (with gradient)
-// and nf_shade, followed by the entry points of kernels/render.cl.
+// The generated OpenCL source (before includes are resolved): nf_normalize and nf_shade with the
+// frame passes of kernels/frame.cl, and for a pointwise noise nf_value (with its gradient) and
+// the entry points of kernels/render.cl. A whole-image noise's kernel file brings its own.
 std::string generatePatternSource(const NoiseSpec& spec);
 
 // The 512-entry table used by noises with a permutation: Ken Perlin's published permutation,

@@ -20,10 +20,15 @@ struct FrameTimings {
   double read_seconds = 0;
 };
 
+struct RenderOptions {
+  bool values = false;  // also read back the pattern's values (Image::values)
+};
+
 class FrameRenderer {
  public:
-  // Builds (or takes from the device's cache) the job's program.
-  FrameRenderer(Device device, const Job& job);
+  // Builds (or takes from the device's cache) the job's program and prepares the frame's
+  // buffers; throws Error before any rendering when the frame does not fit the device.
+  FrameRenderer(Device device, const Job& job, RenderOptions options = {});
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -43,7 +48,8 @@ class FrameRenderer {
 
 // Evaluates `spec` at the points given as consecutive groups of spec.dimensions doubles; with
 // `gradients`, also stores there the noise-space gradient of each (spec.dimensions floats a
-// point). The host splits each coordinate into a lattice cell and a float fraction.
+// point). The host splits each coordinate into a lattice cell and a float fraction. Throws
+// JobError for a whole-image noise, which has no values at single points.
 std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
                                std::span<const double> coordinates,
                                std::vector<float>* gradients = nullptr);

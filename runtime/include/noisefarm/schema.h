@@ -12,11 +12,23 @@
 namespace noisefarm {
 
 // kFrames is a frame spec (see frame_set.h), written as a string or a single integer. Lists of
-// integers are held as lists of numbers whose elements are whole.
-enum class ValueType { kInteger, kNumber, kString, kBoolean, kNumberList, kIntegerList, kFrames };
+// integers are held as lists of numbers whose elements are whole. A matrix is a list of rows of
+// numbers, every row as long as the first.
+enum class ValueType {
+  kInteger,
+  kNumber,
+  kString,
+  kBoolean,
+  kNumberList,
+  kIntegerList,
+  kFrames,
+  kNumberMatrix
+};
+
+using Matrix = std::vector<std::vector<double>>;
 
 // A validated value: integers as int64, numbers as double, lists of numbers as vectors.
-using Value = std::variant<std::int64_t, double, std::string, bool, std::vector<double>>;
+using Value = std::variant<std::int64_t, double, std::string, bool, std::vector<double>, Matrix>;
 
 struct KeySpec {
   std::string name;  // within its table, e.g. "width"
@@ -26,7 +38,8 @@ struct KeySpec {
   std::optional<double> min;         // numbers, integers and each list element
   std::optional<double> max;         // likewise
   std::vector<std::string> choices;  // strings: the allowed values, when enumerated
-  std::size_t max_length = 0;        // number lists: at most this many elements (0: any)
+  std::size_t max_length = 0;        // lists: at most this many elements, matrices this many
+                                     // rows and columns (0: any)
   bool required = false;
   // Whether the key changes the rendered pixels, and so belongs in the job's hash: the output
   // path, frame range and previews do not, so a resumed or re-chunked job keeps its identity.
@@ -52,8 +65,8 @@ std::string toTomlLiteral(const Value& value);
 void checkValue(const KeySpec& spec, const Value& value, const std::string& path,
                 const std::string& where);
 
-// Parses command-line text ("1920", "0.5", "zip", "true", "0.5,1,2") as a value of the spec's
-// type and checks it. Throws JobError.
+// Parses command-line text ("1920", "0.5", "zip", "true", "0.5,1,2", "[[1,2],[3,4]]" or
+// "1,2;3,4") as a value of the spec's type and checks it. Throws JobError.
 Value parseValueText(const KeySpec& spec, std::string_view text, const std::string& path,
                      const std::string& where);
 

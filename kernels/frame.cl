@@ -1,0 +1,37 @@
+// Whole-frame passes every pattern ends with: from a frame of values to shaded pixels. The
+// program generator defines, before including this file:
+//   float  nf_normalize(float value)  -- the noise's documented range onto [-1, 1], if asked
+//   float4 nf_shade(float t)          -- a value shaded to linear RGBA, t = 0..1 over its display
+//                                        range
+
+// Shades `values` into `pixels`, both with row pitch `pitch`, the display range [lo, lo + 1 /
+// inv_span] as black..white; one work-item a pixel.
+__kernel void nf_shade_frame(__global const float* values, __global float4* pixels, int pitch,
+                             float lo, float inv_span) {
+  int i = (int)get_global_id(1) * pitch + (int)get_global_id(0);
+  pixels[i] = nf_shade((values[i] - lo) * inv_span);
+}
+
+// Normalises a frame of values in place (whole-image noises, whose stages write raw values).
+__kernel void nf_normalize_frame(__global float* values, int pitch) {
+  int i = (int)get_global_id(1) * pitch + (int)get_global_id(0);
+  values[i] = nf_normalize(values[i]);
+}
+
+// The gradient of a frame computed on its pixel lattice (whole-image noises, where a pixel is a
+// lattice cell): central differences inside, one-sided ones on the border; along y only for 2D
+// noises (1D ones are independent rows). Noise-space y points up, rows run down.
+__kernel void nf_difference_frame(__global const float* values, __global float4* gradients,
+                                  int pitch, int width, int height, int two_dimensional) {
+  int x = (int)get_global_id(0), y = (int)get_global_id(1);
+  int left = max(x - 1, 0), right = min(x + 1, width - 1);
+  float4 g = (float4)(0.0f);
+  if (right > left) {
+    g.x = (values[y * pitch + right] - values[y * pitch + left]) / (float)(right - left);
+  }
+  int up = max(y - 1, 0), down = min(y + 1, height - 1);
+  if (two_dimensional && down > up) {
+    g.y = (values[up * pitch + x] - values[down * pitch + x]) / (float)(down - up);
+  }
+  gradients[y * pitch + x] = g;
+}

@@ -1,0 +1,61 @@
+// The host side of whole-image noises: each prepares, once per renderer, the buffers and kernels
+// (filters, scans, FFTs) that compute a whole frame of values on the frame's pixel lattice.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "cl/device_impl.h"
+#include "noisefarm/pattern.h"
+
+namespace noisefarm::detail {
+
+// What a stage is prepared with. `program` is the pattern's program: the noise's kernel file
+// with the frame passes of kernels/frame.cl.
+struct ImageStageContext {
+  Device::Impl& device;
+  const cl::Program& program;
+  const NoiseSpec& spec;
+  int width;
+  int height;
+};
+
+class ImageStage {
+ public:
+  virtual ~ImageStage() = default;
+  // Enqueues the computation of frame `frame` (at `time` seconds) into `values`: width x height
+  // floats, rows tightly packed, raw (not normalised). Does not wait for it.
+  virtual void enqueue(const cl::Buffer& values, std::int64_t frame, double time) = 0;
+  // Where almost all values of this frame size lie, when that depends on the size (sums that
+  // grow with it); empty: the registry's display range.
+  virtual std::optional<Range> displayRange() const { return std::nullopt; }
+};
+
+// Sets a kernel's arguments, in order.
+template <class... Args>
+void setArgs(cl::Kernel& kernel, const Args&... args) {
+  cl_uint index = 0;
+  (kernel.setArg(index++, args), ...);
+}
+
+// `size` rounded up to a whole number of groups of `group`.
+inline std::size_t roundUp(std::size_t size, std::size_t group) {
+  return (size + group - 1) / group * group;
+}
+
+std::unique_ptr<ImageStage> makeConvolutionStage(const ImageStageContext& context);
+std::unique_ptr<ImageStage> makeIntegralStage(const ImageStageContext& context);
+std::unique_ptr<ImageStage> makeMidpointStage(const ImageStageContext& context);
+std::unique_ptr<ImageStage> makeColoredStage(const ImageStageContext& context);
+std::unique_ptr<ImageStage> makeSpectralStage(const ImageStageContext& context);
+
+// What the registry entries of whole-image noises need from their stage's mathematics.
+using Params = std::map<std::string, Value>;
+Range convolutionRange(int dimensions, const Params& params);
+Range convolutionDisplayRange(int dimensions, const Params& params);
+void checkConvolution(const Params& params, const std::string& prefix);
+// With `largest_white` the bound of one gaussian draw: a bound; with 0: three deviations.
+Range midpointRange(const Params& params, double largest_white);
+
+}  // namespace noisefarm::detail

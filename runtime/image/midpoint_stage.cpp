@@ -1,0 +1,98 @@
+// Midpoint displacement's stage: the cell corners, then a diamond and a square pass (2D) or a
+// midpoint pass (1D) per level, then the crop to the frame.
+#include <cmath>
+
+#include "image/image_stage.h"
+
+namespace noisefarm::detail {
+namespace {
+
+// The smallest power of two >= n.
+int powerOfTwoAtLeast(int n) {
+  int p = 1;
+  while (p < n) p *= 2;
+  return p;
+}
+
+class MidpointStage final : public ImageStage {
+ public:
+  explicit MidpointStage(const ImageStageContext& c)
+      : device_(c.device),
+        width_(c.width),
+        height_(c.height),
+        seed_(c.spec.seed),
+        two_dimensional_(c.spec.dimensions == 2),
+        hurst_(std::get<double>(c.spec.params.at("hurst"))) {
+    const int shorter = two_dimensional_ ? std::min(width_, height_) : width_;
+    cell_ = powerOfTwoAtLeast(std::max(1, shorter - 1));
+    cells_x_ = std::max(1, (width_ - 1 + cell_ - 1) / cell_);
+    cells_y_ = two_dimensional_ ? std::max(1, (height_ - 1 + cell_ - 1) / cell_) : 0;
+    grid_width_ = cells_x_ * cell_ + 1;
+    grid_height_ = two_dimensional_ ? cells_y_ * cell_ + 1 : height_;
+    const std::size_t bytes =
+        static_cast<std::size_t>(grid_width_) * static_cast<std::size_t>(grid_height_) * 4;
+    device_.checkAllocation(bytes, "midpoint displacement's power-of-two grid", width_, height_);
+    grid_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, bytes);
+    corners_ = cl::Kernel(c.program, "midpoint_corners");
+    diamond_ = cl::Kernel(c.program, "midpoint_diamond");
+    square_ = cl::Kernel(c.program, "midpoint_square");
+    line_ = cl::Kernel(c.program, "midpoint_line");
+    crop_ = cl::Kernel(c.program, "midpoint_crop");
+  }
+
+  void enqueue(const cl::Buffer& values, std::int64_t frame, double) override {
+    cl::CommandQueue& queue = device_.queue;
+    const auto frame_number = static_cast<cl_int>(frame);
+    const auto rows = static_cast<std::size_t>(height_);
+    setArgs(corners_, grid_, grid_width_, cell_, two_dimensional_ ? cell_ : 1, frame_number, seed_);
+    queue.enqueueNDRangeKernel(
+        corners_, cl::NullRange,
+        cl::NDRange(cells_x_ + 1,
+                    two_dimensional_ ? static_cast<std::size_t>(cells_y_) + 1 : rows));
+    for (int step = cell_; step >= 2; step /= 2) {
+      const auto deviation = static_cast<cl_float>(std::pow(0.5 * step / cell_, hurst_));
+      const auto squares_x = static_cast<std::size_t>((grid_width_ - 1) / step);
+      if (!two_dimensional_) {
+        setArgs(line_, grid_, grid_width_, step, deviation, frame_number, seed_);
+        queue.enqueueNDRangeKernel(line_, cl::NullRange, cl::NDRange(squares_x, rows));
+        continue;
+      }
+      const auto squares_y = static_cast<std::size_t>((grid_height_ - 1) / step);
+      setArgs(diamond_, grid_, grid_width_, step, deviation, frame_number, seed_);
+      queue.enqueueNDRangeKernel(diamond_, cl::NullRange, cl::NDRange(squares_x, squares_y));
+      setArgs(square_, grid_, grid_width_, grid_height_, step, deviation, frame_number, seed_);
+      queue.enqueueNDRangeKernel(square_, cl::NullRange,
+                                 cl::NDRange(squares_x + 1, 2 * squares_y + 1));
+    }
+    setArgs(crop_, grid_, grid_width_, values, width_);
+    queue.enqueueNDRangeKernel(crop_, cl::NullRange, cl::NDRange(width_, rows));
+  }
+
+ private:
+  Device::Impl& device_;
+  cl_int width_, height_;
+  cl_uint seed_;
+  bool two_dimensional_;
+  double hurst_;
+  cl_int cell_ = 1, cells_x_ = 1, cells_y_ = 1, grid_width_ = 1, grid_height_ = 1;
+  cl::Buffer grid_;
+  cl::Kernel corners_, diamond_, square_, line_, crop_;
+};
+
+}  // namespace
+
+// Each point is a convex combination of earlier points plus its own draw, of deviation 2^-lH at
+// level l (the corners are level 0): a bound is the sum of the largest draws of all levels, and
+// the variance at most the sum of the levels' variances.
+Range midpointRange(const Params& params, double largest_white) {
+  const double ratio = std::pow(2.0, -std::get<double>(params.at("hurst")));
+  const double bound =
+      largest_white > 0 ? largest_white / (1.0 - ratio) : 3.0 / std::sqrt(1.0 - ratio * ratio);
+  return {static_cast<float>(-bound), static_cast<float>(bound)};
+}
+
+std::unique_ptr<ImageStage> makeMidpointStage(const ImageStageContext& context) {
+  return std::make_unique<MidpointStage>(context);
+}
+
+}  // namespace noisefarm::detail

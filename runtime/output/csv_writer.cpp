@@ -1,0 +1,41 @@
+// The pattern's values as text, for plotting: "x,value" lines for a one-row frame (a 1D
+// signal), else one line of comma-separated values per row, top to bottom.
+#include <fmt/format.h>
+
+#include "noisefarm/error.h"
+#include "noisefarm/output.h"
+#include "output/atomic_file.h"
+
+namespace noisefarm {
+
+void writeCsv(const std::filesystem::path& path, const Image& image) {
+  if (image.values.empty()) {
+    throw Error(fmt::format("{}: the frame was rendered without its values", path.string()),
+                ExitCode::kOutputFailure);
+  }
+  detail::AtomicFile file(path);
+  fmt::memory_buffer text;
+  auto flush = [&] {
+    file.write(text.data(), text.size());
+    text.clear();
+  };
+  if (image.height == 1) {
+    fmt::format_to(std::back_inserter(text), "x,value\n");
+    for (int x = 0; x < image.width; ++x) {
+      fmt::format_to(std::back_inserter(text), "{},{:.9g}\n", x, image.value(x, 0));
+      if (text.size() > (1 << 16)) flush();
+    }
+  } else {
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) {
+        fmt::format_to(std::back_inserter(text), "{}{:.9g}", x ? "," : "", image.value(x, y));
+      }
+      text.push_back('\n');
+      if (text.size() > (1 << 16)) flush();
+    }
+  }
+  flush();
+  file.commit();
+}
+
+}  // namespace noisefarm
