@@ -40,6 +40,8 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_file(NOISEFARM_CLHPP CL/opencl.hpp REQUIRED)
+# VkFFT (Debian libvkfft-dev) is one header and ships no CMake config.
+find_path(NOISEFARM_VKFFT_INCLUDE_DIR vkFFT.h REQUIRED)
 
 include(cmake/EmbedKernels.cmake)
 

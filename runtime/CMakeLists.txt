@@ -4,6 +4,7 @@ configure_file(include/noisefarm/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/includ
 add_library(noisefarm_runtime
   cl/device.cpp
   error.cpp
+  fft/real_fft.cpp
   frame_set.cpp
   hash.cpp
   image/convolution_stage.cpp
@@ -27,6 +28,12 @@ target_include_directories(noisefarm_runtime
   PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include
   PRIVATE . ${NOISEFARM_KERNEL_DIR})
 target_compile_definitions(noisefarm_runtime PRIVATE CL_TARGET_OPENCL_VERSION=120)
+# VkFFT's OpenCL backend, for fft/real_fft.cpp (the only file that includes vkFFT.h).
+add_library(noisefarm_vkfft INTERFACE)
+target_include_directories(noisefarm_vkfft SYSTEM INTERFACE ${NOISEFARM_VKFFT_INCLUDE_DIR})
+target_compile_definitions(noisefarm_vkfft INTERFACE VKFFT_BACKEND=3 CL_TARGET_OPENCL_VERSION=120)
+target_link_libraries(noisefarm_vkfft INTERFACE OpenCL::OpenCL)
+
 target_link_libraries(noisefarm_runtime
-  PRIVATE noisefarm_strict_warnings fmt::fmt OpenCL::OpenCL OpenEXR::OpenEXR toml11::toml11 PNG::PNG
-          Threads::Threads)
+  PRIVATE noisefarm_strict_warnings noisefarm_vkfft fmt::fmt OpenCL::OpenCL OpenEXR::OpenEXR
+          toml11::toml11 PNG::PNG Threads::Threads)
