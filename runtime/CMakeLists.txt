@@ -8,6 +8,7 @@ add_library(noisefarm_runtime
   frame_set.cpp
   hash.cpp
   image/convolution_stage.cpp
+  image/fourier_stages.cpp
   image/integral_stage.cpp
   image/midpoint_stage.cpp
   job.cpp

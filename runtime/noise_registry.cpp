@@ -320,6 +320,56 @@ std::span<const NoiseInfo> noiseRegistry() {
           .lattice_cells = false,
       },
       {
+          .name = "colored",
+          .summary = "white noise filtered to a 1/f^alpha spectrum: pink, brown (whole image)",
+          .source = "image/colored.cl",
+          .dimensions = {1, 2},
+          // Unit variance and gaussian: beyond the extremes of 10^6 samples (its test checks).
+          .range = fixedRange(-6.0f, 6.0f),
+          .display_range = fixedRange(-3.0f, 3.0f),
+          .tileable = false,
+          .params = {{.name = "alpha",
+                      .type = ValueType::kNumber,
+                      .default_value = 1.0,
+                      .summary = "the spectrum's exponent: S(f) ~ 1/f^alpha; 0 white, 1 pink, 2 "
+                                 "brown",
+                      .min = 0.0,
+                      .max = 3.0}},
+          .image_stage = detail::makeColoredStage,
+      },
+      {
+          .name = "spectral",
+          .summary = "Fourier spectral synthesis: a random 1/f^beta spectrum, evolving, "
+                     "tileable (whole image)",
+          .source = "image/spectral.cl",
+          .dimensions = {1, 2},
+          .range = fixedRange(-6.0f, 6.0f),
+          .display_range = fixedRange(-3.0f, 3.0f),
+          .tileable = false,
+          .params = {{.name = "beta",
+                      .type = ValueType::kNumber,
+                      .default_value = 3.0,
+                      .summary = "the spectrum's exponent: power ~ 1/f^beta (2D fBm of Hurst "
+                                 "exponent H has beta = 2H + 2: clouds near 3)",
+                      .min = 0.0,
+                      .max = 5.0},
+                     {.name = "evolution",
+                      .type = ValueType::kNumber,
+                      .default_value = 0.25,
+                      .summary = "turns per second the phase of the wave that fits once across "
+                                 "the frame advances; 0 is a still image",
+                      .min = 0.0,
+                      .max = 100.0},
+                     {.name = "dispersion",
+                      .type = ValueType::kNumber,
+                      .default_value = 0.5,
+                      .summary = "how the phase speed grows with frequency: (cycles per frame "
+                                 "width)^dispersion (0.5 as deep-water waves)",
+                      .min = 0.0,
+                      .max = 2.0}},
+          .image_stage = detail::makeSpectralStage,
+      },
+      {
           .name = "convolution",
           .summary =
               "white noise on the pixel lattice averaged by a filter, iterated (whole image)",
@@ -373,9 +423,15 @@ std::span<const NoiseInfo> noiseRegistry() {
                      "2D) (whole image)",
           .source = "image/integral.cl",
           .dimensions = {1, 2},
-          // De-trended to unit RMS: beyond the extremes of 10^6 samples (its test checks);
-          // raw sums grow without bound (their display range grows with the frame).
-          .range = fixedRange(-5.0f, 5.0f),
+          // De-trended to unit RMS, beyond the extremes measured over 10^6 samples (its test
+          // checks): a 2D sum's variance grows towards the far corner, the more so the higher
+          // its order. Raw sums grow without bound (their display range grows with the frame).
+          .range =
+              [](int dims, const Params& params) {
+                const auto order = static_cast<float>(std::get<std::int64_t>(params.at("order")));
+                const float bound = dims == 1 ? 6.0f : 2.0f + 4.0f * order;
+                return Range{-bound, bound};
+              },
           .display_range = fixedRange(-3.0f, 3.0f),
           .tileable = false,
           .params = {{.name = "order",

@@ -13,6 +13,10 @@ add_executable(noisefarm_tests
   job_test.cpp
   registry_test.cpp
   render_test.cpp
+  image/convolution_test.cpp
+  image/fourier_noise_test.cpp
+  image/integral_test.cpp
+  image/midpoint_test.cpp
   noise/lattice_convolution_test.cpp
   noise/perlin_classic_test.cpp
   noise/perlin_improved_test.cpp

@@ -1,0 +1,26 @@
+// Independent double-precision reference of white noise at lattice cells, from its definition in
+// docs/noise.md: uniform is the hash mapped onto [-1, 1]; gaussian is Box-Muller of two hashes.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "reference/hash_reference.h"
+
+namespace noisefarm::reference {
+
+inline double whiteUniform3(std::int64_t x, std::int64_t y, std::int64_t z, std::uint32_t seed) {
+  const std::int64_t cell[3] = {x, y, z};
+  return hashToSigned(latticeHash(cell, 3, seed));
+}
+
+inline double whiteGaussian3(std::int64_t x, std::int64_t y, std::int64_t z, std::uint32_t seed) {
+  const std::int64_t cell[3] = {x, y, z};
+  const std::uint32_t h = latticeHash(cell, 3, seed);
+  const double u1 = ((h >> 8) + 1.0) / 16777216.0;
+  const double u2 = (lowbias32(h) >> 8) / 16777216.0;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+}  // namespace noisefarm::reference
