@@ -13,26 +13,26 @@ NF_INLINE float4 nf_pixel_point(nf_domain domain, int px, int py, int4* cell) {
   return offset - whole;
 }
 
-// Evaluates the pattern at every pixel of a frame into `values` (row pitch `pitch`). The global
-// size is padded to the work-group size and the buffer with it: a per-item bounds check costs
-// PoCL its vectorisation.
-__kernel void nf_render(__global float* values, int pitch, nf_domain domain) {
-  int px = (int)get_global_id(0), py = (int)get_global_id(1);
+// Evaluates the pattern at the pixels of a band of a frame, its rows from `first_row` on, into
+// `values` (row pitch `pitch`). The global size is padded to the work-group size and the buffer
+// with it: a per-item bounds check costs PoCL its vectorisation.
+__kernel void nf_render(__global float* values, int pitch, nf_domain domain, int first_row) {
+  int px = (int)get_global_id(0), row = (int)get_global_id(1);
   int4 cell;
-  float4 frac = nf_pixel_point(domain, px, py, &cell);
+  float4 frac = nf_pixel_point(domain, px, first_row + row, &cell);
   float4 unused;
-  values[py * pitch + px] = nf_value(cell, frac, &unused);
+  values[row * pitch + px] = nf_value(cell, frac, &unused);
 }
 
 // The same, and the pattern's noise-space gradient of every pixel into `gradients`.
 __kernel void nf_render_gradient(__global float* values, __global float4* gradients, int pitch,
-                                 nf_domain domain) {
-  int px = (int)get_global_id(0), py = (int)get_global_id(1);
+                                 nf_domain domain, int first_row) {
+  int px = (int)get_global_id(0), row = (int)get_global_id(1);
   int4 cell;
-  float4 frac = nf_pixel_point(domain, px, py, &cell);
+  float4 frac = nf_pixel_point(domain, px, first_row + row, &cell);
   float4 gradient;
-  values[py * pitch + px] = nf_value(cell, frac, &gradient);
-  gradients[py * pitch + px] = gradient;
+  values[row * pitch + px] = nf_value(cell, frac, &gradient);
+  gradients[row * pitch + px] = gradient;
 }
 
 // Evaluates the pattern at points already split on the host into cells and fractions.

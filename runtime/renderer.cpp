@@ -63,6 +63,11 @@ double eventSeconds(const cl::Event& event) {
 
 struct FrameRenderer::Impl {
   Impl(Device d, const Job& j, RenderOptions o) : device(std::move(d)), job(j), options(o) {}
+
+  // Renders rows [first_row, first_row + rows) of frame `frame` in the band buffers and reads
+  // them into `image`, adding the device time to `timings`.
+  void renderBand(Image& image, std::int64_t frame, int first_row, int rows);
+
   Device device;
   Job job;
   RenderOptions options;
@@ -73,12 +78,15 @@ struct FrameRenderer::Impl {
   cl::Kernel normalize;
   cl::Kernel difference;
   cl::Kernel shade;
+  // One band of rows: the whole frame unless a frame's pixels are more than the device
+  // allocates at once.
   cl::Buffer values;
   cl::Buffer gradients;  // only when the job writes derivatives
   cl::Buffer pixels;
-  cl::NDRange global;
+  int pitch = 0;      // floats from one row to the next (pointwise rows are padded)
+  int rows = 0;       // the frame's rows, padded to the work-group height
+  int band_rows = 0;  // rows a band holds, a multiple of the work-group height
   cl::NDRange local;
-  int pitch = 0;
   std::chrono::steady_clock::time_point first_launch{};
   FrameTimings timings;
 };
@@ -88,39 +96,48 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
   Impl& r = *impl_;
   Device::Impl& d = r.device.impl();
   const NoiseSpec& spec = job.pattern.noise;
+  const int width = job.output.width, height = job.output.height;
   cl::Program program = buildPattern(d, spec);
   cl_util::checked(fmt::format("preparing to render on device {}", d.info.id), [&] {
-    std::size_t width = static_cast<std::size_t>(job.output.width);
-    std::size_t height = static_cast<std::size_t>(job.output.height);
-    if (spec.noise->wholeImage()) {
-      // Stages write tightly packed rows (what FFTs and scans want); the frame passes run on
-      // exactly the frame.
-      r.image_stage =
-          spec.noise->image_stage({d, program, spec, job.output.width, job.output.height});
-      r.normalize = cl::Kernel(program, "nf_normalize_frame");
-      r.difference = cl::Kernel(program, "nf_difference_frame");
-      r.local = cl::NullRange;
-    } else {
+    std::size_t local_x = 1, local_y = 1;
+    if (!spec.noise->wholeImage()) {
       r.evaluate = cl::Kernel(program, job.output.derivatives ? "nf_render_gradient" : "nf_render");
       // A fixed work-group shape, so PoCL compiles the kernel for one local size only.
       const std::size_t limit = r.evaluate.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
-      const std::size_t local_x = std::min<std::size_t>(32, limit);
-      const std::size_t local_y =
-          std::max<std::size_t>(1, std::min<std::size_t>(4, limit / local_x));
-      width = detail::roundUp(width, local_x);
-      height = detail::roundUp(height, local_y);
+      local_x = std::min<std::size_t>(32, limit);
+      local_y = std::max<std::size_t>(1, std::min<std::size_t>(4, limit / local_x));
       r.local = cl::NDRange(local_x, local_y);
     }
-    r.shade = cl::Kernel(program, "nf_shade_frame");
-    d.checkAllocation(width * height * sizeof(cl_float4), "its pixels", job.output.width,
-                      job.output.height);
-    r.values = cl::Buffer(d.context, CL_MEM_READ_WRITE, width * height * sizeof(cl_float));
-    r.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, width * height * sizeof(cl_float4));
-    if (job.output.derivatives) {
-      r.gradients = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, width * height * sizeof(cl_float4));
+    // Whole-image stages write tightly packed rows (what FFTs and scans want), and the frame
+    // passes run on exactly the frame.
+    r.pitch = static_cast<int>(detail::roundUp(static_cast<std::size_t>(width), local_x));
+    r.rows = static_cast<int>(detail::roundUp(static_cast<std::size_t>(height), local_y));
+    const std::size_t row_bytes = static_cast<std::size_t>(r.pitch) * sizeof(cl_float4);
+    const std::size_t fitting = d.info.max_allocation / row_bytes / local_y * local_y;
+    r.band_rows =
+        static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(r.rows), fitting));
+    if (r.band_rows == 0) {
+      d.checkAllocation(row_bytes * local_y, "one row of its pixels", width, height);
     }
-    r.global = cl::NDRange(width, height);
-    r.pitch = static_cast<int>(width);
+    if (spec.noise->wholeImage()) {
+      r.image_stage = spec.noise->image_stage({d, program, spec, width, height, r.band_rows});
+      // Differences need each pixel's neighbours, and most stages the whole frame at once.
+      if (r.band_rows < height && (job.output.derivatives || !r.image_stage->bands())) {
+        d.checkAllocation(static_cast<std::size_t>(height) * row_bytes,
+                          fmt::format("its pixels at once ({} noise{})", spec.noise->name,
+                                      job.output.derivatives ? " with derivatives" : ""),
+                          width, height);
+      }
+      r.normalize = cl::Kernel(program, "nf_normalize_frame");
+      r.difference = cl::Kernel(program, "nf_difference_frame");
+    }
+    r.shade = cl::Kernel(program, "nf_shade_frame");
+    const std::size_t band_pixels = static_cast<std::size_t>(r.pitch) * r.band_rows;
+    r.values = cl::Buffer(d.context, CL_MEM_READ_WRITE, band_pixels * sizeof(cl_float));
+    r.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
+    if (job.output.derivatives) {
+      r.gradients = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
+    }
   });
 }
 
@@ -134,76 +151,78 @@ std::chrono::steady_clock::time_point FrameRenderer::firstLaunch() const {
   return impl_->first_launch;
 }
 
-Image FrameRenderer::render(std::int64_t frame) {
-  Impl& r = *impl_;
-  const Job& job = r.job;
+void FrameRenderer::Impl::renderBand(Image& image, std::int64_t frame, int first_row, int band) {
+  Device::Impl& d = device.impl();
   const NoiseSpec& spec = job.pattern.noise;
   const double time = static_cast<double>(frame) / job.output.fps;
-
-  Image image;
-  image.width = job.output.width;
-  image.height = job.output.height;
-  image.pitch = r.pitch;
-  Device::Impl& d = r.device.impl();
-  cl_util::checked(fmt::format("rendering frame {} on device {}", frame, d.info.id), [&] {
-    cl::Event started, shaded, read_done;
-    const cl_int pitch = r.pitch;
-    if (r.image_stage) {
-      d.queue.enqueueMarkerWithWaitList(nullptr, &started);
-      r.image_stage->enqueue(r.values, frame, time);
-      if (spec.normalize) {
-        r.normalize.setArg(0, r.values);
-        r.normalize.setArg(1, pitch);
-        d.queue.enqueueNDRangeKernel(r.normalize, cl::NullRange, r.global, r.local);
-      }
-      if (job.output.derivatives) {
-        r.difference.setArg(0, r.values);
-        r.difference.setArg(1, r.gradients);
-        r.difference.setArg(2, pitch);
-        r.difference.setArg(3, static_cast<cl_int>(image.width));
-        r.difference.setArg(4, static_cast<cl_int>(image.height));
-        r.difference.setArg(5, static_cast<cl_int>(spec.dimensions == 2));
-        d.queue.enqueueNDRangeKernel(r.difference, cl::NullRange, r.global, r.local);
-      }
-    } else {
-      cl_uint arg = 0;
-      r.evaluate.setArg(arg++, r.values);
-      if (job.output.derivatives) r.evaluate.setArg(arg++, r.gradients);
-      r.evaluate.setArg(arg++, pitch);
-      r.evaluate.setArg(arg++, frameDomain(job, time));
-      d.queue.enqueueNDRangeKernel(r.evaluate, cl::NullRange, r.global, r.local, nullptr, &started);
+  const cl::NDRange grid(static_cast<std::size_t>(pitch), static_cast<std::size_t>(band));
+  cl::Event started, shaded;
+  if (image_stage) {
+    d.queue.enqueueMarkerWithWaitList(nullptr, &started);
+    image_stage->enqueue(values, frame, time, first_row, band);
+    if (spec.normalize) {
+      detail::setArgs(normalize, values, pitch);
+      d.queue.enqueueNDRangeKernel(normalize, cl::NullRange, grid, local);
     }
-    if (r.first_launch == std::chrono::steady_clock::time_point{}) {
-      r.first_launch = std::chrono::steady_clock::now();
-    }
-    const Range display = (r.image_stage ? r.image_stage->displayRange() : std::nullopt)
-                              .value_or(spec.displayRange());
-    r.shade.setArg(0, r.values);
-    r.shade.setArg(1, r.pixels);
-    r.shade.setArg(2, pitch);
-    r.shade.setArg(3, static_cast<cl_float>(display.min));
-    r.shade.setArg(4, static_cast<cl_float>(1.0 / (double{display.max} - display.min)));
-    d.queue.enqueueNDRangeKernel(r.shade, cl::NullRange, r.global, r.local, nullptr, &shaded);
-
-    const std::size_t pixels = r.global[0] * r.global[1];
     if (job.output.derivatives) {
-      image.gradients.resize(pixels * 4);
-      d.queue.enqueueReadBuffer(r.gradients, CL_FALSE, 0, pixels * sizeof(cl_float4),
-                                image.gradients.data());
+      detail::setArgs(difference, values, gradients, pitch, image.width, image.height,
+                      static_cast<cl_int>(spec.dimensions == 2));
+      d.queue.enqueueNDRangeKernel(difference, cl::NullRange, grid, local);
     }
-    if (r.options.values) {
-      image.values.resize(pixels);
-      d.queue.enqueueReadBuffer(r.values, CL_FALSE, 0, pixels * sizeof(cl_float),
-                                image.values.data());
+  } else {
+    cl_uint arg = 0;
+    evaluate.setArg(arg++, values);
+    if (job.output.derivatives) evaluate.setArg(arg++, gradients);
+    evaluate.setArg(arg++, pitch);
+    evaluate.setArg(arg++, frameDomain(job, time));
+    evaluate.setArg(arg++, static_cast<cl_int>(first_row));
+    d.queue.enqueueNDRangeKernel(evaluate, cl::NullRange, grid, local, nullptr, &started);
+  }
+  if (first_launch == std::chrono::steady_clock::time_point{}) {
+    first_launch = std::chrono::steady_clock::now();
+  }
+  const Range display =
+      (image_stage ? image_stage->displayRange() : std::nullopt).value_or(spec.displayRange());
+  detail::setArgs(shade, values, pixels, pitch, static_cast<cl_float>(display.min),
+                  static_cast<cl_float>(1.0 / (double{display.max} - display.min)));
+  d.queue.enqueueNDRangeKernel(shade, cl::NullRange, grid, local, nullptr, &shaded);
+
+  const std::size_t offset = static_cast<std::size_t>(first_row) * pitch;
+  const std::size_t count = static_cast<std::size_t>(band) * pitch;
+  if (job.output.derivatives) {
+    d.queue.enqueueReadBuffer(gradients, CL_FALSE, 0, count * sizeof(cl_float4),
+                              image.gradients.data() + offset * 4);
+  }
+  if (options.values) {
+    d.queue.enqueueReadBuffer(values, CL_FALSE, 0, count * sizeof(cl_float),
+                              image.values.data() + offset);
+  }
+  cl::Event read_done;
+  d.queue.enqueueReadBuffer(pixels, CL_TRUE, 0, count * sizeof(cl_float4),
+                            image.rgba.data() + offset * 4, nullptr, &read_done);
+  timings.kernel_seconds +=
+      static_cast<double>(shaded.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
+                          started.getProfilingInfo<CL_PROFILING_COMMAND_START>()) *
+      1e-9;
+  timings.read_seconds += eventSeconds(read_done);
+}
+
+Image FrameRenderer::render(std::int64_t frame) {
+  Impl& r = *impl_;
+  Image image;
+  image.width = r.job.output.width;
+  image.height = r.job.output.height;
+  image.pitch = r.pitch;
+  const std::size_t pixels = static_cast<std::size_t>(r.pitch) * r.rows;
+  image.rgba.resize(pixels * 4);
+  if (r.job.output.derivatives) image.gradients.resize(pixels * 4);
+  if (r.options.values) image.values.resize(pixels);
+  r.timings = {};
+  const Device::Impl& d = r.device.impl();
+  cl_util::checked(fmt::format("rendering frame {} on device {}", frame, d.info.id), [&] {
+    for (int first_row = 0; first_row < r.rows; first_row += r.band_rows) {
+      r.renderBand(image, frame, first_row, std::min(r.band_rows, r.rows - first_row));
     }
-    image.rgba.resize(pixels * 4);
-    d.queue.enqueueReadBuffer(r.pixels, CL_TRUE, 0, pixels * sizeof(cl_float4), image.rgba.data(),
-                              nullptr, &read_done);
-    r.timings.kernel_seconds =
-        static_cast<double>(shaded.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
-                            started.getProfilingInfo<CL_PROFILING_COMMAND_START>()) *
-        1e-9;
-    r.timings.read_seconds = eventSeconds(read_done);
   });
   return image;
 }

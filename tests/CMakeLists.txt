@@ -15,6 +15,7 @@ add_executable(noisefarm_tests
   render_test.cpp
   image/convolution_test.cpp
   image/fourier_noise_test.cpp
+  image/image_noise_test.cpp
   image/integral_test.cpp
   image/midpoint_test.cpp
   noise/lattice_convolution_test.cpp

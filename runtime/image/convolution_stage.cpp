@@ -1,5 +1,6 @@
 // Convolution noise's stage: white noise with a halo, then `iterations` local-memory filter
-// passes ping-ponging between two scratch buffers, the last one into the frame.
+// passes ping-ponging between two scratch buffers, the last one into the frame. The white noise
+// is defined everywhere, so any band of rows is computed exactly from its own halo.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -88,7 +89,7 @@ bool gaussianWhite(const Params& params) {
 class ConvolutionStage final : public ImageStage {
  public:
   explicit ConvolutionStage(const ImageStageContext& c)
-      : device_(c.device), width_(c.width), height_(c.height), seed_(c.spec.seed) {
+      : device_(c.device), width_(c.width), band_rows_(c.band_rows), seed_(c.spec.seed) {
     const Params& params = c.spec.params;
     const Matrix k = filterOf(params);
     radius_x_ = static_cast<int>(k[0].size() / 2);
@@ -100,9 +101,10 @@ class ConvolutionStage final : public ImageStage {
     for (auto row = k.rbegin(); row != k.rend(); ++row) {
       for (auto w = row->rbegin(); w != row->rend(); ++w) flipped.push_back(static_cast<float>(*w));
     }
-    const std::size_t largest = windowSize(0);
+    const std::size_t largest = static_cast<std::size_t>(width_ + 2 * passes_ * radius_x_) *
+                                static_cast<std::size_t>(band_rows_ + 2 * passes_ * radius_y_);
     device_.checkAllocation(largest * sizeof(cl_float), "convolution noise's halo", width_,
-                            height_);
+                            c.height);
     weights_ = cl::Buffer(device_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                           flipped.size() * sizeof(cl_float), flipped.data());
     for (cl::Buffer& scratch : scratch_) {
@@ -112,17 +114,14 @@ class ConvolutionStage final : public ImageStage {
     pass_ = cl::Kernel(c.program, "convolution_pass");
   }
 
-  void enqueue(const cl::Buffer& values, std::int64_t frame, double) override {
+  bool bands() const override { return true; }
+
+  void enqueue(const cl::Buffer& values, std::int64_t frame, double, int first_row,
+               int rows) override {
     const int halo_x = passes_ * radius_x_, halo_y = passes_ * radius_y_;
-    const int window_width = width_ + 2 * halo_x, window_height = height_ + 2 * halo_y;
-    white_.setArg(0, scratch_[0]);
-    white_.setArg(1, window_width);
-    white_.setArg(2, window_height);
-    white_.setArg(3, -halo_x);
-    white_.setArg(4, -halo_y);
-    white_.setArg(5, static_cast<cl_int>(frame));
-    white_.setArg(6, seed_);
-    white_.setArg(7, distribution_);
+    const int window_width = width_ + 2 * halo_x, window_height = rows + 2 * halo_y;
+    setArgs(white_, scratch_[0], window_width, window_height, -halo_x, first_row - halo_y,
+            static_cast<cl_int>(frame), seed_, distribution_);
     device_.queue.enqueueNDRangeKernel(white_, cl::NullRange, grid(window_width, window_height),
                                        cl::NDRange(kTile, kTile));
     const std::size_t tile_floats =
@@ -130,34 +129,23 @@ class ConvolutionStage final : public ImageStage {
     for (int pass = 0; pass < passes_; ++pass) {
       const int left = passes_ - pass - 1;  // radii of halo the output of this pass keeps
       const int out_width = width_ + 2 * left * radius_x_;
-      const int out_height = height_ + 2 * left * radius_y_;
-      pass_.setArg(0, scratch_[pass % 2]);
-      pass_.setArg(1, left == 0 ? values : scratch_[(pass + 1) % 2]);
-      pass_.setArg(2, out_width);
-      pass_.setArg(3, out_height);
-      pass_.setArg(4, weights_);
-      pass_.setArg(5, radius_x_);
-      pass_.setArg(6, radius_y_);
-      pass_.setArg(7, cl::Local(tile_floats * sizeof(cl_float)));
+      const int out_height = rows + 2 * left * radius_y_;
+      setArgs(pass_, scratch_[pass % 2], left == 0 ? values : scratch_[(pass + 1) % 2], out_width,
+              out_height, weights_, radius_x_, radius_y_,
+              cl::Local(tile_floats * sizeof(cl_float)));
       device_.queue.enqueueNDRangeKernel(pass_, cl::NullRange, grid(out_width, out_height),
                                          cl::NDRange(kTile, kTile));
     }
   }
 
  private:
-  // Pixels in the window before pass `pass`.
-  std::size_t windowSize(int pass) const {
-    const int halo = passes_ - pass;
-    return static_cast<std::size_t>(width_ + 2 * halo * radius_x_) *
-           static_cast<std::size_t>(height_ + 2 * halo * radius_y_);
-  }
   static cl::NDRange grid(int width, int height) {
     return {roundUp(static_cast<std::size_t>(width), kTile),
             roundUp(static_cast<std::size_t>(height), kTile)};
   }
 
   Device::Impl& device_;
-  int width_, height_;
+  int width_, band_rows_;
   cl_uint seed_;
   int radius_x_ = 0, radius_y_ = 0, passes_ = 1;
   cl_int distribution_ = 0;

@@ -47,7 +47,7 @@ class ColoredStage final : public ImageStage {
     filter_ = cl::Kernel(c.program, "colored_filter");
   }
 
-  void enqueue(const cl::Buffer& values, std::int64_t frame, double) override {
+  void enqueue(const cl::Buffer& values, std::int64_t frame, double, int, int) override {
     setArgs(white_, values, width_, static_cast<cl_int>(frame), seed_);
     device_.queue.enqueueNDRangeKernel(white_, cl::NullRange, cl::NDRange(width_, rows_));
     fft_.forward(values, spectrum_);
@@ -82,15 +82,16 @@ class SpectralStage final : public ImageStage {
         fft_(c.device, c.width, c.height, c.spec.dimensions == 2, /*inverse_only=*/true) {
     // A Hermitian pair of bins adds |X(k)|^2 + |X(-k)|^2 to the variance, so unit variance
     // takes gain^2 sum |f|^-beta = 1 (the amplitudes' gaussians have variance 1).
-    gain_ = static_cast<cl_float>(1.0 / std::sqrt(powerSum(width_, rows_, two_dimensional_, beta_)));
+    gain_ =
+        static_cast<cl_float>(1.0 / std::sqrt(powerSum(width_, rows_, two_dimensional_, beta_)));
     device_.checkAllocation(fft_.spectrumBytes(), "spectral synthesis's spectrum", width_, rows_);
     spectrum_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, fft_.spectrumBytes());
     spectrum_kernel_ = cl::Kernel(c.program, "spectral_spectrum");
   }
 
-  void enqueue(const cl::Buffer& values, std::int64_t, double time) override {
-    setArgs(spectrum_kernel_, spectrum_, width_, rows_, two_dimensional_, beta_, gain_,
-            evolution_, dispersion_, static_cast<cl_float>(time), seed_);
+  void enqueue(const cl::Buffer& values, std::int64_t, double time, int, int) override {
+    setArgs(spectrum_kernel_, spectrum_, width_, rows_, two_dimensional_, beta_, gain_, evolution_,
+            dispersion_, static_cast<cl_float>(time), seed_);
     device_.queue.enqueueNDRangeKernel(spectrum_kernel_, cl::NullRange,
                                        cl::NDRange(width_ / 2 + 1, rows_));
     fft_.inverse(spectrum_, values);

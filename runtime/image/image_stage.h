@@ -12,21 +12,28 @@
 namespace noisefarm::detail {
 
 // What a stage is prepared with. `program` is the pattern's program: the noise's kernel file
-// with the frame passes of kernels/frame.cl.
+// with the frame passes of kernels/frame.cl. `band_rows` < `height` when the frame does not fit
+// the device at once: a stage that bands() prepares for bands of that many rows.
 struct ImageStageContext {
   Device::Impl& device;
   const cl::Program& program;
   const NoiseSpec& spec;
   int width;
   int height;
+  int band_rows;
 };
 
 class ImageStage {
  public:
   virtual ~ImageStage() = default;
-  // Enqueues the computation of frame `frame` (at `time` seconds) into `values`: width x height
-  // floats, rows tightly packed, raw (not normalised). Does not wait for it.
-  virtual void enqueue(const cl::Buffer& values, std::int64_t frame, double time) = 0;
+  // Enqueues the computation of rows [first_row, first_row + rows) of frame `frame` (at `time`
+  // seconds) into `values`: width floats a row, rows tightly packed, raw (not normalised). The
+  // rows are the whole frame unless the stage bands(). Does not wait for it.
+  virtual void enqueue(const cl::Buffer& values, std::int64_t frame, double time, int first_row,
+                       int rows) = 0;
+  // Whether the stage computes any band of rows by itself (a filter with halos can; FFTs,
+  // scans and subdivisions need the whole frame).
+  virtual bool bands() const { return false; }
   // Where almost all values of this frame size lie, when that depends on the size (sums that
   // grow with it); empty: the registry's display range.
   virtual std::optional<Range> displayRange() const { return std::nullopt; }

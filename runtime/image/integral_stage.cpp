@@ -35,7 +35,7 @@ class IntegralStage final : public ImageStage {
                        (static_cast<std::size_t>(height_) + 1) * sizeof(cl_float4));
   }
 
-  void enqueue(const cl::Buffer& values, std::int64_t frame, double) override {
+  void enqueue(const cl::Buffer& values, std::int64_t frame, double, int, int) override {
     cl::CommandQueue& queue = device_.queue;
     const cl::NDRange pixels(static_cast<std::size_t>(width_), static_cast<std::size_t>(height_));
     const cl::NDRange rows(static_cast<std::size_t>(height_) * row_group_);

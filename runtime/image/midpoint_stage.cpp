@@ -40,7 +40,7 @@ class MidpointStage final : public ImageStage {
     crop_ = cl::Kernel(c.program, "midpoint_crop");
   }
 
-  void enqueue(const cl::Buffer& values, std::int64_t frame, double) override {
+  void enqueue(const cl::Buffer& values, std::int64_t frame, double, int, int) override {
     cl::CommandQueue& queue = device_.queue;
     const auto frame_number = static_cast<cl_int>(frame);
     const auto rows = static_cast<std::size_t>(height_);
