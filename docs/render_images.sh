@@ -46,3 +46,29 @@ for weight in 0.0 0.25 0.5 0.75 1.0; do
     --set pattern.dimensions=2 --set pattern.frequency=8 --set pattern.seed=3 \
     --set pattern.weight="$weight"
 done
+
+# Whole-image noises: pixel-lattice noises, so no frequency.
+for alpha in 0.5 1 2; do
+  render "colored-$alpha" --set 'pattern.type="colored"' --set pattern.seed=3 \
+    --set pattern.alpha="$alpha"
+done
+for beta in 2 3 4; do
+  render "spectral-$beta" --set 'pattern.type="spectral"' --set pattern.seed=3 \
+    --set pattern.beta="$beta"
+done
+render convolution-box --set 'pattern.type="convolution"' --set pattern.seed=3
+render convolution-box-4 --set 'pattern.type="convolution"' --set pattern.seed=3 \
+  --set pattern.iterations=4
+render convolution-lecture --set 'pattern.type="convolution"' --set pattern.seed=3 \
+  --set 'pattern.filter="lecture"' --set pattern.iterations=2
+render convolution-gaussian --set 'pattern.type="convolution"' --set pattern.seed=3 \
+  --set 'pattern.filter="gaussian"' --set pattern.sigma=3
+render integral-1d --set 'pattern.type="integral"' --set pattern.seed=3 --set pattern.dimensions=1
+render integral --set 'pattern.type="integral"' --set pattern.seed=3
+render integral-2 --set 'pattern.type="integral"' --set pattern.seed=3 --set pattern.order=2
+for hurst in 0.3 0.8; do
+  render "midpoint-$hurst" --set 'pattern.type="midpoint"' --set pattern.seed=3 \
+    --set pattern.hurst="$hurst"
+done
+render midpoint-1d --set 'pattern.type="midpoint"' --set pattern.seed=3 --set pattern.dimensions=1 \
+  --set pattern.hurst=0.5

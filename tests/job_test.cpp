@@ -123,3 +123,29 @@ TEST_CASE("frame specs: single frames, ranges, steps and lists", "[job][frames]"
     CHECK_THROWS_AS(FrameSet::parse(bad), std::invalid_argument);
   }
 }
+
+TEST_CASE("matrix values: TOML arrays of rows, on the command line too", "[job]") {
+  const std::string convolution = "[pattern]\ntype = \"convolution\"\nfilter = \"custom\"\n";
+  const Job job = parseJob(convolution + "weights = [[0, 1, 0], [1, 4.5, 1], [0, 1, 0]]\n", "j");
+  const Matrix expected = {{0, 1, 0}, {1, 4.5, 1}, {0, 1, 0}};
+  CHECK(std::get<Matrix>(job.pattern.noise.params.at("weights")) == expected);
+  CHECK_THAT(job.canonical, Contains("weights = [[0, 1, 0], [1, 4.5, 1], [0, 1, 0]]"));
+  // The canonical text is a job that parses to the same job.
+  CHECK(parseJob(job.canonical, "canonical").hash == job.hash);
+
+  const std::vector<std::string> set = {"pattern.weights=[[1, 2, 1]]"};
+  CHECK(std::get<Matrix>(parseJob(convolution, "j", set).pattern.noise.params.at("weights")) ==
+        Matrix{{1, 2, 1}});
+
+  const KeySpec spec{.name = "m", .type = ValueType::kNumberMatrix, .max_length = 3};
+  CHECK(std::get<Matrix>(parseValueText(spec, "1,2;3,4", "m", "")) == Matrix{{1, 2}, {3, 4}});
+  CHECK(std::get<Matrix>(parseValueText(spec, "[[1, 2], [3, 4]]", "m", "")) ==
+        Matrix{{1, 2}, {3, 4}});
+  CHECK_THROWS_AS(parseValueText(spec, "1,2;3", "m", ""), JobError);     // ragged
+  CHECK_THROWS_AS(parseValueText(spec, "1,2,3,4", "m", ""), JobError);   // too wide
+  CHECK_THROWS_AS(parseValueText(spec, "1,x;3,4", "m", ""), JobError);   // not a number
+  CHECK_THAT(errorOf(convolution + "weights = [1, 2, 1]\n"),
+             Contains("job.toml:4") && Contains("pattern.weights") && Contains("row 1 is"));
+  CHECK_THAT(errorOf(convolution + "weights = [[1, 2, 1], [1, 2]]\n"),
+             Contains("pattern.weights") && Contains("equally long rows"));
+}

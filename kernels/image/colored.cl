@@ -21,13 +21,20 @@ NF_INLINE float2 nf_bin_frequency(int kx, int ky, int width, int rows, int two_d
   return (float2)((float)kx / (float)width, fy);
 }
 
-// Multiplies the half spectrum (width / 2 + 1 bins a row) by the filter. The mean (f = 0) has
-// no finite gain for alpha > 0 and is removed; white noise (alpha 0) keeps it.
-__kernel void colored_filter(__global float2* spectrum, int width, int rows, int two_dimensional,
-                             float alpha, float gain) {
+// The filter's gain at every bin of the half spectrum (width / 2 + 1 bins a row), computed once
+// per frame size. The mean (f = 0) has no finite gain for alpha > 0 and is removed; white noise
+// (alpha 0) keeps it.
+__kernel void colored_gains(__global float* gains, int width, int rows, int two_dimensional,
+                            float alpha, float gain) {
   int kx = (int)get_global_id(0), ky = (int)get_global_id(1);
   float2 f = nf_bin_frequency(kx, ky, width, rows, two_dimensional);
   float f2 = dot(f, f);
-  float g = f2 > 0.0f ? gain * pow(f2, -0.25f * alpha) : (alpha == 0.0f ? gain : 0.0f);
-  spectrum[ky * (width / 2 + 1) + kx] *= g;
+  gains[ky * (width / 2 + 1) + kx] =
+      f2 > 0.0f ? gain * pow(f2, -0.25f * alpha) : (alpha == 0.0f ? gain : 0.0f);
+}
+
+// Filters the half spectrum of a frame: one work-item a bin.
+__kernel void colored_filter(__global float2* spectrum, __global const float* gains) {
+  size_t i = get_global_id(0);
+  spectrum[i] *= gains[i];
 }

@@ -21,8 +21,8 @@ __kernel void integral_white(__global float* values, int width, int frame, uint 
 
 // Replaces the first element of every row (1D) or of the frame (2D) by the seeded initial value
 // of order `order`; one work-item a row.
-__kernel void integral_initial(__global float* values, int width, int frame, uint seed,
-                               int order, int two_dimensional) {
+__kernel void integral_initial(__global float* values, int width, int frame, uint seed, int order,
+                               int two_dimensional) {
   int row = (int)get_global_id(0);
   if (two_dimensional && row > 0) return;
   float3 unused;

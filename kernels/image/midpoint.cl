@@ -27,10 +27,10 @@ __kernel void midpoint_diamond(__global float* grid, int grid_width, int step, f
                                int frame, uint seed) {
   int reach = step / 2;
   int x = (int)get_global_id(0) * step + reach, y = (int)get_global_id(1) * step + reach;
-  float mean = 0.25f * (grid[(y - reach) * grid_width + x - reach] +
-                        grid[(y - reach) * grid_width + x + reach] +
-                        grid[(y + reach) * grid_width + x - reach] +
-                        grid[(y + reach) * grid_width + x + reach]);
+  float mean =
+      0.25f *
+      (grid[(y - reach) * grid_width + x - reach] + grid[(y - reach) * grid_width + x + reach] +
+       grid[(y + reach) * grid_width + x - reach] + grid[(y + reach) * grid_width + x + reach]);
   grid[y * grid_width + x] = mean + deviation * midpoint_random(x, y, frame, seed);
 }
 
@@ -46,10 +46,22 @@ __kernel void midpoint_square(__global float* grid, int grid_width, int grid_hei
   if (x >= grid_width || y >= grid_height) return;
   float sum = 0.0f;
   int count = 0;
-  if (x >= reach) { sum += grid[y * grid_width + x - reach]; ++count; }
-  if (x + reach < grid_width) { sum += grid[y * grid_width + x + reach]; ++count; }
-  if (y >= reach) { sum += grid[(y - reach) * grid_width + x]; ++count; }
-  if (y + reach < grid_height) { sum += grid[(y + reach) * grid_width + x]; ++count; }
+  if (x >= reach) {
+    sum += grid[y * grid_width + x - reach];
+    ++count;
+  }
+  if (x + reach < grid_width) {
+    sum += grid[y * grid_width + x + reach];
+    ++count;
+  }
+  if (y >= reach) {
+    sum += grid[(y - reach) * grid_width + x];
+    ++count;
+  }
+  if (y + reach < grid_height) {
+    sum += grid[(y + reach) * grid_width + x];
+    ++count;
+  }
   grid[y * grid_width + x] = sum / (float)count + deviation * midpoint_random(x, y, frame, seed);
 }
 

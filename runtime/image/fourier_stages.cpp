@@ -33,16 +33,20 @@ class ColoredStage final : public ImageStage {
         rows_(c.height),
         seed_(c.spec.seed),
         two_dimensional_(c.spec.dimensions == 2),
-        alpha_(static_cast<float>(std::get<double>(c.spec.params.at("alpha")))),
         fft_(c.device, c.width, c.height, c.spec.dimensions == 2) {
     // Gain c with output variance c^2 N sum |H|^2 = 1 for white noise of variance 1 (N samples
     // a transform); white noise (alpha 0) passes unchanged, its mean included.
+    const auto alpha = static_cast<cl_float>(std::get<double>(c.spec.params.at("alpha")));
     const double samples = two_dimensional_ ? double(width_) * rows_ : width_;
     const double filter_power =
-        alpha_ == 0.0f ? samples : powerSum(width_, rows_, two_dimensional_, alpha_);
-    gain_ = static_cast<cl_float>(1.0 / std::sqrt(samples * filter_power));
+        alpha == 0.0f ? samples : powerSum(width_, rows_, two_dimensional_, alpha);
+    const auto gain = static_cast<cl_float>(1.0 / std::sqrt(samples * filter_power));
     device_.checkAllocation(fft_.spectrumBytes(), "coloured noise's spectrum", width_, rows_);
     spectrum_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, fft_.spectrumBytes());
+    gains_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, bins() * sizeof(cl_float));
+    cl::Kernel gains(c.program, "colored_gains");
+    setArgs(gains, gains_, width_, rows_, two_dimensional_, alpha, gain);
+    device_.queue.enqueueNDRangeKernel(gains, cl::NullRange, cl::NDRange(width_ / 2 + 1, rows_));
     white_ = cl::Kernel(c.program, "colored_white");
     filter_ = cl::Kernel(c.program, "colored_filter");
   }
@@ -51,20 +55,21 @@ class ColoredStage final : public ImageStage {
     setArgs(white_, values, width_, static_cast<cl_int>(frame), seed_);
     device_.queue.enqueueNDRangeKernel(white_, cl::NullRange, cl::NDRange(width_, rows_));
     fft_.forward(values, spectrum_);
-    setArgs(filter_, spectrum_, width_, rows_, two_dimensional_, alpha_, gain_);
-    device_.queue.enqueueNDRangeKernel(filter_, cl::NullRange, cl::NDRange(width_ / 2 + 1, rows_));
+    setArgs(filter_, spectrum_, gains_);
+    device_.queue.enqueueNDRangeKernel(filter_, cl::NullRange, cl::NDRange(bins()));
     fft_.inverse(spectrum_, values);
   }
 
  private:
+  std::size_t bins() const { return (static_cast<std::size_t>(width_) / 2 + 1) * rows_; }
+
   Device::Impl& device_;
   cl_int width_, rows_;
   cl_uint seed_;
   cl_int two_dimensional_;
-  cl_float alpha_;
-  cl_float gain_ = 1;
   RealFft fft_;
   cl::Buffer spectrum_;
+  cl::Buffer gains_;  // the filter, bin by bin
   cl::Kernel white_, filter_;
 };
 
@@ -72,40 +77,41 @@ class SpectralStage final : public ImageStage {
  public:
   explicit SpectralStage(const ImageStageContext& c)
       : device_(c.device),
-        width_(c.width),
-        rows_(c.height),
-        seed_(c.spec.seed),
-        two_dimensional_(c.spec.dimensions == 2),
-        beta_(static_cast<float>(std::get<double>(c.spec.params.at("beta")))),
-        evolution_(static_cast<float>(std::get<double>(c.spec.params.at("evolution")))),
-        dispersion_(static_cast<float>(std::get<double>(c.spec.params.at("dispersion")))),
         fft_(c.device, c.width, c.height, c.spec.dimensions == 2, /*inverse_only=*/true) {
+    const Params& params = c.spec.params;
+    const auto beta = static_cast<cl_float>(std::get<double>(params.at("beta")));
     // A Hermitian pair of bins adds |X(k)|^2 + |X(-k)|^2 to the variance, so unit variance
     // takes gain^2 sum |f|^-beta = 1 (the amplitudes' gaussians have variance 1).
-    gain_ =
-        static_cast<cl_float>(1.0 / std::sqrt(powerSum(width_, rows_, two_dimensional_, beta_)));
-    device_.checkAllocation(fft_.spectrumBytes(), "spectral synthesis's spectrum", width_, rows_);
+    const bool two_dimensional = c.spec.dimensions == 2;
+    const auto gain =
+        static_cast<cl_float>(1.0 / std::sqrt(powerSum(c.width, c.height, two_dimensional, beta)));
+    bin_count_ = (static_cast<std::size_t>(c.width) / 2 + 1) * c.height;
+    device_.checkAllocation(bin_count_ * sizeof(cl_float4), "spectral synthesis's spectrum",
+                            c.width, c.height);
     spectrum_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, fft_.spectrumBytes());
+    bins_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, bin_count_ * sizeof(cl_float4));
+    cl::Kernel prepare(c.program, "spectral_bins");
+    setArgs(prepare, bins_, c.width, c.height, static_cast<cl_int>(two_dimensional), beta, gain,
+            static_cast<cl_float>(std::get<double>(params.at("evolution"))),
+            static_cast<cl_float>(std::get<double>(params.at("dispersion"))),
+            static_cast<cl_uint>(c.spec.seed));
+    device_.queue.enqueueNDRangeKernel(prepare, cl::NullRange,
+                                       cl::NDRange(c.width / 2 + 1, c.height));
     spectrum_kernel_ = cl::Kernel(c.program, "spectral_spectrum");
   }
 
   void enqueue(const cl::Buffer& values, std::int64_t, double time, int, int) override {
-    setArgs(spectrum_kernel_, spectrum_, width_, rows_, two_dimensional_, beta_, gain_, evolution_,
-            dispersion_, static_cast<cl_float>(time), seed_);
-    device_.queue.enqueueNDRangeKernel(spectrum_kernel_, cl::NullRange,
-                                       cl::NDRange(width_ / 2 + 1, rows_));
+    setArgs(spectrum_kernel_, bins_, spectrum_, static_cast<cl_float>(time));
+    device_.queue.enqueueNDRangeKernel(spectrum_kernel_, cl::NullRange, cl::NDRange(bin_count_));
     fft_.inverse(spectrum_, values);
   }
 
  private:
   Device::Impl& device_;
-  cl_int width_, rows_;
-  cl_uint seed_;
-  cl_int two_dimensional_;
-  cl_float beta_, evolution_, dispersion_;
-  cl_float gain_ = 1;
   RealFft fft_;
+  std::size_t bin_count_ = 0;
   cl::Buffer spectrum_;
+  cl::Buffer bins_;  // what does not change between frames, bin by bin
   cl::Kernel spectrum_kernel_;
 };
 

@@ -28,19 +28,9 @@ std::vector<float> render(const std::string& type, int width, int height, int di
   return test::renderValues(width, height, overrides, frame);
 }
 
-// The least-squares slope of log power against log frequency over bins k in [n/12, 5n/12]:
-// the middle two thirds of 0 .. n/2.
+// The log-log slope over bins k in [n/12, 5n/12]: the middle two thirds of 0 .. n/2.
 double slopeOf(const std::vector<double>& power, int n) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int count = 0;
-  for (int k = n / 12; k <= 5 * n / 12; ++k, ++count) {
-    const double x = std::log(double(k)), y = std::log(power[k]);
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-  }
-  return (count * sxy - sx * sy) / (count * sxx - sx * sx);
+  return test::logLogSlope(power, n / 12, 5 * n / 12);
 }
 
 // The measured spectral slope of 1D noise: the periodogram of every row of frames of `seeds`.

@@ -173,16 +173,7 @@ TEST_CASE("the spectrum of the n-th integral of white noise falls as 1/f^(2n)", 
     }
     // Low frequencies, where the discrete integral's 1 / (2 sin(pi f))^2 is 1 / (2 pi f)^2
     // within 1.5%; far enough from 0 that de-trending does not matter.
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int n = 0;
-    for (int k = 8; k <= 64; ++k, ++n) {
-      const double x = std::log(double(k)), y = std::log(power[k]);
-      sx += x;
-      sy += y;
-      sxx += x * x;
-      sxy += x * y;
-    }
-    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    const double slope = test::logLogSlope(power, 8, 64);
     CHECK(slope == Approx(-2.0 * order).margin(0.25));
   }
 }

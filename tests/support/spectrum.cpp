@@ -71,4 +71,17 @@ double axisToDiagonalPower(const std::vector<double>& power, int n, double k_min
   return (axis / axis_count) / (diagonal / diagonal_count);
 }
 
+double logLogSlope(const std::vector<double>& power, int k_begin, int k_end) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int count = 0;
+  for (int k = k_begin; k <= k_end; ++k, ++count) {
+    const double x = std::log(double(k)), y = std::log(power[k]);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (count * sxy - sx * sy) / (count * sxx - sx * sx);
+}
+
 }  // namespace noisefarm::test

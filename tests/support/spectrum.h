@@ -17,4 +17,7 @@ std::vector<double> powerSpectrum2d(const std::vector<float>& values, int n);
 // 1 for an isotropic noise; lattice artefacts push it away from 1.
 double axisToDiagonalPower(const std::vector<double>& power, int n, double k_min, double k_max);
 
+// The least-squares slope of log power[k] against log k over k in [k_begin, k_end].
+double logLogSlope(const std::vector<double>& power, int k_begin, int k_end);
+
 }  // namespace noisefarm::test
