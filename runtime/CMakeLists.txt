@@ -5,6 +5,7 @@ add_library(noisefarm_runtime
   cl/device.cpp
   error.cpp
   fft/real_fft.cpp
+  fractal_registry.cpp
   frame_set.cpp
   hash.cpp
   image/convolution_stage.cpp

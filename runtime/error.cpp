@@ -22,7 +22,9 @@ JobError::JobError(const std::string& where, const std::string& key, const std::
     : Error(where.empty() ? fmt::format("{}: {}", key, message)
                           : fmt::format("{}: {}: {}", where, key, message),
             ExitCode::kBadInput),
-      key_(key) {}
+      where_(where),
+      key_(key),
+      message_(message) {}
 
 IoError::IoError(const std::string& path, const std::string& what)
     : Error(fmt::format("cannot write '{}': {}", path, what), ExitCode::kOutputFailure) {}

@@ -18,6 +18,7 @@
 
 #include "hash.h"
 #include "noisefarm/error.h"
+#include "noisefarm/fractal_registry.h"
 #include "noisefarm/noise_registry.h"
 
 namespace noisefarm {
@@ -44,11 +45,17 @@ frequency = 4.0
 velocity = [0.25, 0.0, 0.5]
 )";
 
-std::vector<std::string> noiseNames() {
+// What a pattern node's `type` may be: a noise, or a fractal of one.
+std::vector<std::string> nodeTypes() {
   std::vector<std::string> names;
   for (const NoiseInfo& noise : noiseRegistry()) names.push_back(noise.name);
+  for (const FractalInfo& fractal : fractalRegistry()) names.push_back(fractal.name);
   return names;
 }
+
+// The child tables a fractal has: its basis noise.
+constexpr const char* kBasisSlot = "noise";
+constexpr const char* kDefaultBasis = "perlin-improved";
 
 TableSpec outputTable() {
   return {"output",
@@ -107,18 +114,20 @@ TableSpec outputTable() {
 
 TableSpec patternTable() {
   return {"pattern",
-          "what is rendered; a noise's own parameters are keys of this table too",
+          "what is rendered: a tree of nodes, this table its root; a node's type decides its "
+          "further keys and child tables ([pattern.noise]: a fractal's basis noise)",
           {
               {.name = "type",
                .type = ValueType::kString,
                .default_value = std::string("perlin-improved"),
-               .summary = "the noise to render",
-               .choices = noiseNames(),
+               .summary = "the node: a noise, or a fractal of the noise in its [.noise] table",
+               .choices = nodeTypes(),
                .required = true},
               {.name = "seed",
                .type = ValueType::kInteger,
                .default_value = std::int64_t{0},
-               .summary = "selects one of 2^32 independent variants of the noise",
+               .summary = "selects one of 2^32 independent variants of the node (default in a "
+                          "child table: its parent's seed)",
                .min = 0,
                .max = 4294967295.0},
               {.name = "dimensions",
@@ -208,6 +217,10 @@ Value convert(const KeySpec& spec, const TomlValue& value, const std::string& pa
       result = static_cast<std::int64_t>(value.as_integer());
       break;
     case ValueType::kNumber:
+      if (value.is_string() && !spec.choices.empty()) {
+        result = value.as_string().str;  // one of the words, or an error from checkValue
+        break;
+      }
       if (!value.is_integer() && !value.is_floating()) return wrongType();
       result = toNumber(value);
       break;
@@ -293,15 +306,26 @@ std::string tablesText(const std::vector<TableSpec>& tables) {
 // The validated values of one table: every key of its spec, defaults filled in.
 using Resolved = std::map<std::string, Value>;
 
-Resolved resolveTable(const TableSpec& spec, const TomlValue* table, const std::string& where) {
+Resolved resolveTable(const TableSpec& spec, const TomlValue* table, const std::string& where,
+                      const std::vector<std::string>& child_tables = {}) {
   Resolved resolved;
   if (table != nullptr) {
     for (const auto& [key, value] : orderedEntries(*table)) {
       const std::string path = spec.name + "." + key;
+      if (std::find(child_tables.begin(), child_tables.end(), key) != child_tables.end()) {
+        if (!value->is_table()) {
+          throw JobError(whereOf(*value), path, fmt::format("must be a table: [{}]", path));
+        }
+        continue;
+      }
       const KeySpec* key_spec = spec.find(key);
       if (key_spec == nullptr) {
-        throw JobError(whereOf(*value), path,
-                       fmt::format("unknown key; [{}] takes {}", spec.name, keysText(spec)));
+        std::string tables;
+        for (const std::string& child : child_tables)
+          tables += fmt::format(" and [{}.{}]", spec.name, child);
+        throw JobError(
+            whereOf(*value), path,
+            fmt::format("unknown key; [{}] takes {}{}", spec.name, keysText(spec), tables));
       }
       resolved[key] = convert(*key_spec, *value, path);
     }
@@ -317,21 +341,134 @@ Resolved resolveTable(const TableSpec& spec, const TomlValue* table, const std::
   return resolved;
 }
 
+// One table of the pattern tree as resolved, for the canonical text.
+struct NodeTable {
+  std::string path;
+  std::vector<KeySpec> keys;
+  Resolved values;
+};
+
+// Builds the pattern tree from [pattern] and its child tables, depth first, each node's keys
+// decided by its type.
+class PatternReader {
+ public:
+  PatternReader(const std::string& source_name, std::vector<NodeTable>& tables)
+      : source_(source_name), tables_(tables) {}
+
+  PatternNode read(const TomlValue* table, const std::string& path, const TableSpec& root_keys,
+                   std::int64_t parent_seed, int dimensions) {
+    const bool root = path == "pattern";
+    const KeySpec& type_key = *root_keys.find("type");
+    auto where = [&](const std::string& key) {
+      return table != nullptr && table->contains(key) ? whereOf(table->at(key)) : source_;
+    };
+    std::string type = kDefaultBasis;
+    if (table != nullptr && table->contains("type")) {
+      type = std::get<std::string>(convert(type_key, table->at("type"), path + ".type"));
+    } else if (root) {
+      throw JobError(source_, "pattern.type",
+                     fmt::format("missing; must be {}", type_key.allowedText()));
+    }
+
+    // The table's keys: type and seed (defaulting to the parent's), the root's own, the type's.
+    TableSpec spec{path, "", {type_key, *root_keys.find("seed")}};
+    spec.keys[0].required = root;
+    spec.keys[0].default_value = type;
+    spec.keys[1].default_value = parent_seed;
+    if (root) {
+      for (const KeySpec& key : root_keys.keys) {
+        if (key.name != "type" && key.name != "seed") spec.keys.push_back(key);
+      }
+    }
+    const NoiseInfo* noise = findNoise(type);
+    const FractalInfo* fractal = findFractal(type);
+    const std::vector<KeySpec> own = noise != nullptr ? noiseKeys(*noise) : fractalKeys(*fractal);
+    spec.keys.insert(spec.keys.end(), own.begin(), own.end());
+    const std::vector<std::string> children =
+        fractal != nullptr ? std::vector<std::string>{kBasisSlot} : std::vector<std::string>{};
+    Resolved values = resolveTable(spec, table, source_, children);
+    if (root) dimensions = static_cast<int>(std::get<std::int64_t>(values.at("dimensions")));
+    const auto seed = std::get<std::int64_t>(values.at("seed"));
+
+    PatternNode node;
+    node.path = path;
+    const std::size_t table_index = tables_.size();
+    tables_.push_back({path, spec.keys, {}});
+    try {
+      if (fractal != nullptr) {
+        node.fractal =
+            makeFractalSpec(*fractal, static_cast<std::uint32_t>(seed), values, path + ".");
+        const std::string child_path = path + "." + kBasisSlot;
+        const TomlValue* child =
+            table != nullptr && table->contains(kBasisSlot) ? &table->at(kBasisSlot) : nullptr;
+        node.children.push_back(read(child, child_path, root_keys, seed, dimensions));
+        if (node.children.front().wholeImage()) {
+          throw JobError(childWhere(child), child_path + ".type",
+                         fmt::format("{} is a whole-image noise; a fractal sums a pointwise "
+                                     "noise at any point",
+                                     node.children.front().noise.noise->name));
+        }
+      } else {
+        if (!noise->supports(dimensions)) {
+          throw JobError(where(root ? "dimensions" : "type"), "pattern.dimensions",
+                         fmt::format("{} noise{} has dimensions {}, got {}", noise->name,
+                                     root ? "" : fmt::format(" ([{}])", path),
+                                     noise->dimensionsText(), dimensions));
+        }
+        node.noise =
+            makeNoiseSpec(*noise, dimensions, static_cast<std::uint32_t>(seed), values, path + ".");
+        const auto& period = node.noise.period;
+        values["period"] = std::vector<double>(period.begin(), period.end());
+      }
+    } catch (const JobError& error) {
+      // The specs know the key, the reader where it was written.
+      if (!error.where().empty() || !error.key().starts_with(path + ".")) throw;
+      throw JobError(where(error.key().substr(path.size() + 1)), error.key(), error.message());
+    }
+    tables_[table_index].values = std::move(values);
+    return node;
+  }
+
+  // The noise at the bottom of a chain of fractals: what the default dimensions follow.
+  static const NoiseInfo* leafNoise(const TomlValue* table) {
+    while (true) {
+      std::string type = kDefaultBasis;
+      if (table != nullptr && table->contains("type") && table->at("type").is_string()) {
+        type = table->at("type").as_string().str;
+      }
+      if (findFractal(type) == nullptr) return findNoise(type);
+      table = table != nullptr && table->contains(kBasisSlot) && table->at(kBasisSlot).is_table()
+                  ? &table->at(kBasisSlot)
+                  : nullptr;
+    }
+  }
+
+ private:
+  std::string childWhere(const TomlValue* child) const {
+    return child != nullptr && child->contains("type") ? whereOf(child->at("type")) : source_;
+  }
+
+  std::string source_;
+  std::vector<NodeTable>& tables_;
+};
+
 // Applies one "table.key=value" override to the parsed document.
 void applyOverride(TomlValue& root, const std::string& assignment,
                    const std::vector<TableSpec>& tables) {
   const std::size_t equals = assignment.find('=');
-  const std::size_t dot = assignment.find('.');
-  if (equals == std::string::npos || dot == std::string::npos || dot > equals) {
+  const std::size_t dot = assignment.rfind('.', equals);
+  if (equals == std::string::npos || dot == std::string::npos) {
     throw JobError(std::string(kOverrideSource), assignment,
-                   "expected table.key=value, e.g. --set output.width=1920");
+                   "expected table.key=value, e.g. --set output.width=1920 or --set "
+                   "pattern.noise.seed=3");
   }
-  const std::string table = assignment.substr(0, dot);
+  const std::string table_path = assignment.substr(0, dot);
   const std::string key = assignment.substr(dot + 1, equals - dot - 1);
   const std::string text = assignment.substr(equals + 1);
+  const std::string table = table_path.substr(0, table_path.find('.'));
   if (std::none_of(tables.begin(), tables.end(),
                    [&](const TableSpec& spec) { return spec.name == table; })) {
-    throw JobError(std::string(kOverrideSource), table + "." + key,
+    throw JobError(std::string(kOverrideSource), table_path + "." + key,
                    fmt::format("unknown table; a job has {}", tablesText(tables)));
   }
   // The value is a TOML literal; anything that does not parse as one is taken as a bare string,
@@ -344,12 +481,19 @@ void applyOverride(TomlValue& root, const std::string& assignment,
     std::istringstream literal("v = " + toml::format(TomlValue(text)));
     value = toml::parse(literal, std::string(kOverrideSource)).at("v");
   }
-  if (!root.contains(table)) root[table] = toml::table{};
-  TomlValue& target = root[table];
-  if (!target.is_table()) {
-    throw JobError(whereOf(target), table, "must be a table");
+  // Walk to the table (pattern.noise: a child table of [pattern]), creating what is missing.
+  TomlValue* target = &root;
+  std::string walked;
+  for (std::size_t begin = 0; begin <= table_path.size();) {
+    const std::size_t end = std::min(table_path.find('.', begin), table_path.size());
+    const std::string name = table_path.substr(begin, end - begin);
+    walked += (walked.empty() ? "" : ".") + name;
+    if (!target->contains(name)) (*target)[name] = toml::table{};
+    target = &(*target)[name];
+    if (!target->is_table()) throw JobError(whereOf(*target), walked, "must be a table");
+    begin = end + 1;
   }
-  target[key] = value;
+  (*target)[key] = value;
 }
 
 std::string firstLine(std::string text) {
@@ -436,14 +580,13 @@ void checkPath(const OutputSettings& output, const std::string& where) {
   }
 }
 
-std::string canonicalText(const std::vector<TableSpec>& tables,
-                          const std::map<std::string, Resolved>& values, bool image_only) {
+std::string canonicalText(const std::vector<NodeTable>& tables, bool image_only) {
   std::string text;
-  for (const TableSpec& table : tables) {
-    text += fmt::format("[{}]\n", table.name);
+  for (const NodeTable& table : tables) {
+    text += fmt::format("[{}]\n", table.path);
     for (const KeySpec& key : table.keys) {
       if (image_only && !key.affects_image) continue;
-      text += fmt::format("{} = {}\n", key.name, toTomlLiteral(values.at(table.name).at(key.name)));
+      text += fmt::format("{} = {}\n", key.name, toTomlLiteral(table.values.at(key.name)));
     }
   }
   return text;
@@ -492,23 +635,10 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
     return root.contains(name) ? &root.at(name) : nullptr;
   };
 
-  // The pattern's type decides which further keys [pattern] takes: resolve it first.
-  TableSpec& pattern_spec = *std::find_if(tables.begin(), tables.end(),
-                                          [](const TableSpec& t) { return t.name == "pattern"; });
-  const KeySpec type_key = *pattern_spec.find("type");
-  const TomlValue* pattern_table = table("pattern");
-  if (pattern_table == nullptr || !pattern_table->contains("type")) {
-    throw JobError(source_name, "pattern.type",
-                   fmt::format("missing; must be {}", type_key.allowedText()));
-  }
-  const auto type =
-      std::get<std::string>(convert(type_key, pattern_table->at("type"), "pattern.type"));
-  const NoiseInfo& noise = *findNoise(type);
-  for (const KeySpec& key : noiseKeys(noise)) pattern_spec.keys.push_back(key);
-
   std::map<std::string, Resolved> values;
   for (const TableSpec& spec : tables) {
-    values[spec.name] = resolveTable(spec, table(spec.name), source_name);
+    if (spec.name != "pattern")
+      values[spec.name] = resolveTable(spec, table(spec.name), source_name);
   }
   auto where = [&](const std::string& table_name, const std::string& key) {
     const TomlValue* t = table(table_name);
@@ -534,37 +664,44 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   }
   checkPath(job.output, where("output", "path"));
 
-  Resolved& pat = values["pattern"];
-  const bool dimensions_given = pattern_table->contains("dimensions");
-  if (!dimensions_given) {
-    pat["dimensions"] = std::int64_t{noise.supports(3) ? 3 : noise.dimensions.back()};
+  // The pattern tree: its default dimensions are 3, or the most its basis noise has.
+  const TableSpec& pattern_keys = *std::find_if(
+      tables.begin(), tables.end(), [](const TableSpec& t) { return t.name == "pattern"; });
+  TableSpec root_keys = pattern_keys;
+  const TomlValue* pattern_table = table("pattern");
+  if (const NoiseInfo* leaf = PatternReader::leafNoise(pattern_table)) {
+    for (KeySpec& key : root_keys.keys) {
+      if (key.name == "dimensions") {
+        key.default_value = std::int64_t{leaf->supports(3) ? 3 : leaf->dimensions.back()};
+      }
+    }
   }
-  const int dimensions = static_cast<int>(std::get<std::int64_t>(pat.at("dimensions")));
-  try {
-    job.pattern.noise = makeNoiseSpec(
-        noise, dimensions, static_cast<std::uint32_t>(std::get<std::int64_t>(pat.at("seed"))), pat,
-        "pattern.");
-  } catch (const JobError& error) {
-    // makeNoiseSpec knows the key, the job knows where it was written.
-    const std::string key = error.key().substr(std::string_view("pattern.").size());
-    throw JobError(where("pattern", key), error.key(),
-                   std::string(error.what()).substr(error.key().size() + 2));
-  }
+  std::vector<NodeTable> pattern_tables;
+  job.pattern.root =
+      PatternReader(source_name, pattern_tables).read(pattern_table, "pattern", root_keys, 0, 0);
+  Resolved& pat = pattern_tables.front().values;
   job.pattern.frequency = std::get<double>(pat.at("frequency"));
   job.pattern.offset = fourVector(pat.at("offset"));
   job.pattern.velocity = fourVector(pat.at("velocity"));
   // Missing axes are zero: canonicalise, so [1, 2] and [1, 2, 0, 0] are the same job.
   pat["offset"] = std::vector<double>(job.pattern.offset.begin(), job.pattern.offset.end());
   pat["velocity"] = std::vector<double>(job.pattern.velocity.begin(), job.pattern.velocity.end());
-  const auto& period = job.pattern.noise.period;
-  pat["period"] = std::vector<double>(period.begin(), period.end());
 
   const Resolved& preview = values["preview"];
   job.preview.png = std::get<bool>(preview.at("png"));
   job.preview.exposure = std::get<double>(preview.at("exposure"));
 
-  job.canonical = canonicalText(tables, values, false);
-  job.hash = detail::hexDigits(detail::fnv1a64(canonicalText(tables, values, true)));
+  // The tables in the schema's order, the pattern's tree where [pattern] is.
+  std::vector<NodeTable> all;
+  for (const TableSpec& spec : tables) {
+    if (spec.name == "pattern") {
+      all.insert(all.end(), pattern_tables.begin(), pattern_tables.end());
+    } else {
+      all.push_back({spec.name, spec.keys, values.at(spec.name)});
+    }
+  }
+  job.canonical = canonicalText(all, false);
+  job.hash = detail::hexDigits(detail::fnv1a64(canonicalText(all, true)));
   return job;
 }
 

@@ -28,8 +28,9 @@ void splitCoordinate(double x, cl_int& cell, cl_float& frac) {
   cell = static_cast<cl_int>(static_cast<std::uint32_t>(static_cast<std::int64_t>(wrapped)));
 }
 
-cl::Program buildPattern(Device::Impl& device, const NoiseSpec& spec) {
-  const std::string source = detail::resolveIncludes(generatePatternSource(spec), "<pattern>");
+cl::Program buildPattern(Device::Impl& device, const PatternNode& root, double footprint) {
+  const std::string source =
+      detail::resolveIncludes(generatePatternSource(root, footprint), "<pattern>");
   return device.program(source, kBuildOptions);
 }
 
@@ -95,12 +96,12 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
     : impl_(std::make_unique<Impl>(std::move(device), job, options)) {
   Impl& r = *impl_;
   Device::Impl& d = r.device.impl();
-  const NoiseSpec& spec = job.pattern.noise;
+  const PatternNode& root = job.pattern.root;
   const int width = job.output.width, height = job.output.height;
-  cl::Program program = buildPattern(d, spec);
+  cl::Program program = buildPattern(d, root, job.pattern.footprint(job.output));
   cl_util::checked(fmt::format("preparing to render on device {}", d.info.id), [&] {
     std::size_t local_x = 1, local_y = 1;
-    if (!spec.noise->wholeImage()) {
+    if (!root.wholeImage()) {
       r.evaluate = cl::Kernel(program, job.output.derivatives ? "nf_render_gradient" : "nf_render");
       // A fixed work-group shape, so PoCL compiles the kernel for one local size only.
       const std::size_t limit = r.evaluate.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
@@ -119,7 +120,8 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
     if (r.band_rows == 0) {
       d.checkAllocation(row_bytes * local_y, "one row of its pixels", width, height);
     }
-    if (spec.noise->wholeImage()) {
+    if (root.wholeImage()) {
+      const NoiseSpec& spec = root.noise;
       r.image_stage = spec.noise->image_stage({d, program, spec, width, height, r.band_rows});
       // Differences need each pixel's neighbours, and most stages the whole frame at once.
       if (r.band_rows < height && (job.output.derivatives || !r.image_stage->bands())) {
@@ -153,20 +155,20 @@ std::chrono::steady_clock::time_point FrameRenderer::firstLaunch() const {
 
 void FrameRenderer::Impl::renderBand(Image& image, std::int64_t frame, int first_row, int band) {
   Device::Impl& d = device.impl();
-  const NoiseSpec& spec = job.pattern.noise;
+  const PatternNode& root = job.pattern.root;
   const double time = static_cast<double>(frame) / job.output.fps;
   const cl::NDRange grid(static_cast<std::size_t>(pitch), static_cast<std::size_t>(band));
   cl::Event started, shaded;
   if (image_stage) {
     d.queue.enqueueMarkerWithWaitList(nullptr, &started);
     image_stage->enqueue(values, frame, time, first_row, band);
-    if (spec.normalize) {
+    if (root.noise.normalize) {
       detail::setArgs(normalize, values, pitch);
       d.queue.enqueueNDRangeKernel(normalize, cl::NullRange, grid, local);
     }
     if (job.output.derivatives) {
       detail::setArgs(difference, values, gradients, pitch, image.width, image.height,
-                      static_cast<cl_int>(spec.dimensions == 2));
+                      static_cast<cl_int>(root.dimensions() == 2));
       d.queue.enqueueNDRangeKernel(difference, cl::NullRange, grid, local);
     }
   } else {
@@ -181,8 +183,8 @@ void FrameRenderer::Impl::renderBand(Image& image, std::int64_t frame, int first
   if (first_launch == std::chrono::steady_clock::time_point{}) {
     first_launch = std::chrono::steady_clock::now();
   }
-  const Range display =
-      (image_stage ? image_stage->displayRange() : std::nullopt).value_or(spec.displayRange());
+  const Range display = (image_stage ? image_stage->displayRange() : std::nullopt)
+                            .value_or(root.displayRange(job.pattern.footprint(job.output)));
   detail::setArgs(shade, values, pixels, pitch, static_cast<cl_float>(display.min),
                   static_cast<cl_float>(1.0 / (double{display.max} - display.min)));
   d.queue.enqueueNDRangeKernel(shade, cl::NullRange, grid, local, nullptr, &shaded);
@@ -235,11 +237,22 @@ std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
                                "it (noisefarm render --set pattern.type={})",
                                spec.noise->name, spec.noise->name));
   }
-  const std::size_t dims = static_cast<std::size_t>(spec.dimensions);
+  return samplePattern(device, noiseNode(spec), coordinates, gradients);
+}
+
+std::vector<float> samplePattern(const Device& device, const PatternNode& root,
+                                 std::span<const double> coordinates,
+                                 std::vector<float>* gradients) {
+  if (root.wholeImage()) {
+    throw JobError("", root.path + ".type",
+                   fmt::format("{} is a whole-image noise, computed for whole frames only",
+                               root.noise.noise->name));
+  }
+  const std::size_t dims = static_cast<std::size_t>(root.dimensions());
   const std::size_t count = coordinates.size() / dims;
   if (count == 0) return {};
   Device::Impl& d = device.impl();
-  cl::Program program = buildPattern(d, spec);
+  cl::Program program = buildPattern(d, root, 0.0);
   constexpr std::size_t kLocal = 64;
   const std::size_t padded = detail::roundUp(count, kLocal);
   std::vector<cl_int4> cells(padded, cl_int4{});
@@ -251,7 +264,7 @@ std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
   }
   std::vector<float> values(padded);
   std::vector<cl_float4> gradient_values(gradients != nullptr ? padded : 0);
-  cl_util::checked(fmt::format("sampling {} noise on device {}", spec.noise->name, d.info.id), [&] {
+  cl_util::checked(fmt::format("sampling {} on device {}", root.path, d.info.id), [&] {
     cl::Buffer cell_buffer(d.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                            padded * sizeof(cl_int4), cells.data());
     cl::Buffer frac_buffer(d.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,

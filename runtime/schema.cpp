@@ -60,8 +60,11 @@ std::string KeySpec::allowedText() const {
   switch (type) {
     case ValueType::kInteger:
       return "an integer" + rangeText(*this, ValueType::kInteger);
-    case ValueType::kNumber:
-      return "a finite number" + rangeText(*this, ValueType::kNumber);
+    case ValueType::kNumber: {
+      std::string text = "a finite number" + rangeText(*this, ValueType::kNumber);
+      for (const std::string& word : choices) text += " | " + word;
+      return text;
+    }
     case ValueType::kBoolean:
       return "true | false";
     case ValueType::kFrames:
@@ -196,7 +199,11 @@ Value parseValueText(const KeySpec& spec, std::string_view text, const std::stri
       break;
     }
     case ValueType::kNumber:
-      value = toDouble(text);
+      if (std::find(spec.choices.begin(), spec.choices.end(), text) != spec.choices.end()) {
+        value = std::string(text);
+      } else {
+        value = toDouble(text);
+      }
       break;
     case ValueType::kBoolean:
       if (text != "true" && text != "false") fail();

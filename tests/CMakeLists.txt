@@ -13,6 +13,7 @@ add_executable(noisefarm_tests
   job_test.cpp
   registry_test.cpp
   render_test.cpp
+  fractal/fractal_test.cpp
   image/convolution_test.cpp
   image/fourier_noise_test.cpp
   image/image_noise_test.cpp

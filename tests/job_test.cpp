@@ -36,7 +36,7 @@ TEST_CASE("defaults fill every key a job leaves out", "[job]") {
   const Job job = parseJob(kMinimal, "job.toml");
   CHECK(job.output.width == 960);
   CHECK(job.output.compression == Compression::kZip);
-  CHECK(job.pattern.noise.dimensions == 3);
+  CHECK(job.pattern.root.noise.dimensions == 3);
   CHECK(job.pattern.offset == std::array<double, 4>{0, 0, 0, 0});
   CHECK_THAT(job.canonical, Contains("compression = \"zip\""));
 }
@@ -46,7 +46,7 @@ TEST_CASE("overrides from --set get the same validation", "[job]") {
                            std::vector<std::string>{"output.width=1920", "pattern.seed=7",
                                                     "output.path=out/x.%04d.exr"});
   CHECK(job.output.width == 1920);
-  CHECK(job.pattern.noise.seed == 7);
+  CHECK(job.pattern.root.noise.seed == 7);
   CHECK(job.output.framePath(12) == "out/x.0012.exr");
   CHECK_THAT(errorOf(kMinimal, {"output.width=0"}), Contains("--set: output.width"));
   CHECK_THAT(errorOf(kMinimal, {"output.widht=5"}), Contains("output.widht: unknown key"));
@@ -128,13 +128,13 @@ TEST_CASE("matrix values: TOML arrays of rows, on the command line too", "[job]"
   const std::string convolution = "[pattern]\ntype = \"convolution\"\nfilter = \"custom\"\n";
   const Job job = parseJob(convolution + "weights = [[0, 1, 0], [1, 4.5, 1], [0, 1, 0]]\n", "j");
   const Matrix expected = {{0, 1, 0}, {1, 4.5, 1}, {0, 1, 0}};
-  CHECK(std::get<Matrix>(job.pattern.noise.params.at("weights")) == expected);
+  CHECK(std::get<Matrix>(job.pattern.root.noise.params.at("weights")) == expected);
   CHECK_THAT(job.canonical, Contains("weights = [[0, 1, 0], [1, 4.5, 1], [0, 1, 0]]"));
   // The canonical text is a job that parses to the same job.
   CHECK(parseJob(job.canonical, "canonical").hash == job.hash);
 
   const std::vector<std::string> set = {"pattern.weights=[[1, 2, 1]]"};
-  CHECK(std::get<Matrix>(parseJob(convolution, "j", set).pattern.noise.params.at("weights")) ==
+  CHECK(std::get<Matrix>(parseJob(convolution, "j", set).pattern.root.noise.params.at("weights")) ==
         Matrix{{1, 2, 1}});
 
   const KeySpec spec{.name = "m", .type = ValueType::kNumberMatrix, .max_length = 3};

@@ -43,7 +43,7 @@ TEST_CASE("a rendered pixel is the noise at the pixel's centre in noise space", 
       {"pattern.offset=[3.25, -1.5, 0.75]", "pattern.velocity=[0.5, 0, 1]", "pattern.frequency=6"});
   const std::int64_t frame = 13;
   const Image image = FrameRenderer(test::testDevice(), job).render(frame);
-  const std::array<int, 512> table = reference::perlinPermutation(job.pattern.noise.seed);
+  const std::array<int, 512> table = reference::perlinPermutation(job.pattern.root.noise.seed);
   const double time = frame / job.output.fps;
   const double scale = job.pattern.frequency / job.output.width;
   double worst = 0;
@@ -90,7 +90,7 @@ TEST_CASE("derivative channels hold the noise-space gradient of each pixel", "[r
     }
   }
   std::vector<float> expected;
-  test::sample("perlin-classic", 3, points, job.pattern.noise.seed, {}, &expected);
+  test::sample("perlin-classic", 3, points, job.pattern.root.noise.seed, {}, &expected);
   double worst = 0;
   for (int py = 0; py < image.height; ++py) {
     for (int px = 0; px < image.width; ++px) {

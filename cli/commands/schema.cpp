@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "commands/commands.h"
+#include "noisefarm/fractal_registry.h"
 #include "noisefarm/job.h"
 #include "noisefarm/noise_registry.h"
 
@@ -54,6 +55,21 @@ Command addSchemaCommand(CLI::App& parent, const GlobalOptions&) {
               if (noise.params.empty()) continue;
               printTable(fmt::format("[pattern] keys of type = \"{}\"", noise.name), noise.params,
                          *markdown);
+            }
+            // Fractals share their keys but for a few of their own.
+            std::string fractals;
+            for (const FractalInfo& fractal : fractalRegistry()) {
+              fractals += (fractals.empty() ? "" : " | ") + fractal.name;
+            }
+            printTable(fmt::format("[pattern] keys of every fractal (type = {}): its basis noise "
+                                   "is the child table [pattern.noise], any pointwise noise with "
+                                   "its keys (default perlin-improved)",
+                                   fractals),
+                       fractalKeys(FractalInfo{}), *markdown);
+            for (const FractalInfo& fractal : fractalRegistry()) {
+              if (fractal.params.empty()) continue;
+              printTable(fmt::format("[pattern] keys of type = \"{}\"", fractal.name),
+                         fractal.params, *markdown);
             }
             return 0;
           }};

@@ -22,7 +22,9 @@ Command addValidateCommand(CLI::App& parent, const GlobalOptions& global) {
             } else if (!global.quiet) {
               fmt::print("{}: valid: {} frames of {}x{} {} noise, job hash {}\n", job.source,
                          job.output.frames.size(), job.output.width, job.output.height,
-                         job.pattern.noise.noise->name, job.hash);
+                         job.pattern.root.isFractal() ? job.pattern.root.fractal.fractal->name
+                                                      : job.pattern.root.noise.noise->name,
+                         job.hash);
             }
             return 0;
           }};

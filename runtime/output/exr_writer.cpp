@@ -137,7 +137,7 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Job& 
     header.insert(kFrameAttribute, Imf::IntAttribute(static_cast<int>(frame)));
 
     detail::AtomicFile file(path);
-    const int gradient_axes = image.gradients.empty() ? 0 : job.pattern.noise.dimensions;
+    const int gradient_axes = image.gradients.empty() ? 0 : job.pattern.root.dimensions();
     if (job.output.pixel == PixelType::kHalf) {
       writeChannels<half>(file, header, image, job.output.channels, gradient_axes,
                           Imf::PixelType::HALF);

@@ -81,7 +81,7 @@ TEST_CASE("every whole-image noise is repeatable, seeded, finite and in its rang
     CHECK(same < first.size() / 10);
     CHECK(first != render(c, 1, 1));  // frames differ
     const Range range =
-        parseJob(defaultJobText(), "<test>", overridesOf(c, 1)).pattern.noise.range();
+        parseJob(defaultJobText(), "<test>", overridesOf(c, 1)).pattern.root.noise.range();
     for (float v : first) {
       REQUIRE(std::isfinite(v));
       REQUIRE(v >= range.min);

@@ -43,10 +43,14 @@ class BuildError : public Error {
 class JobError : public Error {
  public:
   JobError(const std::string& where, const std::string& key, const std::string& message);
+  const std::string& where() const noexcept { return where_; }  // "file:line", or empty
   const std::string& key() const noexcept { return key_; }
+  const std::string& message() const noexcept { return message_; }
 
  private:
+  std::string where_;
   std::string key_;
+  std::string message_;
 };
 
 // An output file that could not be written.

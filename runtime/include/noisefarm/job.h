@@ -46,10 +46,13 @@ struct PreviewSettings {
 };
 
 struct PatternSettings {
-  NoiseSpec noise;                   // the basis noise: type, seed, dimensions, parameters
+  PatternNode root;                  // the pattern tree: noises and fractals of them
   double frequency = 4.0;            // lattice cells across the frame's width
   std::array<double, 4> offset{};    // noise-space position of the frame's centre at time 0
   std::array<double, 4> velocity{};  // noise-space units per second
+
+  // Noise-space units a pixel of `output` spans: what auto octaves follow.
+  double footprint(const OutputSettings& output) const { return frequency / output.width; }
 };
 
 struct Job {

@@ -1,5 +1,6 @@
-// A pattern: the tree of nodes a job renders (for now a basis noise), and the OpenCL program
-// generated from it, with the tree's structure and constants fixed at build time.
+// A pattern: the tree of nodes a job renders (basis noises, fractal sums of them), and the
+// OpenCL program generated from it, with the tree's structure and constants fixed at build
+// time: no kernel interprets the tree or branches on its parameters per pixel.
 #pragma once
 
 #include <array>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "noisefarm/fractal_registry.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/schema.h"
 
@@ -28,6 +30,42 @@ struct NoiseSpec {
   Range displayRange() const;
 };
 
+// A fractal sum of a basis noise, validated against the fractal registry.
+struct FractalSpec {
+  const FractalInfo* fractal = nullptr;
+  std::uint32_t seed = 0;
+  double octaves = 6;  // at most 16; a fraction fades the last octave in
+  bool auto_octaves = false;
+  double lacunarity = 2;
+  double gain = 0.5;  // after `hurst`
+  bool normalize = false;
+  std::map<std::string, Value> params;  // its own parameters, defaults filled in
+
+  // The octaves summed when a pixel spans `footprint` noise-space units (auto octaves; 0: no
+  // frame). Throws JobError naming `path`.octaves for auto octaves without a frame.
+  double octaveCount(double footprint, const std::string& path) const;
+  // Octave i's amplitude gain^i, the last one scaled by the fractional part of the count.
+  std::vector<double> amplitudes(double octave_count) const;
+};
+
+// A node of the pattern tree: a basis noise, or a fractal sum of its one child.
+struct PatternNode {
+  std::string path = "pattern";  // where the node is in the job, for errors
+  NoiseSpec noise;               // a basis noise, when fractal.fractal is null
+  FractalSpec fractal;
+  std::vector<PatternNode> children;
+
+  bool isFractal() const { return fractal.fractal != nullptr; }
+  int dimensions() const;
+  // The fractal's range before its own normalisation.
+  Range ownRange(double footprint) const;
+  bool wholeImage() const { return !isFractal() && noise.noise->wholeImage(); }
+  // The documented range and the display range of the node's output, for a frame whose pixels
+  // span `footprint` noise-space units (which auto octaves depend on).
+  Range range(double footprint) const;
+  Range displayRange(double footprint) const;
+};
+
 // The keys every noise takes besides its own parameters (`period`, `normalize`).
 std::vector<KeySpec> commonNoiseKeys();
 
@@ -40,6 +78,14 @@ std::vector<KeySpec> noiseKeys(const NoiseInfo& noise);
 NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t seed,
                         const std::map<std::string, Value>& values, const std::string& prefix);
 
+// Builds a fractal from validated values of fractalKeys(fractal) (missing ones take their
+// defaults), `prefix` naming the keys in errors. Throws JobError.
+FractalSpec makeFractalSpec(const FractalInfo& fractal, std::uint32_t seed,
+                            const std::map<std::string, Value>& values, const std::string& prefix);
+
+// The node of a basis noise alone.
+PatternNode noiseNode(const NoiseSpec& spec);
+
 // The noise named on the command line (`--noise`); throws JobError listing the names.
 const NoiseInfo& noiseForOption(const std::string& name);
 
@@ -48,9 +94,10 @@ NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t 
                          const std::map<std::string, std::string>& params);
 
 // The generated OpenCL source (before includes are resolved): nf_normalize and nf_shade with the
-// frame passes of kernels/frame.cl, and for a pointwise noise nf_value (with its gradient) and
-// the entry points of kernels/render.cl. A whole-image noise's kernel file brings its own.
-std::string generatePatternSource(const NoiseSpec& spec);
+// frame passes of kernels/frame.cl, and for a pointwise pattern one function per node, nf_value
+// (the root's value with its gradient) and the entry points of kernels/render.cl. A whole-image
+// noise's kernel file brings its own. `footprint`: noise-space units a pixel spans (0: none).
+std::string generatePatternSource(const PatternNode& root, double footprint);
 
 // The 512-entry table used by noises with a permutation: Ken Perlin's published permutation,
 // repeated, for seed 0; a Fisher-Yates shuffle of it driven by nf_hash_u32 otherwise.

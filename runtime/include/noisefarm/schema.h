@@ -35,11 +35,13 @@ struct KeySpec {
   ValueType type = ValueType::kNumber;
   Value default_value;
   std::string summary;
-  std::optional<double> min;         // numbers, integers and each list element
-  std::optional<double> max;         // likewise
-  std::vector<std::string> choices;  // strings: the allowed values, when enumerated
-  std::size_t max_length = 0;        // lists: at most this many elements, matrices this many
-                                     // rows and columns (0: any)
+  std::optional<double> min;  // numbers, integers and each list element
+  std::optional<double> max;  // likewise
+  // Strings: the allowed values, when enumerated. Numbers: words also allowed in their place
+  // (octaves = "auto").
+  std::vector<std::string> choices;
+  std::size_t max_length = 0;  // lists: at most this many elements, matrices this many
+                               // rows and columns (0: any)
   bool required = false;
   // Whether the key changes the rendered pixels, and so belongs in the job's hash: the output
   // path, frame range and previews do not, so a resumed or re-chunked job keeps its identity.
