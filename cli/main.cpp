@@ -8,6 +8,7 @@
 
 #include "commands/commands.h"
 #include "noisefarm/error.h"
+#include "noisefarm/fractal_registry.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/version.h"
 
@@ -20,6 +21,8 @@ std::string footer() {
       "./out/\n"
       "  noisefarm render examples/perlin.toml --set output.width=1920 --set pattern.seed=7\n"
       "  noisefarm validate examples/perlin.toml          check a job without rendering\n"
+      "  noisefarm render --set pattern.type=fbm --set pattern.octaves=auto \\\n"
+      "      --set pattern.noise.type=simplex             fBm of simplex noise\n"
       "  echo 0.5,1.25,3 | noisefarm sample --noise perlin-improved\n"
       "  noisefarm devices --json                         list OpenCL devices for scripts\n"
       "\nExit codes: 0 success, 1 render failure, 2 bad arguments or job, 3 output I/O failure.\n"
@@ -27,6 +30,10 @@ std::string footer() {
   for (const noisefarm::NoiseInfo& noise : noisefarm::noiseRegistry()) {
     text += fmt::format("  {:<20} {:<8} {}\n", noise.name,
                         fmt::format("{}D", fmt::join(noise.dimensions, "/")), noise.summary);
+  }
+  text += "\nFractals of any pointwise noise (its [pattern.noise] table):\n";
+  for (const noisefarm::FractalInfo& fractal : noisefarm::fractalRegistry()) {
+    text += fmt::format("  {:<20} {}\n", fractal.name, fractal.summary);
   }
   text += "\nDevices: run `noisefarm devices`. Job keys: run `noisefarm schema`.";
   return text;

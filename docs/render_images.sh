@@ -72,3 +72,18 @@ for hurst in 0.3 0.8; do
 done
 render midpoint-1d --set 'pattern.type="midpoint"' --set pattern.seed=3 --set pattern.dimensions=1 \
   --set pattern.hurst=0.5
+
+# Patterns (docs/patterns.md): the example jobs, and every built-in ramp on one fBm.
+for example in fbm turbulence ridged billow; do
+  render "pattern-$example" "examples/$example.toml"
+done
+for octaves in 1 3 '"auto"'; do
+  render "fbm-octaves-$(echo "$octaves" | tr -d '"')" --set 'pattern.type="fbm"' \
+    --set pattern.seed=3 --set pattern.frequency=3 --set pattern.octaves="$octaves" \
+    --set pattern.velocity=[0,0,0]
+done
+for ramp in grey fire clouds marble wood terrain; do
+  render "ramp-$ramp" --set 'pattern.type="fbm"' --set pattern.seed=3 --set pattern.frequency=3 \
+    --set pattern.octaves=6 --set pattern.normalize=true --set pattern.ramp="\"$ramp\"" \
+    --set pattern.velocity=[0,0,0]
+done

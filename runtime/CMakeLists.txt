@@ -20,6 +20,7 @@ add_library(noisefarm_runtime
   output/exr_writer.cpp
   output/png_writer.cpp
   pattern.cpp
+  ramp.cpp
   renderer.cpp
   schema.cpp)
 add_library(noisefarm::runtime ALIAS noisefarm_runtime)

@@ -20,6 +20,7 @@
 #include "noisefarm/error.h"
 #include "noisefarm/fractal_registry.h"
 #include "noisefarm/noise_registry.h"
+#include "noisefarm/ramp.h"
 
 namespace noisefarm {
 namespace {
@@ -50,6 +51,12 @@ std::vector<std::string> nodeTypes() {
   std::vector<std::string> names;
   for (const NoiseInfo& noise : noiseRegistry()) names.push_back(noise.name);
   for (const FractalInfo& fractal : fractalRegistry()) names.push_back(fractal.name);
+  return names;
+}
+
+std::vector<std::string> rampChoices() {
+  std::vector<std::string> names = rampNames();
+  names.push_back("custom");
   return names;
 }
 
@@ -158,6 +165,25 @@ TableSpec patternTable() {
                .min = -1e6,
                .max = 1e6,
                .max_length = 4},
+              {.name = "ramp",
+               .type = ValueType::kString,
+               .default_value = std::string("grey"),
+               .summary = "the colour ramp the display range is shown through; custom: "
+                          "ramp_stops",
+               .choices = rampChoices()},
+              {.name = "ramp_stops",
+               .type = ValueType::kNumberMatrix,
+               .default_value = Matrix{{0, 0, 0, 0}, {1, 1, 1, 1}},
+               .summary = "a custom ramp's stops, rows [position, r, g, b] or [position, r, g, "
+                          "b, a] in linear light, positions ascending from 0 to 1",
+               .min = 0.0,
+               .max = 1000.0,
+               .max_length = 64},
+              {.name = "ramp_interpolation",
+               .type = ValueType::kString,
+               .default_value = std::string("linear"),
+               .summary = "between stops: straight lines, or smoothstep",
+               .choices = {"linear", "smooth"}},
           }};
 }
 
@@ -680,6 +706,16 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   job.pattern.root =
       PatternReader(source_name, pattern_tables).read(pattern_table, "pattern", root_keys, 0, 0);
   Resolved& pat = pattern_tables.front().values;
+  try {
+    job.pattern.ramp =
+        makeRamp(std::get<std::string>(pat.at("ramp")), std::get<Matrix>(pat.at("ramp_stops")),
+                 std::get<std::string>(pat.at("ramp_interpolation")), "pattern.");
+  } catch (const JobError& error) {
+    const TomlValue* at = pattern_table != nullptr && pattern_table->contains("ramp_stops")
+                              ? &pattern_table->at("ramp_stops")
+                              : nullptr;
+    throw JobError(at != nullptr ? whereOf(*at) : source_name, error.key(), error.message());
+  }
   job.pattern.frequency = std::get<double>(pat.at("frequency"));
   job.pattern.offset = fourVector(pat.at("offset"));
   job.pattern.velocity = fourVector(pat.at("velocity"));

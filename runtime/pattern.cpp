@@ -420,7 +420,9 @@ class SourceWriter {
                                         spec.params.at(spec.fractal->params[i].name))
                             : std::string("0.0f"));
     }
-    std::string octaves;
+    // The octaves' constants as tables and one loop over them: unrolled, the basis noise's
+    // code would be copied once per octave.
+    std::vector<std::string> wholes, lows, scales, cells, fracs, weights;
     for (std::size_t i = 0; i < amplitudes.size(); ++i) {
       const double scale = std::pow(spec.lacunarity, static_cast<double>(i));
       const double whole = std::floor(scale);
@@ -435,28 +437,41 @@ class SourceWriter {
           offset_frac[axis] = floatLiteral((h & 0xfffffu) * 0x1p-20);
         }
       }
-      octaves += fmt::format(
-          "  f = nf_octave_point(cell, frac, {}u, {}u, {}, (int4)({}), (float4)({}), &c);\n"
-          "  n = {}(c, f, &g);\n"
-          "  {}(&sum, n, g * {}, {}{});\n",
-          static_cast<std::uint64_t>(whole), low, floatLiteral(scale), fmt::join(offset_cell, ", "),
-          fmt::join(offset_frac, ", "), child, spec.fractal->accumulator, floatLiteral(scale),
-          floatLiteral(amplitudes[i]), params);
+      wholes.push_back(fmt::format("{}u", static_cast<std::uint64_t>(whole)));
+      lows.push_back(fmt::format("{}u", low));
+      scales.push_back(floatLiteral(scale));
+      cells.push_back(fmt::format("(int4)({})", fmt::join(offset_cell, ", ")));
+      fracs.push_back(fmt::format("(float4)({})", fmt::join(offset_frac, ", ")));
+      weights.push_back(floatLiteral(amplitudes[i]));
     }
+    const std::size_t n = amplitudes.size();
+    body_ += fmt::format(
+        "__constant uint {0}_whole[{1}] = {{{2}}};\n"
+        "__constant uint {0}_low[{1}] = {{{3}}};\n"
+        "__constant float {0}_scale[{1}] = {{{4}}};\n"
+        "__constant int4 {0}_offset_cell[{1}] = {{{5}}};\n"
+        "__constant float4 {0}_offset_frac[{1}] = {{{6}}};\n"
+        "__constant float {0}_amplitude[{1}] = {{{7}}};\n",
+        name, n, fmt::join(wholes, ", "), fmt::join(lows, ", "), fmt::join(scales, ", "),
+        fmt::join(cells, ", "), fmt::join(fracs, ", "), fmt::join(weights, ", "));
     const Affine normal = normalization(spec.normalize, node.ownRange(footprint_));
     body_ += fmt::format(
-        "// {}: {} octaves of {}, lacunarity {}, gain {}\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "// {0}: {1} octaves of {2}, lacunarity {3}, gain {4}\n"
+        "NF_INLINE float {5}(int4 cell, float4 frac, float4* gradient) {{\n"
         "  nf_fractal sum = nf_fractal_begin();\n"
-        "  int4 c;\n"
-        "  float4 f, g;\n"
-        "  float n;\n"
-        "{}"
-        "  *gradient = sum.gradient * {};\n"
-        "  return (sum.value + {}) * {};\n"
+        "  for (int i = 0; i < {1}; ++i) {{\n"
+        "    int4 c;\n"
+        "    float4 g;\n"
+        "    float4 f = nf_octave_point(cell, frac, {5}_whole[i], {5}_low[i], {5}_scale[i],\n"
+        "                               {5}_offset_cell[i], {5}_offset_frac[i], &c);\n"
+        "    float n = {2}(c, f, &g);\n"
+        "    {6}(&sum, n, g * {5}_scale[i], {5}_amplitude[i]{7});\n"
+        "  }}\n"
+        "  *gradient = sum.gradient * {8};\n"
+        "  return (sum.value + {9}) * {8};\n"
         "}}\n",
-        node.path, amplitudes.size(), child, spec.lacunarity, spec.gain, name, octaves,
-        floatLiteral(normal.scale), floatLiteral(normal.shift), floatLiteral(normal.scale));
+        node.path, n, child, spec.lacunarity, spec.gain, name, spec.fractal->accumulator, params,
+        floatLiteral(normal.scale), floatLiteral(normal.shift));
     return name;
   }
 
@@ -468,7 +483,42 @@ class SourceWriter {
 
 }  // namespace
 
-std::string generatePatternSource(const PatternNode& root, double footprint) {
+namespace {
+
+// nf_shade through the ramp, branch-free: starting from the first colour, segment i blends
+// towards stop i + 1 by how far t is through it (0 before, 1 after), so only t's own segment
+// is partial.
+std::string shadeSource(const Ramp* ramp) {
+  auto colour = [](const RampStop& stop) {
+    return fmt::format("(float4)({}, {}, {}, {})", floatLiteral(stop.rgba[0]),
+                       floatLiteral(stop.rgba[1]), floatLiteral(stop.rgba[2]),
+                       floatLiteral(stop.rgba[3]));
+  };
+  if (ramp == nullptr) {
+    return "NF_INLINE float4 nf_shade(float t) { return (float4)(t, t, t, 1.0f); }\n";
+  }
+  std::string text = fmt::format(
+      "NF_INLINE float4 nf_shade(float t) {{\n"
+      "  t = clamp(t, 0.0f, 1.0f);\n"
+      "  float4 c = {};\n"
+      "  float s;\n",
+      colour(ramp->stops.front()));
+  for (std::size_t i = 0; i + 1 < ramp->stops.size(); ++i) {
+    const RampStop& a = ramp->stops[i];
+    const RampStop& b = ramp->stops[i + 1];
+    const double width = b.position - a.position;
+    text += width > 0 ? fmt::format("  s = clamp((t - {}) * {}, 0.0f, 1.0f);\n",
+                                    floatLiteral(a.position), floatLiteral(1.0 / width))
+                      : fmt::format("  s = t >= {} ? 1.0f : 0.0f;\n", floatLiteral(a.position));
+    if (ramp->smooth) text += "  s = s * s * (3.0f - 2.0f * s);\n";
+    text += fmt::format("  c = mix(c, {}, s);\n", colour(b));
+  }
+  return text + "  return c;\n}\n";
+}
+
+}  // namespace
+
+std::string generatePatternSource(const PatternNode& root, double footprint, const Ramp* ramp) {
   std::string source = fmt::format(
       "// Generated by noisefarm.\n"
       "#include \"common/compat.h\"\n");
@@ -486,9 +536,9 @@ std::string generatePatternSource(const PatternNode& root, double footprint) {
   source += writer.source();
   source += fmt::format(
       "NF_INLINE float nf_normalize(float value) {{ return (value + {}) * {}; }}\n"
-      "NF_INLINE float4 nf_shade(float grey) {{ return (float4)(grey, grey, grey, 1.0f); }}\n"
+      "{}"
       "#include \"frame.cl\"\n",
-      floatLiteral(frame_normal.shift), floatLiteral(frame_normal.scale));
+      floatLiteral(frame_normal.shift), floatLiteral(frame_normal.scale), shadeSource(ramp));
   if (root.wholeImage()) return source;
   source += fmt::format(
       "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient) {{\n"

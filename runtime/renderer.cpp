@@ -28,9 +28,10 @@ void splitCoordinate(double x, cl_int& cell, cl_float& frac) {
   cell = static_cast<cl_int>(static_cast<std::uint32_t>(static_cast<std::int64_t>(wrapped)));
 }
 
-cl::Program buildPattern(Device::Impl& device, const PatternNode& root, double footprint) {
+cl::Program buildPattern(Device::Impl& device, const PatternNode& root, double footprint,
+                         const Ramp* ramp = nullptr) {
   const std::string source =
-      detail::resolveIncludes(generatePatternSource(root, footprint), "<pattern>");
+      detail::resolveIncludes(generatePatternSource(root, footprint, ramp), "<pattern>");
   return device.program(source, kBuildOptions);
 }
 
@@ -98,7 +99,7 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
   Device::Impl& d = r.device.impl();
   const PatternNode& root = job.pattern.root;
   const int width = job.output.width, height = job.output.height;
-  cl::Program program = buildPattern(d, root, job.pattern.footprint(job.output));
+  cl::Program program = buildPattern(d, root, job.pattern.footprint(job.output), &job.pattern.ramp);
   cl_util::checked(fmt::format("preparing to render on device {}", d.info.id), [&] {
     std::size_t local_x = 1, local_y = 1;
     if (!root.wholeImage()) {

@@ -11,6 +11,7 @@ add_executable(noisefarm_tests
   cli_test.cpp
   exr_test.cpp
   job_test.cpp
+  ramp_test.cpp
   registry_test.cpp
   render_test.cpp
   fractal/fractal_test.cpp

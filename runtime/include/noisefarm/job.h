@@ -13,6 +13,7 @@
 
 #include "noisefarm/frame_set.h"
 #include "noisefarm/pattern.h"
+#include "noisefarm/ramp.h"
 #include "noisefarm/schema.h"
 
 namespace noisefarm {
@@ -50,6 +51,7 @@ struct PatternSettings {
   double frequency = 4.0;            // lattice cells across the frame's width
   std::array<double, 4> offset{};    // noise-space position of the frame's centre at time 0
   std::array<double, 4> velocity{};  // noise-space units per second
+  Ramp ramp;                         // how the display range is coloured
 
   // Noise-space units a pixel of `output` spans: what auto octaves follow.
   double footprint(const OutputSettings& output) const { return frequency / output.width; }

@@ -11,6 +11,7 @@
 
 #include "noisefarm/fractal_registry.h"
 #include "noisefarm/noise_registry.h"
+#include "noisefarm/ramp.h"
 #include "noisefarm/schema.h"
 
 namespace noisefarm {
@@ -96,8 +97,10 @@ NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t 
 // The generated OpenCL source (before includes are resolved): nf_normalize and nf_shade with the
 // frame passes of kernels/frame.cl, and for a pointwise pattern one function per node, nf_value
 // (the root's value with its gradient) and the entry points of kernels/render.cl. A whole-image
-// noise's kernel file brings its own. `footprint`: noise-space units a pixel spans (0: none).
-std::string generatePatternSource(const PatternNode& root, double footprint);
+// noise's kernel file brings its own. `footprint`: noise-space units a pixel spans (0: none);
+// `ramp`: what nf_shade colours with (none: grey).
+std::string generatePatternSource(const PatternNode& root, double footprint,
+                                  const Ramp* ramp = nullptr);
 
 // The 512-entry table used by noises with a permutation: Ken Perlin's published permutation,
 // repeated, for seed 0; a Fisher-Yates shuffle of it driven by nf_hash_u32 otherwise.

@@ -1,0 +1,78 @@
+// The built-in colour ramps and the validation of a job's own.
+#include "noisefarm/ramp.h"
+
+#include <fmt/format.h>
+
+#include <map>
+
+#include "noisefarm/error.h"
+
+namespace noisefarm {
+namespace {
+
+// Linear-light RGB (what EXR holds; the PNG preview applies the sRGB curve).
+const std::map<std::string, Matrix>& builtInRamps() {
+  static const std::map<std::string, Matrix> kRamps = {
+      {"grey", {{0, 0, 0, 0}, {1, 1, 1, 1}}},
+      {"fire",
+       {{0, 0, 0, 0},
+        {0.3, 0.25, 0.01, 0},
+        {0.55, 0.9, 0.2, 0.01},
+        {0.8, 1, 0.7, 0.1},
+        {1, 1, 1, 0.75}}},
+      {"clouds",
+       {{0, 0.05, 0.2, 0.65}, {0.45, 0.3, 0.5, 0.85}, {0.75, 0.85, 0.88, 0.95}, {1, 1, 1, 1}}},
+      {"marble",
+       {{0, 0.03, 0.03, 0.04},
+        {0.35, 0.3, 0.3, 0.32},
+        {0.7, 0.8, 0.79, 0.75},
+        {1, 0.95, 0.94, 0.9}}},
+      {"wood", {{0, 0.12, 0.04, 0.01}, {0.5, 0.35, 0.14, 0.04}, {1, 0.6, 0.32, 0.12}}},
+      {"terrain",
+       {{0, 0, 0.01, 0.1},
+        {0.45, 0.02, 0.1, 0.35},
+        {0.5, 0.6, 0.55, 0.3},
+        {0.55, 0.05, 0.25, 0.03},
+        {0.75, 0.2, 0.16, 0.12},
+        {0.9, 0.5, 0.48, 0.46},
+        {1, 1, 1, 1}}},
+  };
+  return kRamps;
+}
+
+}  // namespace
+
+std::vector<std::string> rampNames() {
+  std::vector<std::string> names = {"grey"};
+  for (const auto& [name, stops] : builtInRamps()) {
+    if (name != "grey") names.push_back(name);
+  }
+  return names;
+}
+
+Ramp makeRamp(const std::string& name, const Matrix& stops, const std::string& interpolation,
+              const std::string& prefix) {
+  const Matrix& rows = name == "custom" ? stops : builtInRamps().at(name);
+  const std::string key = prefix + "ramp_stops";
+  if (rows.size() < 2 || (rows[0].size() != 4 && rows[0].size() != 5)) {
+    throw JobError("", key,
+                   "must have at least two rows [position, r, g, b] or [position, r, g, b, a]");
+  }
+  Ramp ramp;
+  ramp.smooth = interpolation == "smooth";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::vector<double>& row = rows[i];
+    if (i > 0 && row[0] < rows[i - 1][0]) {
+      throw JobError("", key,
+                     fmt::format("positions must ascend: row {} is at {}, after {}", i + 1, row[0],
+                                 rows[i - 1][0]));
+    }
+    ramp.stops.push_back({row[0], {row[1], row[2], row[3], row.size() == 5 ? row[4] : 1.0}});
+  }
+  if (ramp.stops.front().position != 0.0 || ramp.stops.back().position != 1.0) {
+    throw JobError("", key, "the first stop must be at position 0 and the last at 1");
+  }
+  return ramp;
+}
+
+}  // namespace noisefarm

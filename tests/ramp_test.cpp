@@ -1,0 +1,83 @@
+// Colour ramps: pixels are the ramp at the value's place in the display range, linear or
+// smooth between stops, hard steps at repeated positions; bad stops are job errors.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "noisefarm/error.h"
+#include "noisefarm/job.h"
+#include "noisefarm/renderer.h"
+#include "support/test_device.h"
+
+using namespace noisefarm;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// Renders a 64 x 16 frame of fBm with `ramp` keys and checks every pixel against `expected`,
+// the ramp written out for t in [0, 1].
+template <class Expected>
+void checkRamp(const std::vector<std::string>& ramp, Expected expected) {
+  std::vector<std::string> overrides = {"pattern.type=fbm", "output.width=64", "output.height=16",
+                                        "pattern.octaves=4"};
+  overrides.insert(overrides.end(), ramp.begin(), ramp.end());
+  const Job job = parseJob(defaultJobText(), "<test>", overrides);
+  FrameRenderer renderer(test::testDevice(), job, {.values = true});
+  const Image image = renderer.render(0);
+  const Range display = job.pattern.root.displayRange(job.pattern.footprint(job.output));
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const double t = std::clamp(
+          (image.value(x, y) - double{display.min}) / (double{display.max} - display.min), 0.0,
+          1.0);
+      const std::array<double, 4> want = expected(t);
+      for (int c = 0; c < 4; ++c) REQUIRE(image.pixel(x, y)[c] == Approx(want[c]).margin(1e-5));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a ramp colours the display range, linearly or smoothly", "[ramp]") {
+  checkRamp({}, [](double t) { return std::array<double, 4>{t, t, t, 1}; });  // grey
+  const std::string stops =
+      "pattern.ramp_stops=[[0, 0, 0, 0, 1], [0.5, 1, 0.5, 0, 0.5], [1, 1, 1, 1, 0]]";
+  checkRamp({"pattern.ramp=\"custom\"", stops}, [](double t) {
+    if (t <= 0.5) return std::array<double, 4>{2 * t, t, 0, 1 - t};
+    const double s = 2 * (t - 0.5);
+    return std::array<double, 4>{1, 0.5 + 0.5 * s, s, 0.5 - 0.5 * s};
+  });
+  checkRamp({"pattern.ramp=\"custom\"", "pattern.ramp_stops=[[0, 0, 0, 0], [1, 1, 2, 4]]",
+             "pattern.ramp_interpolation=\"smooth\""},
+            [](double t) {
+              const double s = t * t * (3 - 2 * t);
+              return std::array<double, 4>{s, 2 * s, 4 * s, 1};
+            });
+  // Repeated positions: a hard step from black to white at 0.5.
+  checkRamp({"pattern.ramp=\"custom\"",
+             "pattern.ramp_stops=[[0, 0, 0, 0], [0.5, 0, 0, 0], [0.5, 1, 1, 1], [1, 1, 1, 1]]"},
+            [](double t) {
+              const double v = t >= 0.5 ? 1 : 0;
+              return std::array<double, 4>{v, v, v, 1};
+            });
+}
+
+TEST_CASE("bad ramp stops are job errors naming pattern.ramp_stops", "[ramp][job]") {
+  auto error = [](const std::string& stops) -> std::string {
+    try {
+      parseJob(defaultJobText(), "<test>",
+               std::vector<std::string>{"pattern.ramp=\"custom\"", "pattern.ramp_stops=" + stops});
+    } catch (const JobError& e) {
+      CHECK(e.exitCode() == ExitCode::kBadInput);
+      return e.what();
+    }
+    return "";
+  };
+  CHECK_THAT(error("[[0, 0, 0, 0], [0.7, 1, 1, 1], [0.5, 1, 1, 1], [1, 1, 1, 1]]"),
+             Contains("pattern.ramp_stops") && Contains("ascend"));
+  CHECK_THAT(error("[[0.1, 0, 0, 0], [1, 1, 1, 1]]"), Contains("position 0"));
+  CHECK_THAT(error("[[0, 0, 0], [1, 1, 1]]"), Contains("[position, r, g, b]"));
+  CHECK_THAT(error("[[0, 0, 0, 0]]"), Contains("at least two"));
+  CHECK_THAT(error("[[0, 0, 0, 0], [1, -1, 1, 1]]"), Contains("pattern.ramp_stops"));
+}
