@@ -7,6 +7,7 @@ add_library(noisefarm_runtime
   fft/real_fft.cpp
   fractal_registry.cpp
   frame_set.cpp
+  function_registry.cpp
   hash.cpp
   image/convolution_stage.cpp
   image/fourier_stages.cpp

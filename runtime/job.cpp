@@ -19,6 +19,7 @@
 #include "hash.h"
 #include "noisefarm/error.h"
 #include "noisefarm/fractal_registry.h"
+#include "noisefarm/function_registry.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/ramp.h"
 
@@ -46,12 +47,32 @@ frequency = 4.0
 velocity = [0.25, 0.0, 0.5]
 )";
 
-// What a pattern node's `type` may be: a noise, or a fractal of one.
+// What a pattern node's `type` may be: a noise, a fractal, an explicit function, a warp or a
+// modulation.
 std::vector<std::string> nodeTypes() {
   std::vector<std::string> names;
   for (const NoiseInfo& noise : noiseRegistry()) names.push_back(noise.name);
   for (const FractalInfo& fractal : fractalRegistry()) names.push_back(fractal.name);
+  for (const FunctionInfo& function : functionRegistry()) names.push_back(function.name);
+  names.push_back("warp");
+  names.push_back("modulate");
   return names;
+}
+
+NodeKind kindOf(const std::string& type) {
+  if (findNoise(type) != nullptr) return NodeKind::kNoise;
+  if (findFractal(type) != nullptr) return NodeKind::kFractal;
+  if (findFunction(type) != nullptr) return NodeKind::kFunction;
+  return type == "warp" ? NodeKind::kWarp : NodeKind::kModulate;
+}
+
+// A list of up to four numbers as a vector, missing axes `fill`.
+std::array<double, 4> axes(const Value& value, double fill) {
+  std::array<double, 4> result;
+  result.fill(fill);
+  const auto& list = std::get<std::vector<double>>(value);
+  std::copy(list.begin(), list.end(), result.begin());
+  return result;
 }
 
 std::vector<std::string> rampChoices() {
@@ -60,8 +81,7 @@ std::vector<std::string> rampChoices() {
   return names;
 }
 
-// The child tables a fractal has: its basis noise.
-constexpr const char* kBasisSlot = "noise";
+// The type of a child table that does not say.
 constexpr const char* kDefaultBasis = "perlin-improved";
 
 TableSpec outputTable() {
@@ -382,13 +402,14 @@ class PatternReader {
       : source_(source_name), tables_(tables) {}
 
   PatternNode read(const TomlValue* table, const std::string& path, const TableSpec& root_keys,
-                   std::int64_t parent_seed, int dimensions) {
+                   std::int64_t parent_seed, int dimensions,
+                   const std::string& default_type = kDefaultBasis) {
     const bool root = path == "pattern";
     const KeySpec& type_key = *root_keys.find("type");
     auto where = [&](const std::string& key) {
       return table != nullptr && table->contains(key) ? whereOf(table->at(key)) : source_;
     };
-    std::string type = kDefaultBasis;
+    std::string type = default_type;
     if (table != nullptr && table->contains("type")) {
       type = std::get<std::string>(convert(type_key, table->at("type"), path + ".type"));
     } else if (root) {
@@ -406,45 +427,73 @@ class PatternReader {
         if (key.name != "type" && key.name != "seed") spec.keys.push_back(key);
       }
     }
+    const NodeKind kind = kindOf(type);
     const NoiseInfo* noise = findNoise(type);
     const FractalInfo* fractal = findFractal(type);
-    const std::vector<KeySpec> own = noise != nullptr ? noiseKeys(*noise) : fractalKeys(*fractal);
+    std::vector<KeySpec> own;
+    if (kind == NodeKind::kNoise) own = noiseKeys(*noise);
+    if (kind == NodeKind::kFractal) own = fractalKeys(*fractal);
+    if (kind == NodeKind::kWarp) own = warpKeys();
+    if (kind == NodeKind::kModulate) own = modulateKeys();
     spec.keys.insert(spec.keys.end(), own.begin(), own.end());
-    const std::vector<std::string> children =
-        fractal != nullptr ? std::vector<std::string>{kBasisSlot} : std::vector<std::string>{};
+    const std::vector<ChildSlot> slots = childSlots(kind);
+    std::vector<std::string> children;
+    for (const ChildSlot& slot : slots) children.push_back(slot.name);
     Resolved values = resolveTable(spec, table, source_, children);
     if (root) dimensions = static_cast<int>(std::get<std::int64_t>(values.at("dimensions")));
     const auto seed = std::get<std::int64_t>(values.at("seed"));
 
     PatternNode node;
     node.path = path;
+    node.kind = kind;
+    node.dims = dimensions;
     const std::size_t table_index = tables_.size();
     tables_.push_back({path, spec.keys, {}});
     try {
-      if (fractal != nullptr) {
-        node.fractal =
-            makeFractalSpec(*fractal, static_cast<std::uint32_t>(seed), values, path + ".");
-        const std::string child_path = path + "." + kBasisSlot;
+      for (const ChildSlot& slot : slots) {
+        const std::string child_path = path + "." + slot.name;
         const TomlValue* child =
-            table != nullptr && table->contains(kBasisSlot) ? &table->at(kBasisSlot) : nullptr;
-        node.children.push_back(read(child, child_path, root_keys, seed, dimensions));
-        if (node.children.front().wholeImage()) {
+            table != nullptr && table->contains(slot.name) ? &table->at(slot.name) : nullptr;
+        node.children.push_back(
+            read(child, child_path, root_keys, seed, dimensions, slot.default_type));
+        if (node.children.back().wholeImage()) {
           throw JobError(childWhere(child), child_path + ".type",
-                         fmt::format("{} is a whole-image noise; a fractal sums a pointwise "
-                                     "noise at any point",
-                                     node.children.front().noise.noise->name));
+                         fmt::format("{} is a whole-image noise; a {} needs a pointwise node, "
+                                     "evaluated at any point",
+                                     node.children.back().noise.noise->name, type));
         }
-      } else {
-        if (!noise->supports(dimensions)) {
-          throw JobError(where(root ? "dimensions" : "type"), "pattern.dimensions",
-                         fmt::format("{} noise{} has dimensions {}, got {}", noise->name,
-                                     root ? "" : fmt::format(" ([{}])", path),
-                                     noise->dimensionsText(), dimensions));
-        }
-        node.noise =
-            makeNoiseSpec(*noise, dimensions, static_cast<std::uint32_t>(seed), values, path + ".");
-        const auto& period = node.noise.period;
-        values["period"] = std::vector<double>(period.begin(), period.end());
+      }
+      switch (kind) {
+        case NodeKind::kFractal:
+          node.fractal =
+              makeFractalSpec(*fractal, static_cast<std::uint32_t>(seed), values, path + ".");
+          break;
+        case NodeKind::kFunction:
+          node.function = findFunction(type);
+          break;
+        case NodeKind::kWarp:
+          node.warp.strength = axes(values.at("strength"), 0.0);
+          node.warp.scale = std::get<double>(values.at("scale"));
+          node.warp.depth = static_cast<int>(std::get<std::int64_t>(values.at("depth")));
+          break;
+        case NodeKind::kModulate:
+          node.modulate.function = findFunction(std::get<std::string>(values.at("function")));
+          node.modulate.alpha = axes(values.at("alpha"), 0.0);
+          node.modulate.beta = axes(values.at("beta"), 0.0);
+          node.modulate.gamma = axes(values.at("gamma"), 1.0);
+          break;
+        case NodeKind::kNoise:
+          if (!noise->supports(dimensions)) {
+            throw JobError(where(root ? "dimensions" : "type"), "pattern.dimensions",
+                           fmt::format("{} noise{} has dimensions {}, got {}", noise->name,
+                                       root ? "" : fmt::format(" ([{}])", path),
+                                       noise->dimensionsText(), dimensions));
+          }
+          node.noise = makeNoiseSpec(*noise, dimensions, static_cast<std::uint32_t>(seed), values,
+                                     path + ".");
+          const auto& period = node.noise.period;
+          values["period"] = std::vector<double>(period.begin(), period.end());
+          break;
       }
     } catch (const JobError& error) {
       // The specs know the key, the reader where it was written.
@@ -455,18 +504,25 @@ class PatternReader {
     return node;
   }
 
-  // The noise at the bottom of a chain of fractals: what the default dimensions follow.
-  static const NoiseInfo* leafNoise(const TomlValue* table) {
-    while (true) {
-      std::string type = kDefaultBasis;
-      if (table != nullptr && table->contains("type") && table->at("type").is_string()) {
-        type = table->at("type").as_string().str;
-      }
-      if (findFractal(type) == nullptr) return findNoise(type);
-      table = table != nullptr && table->contains(kBasisSlot) && table->at(kBasisSlot).is_table()
-                  ? &table->at(kBasisSlot)
-                  : nullptr;
+  // The first noise in the tree, depth first, defaults included: what the default dimensions
+  // follow. Null when the tree has none (explicit functions only).
+  static const NoiseInfo* leafNoise(const TomlValue* table, const std::string& default_type) {
+    std::string type = default_type;
+    if (table != nullptr && table->contains("type") && table->at("type").is_string()) {
+      type = table->at("type").as_string().str;
     }
+    if (const NoiseInfo* noise = findNoise(type)) return noise;
+    if (std::find(nodeTypes().begin(), nodeTypes().end(), type) == nodeTypes().end()) {
+      return nullptr;  // reported when the tree is read
+    }
+    for (const ChildSlot& slot : childSlots(kindOf(type))) {
+      const TomlValue* child =
+          table != nullptr && table->contains(slot.name) && table->at(slot.name).is_table()
+              ? &table->at(slot.name)
+              : nullptr;
+      if (const NoiseInfo* noise = leafNoise(child, slot.default_type)) return noise;
+    }
+    return nullptr;
   }
 
  private:
@@ -695,7 +751,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
       tables.begin(), tables.end(), [](const TableSpec& t) { return t.name == "pattern"; });
   TableSpec root_keys = pattern_keys;
   const TomlValue* pattern_table = table("pattern");
-  if (const NoiseInfo* leaf = PatternReader::leafNoise(pattern_table)) {
+  if (const NoiseInfo* leaf = PatternReader::leafNoise(pattern_table, kDefaultBasis)) {
     for (KeySpec& key : root_keys.keys) {
       if (key.name == "dimensions") {
         key.default_value = std::int64_t{leaf->supports(3) ? 3 : leaf->dimensions.back()};

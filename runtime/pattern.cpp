@@ -89,6 +89,20 @@ double maxOctaves(double lacunarity) {
   return std::min(16.0, std::floor(31.0 / std::log2(lacunarity)) + 1.0);
 }
 
+// A scale as kernels/common/point.h takes it: a 32.32 fixed-point number's whole and low words,
+// and the float, as OpenCL literals.
+struct FixedScale {
+  std::string whole, low, scale;
+};
+
+FixedScale fixedScale(double scale) {
+  const double whole = std::floor(scale);
+  const auto low = static_cast<std::uint64_t>(
+      std::min(std::round((scale - whole) * 4294967296.0), 4294967295.0));
+  return {fmt::format("{}u", static_cast<std::uint64_t>(whole)), fmt::format("{}u", low),
+          floatLiteral(scale)};
+}
+
 // Uniform in [0, 1) from the hash of (index, draw, seed): the gradient tables' randomness.
 double tableUniform(std::uint32_t index, std::uint32_t draw, std::uint32_t seed) {
   const std::uint32_t h = nf_hash_u32(index + nf_hash_u32(draw + nf_hash_u32(seed)));
@@ -250,7 +264,78 @@ FractalSpec makeFractalSpec(const FractalInfo& fractal, std::uint32_t seed,
 PatternNode noiseNode(const NoiseSpec& spec) {
   PatternNode node;
   node.noise = spec;
+  node.dims = spec.dimensions;
   return node;
+}
+
+std::vector<KeySpec> warpKeys() {
+  return {
+      {.name = "strength",
+       .type = ValueType::kNumberList,
+       .default_value = std::vector<double>{0.5, 0.5, 0.5, 0.5},
+       .summary = "beta: how far the displacement moves the point, per axis (missing axes: 0)",
+       .min = -100.0,
+       .max = 100.0,
+       .max_length = 4},
+      {.name = "scale",
+       .type = ValueType::kNumber,
+       .default_value = 1.0,
+       .summary = "gamma: the displacement is t(scale p)",
+       .min = 1.0 / 16,
+       .max = 16.0},
+      {.name = "depth",
+       .type = ValueType::kInteger,
+       .default_value = std::int64_t{1},
+       .summary = "times the warp is applied: 2 is f(p + t(p + t(p)))",
+       .min = 1,
+       .max = 4},
+  };
+}
+
+std::vector<KeySpec> modulateKeys() {
+  std::vector<std::string> functions;
+  for (const FunctionInfo& function : functionRegistry()) functions.push_back(function.name);
+  return {
+      {.name = "function",
+       .type = ValueType::kString,
+       .default_value = std::string("sin-x"),
+       .summary = "f, of the modulated point",
+       .choices = functions},
+      {.name = "alpha",
+       .type = ValueType::kNumberList,
+       .default_value = std::vector<double>{1, 1, 1, 1},
+       .summary = "alpha: the point's scale per axis (missing axes: 0)",
+       .min = -1e6,
+       .max = 1e6,
+       .max_length = 4},
+      {.name = "beta",
+       .type = ValueType::kNumberList,
+       .default_value = std::vector<double>{1, 0, 0, 0},
+       .summary = "beta: the turbulence's weight per axis (missing axes: 0)",
+       .min = -1e6,
+       .max = 1e6,
+       .max_length = 4},
+      {.name = "gamma",
+       .type = ValueType::kNumberList,
+       .default_value = std::vector<double>{1, 1, 1, 1},
+       .summary = "gamma: the turbulence is t(gamma p), per axis (missing axes: 1)",
+       .min = 1.0 / 16,
+       .max = 16.0,
+       .max_length = 4},
+  };
+}
+
+std::vector<ChildSlot> childSlots(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::kFractal:
+      return {{"noise", "perlin-improved"}};
+    case NodeKind::kWarp:
+      return {{"source", "sine"}, {"displacement", "turbulence"}};
+    case NodeKind::kModulate:
+      return {{"turbulence", "turbulence"}};
+    default:
+      return {};
+  }
 }
 
 const NoiseInfo& noiseForOption(const std::string& name) {
@@ -302,12 +387,19 @@ std::vector<double> FractalSpec::amplitudes(double octave_count) const {
   return result;
 }
 
-int PatternNode::dimensions() const {
-  return isFractal() ? children.front().dimensions() : noise.dimensions;
-}
-
 Range PatternNode::range(double footprint) const {
-  if (!isFractal()) return noise.range();
+  switch (kind) {
+    case NodeKind::kNoise:
+      return noise.range();
+    case NodeKind::kFunction:
+      return function->range;
+    case NodeKind::kWarp:
+      return children.front().range(footprint);
+    case NodeKind::kModulate:
+      return modulate.function->range;
+    case NodeKind::kFractal:
+      break;
+  }
   if (fractal.normalize) return {-1.0f, 1.0f};
   return ownRange(footprint);
 }
@@ -318,7 +410,9 @@ Range PatternNode::ownRange(double footprint) const {
 }
 
 Range PatternNode::displayRange(double footprint) const {
-  if (!isFractal()) return noise.displayRange();
+  if (kind == NodeKind::kNoise) return noise.displayRange();
+  if (kind == NodeKind::kWarp) return children.front().displayRange(footprint);
+  if (!isFractal()) return range(footprint);
   const FractalInfo& info = *fractal.fractal;
   if (!info.display_range) return range(footprint);
   const std::vector<double> a = fractal.amplitudes(fractal.octaveCount(footprint, path));
@@ -340,7 +434,18 @@ class SourceWriter {
 
   // Writes the node's function and returns its name.
   std::string node(const PatternNode& node) {
-    if (node.isFractal()) return fractal(node);
+    switch (node.kind) {
+      case NodeKind::kFractal:
+        return fractal(node);
+      case NodeKind::kFunction:
+        return function(*node.function);
+      case NodeKind::kWarp:
+        return warp(node);
+      case NodeKind::kModulate:
+        return modulate(node);
+      case NodeKind::kNoise:
+        break;
+    }
     return noise(node.noise);
   }
 
@@ -424,10 +529,7 @@ class SourceWriter {
     // code would be copied once per octave.
     std::vector<std::string> wholes, lows, scales, cells, fracs, weights;
     for (std::size_t i = 0; i < amplitudes.size(); ++i) {
-      const double scale = std::pow(spec.lacunarity, static_cast<double>(i));
-      const double whole = std::floor(scale);
-      const auto low = static_cast<std::uint64_t>(
-          std::min(std::round((scale - whole) * 4294967296.0), 4294967295.0));
+      const FixedScale scale = fixedScale(std::pow(spec.lacunarity, static_cast<double>(i)));
       std::array<std::uint32_t, 4> offset_cell{};
       std::array<std::string, 4> offset_frac{"0.0f", "0.0f", "0.0f", "0.0f"};
       if (i > 0) {
@@ -437,9 +539,9 @@ class SourceWriter {
           offset_frac[axis] = floatLiteral((h & 0xfffffu) * 0x1p-20);
         }
       }
-      wholes.push_back(fmt::format("{}u", static_cast<std::uint64_t>(whole)));
-      lows.push_back(fmt::format("{}u", low));
-      scales.push_back(floatLiteral(scale));
+      wholes.push_back(scale.whole);
+      lows.push_back(scale.low);
+      scales.push_back(scale.scale);
       cells.push_back(fmt::format("(int4)({})", fmt::join(offset_cell, ", ")));
       fracs.push_back(fmt::format("(float4)({})", fmt::join(offset_frac, ", ")));
       weights.push_back(floatLiteral(amplitudes[i]));
@@ -462,8 +564,9 @@ class SourceWriter {
         "  for (int i = 0; i < {1}; ++i) {{\n"
         "    int4 c;\n"
         "    float4 g;\n"
-        "    float4 f = nf_octave_point(cell, frac, {5}_whole[i], {5}_low[i], {5}_scale[i],\n"
-        "                               {5}_offset_cell[i], {5}_offset_frac[i], &c);\n"
+        "    float4 f = nf_scale_point(cell, frac, (uint4)({5}_whole[i]), (uint4)({5}_low[i]),\n"
+        "                              (float4)({5}_scale[i]), {5}_offset_cell[i],\n"
+        "                              {5}_offset_frac[i], &c);\n"
         "    float n = {2}(c, f, &g);\n"
         "    {6}(&sum, n, g * {5}_scale[i], {5}_amplitude[i]{7});\n"
         "  }}\n"
@@ -472,6 +575,114 @@ class SourceWriter {
         "}}\n",
         node.path, n, child, spec.lacunarity, spec.gain, name, spec.fractal->accumulator, params,
         floatLiteral(normal.scale), floatLiteral(normal.shift));
+    return name;
+  }
+
+  std::string function(const FunctionInfo& info) {
+    const std::string name = fmt::format("nf_node_{}", count_++);
+    include("common/point.h");
+    include("function/functions.cl");
+    body_ += fmt::format(
+        "// the function {}\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "  return {}(nf_point_float(cell, frac), gradient);\n"
+        "}}\n",
+        info.name, name, info.function);
+    return name;
+  }
+
+  // p_(k+1) = p + strength t(scale p_k), each axis of t the displacement at its own offset; the
+  // Jacobian J of p_depth is carried as rows, so the gradient is J^T grad source.
+  std::string warp(const PatternNode& node) {
+    const WarpSpec& spec = node.warp;
+    const std::string source = this->node(node.children[0]);
+    const std::string displacement = this->node(node.children[1]);
+    const std::string name = fmt::format("nf_node_{}", count_++);
+    include("common/point.h");
+    const FixedScale scale = fixedScale(spec.scale);
+    const int dims = node.dimensions();
+    std::string body;
+    body += "  int4 c = cell;\n  float4 f = frac;\n";
+    body +=
+        "  float4 r0 = (float4)(1.0f, 0.0f, 0.0f, 0.0f), r1 = (float4)(0.0f, 1.0f, 0.0f, 0.0f),"
+        " r2 = (float4)(0.0f, 0.0f, 1.0f, 0.0f), r3 = (float4)(0.0f, 0.0f, 0.0f, 1.0f);\n";
+    const std::array<double, 4>& beta = spec.strength;
+    for (int k = 0; k < spec.depth; ++k) {
+      body += "  {\n";
+      body += fmt::format(
+          "    int4 sc;\n"
+          "    float4 sf = nf_scale_point(c, f, (uint4)({}), (uint4)({}), (float4)({}), (int4)(0), "
+          "(float4)(0.0f), &sc);\n"
+          "    float4 t = (float4)(0.0f), g0 = (float4)(0.0f), g1 = (float4)(0.0f), "
+          "g2 = (float4)(0.0f), g3 = (float4)(0.0f);\n",
+          scale.whole, scale.low, scale.scale);
+      for (int axis = 0; axis < dims; ++axis) {
+        body += fmt::format("    t.s{0} = {1}(sc + (int4)({2}), sf, &g{0});\n", axis, displacement,
+                            1000 * (axis + 1));
+      }
+      // Row a of J_(k+1) = e_a + strength_a scale (grad t_a . J_k).
+      body += fmt::format(
+          "    float4 n0 = (float4)(1.0f, 0.0f, 0.0f, 0.0f) + {0} * {4} * (g0.x * r0 + g0.y * r1 "
+          "+ g0.z * r2 + g0.w * r3);\n"
+          "    float4 n1 = (float4)(0.0f, 1.0f, 0.0f, 0.0f) + {1} * {4} * (g1.x * r0 + g1.y * r1 "
+          "+ g1.z * r2 + g1.w * r3);\n"
+          "    float4 n2 = (float4)(0.0f, 0.0f, 1.0f, 0.0f) + {2} * {4} * (g2.x * r0 + g2.y * r1 "
+          "+ g2.z * r2 + g2.w * r3);\n"
+          "    float4 n3 = (float4)(0.0f, 0.0f, 0.0f, 1.0f) + {3} * {4} * (g3.x * r0 + g3.y * r1 "
+          "+ g3.z * r2 + g3.w * r3);\n"
+          "    r0 = n0; r1 = n1; r2 = n2; r3 = n3;\n"
+          "    f = nf_displace_point(cell, frac, (float4)({0}, {1}, {2}, {3}) * t, &c);\n"
+          "  }}\n",
+          floatLiteral(beta[0]), floatLiteral(beta[1]), floatLiteral(beta[2]),
+          floatLiteral(beta[3]), floatLiteral(spec.scale));
+    }
+    body_ += fmt::format(
+        "// {}: {} warped by {}, depth {}\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "{}"
+        "  float4 gs;\n"
+        "  float v = {}(c, f, &gs);\n"
+        "  *gradient = gs.x * r0 + gs.y * r1 + gs.z * r2 + gs.w * r3;\n"
+        "  return v;\n"
+        "}}\n",
+        node.path, source, displacement, spec.depth, name, body, source);
+    return name;
+  }
+
+  // f(alpha p + beta t(gamma p)): grad = alpha grad f + (grad f . beta) gamma grad t.
+  std::string modulate(const PatternNode& node) {
+    const ModulateSpec& spec = node.modulate;
+    const std::string turbulence = this->node(node.children[0]);
+    const std::string name = fmt::format("nf_node_{}", count_++);
+    include("common/point.h");
+    include("function/functions.cl");
+    std::array<std::string, 4> wholes, lows, scales;
+    for (int axis = 0; axis < 4; ++axis) {
+      const FixedScale scale = fixedScale(spec.gamma[axis]);
+      wholes[axis] = scale.whole;
+      lows[axis] = scale.low;
+      scales[axis] = scale.scale;
+    }
+    auto vector = [](const std::array<double, 4>& v) {
+      return fmt::format("(float4)({}, {}, {}, {})", floatLiteral(v[0]), floatLiteral(v[1]),
+                         floatLiteral(v[2]), floatLiteral(v[3]));
+    };
+    body_ += fmt::format(
+        "// {}: {} of alpha p + beta {}(gamma p)\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "  int4 sc;\n"
+        "  float4 sf = nf_scale_point(cell, frac, (uint4)({}), (uint4)({}), (float4)({}), "
+        "(int4)(0), (float4)(0.0f), &sc);\n"
+        "  float4 gt, gf;\n"
+        "  float t = {}(sc, sf, &gt);\n"
+        "  float v = {}({} * nf_point_float(cell, frac) + {} * t, &gf);\n"
+        "  *gradient = {} * gf + dot(gf, {}) * ({} * gt);\n"
+        "  return v;\n"
+        "}}\n",
+        node.path, spec.function->name, turbulence, name, fmt::join(wholes, ", "),
+        fmt::join(lows, ", "), fmt::join(scales, ", "), turbulence, spec.function->function,
+        vector(spec.alpha), vector(spec.beta), vector(spec.alpha), vector(spec.beta),
+        vector(spec.gamma));
     return name;
   }
 

@@ -16,6 +16,7 @@ add_executable(noisefarm_tests
   render_test.cpp
   fractal/fractal_test.cpp
   image/convolution_test.cpp
+  pattern/composition_test.cpp
   image/fourier_noise_test.cpp
   image/image_noise_test.cpp
   image/integral_test.cpp

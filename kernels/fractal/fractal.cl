@@ -1,30 +1,13 @@
 // Fractal sums: octave i of a basis noise n at the point s_i x + o_i (s_i = lacunarity^i, o_i a
 // seeded offset, o_0 = 0), weighted by amplitude a_i = gain^i (the last octave scaled by the
 // fraction of a fractional octave count), combined by one of the accumulators below. The
-// generated program calls nf_octave_point and the accumulator once per octave, with every
+// generated program calls nf_scale_point and the accumulator once per octave, with every
 // constant a literal. Each accumulator also carries the gradient, by the chain rule: octave i's
 // gradient is s_i times the basis noise's.
 #ifndef NF_FRACTAL_FRACTAL_CL
 #define NF_FRACTAL_FRACTAL_CL
 
-#include "common/compat.h"
-
-// The split point s x + o of octave scale s and offset o, for x = cell + frac. s is given as a
-// 32.32 fixed-point number, whole + low / 2^32 (and as the float `scale` for the fraction), o as
-// o_cell + o_frac. cell * low is an exact 64-bit product whose high word is whole cells and low
-// word a fraction, so the octave's cell is exact however far from the origin: integer cells wrap
-// modulo 2^32 like the hashed lattice itself.
-NF_INLINE float4 nf_octave_point(int4 cell, float4 frac, uint whole, uint low, float scale,
-                                 int4 offset_cell, float4 offset_frac, int4* octave_cell) {
-  long4 product = convert_long4(cell) * (long)low;
-  uint4 carried = as_uint4(convert_int4(product >> 32));
-  float4 carried_frac = convert_float4(convert_uint4(product & 0xffffffffL)) * 0x1p-32f;
-  float4 f = frac * scale + carried_frac + offset_frac;
-  float4 w = floor(f);
-  *octave_cell = as_int4(as_uint4(cell) * whole + carried + as_uint4(offset_cell) +
-                         as_uint4(convert_int4(w)));
-  return f - w;
-}
+#include "common/point.h"
 
 // The running sum of a fractal: its value and gradient, and the ridged multifractal's weight
 // for the next octave (with its gradient).

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "noisefarm/fractal_registry.h"
+#include "noisefarm/function_registry.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/ramp.h"
 #include "noisefarm/schema.h"
@@ -49,23 +50,54 @@ struct FractalSpec {
   std::vector<double> amplitudes(double octave_count) const;
 };
 
-// A node of the pattern tree: a basis noise, or a fractal sum of its one child.
+// A domain warp: source(p_depth), p_0 = p, p_(k+1) = p + strength * t(scale p_k), t the
+// displacement node evaluated once per axis at decorrelated offsets.
+struct WarpSpec {
+  std::array<double, 4> strength{};  // per axis
+  double scale = 1.0;
+  int depth = 1;
+};
+
+// The modulating form f(alpha p + beta t(gamma p)), f an explicit function and t scalar.
+struct ModulateSpec {
+  const FunctionInfo* function = nullptr;
+  std::array<double, 4> alpha{}, beta{}, gamma{};  // per axis
+};
+
+enum class NodeKind { kNoise, kFractal, kFunction, kWarp, kModulate };
+
+// A node of the pattern tree. Children by kind: a fractal's {basis noise}, a warp's {source,
+// displacement}, a modulation's {turbulence}.
 struct PatternNode {
   std::string path = "pattern";  // where the node is in the job, for errors
-  NoiseSpec noise;               // a basis noise, when fractal.fractal is null
-  FractalSpec fractal;
+  NodeKind kind = NodeKind::kNoise;
+  int dims = 3;                            // the pattern's dimensions, shared by every node
+  NoiseSpec noise;                         // kNoise
+  FractalSpec fractal;                     // kFractal
+  const FunctionInfo* function = nullptr;  // kFunction
+  WarpSpec warp;                           // kWarp
+  ModulateSpec modulate;                   // kModulate
   std::vector<PatternNode> children;
 
-  bool isFractal() const { return fractal.fractal != nullptr; }
-  int dimensions() const;
+  bool isFractal() const { return kind == NodeKind::kFractal; }
+  int dimensions() const { return dims; }
+  bool wholeImage() const { return kind == NodeKind::kNoise && noise.noise->wholeImage(); }
   // The fractal's range before its own normalisation.
   Range ownRange(double footprint) const;
-  bool wholeImage() const { return !isFractal() && noise.noise->wholeImage(); }
   // The documented range and the display range of the node's output, for a frame whose pixels
   // span `footprint` noise-space units (which auto octaves depend on).
   Range range(double footprint) const;
   Range displayRange(double footprint) const;
 };
+
+// The keys of warp and modulate nodes, and their child tables with the type each defaults to.
+std::vector<KeySpec> warpKeys();
+std::vector<KeySpec> modulateKeys();
+struct ChildSlot {
+  std::string name;
+  std::string default_type;
+};
+std::vector<ChildSlot> childSlots(NodeKind kind);
 
 // The keys every noise takes besides its own parameters (`period`, `normalize`).
 std::vector<KeySpec> commonNoiseKeys();
