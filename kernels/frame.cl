@@ -1,15 +1,18 @@
 // Whole-frame passes every pattern ends with: from a frame of values to shaded pixels. The
 // program generator defines, before including this file:
 //   float  nf_normalize(float value)  -- the noise's documented range onto [-1, 1], if asked
-//   float4 nf_shade(float t)          -- a value shaded to linear RGBA, t = 0..1 over its display
-//                                        range
+//   float  nf_ramp_place(float value, float lo, float inv_span)
+//                                     -- where a value falls on the ramp, 0..1: its place in the
+//                                        display range [lo, lo + 1 / inv_span], or its phase in
+//                                        the ramp's period
+//   float4 nf_shade(float t)          -- the ramp's linear RGBA at t
 
 // Shades `values` into `pixels`, both with row pitch `pitch`, the display range [lo, lo + 1 /
 // inv_span] as black..white; one work-item a pixel.
 __kernel void nf_shade_frame(__global const float* values, __global float4* pixels, int pitch,
                              float lo, float inv_span) {
   int i = (int)get_global_id(1) * pitch + (int)get_global_id(0);
-  pixels[i] = nf_shade((values[i] - lo) * inv_span);
+  pixels[i] = nf_shade(nf_ramp_place(values[i], lo, inv_span));
 }
 
 // Normalises a frame of values in place (whole-image noises, whose stages write raw values).

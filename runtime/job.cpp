@@ -204,6 +204,14 @@ TableSpec patternTable() {
                .default_value = std::string("linear"),
                .summary = "between stops: straight lines, or smoothstep",
                .choices = {"linear", "smooth"}},
+              {.name = "ramp_period",
+               .type = ValueType::kNumber,
+               .default_value = 0.0,
+               .summary = "0: the ramp spans the display range; else it runs there and back "
+                          "every ramp_period of the value, without seams (wood's rings, "
+                          "marble's bands)",
+               .min = 0.0,
+               .max = 1e6},
           }};
 }
 
@@ -765,7 +773,8 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   try {
     job.pattern.ramp =
         makeRamp(std::get<std::string>(pat.at("ramp")), std::get<Matrix>(pat.at("ramp_stops")),
-                 std::get<std::string>(pat.at("ramp_interpolation")), "pattern.");
+                 std::get<std::string>(pat.at("ramp_interpolation")),
+                 std::get<double>(pat.at("ramp_period")), "pattern.");
   } catch (const JobError& error) {
     const TomlValue* at = pattern_table != nullptr && pattern_table->contains("ramp_stops")
                               ? &pattern_table->at("ramp_stops")

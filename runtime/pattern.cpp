@@ -705,15 +705,28 @@ std::string shadeSource(const Ramp* ramp) {
                        floatLiteral(stop.rgba[1]), floatLiteral(stop.rgba[2]),
                        floatLiteral(stop.rgba[3]));
   };
+  const std::string place =
+      ramp != nullptr && ramp->period > 0
+          ? fmt::format(
+                "NF_INLINE float nf_ramp_place(float value, float lo, float inv_span) {{\n"
+                "  (void)lo;\n"
+                "  (void)inv_span;\n"
+                "  float phase = value * {};\n"
+                "  return 1.0f - fabs(2.0f * (phase - floor(phase)) - 1.0f);\n"
+                "}}\n",
+                floatLiteral(1.0 / ramp->period))
+          : "NF_INLINE float nf_ramp_place(float value, float lo, float inv_span) {\n"
+            "  return (value - lo) * inv_span;\n"
+            "}\n";
   if (ramp == nullptr) {
-    return "NF_INLINE float4 nf_shade(float t) { return (float4)(t, t, t, 1.0f); }\n";
+    return place + "NF_INLINE float4 nf_shade(float t) { return (float4)(t, t, t, 1.0f); }\n";
   }
-  std::string text = fmt::format(
-      "NF_INLINE float4 nf_shade(float t) {{\n"
-      "  t = clamp(t, 0.0f, 1.0f);\n"
-      "  float4 c = {};\n"
-      "  float s;\n",
-      colour(ramp->stops.front()));
+  std::string text = place + fmt::format(
+                                 "NF_INLINE float4 nf_shade(float t) {{\n"
+                                 "  t = clamp(t, 0.0f, 1.0f);\n"
+                                 "  float4 c = {};\n"
+                                 "  float s;\n",
+                                 colour(ramp->stops.front()));
   for (std::size_t i = 0; i + 1 < ramp->stops.size(); ++i) {
     const RampStop& a = ramp->stops[i];
     const RampStop& b = ramp->stops[i + 1];

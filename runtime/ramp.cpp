@@ -51,7 +51,7 @@ std::vector<std::string> rampNames() {
 }
 
 Ramp makeRamp(const std::string& name, const Matrix& stops, const std::string& interpolation,
-              const std::string& prefix) {
+              double period, const std::string& prefix) {
   const Matrix& rows = name == "custom" ? stops : builtInRamps().at(name);
   const std::string key = prefix + "ramp_stops";
   if (rows.size() < 2 || (rows[0].size() != 4 && rows[0].size() != 5)) {
@@ -60,6 +60,7 @@ Ramp makeRamp(const std::string& name, const Matrix& stops, const std::string& i
   }
   Ramp ramp;
   ramp.smooth = interpolation == "smooth";
+  ramp.period = period;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::vector<double>& row = rows[i];
     if (i > 0 && row[0] < rows[i - 1][0]) {

@@ -18,7 +18,7 @@ namespace {
 // Renders a 64 x 16 frame of fBm with `ramp` keys and checks every pixel against `expected`,
 // the ramp written out for t in [0, 1].
 template <class Expected>
-void checkRamp(const std::vector<std::string>& ramp, Expected expected) {
+void checkRamp(const std::vector<std::string>& ramp, Expected expected, double period = 0) {
   std::vector<std::string> overrides = {"pattern.type=fbm", "output.width=64", "output.height=16",
                                         "pattern.octaves=4"};
   overrides.insert(overrides.end(), ramp.begin(), ramp.end());
@@ -28,9 +28,12 @@ void checkRamp(const std::vector<std::string>& ramp, Expected expected) {
   const Range display = job.pattern.root.displayRange(job.pattern.footprint(job.output));
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
-      const double t = std::clamp(
-          (image.value(x, y) - double{display.min}) / (double{display.max} - display.min), 0.0,
-          1.0);
+      const double v = image.value(x, y);
+      // Periodic: there and back every period, 1 - |2 fract(v / period) - 1|.
+      const double t =
+          period > 0
+              ? 1 - std::fabs(2 * (v / period - std::floor(v / period)) - 1)
+              : std::clamp((v - display.min) / (double{display.max} - display.min), 0.0, 1.0);
       const std::array<double, 4> want = expected(t);
       for (int c = 0; c < 4; ++c) REQUIRE(image.pixel(x, y)[c] == Approx(want[c]).margin(1e-5));
     }
@@ -54,6 +57,12 @@ TEST_CASE("a ramp colours the display range, linearly or smoothly", "[ramp]") {
               const double s = t * t * (3 - 2 * t);
               return std::array<double, 4>{s, 2 * s, 4 * s, 1};
             });
+  checkRamp(
+      {"pattern.ramp_period=0.25"},
+      [](double t) {
+        return std::array<double, 4>{t, t, t, 1};
+      },
+      0.25);
   // Repeated positions: a hard step from black to white at 0.5.
   checkRamp({"pattern.ramp=\"custom\"",
              "pattern.ramp_stops=[[0, 0, 0, 0], [0.5, 0, 0, 0], [0.5, 1, 1, 1], [1, 1, 1, 1]]"},

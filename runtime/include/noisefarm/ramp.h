@@ -16,6 +16,7 @@ struct RampStop {
 struct Ramp {
   std::vector<RampStop> stops;  // at least two, the first at 0 and the last at 1
   bool smooth = false;          // smoothstep between stops instead of straight lines
+  double period = 0;  // > 0: the ramp runs there and back every `period` of the value (rings)
 };
 
 // The built-in ramps' names, "grey" first.
@@ -25,6 +26,6 @@ std::vector<std::string> rampNames();
 // and `interpolation` ("linear" | "smooth") describe. Throws JobError naming `prefix` +
 // "ramp_stops" for bad stops.
 Ramp makeRamp(const std::string& name, const Matrix& stops, const std::string& interpolation,
-              const std::string& prefix);
+              double period, const std::string& prefix);
 
 }  // namespace noisefarm
