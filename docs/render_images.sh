@@ -87,3 +87,7 @@ for ramp in grey fire clouds marble wood terrain; do
     --set pattern.octaves=6 --set pattern.normalize=true --set pattern.ramp="\"$ramp\"" \
     --set pattern.velocity=[0,0,0]
 done
+for example in modulate-wood-rings modulate-wood-grain modulate-marble-bands modulate-marble-veins \
+               warp-swirl; do
+  render "pattern-$example" "examples/$example.toml"
+done

@@ -387,6 +387,23 @@ std::vector<double> FractalSpec::amplitudes(double octave_count) const {
   return result;
 }
 
+const std::string& PatternNode::type() const {
+  static const std::string kWarp = "warp", kModulate = "modulate";
+  switch (kind) {
+    case NodeKind::kFractal:
+      return fractal.fractal->name;
+    case NodeKind::kFunction:
+      return function->name;
+    case NodeKind::kWarp:
+      return kWarp;
+    case NodeKind::kModulate:
+      return kModulate;
+    case NodeKind::kNoise:
+      break;
+  }
+  return noise.noise->name;
+}
+
 Range PatternNode::range(double footprint) const {
   switch (kind) {
     case NodeKind::kNoise:

@@ -250,7 +250,7 @@ TEST_CASE("a kernel that does not build is reported with its file:line and optio
   CHECK_THAT(result.err, Contains("noise/white.cl:" + std::to_string(broken_line)));
 }
 
-TEST_CASE("every example job validates", "[cli][examples]") {
+TEST_CASE("every example job validates and renders", "[cli][examples]") {
   std::size_t count = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(NOISEFARM_SOURCE_DIR) + "/examples")) {
@@ -260,6 +260,14 @@ TEST_CASE("every example job validates", "[cli][examples]") {
     const test::CliResult result = runCli({"validate", entry.path().string()});
     CHECK(result.exit_code == 0);
     CHECK(result.err.empty());
+    // Its first frame, small.
+    test::TempDir dir;
+    const test::CliResult render =
+        runCli({"render", entry.path().string(), "--frames", "1", "--set", "output.width=64",
+                "--set", "output.height=36", "--set", "output.path=f.####.exr", "--quiet"},
+               "", dir.path());
+    CHECK(render.exit_code == 0);
+    CHECK(std::filesystem::exists(dir.path() / "f.0001.exr"));
   }
   CHECK(count >= 2);
 }

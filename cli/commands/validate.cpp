@@ -20,11 +20,9 @@ Command addValidateCommand(CLI::App& parent, const GlobalOptions& global) {
             if (*print) {
               fmt::print("{}", job.canonical);
             } else if (!global.quiet) {
-              fmt::print("{}: valid: {} frames of {}x{} {} noise, job hash {}\n", job.source,
+              fmt::print("{}: valid: {} frames of {}x{} {}, job hash {}\n", job.source,
                          job.output.frames.size(), job.output.width, job.output.height,
-                         job.pattern.root.isFractal() ? job.pattern.root.fractal.fractal->name
-                                                      : job.pattern.root.noise.noise->name,
-                         job.hash);
+                         job.pattern.root.type(), job.hash);
             }
             return 0;
           }};

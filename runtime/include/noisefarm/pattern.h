@@ -81,6 +81,7 @@ struct PatternNode {
 
   bool isFractal() const { return kind == NodeKind::kFractal; }
   int dimensions() const { return dims; }
+  const std::string& type() const;  // its `type` in the job
   bool wholeImage() const { return kind == NodeKind::kNoise && noise.noise->wholeImage(); }
   // The fractal's range before its own normalisation.
   Range ownRange(double footprint) const;
