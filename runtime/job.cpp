@@ -520,7 +520,8 @@ class PatternReader {
       type = table->at("type").as_string().str;
     }
     if (const NoiseInfo* noise = findNoise(type)) return noise;
-    if (std::find(nodeTypes().begin(), nodeTypes().end(), type) == nodeTypes().end()) {
+    const std::vector<std::string> types = nodeTypes();
+    if (std::find(types.begin(), types.end(), type) == types.end()) {
       return nullptr;  // reported when the tree is read
     }
     for (const ChildSlot& slot : childSlots(kindOf(type))) {
