@@ -91,3 +91,6 @@ for example in modulate-wood-rings modulate-wood-grain modulate-marble-bands mod
                warp-swirl; do
   render "pattern-$example" "examples/$example.toml"
 done
+for example in marble-light marble-strong wood clouds; do
+  render "pattern-$example" "examples/$example.toml"
+done

@@ -14,6 +14,7 @@ add_library(noisefarm_runtime
   image/integral_stage.cpp
   image/midpoint_stage.cpp
   job.cpp
+  material_registry.cpp
   kernel_sources.cpp
   noise_registry.cpp
   output/atomic_file.cpp

@@ -20,6 +20,7 @@
 #include "noisefarm/error.h"
 #include "noisefarm/fractal_registry.h"
 #include "noisefarm/function_registry.h"
+#include "noisefarm/material_registry.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/ramp.h"
 
@@ -54,6 +55,7 @@ std::vector<std::string> nodeTypes() {
   for (const NoiseInfo& noise : noiseRegistry()) names.push_back(noise.name);
   for (const FractalInfo& fractal : fractalRegistry()) names.push_back(fractal.name);
   for (const FunctionInfo& function : functionRegistry()) names.push_back(function.name);
+  for (const MaterialInfo& material : materialRegistry()) names.push_back(material.name);
   names.push_back("warp");
   names.push_back("modulate");
   return names;
@@ -63,6 +65,7 @@ NodeKind kindOf(const std::string& type) {
   if (findNoise(type) != nullptr) return NodeKind::kNoise;
   if (findFractal(type) != nullptr) return NodeKind::kFractal;
   if (findFunction(type) != nullptr) return NodeKind::kFunction;
+  if (findMaterial(type) != nullptr) return NodeKind::kMaterial;
   return type == "warp" ? NodeKind::kWarp : NodeKind::kModulate;
 }
 
@@ -443,8 +446,9 @@ class PatternReader {
     if (kind == NodeKind::kFractal) own = fractalKeys(*fractal);
     if (kind == NodeKind::kWarp) own = warpKeys();
     if (kind == NodeKind::kModulate) own = modulateKeys();
+    if (kind == NodeKind::kMaterial) own = findMaterial(type)->params;
     spec.keys.insert(spec.keys.end(), own.begin(), own.end());
-    const std::vector<ChildSlot> slots = childSlots(kind);
+    const std::vector<ChildSlot> slots = childSlots(kind, type);
     std::vector<std::string> children;
     for (const ChildSlot& slot : slots) children.push_back(slot.name);
     Resolved values = resolveTable(spec, table, source_, children);
@@ -478,6 +482,11 @@ class PatternReader {
           break;
         case NodeKind::kFunction:
           node.function = findFunction(type);
+          break;
+        case NodeKind::kMaterial:
+          node.material = findMaterial(type);
+          for (const KeySpec& key : node.material->params)
+            node.params[key.name] = values.at(key.name);
           break;
         case NodeKind::kWarp:
           node.warp.strength = axes(values.at("strength"), 0.0);
@@ -524,7 +533,7 @@ class PatternReader {
     if (std::find(types.begin(), types.end(), type) == types.end()) {
       return nullptr;  // reported when the tree is read
     }
-    for (const ChildSlot& slot : childSlots(kindOf(type))) {
+    for (const ChildSlot& slot : childSlots(kindOf(type), type)) {
       const TomlValue* child =
           table != nullptr && table->contains(slot.name) && table->at(slot.name).is_table()
               ? &table->at(slot.name)

@@ -325,8 +325,12 @@ std::vector<KeySpec> modulateKeys() {
   };
 }
 
-std::vector<ChildSlot> childSlots(NodeKind kind) {
+std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type) {
   switch (kind) {
+    case NodeKind::kMaterial: {
+      const MaterialInfo& material = *findMaterial(type);
+      return {{material.child, material.child_default}};
+    }
     case NodeKind::kFractal:
       return {{"noise", "perlin-improved"}};
     case NodeKind::kWarp:
@@ -398,6 +402,8 @@ const std::string& PatternNode::type() const {
       return kWarp;
     case NodeKind::kModulate:
       return kModulate;
+    case NodeKind::kMaterial:
+      return material->name;
     case NodeKind::kNoise:
       break;
   }
@@ -414,6 +420,8 @@ Range PatternNode::range(double footprint) const {
       return children.front().range(footprint);
     case NodeKind::kModulate:
       return modulate.function->range;
+    case NodeKind::kMaterial:
+      return material->range;
     case NodeKind::kFractal:
       break;
   }
@@ -460,6 +468,8 @@ class SourceWriter {
         return warp(node);
       case NodeKind::kModulate:
         return modulate(node);
+      case NodeKind::kMaterial:
+        return material(node);
       case NodeKind::kNoise:
         break;
     }
@@ -700,6 +710,29 @@ class SourceWriter {
         fmt::join(lows, ", "), fmt::join(scales, ", "), turbulence, spec.function->function,
         vector(spec.alpha), vector(spec.beta), vector(spec.alpha), vector(spec.beta),
         vector(spec.gamma));
+    return name;
+  }
+
+  std::string material(const PatternNode& node) {
+    const MaterialInfo& info = *node.material;
+    const std::string child = this->node(node.children[0]);
+    const std::string name = fmt::format("nf_node_{}", count_++);
+    include("common/point.h");
+    include("material/materials.cl");
+    std::string params;
+    for (std::size_t i = 0; i < 3; ++i) {
+      params += ", " + (i < info.params.size()
+                            ? clLiteral(info.params[i], node.params.at(info.params[i].name))
+                            : std::string("0.0f"));
+    }
+    body_ += fmt::format(
+        "// {}: {} of {}\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "  float4 gt;\n"
+        "  float t = {}(cell, frac, &gt);\n"
+        "  return {}(nf_point_float(cell, frac), t, gt{}, gradient);\n"
+        "}}\n",
+        node.path, info.name, child, name, child, info.function, params);
     return name;
   }
 

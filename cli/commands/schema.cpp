@@ -5,7 +5,9 @@
 #include "commands/commands.h"
 #include "noisefarm/fractal_registry.h"
 #include "noisefarm/job.h"
+#include "noisefarm/material_registry.h"
 #include "noisefarm/noise_registry.h"
+#include "noisefarm/pattern.h"
 
 namespace noisefarm::cli {
 namespace {
@@ -70,6 +72,20 @@ Command addSchemaCommand(CLI::App& parent, const GlobalOptions&) {
               if (fractal.params.empty()) continue;
               printTable(fmt::format("[pattern] keys of type = \"{}\"", fractal.name),
                          fractal.params, *markdown);
+            }
+            printTable(
+                "[pattern] keys of type = \"warp\": child tables [pattern.source] "
+                "(default sine) and [pattern.displacement] (default turbulence)",
+                warpKeys(), *markdown);
+            printTable(
+                "[pattern] keys of type = \"modulate\": child table [pattern.turbulence] "
+                "(default turbulence)",
+                modulateKeys(), *markdown);
+            for (const MaterialInfo& material : materialRegistry()) {
+              printTable(fmt::format("[pattern] keys of type = \"{}\": child table "
+                                     "[pattern.{}] (default {})",
+                                     material.name, material.child, material.child_default),
+                         material.params, *markdown);
             }
             return 0;
           }};

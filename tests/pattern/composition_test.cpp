@@ -3,6 +3,7 @@
 // gradients through them; errors by path.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -135,12 +136,45 @@ TEST_CASE("the modulating form is f(alpha p + beta t(gamma p))", "[pattern]") {
   }
 }
 
-TEST_CASE("gradients flow through warps and modulations", "[pattern]") {
+TEST_CASE("materials are their formulas of position and their child field", "[pattern]") {
+  const std::vector<double> points = test::randomPoints(2000, 3, -6, 6);
+  struct Material {
+    std::vector<std::string> job;
+    std::vector<std::string> child;  // the same field alone
+    std::function<double(const double*, double)> formula;
+  };
+  const std::vector<Material> materials = {
+      {{"pattern.type=marble", "pattern.bands=0.7", "pattern.strength=3"},
+       {"pattern.type=turbulence"},
+       [](const double* p, double t) { return std::sin(2 * kPi * 0.7 * p[1] + 3 * t); }},
+      {{"pattern.type=wood", "pattern.rings=2", "pattern.grain=0.5"},
+       {"pattern.type=fbm"},
+       [](const double* p, double t) {
+         return std::sin(2 * kPi * 2 * std::hypot(p[0], p[2]) + 0.5 * t);
+       }},
+      {{"pattern.type=clouds", "pattern.coverage=0.3", "pattern.density=4"},
+       {"pattern.type=fbm"},
+       [](const double*, double t) { return std::clamp((t - 0.4) * 4, 0.0, 1.0); }},
+  };
+  for (const Material& material : materials) {
+    INFO(material.job.front());
+    const std::vector<float> device = sampleOf(patternOf(material.job), points);
+    const std::vector<float> t = sampleOf(patternOf(material.child), points);
+    for (std::size_t i = 0; i < device.size(); ++i) {
+      REQUIRE(device[i] == Approx(material.formula(&points[i * 3], t[i])).margin(1e-4));
+    }
+  }
+}
+
+TEST_CASE("gradients flow through warps, modulations and materials", "[pattern]") {
   const std::vector<std::vector<std::string>> jobs = {
       {"pattern.type=warp", "pattern.source.type=simplex", "pattern.depth=2",
        "pattern.displacement.octaves=3"},
       {"pattern.type=modulate", "pattern.function=\"sin-x\"", "pattern.alpha=[2, 1, 0]",
        "pattern.beta=[3, 1, 0]", "pattern.turbulence.type=fbm"},
+      {"pattern.type=marble"},
+      {"pattern.type=wood"},
+      {"pattern.type=clouds"},
   };
   for (const auto& job : jobs) {
     INFO(job.front());

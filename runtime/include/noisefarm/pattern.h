@@ -11,6 +11,7 @@
 
 #include "noisefarm/fractal_registry.h"
 #include "noisefarm/function_registry.h"
+#include "noisefarm/material_registry.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/ramp.h"
 #include "noisefarm/schema.h"
@@ -64,10 +65,10 @@ struct ModulateSpec {
   std::array<double, 4> alpha{}, beta{}, gamma{};  // per axis
 };
 
-enum class NodeKind { kNoise, kFractal, kFunction, kWarp, kModulate };
+enum class NodeKind { kNoise, kFractal, kFunction, kWarp, kModulate, kMaterial };
 
 // A node of the pattern tree. Children by kind: a fractal's {basis noise}, a warp's {source,
-// displacement}, a modulation's {turbulence}.
+// displacement}, a modulation's {turbulence}, a material's {its field}.
 struct PatternNode {
   std::string path = "pattern";  // where the node is in the job, for errors
   NodeKind kind = NodeKind::kNoise;
@@ -77,6 +78,8 @@ struct PatternNode {
   const FunctionInfo* function = nullptr;  // kFunction
   WarpSpec warp;                           // kWarp
   ModulateSpec modulate;                   // kModulate
+  const MaterialInfo* material = nullptr;  // kMaterial
+  std::map<std::string, Value> params;     // kMaterial: its parameters, defaults filled in
   std::vector<PatternNode> children;
 
   bool isFractal() const { return kind == NodeKind::kFractal; }
@@ -98,7 +101,8 @@ struct ChildSlot {
   std::string name;
   std::string default_type;
 };
-std::vector<ChildSlot> childSlots(NodeKind kind);
+// The child tables of a node of `type` (of `kind`).
+std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type);
 
 // The keys every noise takes besides its own parameters (`period`, `normalize`).
 std::vector<KeySpec> commonNoiseKeys();
