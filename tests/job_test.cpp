@@ -141,9 +141,9 @@ TEST_CASE("matrix values: TOML arrays of rows, on the command line too", "[job]"
   CHECK(std::get<Matrix>(parseValueText(spec, "1,2;3,4", "m", "")) == Matrix{{1, 2}, {3, 4}});
   CHECK(std::get<Matrix>(parseValueText(spec, "[[1, 2], [3, 4]]", "m", "")) ==
         Matrix{{1, 2}, {3, 4}});
-  CHECK_THROWS_AS(parseValueText(spec, "1,2;3", "m", ""), JobError);     // ragged
-  CHECK_THROWS_AS(parseValueText(spec, "1,2,3,4", "m", ""), JobError);   // too wide
-  CHECK_THROWS_AS(parseValueText(spec, "1,x;3,4", "m", ""), JobError);   // not a number
+  CHECK_THROWS_AS(parseValueText(spec, "1,2;3", "m", ""), JobError);    // ragged
+  CHECK_THROWS_AS(parseValueText(spec, "1,2,3,4", "m", ""), JobError);  // too wide
+  CHECK_THROWS_AS(parseValueText(spec, "1,x;3,4", "m", ""), JobError);  // not a number
   CHECK_THAT(errorOf(convolution + "weights = [1, 2, 1]\n"),
              Contains("job.toml:4") && Contains("pattern.weights") && Contains("row 1 is"));
   CHECK_THAT(errorOf(convolution + "weights = [[1, 2, 1], [1, 2]]\n"),

@@ -73,15 +73,8 @@ TEST_CASE("a ramp colours the display range, linearly or smoothly", "[ramp]") {
 }
 
 TEST_CASE("bad ramp stops are job errors naming pattern.ramp_stops", "[ramp][job]") {
-  auto error = [](const std::string& stops) -> std::string {
-    try {
-      parseJob(defaultJobText(), "<test>",
-               std::vector<std::string>{"pattern.ramp=\"custom\"", "pattern.ramp_stops=" + stops});
-    } catch (const JobError& e) {
-      CHECK(e.exitCode() == ExitCode::kBadInput);
-      return e.what();
-    }
-    return "";
+  auto error = [](const std::string& stops) {
+    return test::jobErrorOf({"pattern.ramp=\"custom\"", "pattern.ramp_stops=" + stops});
   };
   CHECK_THAT(error("[[0, 0, 0, 0], [0.7, 1, 1, 1], [0.5, 1, 1, 1], [1, 1, 1, 1]]"),
              Contains("pattern.ramp_stops") && Contains("ascend"));

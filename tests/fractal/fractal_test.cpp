@@ -19,10 +19,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-// The pattern of the default job with `overrides` (e.g. "pattern.type=fbm").
-PatternNode patternOf(const std::vector<std::string>& overrides) {
-  return parseJob(defaultJobText(), "<test>", overrides).pattern.root;
-}
+using test::patternOf;
 
 std::vector<float> sampleOf(const std::vector<std::string>& overrides,
                             const std::vector<double>& points,
@@ -122,43 +119,19 @@ TEST_CASE("fractal gradients match central differences", "[fractal]") {
       const std::vector<std::string> job = {std::string("pattern.type=") + fractal,
                                             std::string("pattern.noise.type=") + noise,
                                             "pattern.octaves=4"};
-      const std::vector<double> points = test::randomPoints(2000, 3, -30, 30);
-      std::vector<float> gradients;
-      sampleOf(job, points, &gradients);
-      const double h = 2e-4;
-      std::size_t good = 0;
-      for (int axis = 0; axis < 3; ++axis) {
-        std::vector<double> ahead = points, behind = points;
-        for (std::size_t i = axis; i < points.size(); i += 3) {
-          ahead[i] += h;
-          behind[i] -= h;
-        }
-        const std::vector<float> a = sampleOf(job, ahead), b = sampleOf(job, behind);
-        for (std::size_t i = 0; i < a.size(); ++i) {
-          const double difference = (double(a[i]) - b[i]) / (2 * h);
-          const double analytic = gradients[i * 3 + axis];
-          good += std::fabs(difference - analytic) <= 2e-2 * std::max(1.0, std::fabs(analytic));
-        }
-      }
+      const double agreement =
+          test::gradientAgreement(patternOf(job), test::randomPoints(2000, 3, -30, 30), 2e-4, 2e-2);
       // |n| and the ridge weight's clamp have kinks, where differences across them disagree:
       // at up to a few percent of the points (octave i's |n_i| < h 2^i |grad n_i|). A missing
       // chain-rule factor or sign fails nearly everywhere.
       const bool kinked = std::string(fractal) != "fbm";
-      CHECK(good >= points.size() * (kinked ? 95 : 99) / 100);
+      CHECK(agreement >= (kinked ? 0.95 : 0.99));
     }
   }
 }
 
 TEST_CASE("fractal errors name the node's path", "[fractal][job]") {
-  auto error = [](const std::vector<std::string>& overrides) -> std::string {
-    try {
-      parseJob(defaultJobText(), "<test>", overrides);
-    } catch (const JobError& e) {
-      CHECK(e.exitCode() == ExitCode::kBadInput);
-      return e.what();
-    }
-    return "";
-  };
+  const auto error = test::jobErrorOf;
   CHECK_THAT(error({"pattern.type=fbm", "pattern.noise.seed=-1"}), Contains("pattern.noise.seed"));
   CHECK_THAT(error({"pattern.type=fbm", "pattern.noise.octaves=3"}),
              Contains("pattern.noise.octaves") && Contains("unknown key"));

@@ -131,16 +131,10 @@ TEST_CASE("convolution noise has the variance of white noise times the filter's 
 }
 
 TEST_CASE("bad convolution filters are job errors naming pattern.weights", "[convolution][job]") {
-  auto error = [](const std::vector<std::string>& extra) -> std::string {
+  auto error = [](const std::vector<std::string>& extra) {
     std::vector<std::string> overrides = {"pattern.type=convolution", "pattern.filter=\"custom\""};
     overrides.insert(overrides.end(), extra.begin(), extra.end());
-    try {
-      parseJob(defaultJobText(), "<test>", overrides);
-    } catch (const JobError& e) {
-      CHECK(e.exitCode() == ExitCode::kBadInput);
-      return e.what();
-    }
-    return "";
+    return test::jobErrorOf(overrides);
   };
   using Catch::Matchers::Contains;
   CHECK_THAT(error({"pattern.weights=[[1,1],[1,1]]"}),

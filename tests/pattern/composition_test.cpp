@@ -20,9 +20,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-PatternNode patternOf(const std::vector<std::string>& overrides) {
-  return parseJob(defaultJobText(), "<test>", overrides).pattern.root;
-}
+using test::patternOf;
 
 std::vector<float> sampleOf(const PatternNode& node, const std::vector<double>& points,
                             std::vector<float>* gradients = nullptr) {
@@ -178,39 +176,15 @@ TEST_CASE("gradients flow through warps, modulations and materials", "[pattern]"
   };
   for (const auto& job : jobs) {
     INFO(job.front());
-    const PatternNode node = patternOf(job);
-    const std::vector<double> points = test::randomPoints(1000, 3, -10, 10);
-    std::vector<float> gradients;
-    sampleOf(node, points, &gradients);
-    const double h = 2e-4;
-    std::size_t good = 0;
-    for (int axis = 0; axis < 3; ++axis) {
-      std::vector<double> ahead = points, behind = points;
-      for (std::size_t i = axis; i < points.size(); i += 3) {
-        ahead[i] += h;
-        behind[i] -= h;
-      }
-      const std::vector<float> a = sampleOf(node, ahead), b = sampleOf(node, behind);
-      for (std::size_t i = 0; i < a.size(); ++i) {
-        const double difference = (double(a[i]) - b[i]) / (2 * h);
-        const double analytic = gradients[i * 3 + axis];
-        good += std::fabs(difference - analytic) <= 3e-2 * std::max(1.0, std::fabs(analytic));
-      }
-    }
+    const double agreement =
+        test::gradientAgreement(patternOf(job), test::randomPoints(1000, 3, -10, 10), 2e-4, 3e-2);
     // Turbulence's kinks, as in the fractal tests.
-    CHECK(good >= points.size() * 95 / 100);
+    CHECK(agreement >= 0.95);
   }
 }
 
 TEST_CASE("composition errors name the node's path", "[pattern][job]") {
-  auto error = [](const std::vector<std::string>& overrides) -> std::string {
-    try {
-      parseJob(defaultJobText(), "<test>", overrides);
-    } catch (const JobError& e) {
-      return e.what();
-    }
-    return "";
-  };
+  const auto error = test::jobErrorOf;
   CHECK_THAT(error({"pattern.type=modulate", "pattern.function=\"cosine\""}),
              Contains("pattern.function") && Contains("radial-xz"));
   CHECK_THAT(error({"pattern.type=warp", "pattern.source.type=\"spectral\""}),

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "noisefarm/error.h"
 #include "noisefarm/job.h"
 #include "noisefarm/renderer.h"
 
@@ -82,6 +83,42 @@ std::vector<float> renderValues(int width, int height, const std::vector<std::st
     for (int x = 0; x < width; ++x) values.push_back(image.value(x, y));
   }
   return values;
+}
+
+PatternNode patternOf(const std::vector<std::string>& overrides) {
+  return parseJob(defaultJobText(), "<test>", overrides).pattern.root;
+}
+
+double gradientAgreement(const PatternNode& pattern, const std::vector<double>& points, double step,
+                         double tolerance) {
+  std::vector<float> gradients;
+  samplePattern(testDevice(), pattern, points, &gradients);
+  std::size_t good = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<double> ahead = points, behind = points;
+    for (std::size_t i = axis; i < points.size(); i += 3) {
+      ahead[i] += step;
+      behind[i] -= step;
+    }
+    const std::vector<float> a = samplePattern(testDevice(), pattern, ahead);
+    const std::vector<float> b = samplePattern(testDevice(), pattern, behind);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const double difference = (double(a[i]) - b[i]) / (2 * step);
+      const double analytic = gradients[i * 3 + axis];
+      good += std::fabs(difference - analytic) <= tolerance * std::max(1.0, std::fabs(analytic));
+    }
+  }
+  return static_cast<double>(good) / static_cast<double>(points.size());
+}
+
+std::string jobErrorOf(const std::vector<std::string>& overrides) {
+  try {
+    parseJob(defaultJobText(), "<test>", overrides);
+  } catch (const JobError& error) {
+    if (error.exitCode() != ExitCode::kBadInput) return "a JobError without exit code 2";
+    return error.what();
+  }
+  return "";
 }
 
 std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,

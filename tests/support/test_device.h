@@ -34,6 +34,18 @@ double gradientError(const std::string& name, int dimensions, const std::vector<
 std::vector<float> renderValues(int width, int height, const std::vector<std::string>& overrides,
                                 std::int64_t frame = 0);
 
+// The pattern of the built-in default job with `overrides`.
+PatternNode patternOf(const std::vector<std::string>& overrides);
+
+// The fraction of `points` (3D) and axes where the pattern's analytic gradient agrees with
+// central differences of step `step` within `tolerance` times max(1, |gradient|).
+double gradientAgreement(const PatternNode& pattern, const std::vector<double>& points,
+                         double step, double tolerance);
+
+// The message of the JobError (exit code 2) that parsing the default job with `overrides`
+// throws; empty when it parses.
+std::string jobErrorOf(const std::vector<std::string>& overrides);
+
 // `count` points with coordinates uniform in [lo, hi), from a fixed-seed generator.
 std::vector<double> randomPoints(std::size_t count, int dimensions, double lo, double hi,
                                  unsigned seed = 12345);
