@@ -1,9 +1,9 @@
 // Fractal sums: octave i of a basis noise n at the point s_i x + o_i (s_i = lacunarity^i, o_i a
 // seeded offset, o_0 = 0), weighted by amplitude a_i = gain^i (the last octave scaled by the
 // fraction of a fractional octave count), combined by one of the accumulators below. The
-// generated program calls nf_scale_point and the accumulator once per octave, with every
-// constant a literal. Each accumulator also carries the gradient, by the chain rule: octave i's
-// gradient is s_i times the basis noise's.
+// generated program loops over the octaves' constants (tables in __constant memory), calling
+// nf_scale_point and the accumulator once per octave. Each accumulator also carries the
+// gradient, by the chain rule: octave i's gradient is s_i times the basis noise's.
 #ifndef NF_FRACTAL_FRACTAL_CL
 #define NF_FRACTAL_FRACTAL_CL
 
