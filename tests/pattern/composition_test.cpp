@@ -183,6 +183,15 @@ TEST_CASE("gradients flow through warps, modulations and materials", "[pattern]"
   }
 }
 
+TEST_CASE("nodes whose kernel files include one another build into one program", "[pattern]") {
+  // spot.cl includes value.cl and sparse_convolution.cl; every kernel file is guarded.
+  const std::vector<float> values = test::renderValues(
+      32, 16,
+      {"pattern.type=warp", "pattern.source.type=value", "pattern.displacement.type=fbm",
+       "pattern.displacement.noise.type=spot", "pattern.dimensions=2"});
+  CHECK(std::any_of(values.begin(), values.end(), [](float v) { return v != 0.0f; }));
+}
+
 TEST_CASE("composition errors name the node's path", "[pattern][job]") {
   const auto error = test::jobErrorOf;
   CHECK_THAT(error({"pattern.type=modulate", "pattern.function=\"cosine\""}),
