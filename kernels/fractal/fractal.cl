@@ -4,9 +4,6 @@
 // generated program loops over the octaves' constants (tables in __constant memory), calling
 // nf_scale_point and the accumulator once per octave. Each accumulator also carries the
 // gradient, by the chain rule: octave i's gradient is s_i times the basis noise's.
-#ifndef NF_FRACTAL_FRACTAL_CL
-#define NF_FRACTAL_FRACTAL_CL
-
 #include "common/point.h"
 
 // The running sum of a fractal: its value and gradient, and the ridged multifractal's weight
@@ -75,5 +72,3 @@ NF_INLINE void ridged_octave(nf_fractal* sum, float n, float4 dn, float amplitud
   sum->weight = clamp(next, 0.0f, 1.0f);
   sum->weight_gradient = inside ? ridge_gain * signal_gradient : (float4)(0.0f);
 }
-
-#endif  // NF_FRACTAL_FRACTAL_CL

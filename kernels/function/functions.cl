@@ -1,9 +1,6 @@
 // Explicit functions of position, with their gradients: the sources warps distort and the f of
 // the modulating form f(alpha x + beta t(gamma x)). Position is taken as floats (exact up to
 // 2^24 cells); each returns f(p) and stores df/dp.
-#ifndef NF_FUNCTION_FUNCTIONS_CL
-#define NF_FUNCTION_FUNCTIONS_CL
-
 #include "common/compat.h"
 
 // x: a linear ramp along x (the lecture's identity).
@@ -52,5 +49,3 @@ NF_INLINE float nf_function_abs_sin_x(float4 p, float4* gradient) {
   *gradient = (float4)((s < 0.0f ? -1.0f : 1.0f) * cos(p.x), 0.0f, 0.0f, 0.0f);
   return fabs(s);
 }
-
-#endif  // NF_FUNCTION_FUNCTIONS_CL

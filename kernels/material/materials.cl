@@ -1,8 +1,5 @@
 // Named materials: a formula of the position p and of their child field t (value and gradient),
 // with their own parameters; each returns the material's value and stores its gradient.
-#ifndef NF_MATERIAL_MATERIALS_CL
-#define NF_MATERIAL_MATERIALS_CL
-
 #include "common/compat.h"
 
 // Marble (the lecture's: the source sin(y) plus turbulence): sin(2 pi bands y + strength t).
@@ -38,5 +35,3 @@ NF_INLINE float nf_material_clouds(float4 p, float t, float4 dt, float coverage,
   *gradient = inside ? density * dt : (float4)(0.0f);
   return clamp(v, 0.0f, 1.0f);
 }
-
-#endif  // NF_MATERIAL_MATERIALS_CL

@@ -5,9 +5,6 @@
 // 4^N of them, 1D to 3D. A radial filter removes value noise's axis-aligned look.
 // Range: bounded by max sum |k| = 1.25 (1D), 1.53 (2D), 2.27 (3D); 1e6 random points stay
 // well inside. Tileable.
-#ifndef NF_NOISE_LATTICE_CONVOLUTION_CL
-#define NF_NOISE_LATTICE_CONVOLUTION_CL
-
 #include "common/hash.h"
 #include "common/lattice.h"
 
@@ -84,5 +81,3 @@ NF_INLINE float lattice_convolution3(int3 cell, float3 frac, uint seed, int3 per
   *gradient = g;
   return value;
 }
-
-#endif  // NF_NOISE_LATTICE_CONVOLUTION_CL

@@ -9,9 +9,6 @@
 // drop(t) = 1 - 3t^2 + 2|t|^3, 1D to 3D; since drop(t) = 1 - smoothstep(|t|), it is the same
 // function written the other way, and its tests check that.
 // Range: within [-1, 1] (|G| = 1); 0 at lattice points. Tileable.
-#ifndef NF_NOISE_PERLIN_CLASSIC_CL
-#define NF_NOISE_PERLIN_CLASSIC_CL
-
 #include "common/interp.h"
 #include "common/lattice.h"
 
@@ -149,5 +146,3 @@ NF_INLINE float perlin_wavelet3(int3 cell, float3 frac, uint seed, __constant uc
   *gradient = g;
   return value;
 }
-
-#endif  // NF_NOISE_PERLIN_CLASSIC_CL

@@ -8,9 +8,6 @@
 // tesseract-edge gradients (one zero component, three of +-1) by h & 31. 1D uses the gradients
 // +-(1 + (h & 7)) / 4, so its range is [-1, 1].
 // Range: 3D and 2D about [-1.04, 1.04]; exactly 0 at lattice points; period 256 on every axis.
-#ifndef NF_NOISE_PERLIN_IMPROVED_CL
-#define NF_NOISE_PERLIN_IMPROVED_CL
-
 #include "common/gradient.h"
 #include "common/interp.h"
 #include "common/lattice.h"
@@ -71,5 +68,3 @@ NF_INLINE float perlin_improved4(int4 cell, float4 frac, uint seed, __constant u
   float4 s = nf_fade4(NF_FADE_QUINTIC, frac, &ds);
   return nf_blend4(n, dn, s, ds, gradient);
 }
-
-#endif  // NF_NOISE_PERLIN_IMPROVED_CL

@@ -11,9 +11,6 @@
 //
 // Precision: the skew F * sum(x) and unskew G * sum(i) of large coordinates are split into
 // integer and fraction in 64-bit fixed point, so x0 keeps full float precision at any distance.
-#ifndef NF_NOISE_SIMPLEX_CL
-#define NF_NOISE_SIMPLEX_CL
-
 #include "common/gradient.h"
 
 // n * c, with c = multiplier / 2^64 in (0, 1), as floor plus fraction in [0, 1): exact but for
@@ -198,5 +195,3 @@ NF_INLINE float simplex4(int4 cell, float4 frac, uint seed, __constant uchar* pe
   *gradient = 27.0f * (d0 + d1 + d2 + d3 + d4);
   return 27.0f * n;
 }
-
-#endif  // NF_NOISE_SIMPLEX_CL

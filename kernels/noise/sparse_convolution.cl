@@ -9,9 +9,6 @@
 // visits its own and the neighbouring cells only. The sum is divided by its standard
 // deviation sqrt(density / 3 * integral k^2) (pi / 7 in 2D, 0.285669 in 3D): unit variance.
 // Tileable.
-#ifndef NF_NOISE_SPARSE_CONVOLUTION_CL
-#define NF_NOISE_SPARSE_CONVOLUTION_CL
-
 #include "common/hash.h"
 #include "common/lattice.h"
 
@@ -89,5 +86,3 @@ NF_INLINE float sparse_convolution2(int2 cell, float2 frac, uint seed, int2 peri
   *gradient = g.xy;
   return value;
 }
-
-#endif  // NF_NOISE_SPARSE_CONVOLUTION_CL

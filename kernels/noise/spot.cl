@@ -9,9 +9,6 @@
 // seed + 1): with flow > 0 the spots follow a smooth random field, a flow-like texture.
 // Range: bounded by the spots in reach (24 per cell); shading shows +-3 standard deviations.
 // Gradient: the gaussian's; disks and ellipses are piecewise constant (gradient 0). Tileable.
-#ifndef NF_NOISE_SPOT_CL
-#define NF_NOISE_SPOT_CL
-
 #include "noise/sparse_convolution.cl"
 #include "noise/value.cl"
 
@@ -88,5 +85,3 @@ NF_INLINE float spot1(int cell, float frac, uint seed, int period, float density
   *gradient = g;
   return value;
 }
-
-#endif  // NF_NOISE_SPOT_CL

@@ -8,9 +8,6 @@
 // again, evaluated from its own construction), over 4^N values.
 // Range: [-1, 1] for the 2^N-corner blends; [-1.25^N, 1.25^N] for the two cubics (their
 // weights' absolute sum peaks at 1.25 per axis at t = 0.5).
-#ifndef NF_NOISE_VALUE_CL
-#define NF_NOISE_VALUE_CL
-
 #include "common/hash.h"
 #include "common/interp.h"
 #include "common/lattice.h"
@@ -177,5 +174,3 @@ NF_INLINE float value4(int4 cell, float4 frac, uint seed, int4 period, int inter
   float4 s = nf_fade4(interp, frac, &ds);
   return nf_blend4(n, dn, s, ds, gradient);
 }
-
-#endif  // NF_NOISE_VALUE_CL

@@ -7,9 +7,6 @@
 // mode hermite: the tensor-product cubic Hermite spline whose lattice values are (1 - w) v_c and
 //               whose tangents are w G_c: f(c) = (1 - w) v_c and grad f(c) = w G_c exactly.
 // Range: within [-1, 1] for both modes and every w in [0, 1]. Tileable.
-#ifndef NF_NOISE_VALUE_GRADIENT_CL
-#define NF_NOISE_VALUE_GRADIENT_CL
-
 #include "common/hash.h"
 #include "noise/perlin_classic.cl"
 
@@ -127,5 +124,3 @@ NF_INLINE float value_gradient3(int3 cell, float3 frac, uint seed, __constant uc
   float3 s = nf_fade3(NF_FADE_HERMITE, frac, &ds);
   return nf_blend3(n, G, s, ds, gradient);
 }
-
-#endif  // NF_NOISE_VALUE_GRADIENT_CL

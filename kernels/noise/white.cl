@@ -5,9 +5,6 @@
 // / 2^24 and u2 = (H(h) >> 8) / 2^24, mean 0, variance 1, within +-5.77 (u1 >= 2^-24).
 // Piecewise constant over each cell (so its gradient is 0): at frequency f a frame shows f cells
 // per frame width. Tileable: the cell is wrapped by the period first.
-#ifndef NF_NOISE_WHITE_CL
-#define NF_NOISE_WHITE_CL
-
 #include "common/hash.h"
 #include "common/lattice.h"
 
@@ -47,5 +44,3 @@ NF_INLINE float white4(int4 cell, float4 frac, uint seed, int4 period, int distr
   *gradient = (float4)(0.0f);
   return white_value(nf_hash4(nf_corner4(cell, 0, period), seed), distribution);
 }
-
-#endif  // NF_NOISE_WHITE_CL

@@ -12,9 +12,6 @@
 // skipped once its nearest possible distance (ring - 1, as every metric is at least the
 // Chebyshev distance) exceeds the second-nearest distance found. Tileable (cells wrap; feature
 // positions do not, so the pattern stays continuous).
-#ifndef NF_NOISE_WORLEY_CL
-#define NF_NOISE_WORLEY_CL
-
 #include "common/hash.h"
 #include "common/lattice.h"
 
@@ -181,5 +178,3 @@ NF_INLINE float worley3(int3 cell, float3 frac, uint seed, int3 period, int outp
   return worley(cell, frac, seed, period, output, metric, exponent, jitter, smoothness, 0,
                 gradient);
 }
-
-#endif  // NF_NOISE_WORLEY_CL

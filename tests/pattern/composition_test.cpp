@@ -184,7 +184,7 @@ TEST_CASE("gradients flow through warps, modulations and materials", "[pattern]"
 }
 
 TEST_CASE("nodes whose kernel files include one another build into one program", "[pattern]") {
-  // spot.cl includes value.cl and sparse_convolution.cl; every kernel file is guarded.
+  // spot.cl includes value.cl and sparse_convolution.cl: each file goes into the program once.
   const std::vector<float> values = test::renderValues(
       32, 16,
       {"pattern.type=warp", "pattern.source.type=value", "pattern.displacement.type=fbm",
