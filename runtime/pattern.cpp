@@ -623,7 +623,7 @@ class SourceWriter {
   std::string warp(const PatternNode& node) {
     const WarpSpec& spec = node.warp;
     const std::string source = this->node(node.children[0]);
-    const std::string displacement = this->node(node.children[1]);
+    const std::string displacement = scaledChild(node.children[1], spec.scale);
     const std::string name = fmt::format("nf_node_{}", count_++);
     include("common/point.h");
     const FixedScale scale = fixedScale(spec.scale);
@@ -679,7 +679,9 @@ class SourceWriter {
   // f(alpha p + beta t(gamma p)): grad = alpha grad f + (grad f . beta) gamma grad t.
   std::string modulate(const PatternNode& node) {
     const ModulateSpec& spec = node.modulate;
-    const std::string turbulence = this->node(node.children[0]);
+    // A pixel spans gamma times more of the turbulence, along the frame's finer axis.
+    const std::string turbulence =
+        scaledChild(node.children[0], std::max(spec.gamma[0], spec.gamma[1]));
     const std::string name = fmt::format("nf_node_{}", count_++);
     include("common/point.h");
     include("function/functions.cl");
@@ -733,6 +735,16 @@ class SourceWriter {
         "  return {}(nf_point_float(cell, frac), t, gt{}, gradient);\n"
         "}}\n",
         node.path, info.name, child, name, child, info.function, params);
+    return name;
+  }
+
+  // Writes `child`, which is evaluated at `scale` times its parent's points: a pixel spans that
+  // much more of it, and its auto octaves follow.
+  std::string scaledChild(const PatternNode& child, double scale) {
+    const double parent = footprint_;
+    footprint_ *= scale;
+    std::string name = node(child);
+    footprint_ = parent;
     return name;
   }
 

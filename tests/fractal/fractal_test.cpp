@@ -85,6 +85,20 @@ TEST_CASE("auto octaves sum the octaves a pixel can show", "[fractal]") {
   }
 }
 
+TEST_CASE("auto octaves follow the scale a node is evaluated at", "[fractal]") {
+  // Modulated by turbulence at gamma 4: a pixel spans 4 times more of it, so 2 octaves fewer.
+  const double footprint = 4.0 * 4.0 / 480;
+  int k = 0;
+  while (!(std::pow(2.0, -(k + 1)) < footprint)) ++k;
+  auto frame = [&](const std::string& octaves) {
+    return test::renderValues(480, 8,
+                              {"pattern.type=modulate", "pattern.gamma=[4, 4, 4]",
+                               "pattern.turbulence.octaves=" + octaves});
+  };
+  CHECK(frame("\"auto\"") == frame(std::to_string(k + 1)));
+  CHECK(frame("\"auto\"") != frame(std::to_string(k + 3)));  // the unscaled footprint's count
+}
+
 TEST_CASE("fractional octaves fade the last one in; hurst sets the gain", "[fractal]") {
   const std::vector<double> points = test::randomPoints(2000, 3, -20, 20);
   const std::vector<float> two = sampleOf({"pattern.type=fbm", "pattern.octaves=2"}, points);
