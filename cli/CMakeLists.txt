@@ -4,6 +4,7 @@ add_executable(noisefarm
   commands/devices.cpp
   commands/global_options.cpp
   commands/job_options.cpp
+  commands/plot.cpp
   commands/render.cpp
   commands/sample.cpp
   commands/schema.cpp

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   std::vector<noisefarm::cli::Command> commands = {
       addRenderCommand(app, global),   addSampleCommand(app, global),
       addValidateCommand(app, global), addDevicesCommand(app, global),
-      addSchemaCommand(app, global),
+      addSchemaCommand(app, global),   addPlotCommand(app, global),
   };
 
   try {

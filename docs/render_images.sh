@@ -94,3 +94,10 @@ done
 for example in marble-light marble-strong wood clouds; do
   render "pattern-$example" "examples/$example.toml"
 done
+
+# The lecture's 1D example: identity perturbed by 1D turbulence at two strengths, plotted.
+"$noisefarm" --quiet render examples/turbulence-1d.toml --csv --set output.path="$work/t1.exr"
+"$noisefarm" --quiet render examples/turbulence-1d-strong.toml --csv \
+  --set output.path="$work/t3.exr"
+"$noisefarm" plot "$work/t1.csv" "$work/t3.csv" -o docs/images/turbulence-1d.png --width 640 \
+  --height 320

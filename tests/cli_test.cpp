@@ -2,6 +2,7 @@
 // render, exit codes, and that a rejected job creates no file.
 #include <catch2/catch.hpp>
 
+#include <png.h>
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,23 @@ frames = "1-3"
 type = "perlin-improved"
 seed = 4
 )";
+
+// A PNG's width, height and 8-bit RGB pixels; zero size when it cannot be read.
+struct Png {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+};
+
+Png readPng(const std::filesystem::path& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) return {};
+  png.format = PNG_FORMAT_RGB;
+  Png result{static_cast<int>(png.width), static_cast<int>(png.height),
+             std::vector<std::uint8_t>(PNG_IMAGE_SIZE(png))};
+  if (!png_image_finish_read(&png, nullptr, result.rgb.data(), 0, nullptr)) return {};
+  return result;
+}
 
 void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
@@ -285,4 +303,28 @@ TEST_CASE("render writes derivative channels when the job asks", "[cli][render]"
     CHECK_THAT(header.out, Contains(channel));
   }
   CHECK_THAT(header.out, !Contains("dw,"));
+}
+
+TEST_CASE("plot draws render --csv signals into a PNG; bad CSV exits with 2", "[cli][plot]") {
+  test::TempDir dir;
+  writeText(dir.path() / "a.csv", "x,value\n0,0.5\n1,-0.25\n2,1\n");
+  writeText(dir.path() / "b.csv", "x,value\n0,1\n2,0\n");
+  const test::CliResult plot =
+      runCli({"plot", "a.csv", "b.csv", "-o", "p.png", "--width", "200", "--height", "100"}, "",
+             dir.path());
+  CHECK(plot.exit_code == 0);
+  const Png png = readPng(dir.path() / "p.png");
+  CHECK(png.width == 200);
+  CHECK(png.height == 100);
+  // White paper with lines on it.
+  const auto ink = std::count_if(png.rgb.begin(), png.rgb.end(), [](int c) { return c < 200; });
+  CHECK(ink > 200);
+  CHECK(ink < static_cast<long>(png.rgb.size()) / 10);
+
+  writeText(dir.path() / "bad.csv", "x,value\n0,zero\n");
+  const test::CliResult bad = runCli({"plot", "bad.csv", "-o", "q.png"}, "", dir.path());
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("bad.csv:2"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "q.png"));
+  CHECK(runCli({"plot", "missing.csv"}, "", dir.path()).exit_code == 2);
 }

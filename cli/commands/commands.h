@@ -33,5 +33,6 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global);
 Command addRenderCommand(CLI::App& parent, const GlobalOptions& global);
 Command addValidateCommand(CLI::App& parent, const GlobalOptions& global);
 Command addSchemaCommand(CLI::App& parent, const GlobalOptions& global);
+Command addPlotCommand(CLI::App& parent, const GlobalOptions& global);
 
 }  // namespace noisefarm::cli

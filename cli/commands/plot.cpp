@@ -1,0 +1,125 @@
+// `noisefarm plot`: draws 1D signals (the "x,value" CSV that `render --csv` writes for one-row
+// frames) as lines into a PNG, one colour each, for looking at 1D noise and turbulence.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "commands/commands.h"
+#include "noisefarm/error.h"
+#include "noisefarm/image.h"
+#include "noisefarm/output.h"
+
+namespace noisefarm::cli {
+namespace {
+
+using Signal = std::vector<std::pair<double, double>>;
+
+// The (x, value) rows of a CSV with an "x,value" header. Throws JobError naming the file.
+Signal readSignal(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw JobError("", path, "cannot read the CSV file");
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("x,value", 0) != 0) {
+    throw JobError("", path, "must start with the header x,value (render --csv of a 1-row frame)");
+  }
+  Signal signal;
+  for (int number = 2; std::getline(in, line); ++number) {
+    double x = 0, value = 0;
+    char comma = 0;
+    std::istringstream fields(line);
+    if (!(fields >> x >> comma >> value) || comma != ',' || !std::isfinite(x) ||
+        !std::isfinite(value)) {
+      throw JobError(fmt::format("{}:{}", path, number), "line",
+                     fmt::format("must be x,value, got '{}'", line));
+    }
+    signal.emplace_back(x, value);
+  }
+  if (signal.size() < 2) throw JobError("", path, "needs at least two samples");
+  return signal;
+}
+
+// Linear-light colours of successive signals.
+constexpr std::array<std::array<float, 3>, 4> kColours = {
+    {{0.02f, 0.12f, 0.5f}, {0.6f, 0.05f, 0.02f}, {0.02f, 0.3f, 0.05f}, {0.4f, 0.2f, 0.0f}}};
+
+void put(Image& image, int x, int y, const std::array<float, 3>& colour) {
+  if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
+  float* p = image.rgba.data() + (static_cast<std::size_t>(y) * image.pitch + x) * 4;
+  std::copy(colour.begin(), colour.end(), p);
+  p[3] = 1.0f;
+}
+
+}  // namespace
+
+Command addPlotCommand(CLI::App& parent, const GlobalOptions&) {
+  struct Options {
+    std::vector<std::string> inputs;
+    std::string output = "plot.png";
+    int width = 1024;
+    int height = 512;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* app =
+      parent.add_subcommand("plot", "Draw 1D signals (render --csv of 1-row frames) into a PNG");
+  app->add_option("csv", options->inputs, "x,value files, drawn in order")->required();
+  app->add_option("-o,--output", options->output, "the PNG to write");
+  app->add_option("--width", options->width, "in pixels")->check(CLI::Range(64, 8192));
+  app->add_option("--height", options->height, "in pixels")->check(CLI::Range(64, 8192));
+  app->footer(
+      "\nExamples:\n"
+      "  noisefarm render examples/turbulence-1d.toml --csv\n"
+      "  noisefarm render examples/turbulence-1d-strong.toml --csv\n"
+      "  noisefarm plot out/turbulence-1d/turbulence-1d.0001.csv \\\n"
+      "      out/turbulence-1d-strong/turbulence-1d-strong.0001.csv -o turbulence-1d.png");
+  return {
+      app, [options] {
+        std::vector<Signal> signals;
+        for (const std::string& input : options->inputs) signals.push_back(readSignal(input));
+        double x0 = signals[0].front().first, x1 = x0, v0 = signals[0].front().second, v1 = v0;
+        for (const Signal& signal : signals) {
+          for (const auto& [x, v] : signal) {
+            x0 = std::min(x0, x);
+            x1 = std::max(x1, x);
+            v0 = std::min(v0, v);
+            v1 = std::max(v1, v);
+          }
+        }
+        const double margin = 0.05 * std::max(v1 - v0, 1e-9);
+        v0 -= margin;
+        v1 += margin;
+        Image image;
+        image.width = image.pitch = options->width;
+        image.height = options->height;
+        image.rgba.assign(static_cast<std::size_t>(image.width) * image.height * 4, 1.0f);
+        auto column = [&](double x) { return (x - x0) / (x1 - x0) * (image.width - 1); };
+        auto row = [&](double v) { return (v1 - v) / (v1 - v0) * (image.height - 1); };
+        if (v0 < 0 && v1 > 0) {  // the zero line
+          for (int x = 0; x < image.width; ++x) {
+            put(image, x, static_cast<int>(std::lround(row(0))), {0.6f, 0.6f, 0.6f});
+          }
+        }
+        for (std::size_t s = 0; s < signals.size(); ++s) {
+          const auto& colour = kColours[s % kColours.size()];
+          for (std::size_t i = 1; i < signals[s].size(); ++i) {
+            // Each segment in enough steps to leave no gaps.
+            const double ax = column(signals[s][i - 1].first), ay = row(signals[s][i - 1].second);
+            const double bx = column(signals[s][i].first), by = row(signals[s][i].second);
+            const int steps =
+                static_cast<int>(std::ceil(std::max(std::fabs(bx - ax), std::fabs(by - ay)))) + 1;
+            for (int k = 0; k <= steps; ++k) {
+              const double t = static_cast<double>(k) / steps;
+              put(image, static_cast<int>(std::lround(ax + t * (bx - ax))),
+                  static_cast<int>(std::lround(ay + t * (by - ay))), colour);
+            }
+          }
+        }
+        writePng(options->output, image, 0.0);
+        return 0;
+      }};
+}
+
+}  // namespace noisefarm::cli
