@@ -328,3 +328,30 @@ TEST_CASE("plot draws render --csv signals into a PNG; bad CSV exits with 2", "[
   CHECK_FALSE(std::filesystem::exists(dir.path() / "q.png"));
   CHECK(runCli({"plot", "missing.csv"}, "", dir.path()).exit_code == 2);
 }
+
+TEST_CASE("sample --job evaluates a job's whole pattern tree", "[cli][sample]") {
+  test::TempDir dir;
+  writeText(dir.path() / "noise.toml", "[pattern]\ntype = \"simplex\"\nseed = 3\n");
+  writeText(dir.path() / "fbm.toml",
+            "[pattern]\ntype = \"fbm\"\nseed = 3\noctaves = 1\n[pattern.noise]\ntype = "
+            "\"simplex\"\n");
+  const std::string points = "0.5,1.25,3\n-7,2.5,0.125\n";
+  const test::CliResult noise = runCli({"sample", "--noise", "simplex", "--seed", "3"}, points);
+  REQUIRE(noise.exit_code == 0);
+  CHECK(runCli({"sample", "--job", "noise.toml"}, points, dir.path()).out == noise.out);
+  // One octave of a fractal is its basis noise.
+  CHECK(runCli({"sample", "--job", "fbm.toml"}, points, dir.path()).out == noise.out);
+  const test::CliResult four =
+      runCli({"sample", "--job", "fbm.toml", "--set", "pattern.octaves=4"}, points, dir.path());
+  CHECK(four.exit_code == 0);
+  CHECK(four.out != noise.out);
+
+  const test::CliResult automatic =
+      runCli({"sample", "--job", "fbm.toml", "--set", "pattern.octaves=auto"}, points, dir.path());
+  CHECK(automatic.exit_code == 2);
+  CHECK_THAT(automatic.err, Contains("pattern.octaves") && Contains("needs a frame"));
+  CHECK(runCli({"sample", "--job", "noise.toml"}, "0.5,1\n", dir.path()).exit_code == 2);
+  CHECK(
+      runCli({"sample", "--job", "noise.toml", "--noise", "white"}, points, dir.path()).exit_code ==
+      2);
+}

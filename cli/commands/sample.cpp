@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "commands/commands.h"
 #include "noisefarm/device.h"
 #include "noisefarm/error.h"
+#include "noisefarm/job.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/pattern.h"
 #include "noisefarm/renderer.h"
@@ -19,6 +21,8 @@ namespace {
 
 struct SampleOptions {
   std::string noise;
+  std::string job;  // instead of --noise: the whole pattern tree of a job file
+  std::vector<std::string> overrides;
   std::uint32_t seed = 0;
   std::vector<std::string> params;
   bool derivatives = false;
@@ -92,9 +96,17 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
   auto options = std::make_shared<SampleOptions>();
   CLI::App* app = parent.add_subcommand(
       "sample", "Evaluate a noise at points read from stdin (one x[,y[,z[,w]]] per line)");
-  app->add_option("--noise", options->noise, "noise type: " + noiseNamesText())
-      ->required()
-      ->type_name("NAME");
+  CLI::Option* noise = app->add_option("--noise", options->noise, "noise type: " + noiseNamesText())
+                           ->type_name("NAME");
+  CLI::Option* job_file =
+      app->add_option("--job", options->job,
+                      "instead of --noise: the pattern of a job file (fractals, warps, materials)")
+          ->type_name("FILE")
+          ->excludes(noise);
+  noise->excludes(job_file);
+  app->add_option("--set", options->overrides, "with --job: override a job key, repeatable")
+      ->type_name("TABLE.KEY=VALUE")
+      ->needs(job_file);
   app->add_option("--seed", options->seed, "seed (0 is each noise's reference variant)")
       ->default_val(0)
       ->type_name("N");
@@ -110,7 +122,8 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
       "\nExamples:\n"
       "  echo 0.5,1.25,3 | noisefarm sample --noise perlin-improved\n"
       "  echo 0.5,1.25 | noisefarm sample --noise perlin-improved --derivatives\n"
-      "  noisefarm sample --noise white --seed 7 --param period=16,16 < points.csv");
+      "  noisefarm sample --noise white --seed 7 --param period=16,16 < points.csv\n"
+      "  noisefarm sample --job examples/ridged.toml --set pattern.octaves=4 < points.csv");
   return {app, [options, &global] {
             std::map<std::string, std::string> params;
             for (const std::string& assignment : options->params) {
@@ -121,18 +134,41 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
               }
               params[assignment.substr(0, equals)] = assignment.substr(equals + 1);
             }
-            // Validate the noise before reading anything, so a typo fails at once.
-            noiseForOption(options->noise);
+            // Validate the noise or job before reading anything, so a typo fails at once.
+            if (options->job.empty() && options->noise.empty()) {
+              throw JobError("", "--noise", "give a noise (--noise NAME) or a job (--job FILE)");
+            }
+            std::optional<Job> job;
+            if (!options->job.empty()) {
+              job = loadJob(options->job, options->overrides);
+            } else {
+              noiseForOption(options->noise);
+            }
             int dimensions = 0;
             std::vector<double> coordinates = readPoints(std::cin, dimensions);
             if (coordinates.empty()) return 0;
-            NoiseSpec spec = parseNoiseSpec(options->noise, dimensions, options->seed, params);
+            if (job && dimensions != job->pattern.root.dimensions()) {
+              throw JobError("", "stdin",
+                             fmt::format("the points have {} coordinates, the job's pattern {} "
+                                         "dimensions",
+                                         dimensions, job->pattern.root.dimensions()));
+            }
+            const PatternNode pattern =
+                job ? job->pattern.root
+                    : noiseNode(parseNoiseSpec(options->noise, dimensions, options->seed, params));
+            if (pattern.wholeImage()) {
+              throw JobError("", job ? "pattern.type" : "--noise",
+                             fmt::format("{} is a whole-image noise, computed for whole frames "
+                                         "only: render it (noisefarm render --set "
+                                         "pattern.type={})",
+                                         pattern.type(), pattern.type()));
+            }
             std::vector<Device> devices = openDevices(global.devices);
             global.trace(fmt::format("sampling {} points on {}", coordinates.size() / dimensions,
                                      devices.front().info().id));
             std::vector<float> gradients;
-            std::vector<float> values = sampleNoise(devices.front(), spec, coordinates,
-                                                    options->derivatives ? &gradients : nullptr);
+            std::vector<float> values = samplePattern(devices.front(), pattern, coordinates,
+                                                      options->derivatives ? &gradients : nullptr);
             std::string out;
             out.reserve(values.size() * 14 * (options->derivatives ? dimensions + 1 : 1));
             for (std::size_t i = 0; i < values.size(); ++i) {
