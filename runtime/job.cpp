@@ -619,13 +619,6 @@ Compression compression(const std::string& name) {
   return kByName.at(name);
 }
 
-std::array<double, 4> fourVector(const Value& value) {
-  std::array<double, 4> result{};
-  const auto& list = std::get<std::vector<double>>(value);
-  std::copy(list.begin(), list.end(), result.begin());
-  return result;
-}
-
 // Where the frame number goes in `path`: the position and width of "####" or "%0Nd".
 struct Placeholder {
   std::size_t position = std::string::npos;
@@ -792,8 +785,8 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
     throw JobError(at != nullptr ? whereOf(*at) : source_name, error.key(), error.message());
   }
   job.pattern.frequency = std::get<double>(pat.at("frequency"));
-  job.pattern.offset = fourVector(pat.at("offset"));
-  job.pattern.velocity = fourVector(pat.at("velocity"));
+  job.pattern.offset = axes(pat.at("offset"), 0.0);
+  job.pattern.velocity = axes(pat.at("velocity"), 0.0);
   // Missing axes are zero: canonicalise, so [1, 2] and [1, 2, 0, 0] are the same job.
   pat["offset"] = std::vector<double>(job.pattern.offset.begin(), job.pattern.offset.end());
   pat["velocity"] = std::vector<double>(job.pattern.velocity.begin(), job.pattern.velocity.end());

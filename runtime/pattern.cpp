@@ -78,6 +78,13 @@ Affine normalization(bool normalize, Range range) {
   return {-0.5 * (double{range.max} + range.min), 2.0 / (double{range.max} - range.min)};
 }
 
+// A display range after the normalisation that maps `own` onto [-1, 1].
+Range normalizedDisplay(Range display, Range own) {
+  const Affine normal = normalization(true, own);
+  auto map = [&](float v) { return static_cast<float>((v + normal.shift) * normal.scale); };
+  return {map(display.min), map(display.max)};
+}
+
 // Octave i's offset along `axis` is h / 2^20 with this hash: in [0, 4096), exact in float.
 std::uint32_t octaveOffsetHash(std::uint32_t octave, std::uint32_t axis, std::uint32_t seed) {
   return nf_hash_u32(octave + nf_hash_u32(axis + nf_hash_u32(seed)));
@@ -187,10 +194,7 @@ Range NoiseSpec::range() const {
 Range NoiseSpec::displayRange() const {
   if (!noise->display_range) return range();
   const Range display = noise->display_range(dimensions, params);
-  if (!normalize) return display;
-  const Range own = noise->range(dimensions, params);
-  auto map = [&](float v) { return (2.0f * v - own.max - own.min) / (own.max - own.min); };
-  return {map(display.min), map(display.max)};
+  return normalize ? normalizedDisplay(display, noise->range(dimensions, params)) : display;
 }
 
 NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t seed,
@@ -443,10 +447,7 @@ Range PatternNode::displayRange(double footprint) const {
   const std::vector<double> a = fractal.amplitudes(fractal.octaveCount(footprint, path));
   const Range display =
       info.display_range(children.front().displayRange(footprint), a, fractal.params);
-  if (!fractal.normalize) return display;
-  const Range own = ownRange(footprint);
-  auto map = [&](float v) { return (2.0f * v - own.max - own.min) / (own.max - own.min); };
-  return {map(display.min), map(display.max)};
+  return fractal.normalize ? normalizedDisplay(display, ownRange(footprint)) : display;
 }
 
 namespace {

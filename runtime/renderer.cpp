@@ -88,6 +88,7 @@ struct FrameRenderer::Impl {
   int pitch = 0;      // floats from one row to the next (pointwise rows are padded)
   int rows = 0;       // the frame's rows, padded to the work-group height
   int band_rows = 0;  // rows a band holds, a multiple of the work-group height
+  Range display;      // the values shading maps onto the ramp
   cl::NDRange local;
   std::chrono::steady_clock::time_point first_launch{};
   FrameTimings timings;
@@ -135,6 +136,8 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
       r.difference = cl::Kernel(program, "nf_difference_frame");
     }
     r.shade = cl::Kernel(program, "nf_shade_frame");
+    r.display = (r.image_stage ? r.image_stage->displayRange() : std::nullopt)
+                    .value_or(root.displayRange(job.pattern.footprint(job.output)));
     const std::size_t band_pixels = static_cast<std::size_t>(r.pitch) * r.band_rows;
     r.values = cl::Buffer(d.context, CL_MEM_READ_WRITE, band_pixels * sizeof(cl_float));
     r.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
@@ -184,8 +187,6 @@ void FrameRenderer::Impl::renderBand(Image& image, std::int64_t frame, int first
   if (first_launch == std::chrono::steady_clock::time_point{}) {
     first_launch = std::chrono::steady_clock::now();
   }
-  const Range display = (image_stage ? image_stage->displayRange() : std::nullopt)
-                            .value_or(root.displayRange(job.pattern.footprint(job.output)));
   detail::setArgs(shade, values, pixels, pitch, static_cast<cl_float>(display.min),
                   static_cast<cl_float>(1.0 / (double{display.max} - display.min)));
   d.queue.enqueueNDRangeKernel(shade, cl::NullRange, grid, local, nullptr, &shaded);
@@ -230,24 +231,16 @@ Image FrameRenderer::render(std::int64_t frame) {
   return image;
 }
 
-std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
-                               std::span<const double> coordinates, std::vector<float>* gradients) {
-  if (spec.noise->wholeImage()) {
-    throw JobError("", "--noise",
+namespace {
+
+std::vector<float> samplePoints(const Device& device, const PatternNode& root,
+                                std::span<const double> coordinates, std::vector<float>* gradients,
+                                const std::string& type_key) {
+  if (root.wholeImage()) {
+    throw JobError("", type_key,
                    fmt::format("{} is a whole-image noise, computed for whole frames only: render "
                                "it (noisefarm render --set pattern.type={})",
-                               spec.noise->name, spec.noise->name));
-  }
-  return samplePattern(device, noiseNode(spec), coordinates, gradients);
-}
-
-std::vector<float> samplePattern(const Device& device, const PatternNode& root,
-                                 std::span<const double> coordinates,
-                                 std::vector<float>* gradients) {
-  if (root.wholeImage()) {
-    throw JobError("", root.path + ".type",
-                   fmt::format("{} is a whole-image noise, computed for whole frames only",
-                               root.noise.noise->name));
+                               root.type(), root.type()));
   }
   const std::size_t dims = static_cast<std::size_t>(root.dimensions());
   const std::size_t count = coordinates.size() / dims;
@@ -299,6 +292,19 @@ std::vector<float> samplePattern(const Device& device, const PatternNode& root,
     }
   }
   return values;
+}
+
+}  // namespace
+
+std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
+                               std::span<const double> coordinates, std::vector<float>* gradients) {
+  return samplePoints(device, noiseNode(spec), coordinates, gradients, "--noise");
+}
+
+std::vector<float> samplePattern(const Device& device, const PatternNode& root,
+                                 std::span<const double> coordinates,
+                                 std::vector<float>* gradients) {
+  return samplePoints(device, root, coordinates, gradients, root.path + ".type");
 }
 
 }  // namespace noisefarm

@@ -153,22 +153,16 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
                                          "dimensions",
                                          dimensions, job->pattern.root.dimensions()));
             }
-            const PatternNode pattern =
-                job ? job->pattern.root
-                    : noiseNode(parseNoiseSpec(options->noise, dimensions, options->seed, params));
-            if (pattern.wholeImage()) {
-              throw JobError("", job ? "pattern.type" : "--noise",
-                             fmt::format("{} is a whole-image noise, computed for whole frames "
-                                         "only: render it (noisefarm render --set "
-                                         "pattern.type={})",
-                                         pattern.type(), pattern.type()));
-            }
             std::vector<Device> devices = openDevices(global.devices);
             global.trace(fmt::format("sampling {} points on {}", coordinates.size() / dimensions,
                                      devices.front().info().id));
             std::vector<float> gradients;
-            std::vector<float> values = samplePattern(devices.front(), pattern, coordinates,
-                                                      options->derivatives ? &gradients : nullptr);
+            std::vector<float>* wanted = options->derivatives ? &gradients : nullptr;
+            std::vector<float> values =
+                job ? samplePattern(devices.front(), job->pattern.root, coordinates, wanted)
+                    : sampleNoise(devices.front(),
+                                  parseNoiseSpec(options->noise, dimensions, options->seed, params),
+                                  coordinates, wanted);
             std::string out;
             out.reserve(values.size() * 14 * (options->derivatives ? dimensions + 1 : 1));
             for (std::size_t i = 0; i < values.size(); ++i) {

@@ -16,8 +16,8 @@ NF_INLINE float4 nf_scale_point(int4 cell, float4 frac, uint4 whole, uint4 low, 
   float4 carried_frac = convert_float4(convert_uint4(product & 0xffffffffL)) * 0x1p-32f;
   float4 f = frac * scale + carried_frac + offset_frac;
   float4 w = floor(f);
-  *out_cell = as_int4(as_uint4(cell) * whole + carried + as_uint4(offset_cell) +
-                      as_uint4(convert_int4(w)));
+  *out_cell =
+      as_int4(as_uint4(cell) * whole + carried + as_uint4(offset_cell) + as_uint4(convert_int4(w)));
   return f - w;
 }
 

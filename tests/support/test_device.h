@@ -39,8 +39,8 @@ PatternNode patternOf(const std::vector<std::string>& overrides);
 
 // The fraction of `points` (3D) and axes where the pattern's analytic gradient agrees with
 // central differences of step `step` within `tolerance` times max(1, |gradient|).
-double gradientAgreement(const PatternNode& pattern, const std::vector<double>& points,
-                         double step, double tolerance);
+double gradientAgreement(const PatternNode& pattern, const std::vector<double>& points, double step,
+                         double tolerance);
 
 // The message of the JobError (exit code 2) that parsing the default job with `overrides`
 // throws; empty when it parses.
