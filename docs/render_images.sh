@@ -87,8 +87,12 @@ for ramp in grey fire clouds marble wood terrain; do
     --set pattern.octaves=6 --set pattern.normalize=true --set pattern.ramp="\"$ramp\"" \
     --set pattern.velocity=[0,0,0]
 done
+# The gradient examples/warp-image.toml warps: the identity function, as an input image.
+"$noisefarm" --quiet render --frames 1 --set pattern.type=identity --set output.width=256 \
+  --set output.height=144 --set output.path="$work/gradient.exr"
+cp "$work/gradient.png" examples/images/gradient.png
 for example in modulate-wood-rings modulate-wood-grain modulate-marble-bands modulate-marble-veins \
-               warp-swirl; do
+               warp-swirl warp-image; do
   render "pattern-$example" "examples/$example.toml"
 done
 for example in marble-light marble-strong wood clouds; do

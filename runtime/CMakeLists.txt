@@ -13,6 +13,7 @@ add_library(noisefarm_runtime
   image/fourier_stages.cpp
   image/integral_stage.cpp
   image/midpoint_stage.cpp
+  input/input_image.cpp
   job.cpp
   material_registry.cpp
   kernel_sources.cpp

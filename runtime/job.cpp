@@ -58,6 +58,7 @@ std::vector<std::string> nodeTypes() {
   for (const MaterialInfo& material : materialRegistry()) names.push_back(material.name);
   names.push_back("warp");
   names.push_back("modulate");
+  names.push_back("image");
   return names;
 }
 
@@ -66,6 +67,7 @@ NodeKind kindOf(const std::string& type) {
   if (findFractal(type) != nullptr) return NodeKind::kFractal;
   if (findFunction(type) != nullptr) return NodeKind::kFunction;
   if (findMaterial(type) != nullptr) return NodeKind::kMaterial;
+  if (type == "image") return NodeKind::kImage;
   return type == "warp" ? NodeKind::kWarp : NodeKind::kModulate;
 }
 
@@ -409,8 +411,9 @@ struct NodeTable {
 // decided by its type.
 class PatternReader {
  public:
-  PatternReader(const std::string& source_name, std::vector<NodeTable>& tables)
-      : source_(source_name), tables_(tables) {}
+  PatternReader(const std::string& source_name, std::filesystem::path folder,
+                std::vector<NodeTable>& tables)
+      : source_(source_name), folder_(std::move(folder)), tables_(tables) {}
 
   PatternNode read(const TomlValue* table, const std::string& path, const TableSpec& root_keys,
                    std::int64_t parent_seed, int dimensions,
@@ -447,6 +450,7 @@ class PatternReader {
     if (kind == NodeKind::kWarp) own = warpKeys();
     if (kind == NodeKind::kModulate) own = modulateKeys();
     if (kind == NodeKind::kMaterial) own = findMaterial(type)->params;
+    if (kind == NodeKind::kImage) own = imageKeys();
     spec.keys.insert(spec.keys.end(), own.begin(), own.end());
     const std::vector<ChildSlot> slots = childSlots(kind, type);
     std::vector<std::string> children;
@@ -499,6 +503,9 @@ class PatternReader {
           node.modulate.beta = axes(values.at("beta"), 0.0);
           node.modulate.gamma = axes(values.at("gamma"), 1.0);
           break;
+        case NodeKind::kImage:
+          node.image = readImageNode(values, path);
+          break;
         case NodeKind::kNoise:
           if (!noise->supports(dimensions)) {
             throw JobError(where(root ? "dimensions" : "type"), "pattern.dimensions",
@@ -544,13 +551,43 @@ class PatternReader {
   }
 
  private:
+  ImageSpec readImageNode(const Resolved& values, const std::string& path) const {
+    auto text = [&](const char* key) { return std::get<std::string>(values.at(key)); };
+    const std::vector<std::string>& channels = imageChannelNames();
+    const auto channel = static_cast<ImageChannel>(
+        std::find(channels.begin(), channels.end(), text("channel")) - channels.begin());
+    const std::filesystem::path file = folder_ / text("path");
+    ImageSpec spec;
+    spec.data = std::make_shared<const InputImage>(
+        readInputImage(file, channel, kMaxPixels, path + ".path"));
+    static const std::vector<std::string> kEdges = {"clamp", "repeat", "mirror"};
+    spec.edge = static_cast<ImageSpec::Edge>(std::find(kEdges.begin(), kEdges.end(), text("edge")) -
+                                             kEdges.begin());
+    const std::array<double, 4> size = axes(values.at("size"), 0.0);
+    const std::array<double, 4> center = axes(values.at("center"), 0.0);
+    spec.size = {size[0], size[1]};
+    spec.center = {center[0], center[1]};
+    return spec;
+  }
+
   std::string childWhere(const TomlValue* child) const {
     return child != nullptr && child->contains("type") ? whereOf(child->at("type")) : source_;
   }
 
   std::string source_;
+  std::filesystem::path folder_;  // what input images' paths are relative to
   std::vector<NodeTable>& tables_;
 };
+
+// Gives images without a size the frame's width (`frame_width` noise-space units) and their own
+// aspect.
+void placeImages(PatternNode& node, double frame_width) {
+  for (PatternNode& child : node.children) placeImages(child, frame_width);
+  if (node.kind != NodeKind::kImage) return;
+  std::array<double, 2>& size = node.image.size;
+  if (size[0] == 0) size[0] = frame_width;
+  if (size[1] == 0) size[1] = size[0] * node.image.data->height / node.image.data->width;
+}
 
 // Applies one "table.key=value" override to the parsed document.
 void applyOverride(TomlValue& root, const std::string& assignment,
@@ -699,7 +736,7 @@ std::vector<TableSpec> jobSchema() { return {outputTable(), patternTable(), prev
 std::string_view defaultJobText() { return kDefaultJob; }
 
 Job parseJob(std::string_view toml_text, const std::string& source_name,
-             std::span<const std::string> overrides) {
+             std::span<const std::string> overrides, const std::filesystem::path& folder) {
   TomlValue root;
   try {
     std::istringstream stream{std::string(toml_text)};
@@ -770,8 +807,8 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
     }
   }
   std::vector<NodeTable> pattern_tables;
-  job.pattern.root =
-      PatternReader(source_name, pattern_tables).read(pattern_table, "pattern", root_keys, 0, 0);
+  job.pattern.root = PatternReader(source_name, folder, pattern_tables)
+                         .read(pattern_table, "pattern", root_keys, 0, 0);
   Resolved& pat = pattern_tables.front().values;
   try {
     job.pattern.ramp =
@@ -785,6 +822,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
     throw JobError(at != nullptr ? whereOf(*at) : source_name, error.key(), error.message());
   }
   job.pattern.frequency = std::get<double>(pat.at("frequency"));
+  placeImages(job.pattern.root, job.pattern.frequency);
   job.pattern.offset = axes(pat.at("offset"), 0.0);
   job.pattern.velocity = axes(pat.at("velocity"), 0.0);
   // Missing axes are zero: canonicalise, so [1, 2] and [1, 2, 0, 0] are the same job.
@@ -816,7 +854,7 @@ Job loadJob(const std::filesystem::path& file, std::span<const std::string> over
   }
   std::ostringstream text;
   text << stream.rdbuf();
-  return parseJob(text.str(), file.string(), overrides);
+  return parseJob(text.str(), file.string(), overrides, file.parent_path());
 }
 
 void checkOutputLocation(const Job& job) {

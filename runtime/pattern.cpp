@@ -329,6 +329,55 @@ std::vector<KeySpec> modulateKeys() {
   };
 }
 
+std::vector<KeySpec> imageKeys() {
+  return {
+      {.name = "path",
+       .type = ValueType::kString,
+       .default_value = std::string(),
+       .summary = "the PNG or OpenEXR file, relative to the job file's folder",
+       .required = true},
+      {.name = "channel",
+       .type = ValueType::kString,
+       .default_value = std::string("luminance"),
+       .summary = "what the value is: Rec. 709 luminance or one channel, linear light",
+       .choices = imageChannelNames()},
+      {.name = "edge",
+       .type = ValueType::kString,
+       .default_value = std::string("clamp"),
+       .summary = "beyond the image: its edge texels, repeated tiles, or mirrored tiles",
+       .choices = {"clamp", "repeat", "mirror"}},
+      {.name = "size",
+       .type = ValueType::kNumberList,
+       .default_value = std::vector<double>{0, 0},
+       .summary = "the noise-space width and height it covers (width 0: the frame's; height "
+                  "0: the image's aspect)",
+       .min = 0.0,
+       .max = 1e6,
+       .max_length = 2},
+      {.name = "center",
+       .type = ValueType::kNumberList,
+       .default_value = std::vector<double>{0, 0},
+       .summary = "the noise-space point of its centre",
+       .min = -1e9,
+       .max = 1e9,
+       .max_length = 2},
+  };
+}
+
+std::vector<const InputImage*> patternImages(const PatternNode& root) {
+  std::vector<const InputImage*> images;
+  for (const PatternNode& child : root.children) {
+    for (const InputImage* image : patternImages(child)) {
+      if (std::find(images.begin(), images.end(), image) == images.end()) images.push_back(image);
+    }
+  }
+  if (root.kind == NodeKind::kImage &&
+      std::find(images.begin(), images.end(), root.image.data.get()) == images.end()) {
+    images.push_back(root.image.data.get());
+  }
+  return images;
+}
+
 std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type) {
   switch (kind) {
     case NodeKind::kMaterial: {
@@ -396,8 +445,10 @@ std::vector<double> FractalSpec::amplitudes(double octave_count) const {
 }
 
 const std::string& PatternNode::type() const {
-  static const std::string kWarp = "warp", kModulate = "modulate";
+  static const std::string kWarp = "warp", kModulate = "modulate", kImage = "image";
   switch (kind) {
+    case NodeKind::kImage:
+      return kImage;
     case NodeKind::kFractal:
       return fractal.fractal->name;
     case NodeKind::kFunction:
@@ -426,6 +477,8 @@ Range PatternNode::range(double footprint) const {
       return modulate.function->range;
     case NodeKind::kMaterial:
       return material->range;
+    case NodeKind::kImage:
+      return {0.0f, 1.0f};  // what shading shows: an EXR's may exceed it
     case NodeKind::kFractal:
       break;
   }
@@ -471,6 +524,8 @@ class SourceWriter {
         return modulate(node);
       case NodeKind::kMaterial:
         return material(node);
+      case NodeKind::kImage:
+        return image(node);
       case NodeKind::kNoise:
         break;
     }
@@ -529,7 +584,8 @@ class SourceWriter {
     const std::string zeros[] = {"", ", 0.0f, 0.0f, 0.0f", ", 0.0f, 0.0f", ", 0.0f", ""};
     body_ += fmt::format(
         "// {} noise, {}D, seed {}\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
+        "images) {{\n"
         "  {} g;\n"
         "  float v = {};\n"
         "  *gradient = (float4)(g{}) * {};\n"
@@ -587,7 +643,8 @@ class SourceWriter {
     const Affine normal = normalization(spec.normalize, node.ownRange(footprint_));
     body_ += fmt::format(
         "// {0}: {1} octaves of {2}, lacunarity {3}, gain {4}\n"
-        "NF_INLINE float {5}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "NF_INLINE float {5}(int4 cell, float4 frac, float4* gradient, __global const float* "
+        "images) {{\n"
         "  nf_fractal sum = nf_fractal_begin();\n"
         "  for (int i = 0; i < {1}; ++i) {{\n"
         "    int4 c;\n"
@@ -595,7 +652,7 @@ class SourceWriter {
         "    float4 f = nf_scale_point(cell, frac, (uint4)({5}_whole[i]), (uint4)({5}_low[i]),\n"
         "                              (float4)({5}_scale[i]), {5}_offset_cell[i],\n"
         "                              {5}_offset_frac[i], &c);\n"
-        "    float n = {2}(c, f, &g);\n"
+        "    float n = {2}(c, f, &g, images);\n"
         "    {6}(&sum, n, g * {5}_scale[i], {5}_amplitude[i]{7});\n"
         "  }}\n"
         "  *gradient = sum.gradient * {8};\n"
@@ -612,7 +669,8 @@ class SourceWriter {
     include("function/functions.cl");
     body_ += fmt::format(
         "// the function {}\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
+        "images) {{\n"
         "  return {}(nf_point_float(cell, frac), gradient);\n"
         "}}\n",
         info.name, name, info.function);
@@ -645,8 +703,8 @@ class SourceWriter {
           "g2 = (float4)(0.0f), g3 = (float4)(0.0f);\n",
           scale.whole, scale.low, scale.scale);
       for (int axis = 0; axis < dims; ++axis) {
-        body += fmt::format("    t.s{0} = {1}(sc + (int4)({2}), sf, &g{0});\n", axis, displacement,
-                            1000 * (axis + 1));
+        body += fmt::format("    t.s{0} = {1}(sc + (int4)({2}), sf, &g{0}, images);\n", axis,
+                            displacement, 1000 * (axis + 1));
       }
       // Row a of J_(k+1) = e_a + strength_a scale (grad t_a . J_k).
       body += fmt::format(
@@ -666,10 +724,11 @@ class SourceWriter {
     }
     body_ += fmt::format(
         "// {}: {} warped by {}, depth {}\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
+        "images) {{\n"
         "{}"
         "  float4 gs;\n"
-        "  float v = {}(c, f, &gs);\n"
+        "  float v = {}(c, f, &gs, images);\n"
         "  *gradient = gs.x * r0 + gs.y * r1 + gs.z * r2 + gs.w * r3;\n"
         "  return v;\n"
         "}}\n",
@@ -699,12 +758,13 @@ class SourceWriter {
     };
     body_ += fmt::format(
         "// {}: {} of alpha p + beta {}(gamma p)\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
+        "images) {{\n"
         "  int4 sc;\n"
         "  float4 sf = nf_scale_point(cell, frac, (uint4)({}), (uint4)({}), (float4)({}), "
         "(int4)(0), (float4)(0.0f), &sc);\n"
         "  float4 gt, gf;\n"
-        "  float t = {}(sc, sf, &gt);\n"
+        "  float t = {}(sc, sf, &gt, images);\n"
         "  float v = {}({} * nf_point_float(cell, frac) + {} * t, &gf);\n"
         "  *gradient = {} * gf + dot(gf, {}) * ({} * gt);\n"
         "  return v;\n"
@@ -730,12 +790,54 @@ class SourceWriter {
     }
     body_ += fmt::format(
         "// {}: {} of {}\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
+        "images) {{\n"
         "  float4 gt;\n"
-        "  float t = {}(cell, frac, &gt);\n"
+        "  float t = {}(cell, frac, &gt, images);\n"
         "  return {}(nf_point_float(cell, frac), t, gt{}, gradient);\n"
         "}}\n",
         node.path, info.name, child, name, child, info.function, params);
+    return name;
+  }
+
+  // Bilinear texels at the point's place in the image: texel (i, j)'s centre is at noise-space
+  // (left + (i + 0.5) width / columns, top - (j + 0.5) height / rows). The point is taken
+  // relative to the split top-left corner, so the image is as precise far from the origin.
+  std::string image(const PatternNode& node) {
+    const ImageSpec& spec = node.image;
+    const InputImage& data = *spec.data;
+    const std::string name = fmt::format("nf_node_{}", count_++);
+    include("function/image.cl");
+    std::size_t offset = 0;
+    auto packed = images_.begin();
+    for (; packed != images_.end() && *packed != &data; ++packed)
+      offset += (*packed)->texels.size();
+    if (packed == images_.end()) images_.push_back(&data);
+    std::array<std::int64_t, 2> corner_cell;
+    std::array<double, 2> corner_frac;
+    const double corner[2] = {spec.center[0] - 0.5 * spec.size[0],
+                              spec.center[1] + 0.5 * spec.size[1]};
+    for (int axis = 0; axis < 2; ++axis) {
+      const double whole = std::floor(corner[axis]);
+      corner_cell[axis] = static_cast<std::int64_t>(whole);
+      corner_frac[axis] = corner[axis] - whole;
+    }
+    body_ += fmt::format(
+        "// {}: the image '{}' ({} x {})\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
+        "images) {{\n"
+        "  float2 p = convert_float2(cell.xy - (int2)({}, {})) + (frac.xy - (float2)({}, {}));\n"
+        "  float2 slope;\n"
+        "  float v = nf_image_bilinear(images + {}, {}, {}, {}, p.x * {} - 0.5f, p.y * {} - "
+        "0.5f, &slope);\n"
+        "  *gradient = (float4)(slope.x * {}, slope.y * {}, 0.0f, 0.0f);\n"
+        "  return v;\n"
+        "}}\n",
+        node.path, data.path, data.width, data.height, name, corner_cell[0], corner_cell[1],
+        floatLiteral(corner_frac[0]), floatLiteral(corner_frac[1]), offset, data.width, data.height,
+        static_cast<int>(spec.edge), floatLiteral(data.width / spec.size[0]),
+        floatLiteral(-data.height / spec.size[1]), floatLiteral(data.width / spec.size[0]),
+        floatLiteral(-data.height / spec.size[1]));
     return name;
   }
 
@@ -751,6 +853,7 @@ class SourceWriter {
 
   double footprint_;
   int count_ = 0;
+  std::vector<const InputImage*> images_;  // as patternImages() packs them
   std::vector<std::string> includes_;
   std::string body_;
 };
@@ -828,8 +931,9 @@ std::string generatePatternSource(const PatternNode& root, double footprint, con
       floatLiteral(frame_normal.shift), floatLiteral(frame_normal.scale), shadeSource(ramp));
   if (root.wholeImage()) return source;
   source += fmt::format(
-      "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient) {{\n"
-      "  return {}(cell, frac, gradient);\n"
+      "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient, __global const float* "
+      "images) {{\n"
+      "  return {}(cell, frac, gradient, images);\n"
       "}}\n"
       "#include \"render.cl\"\n",
       root_function);

@@ -35,6 +35,24 @@ cl::Program buildPattern(Device::Impl& device, const PatternNode& root, double f
   return device.program(source, kBuildOptions);
 }
 
+// The texels of the pattern's input images one after another, as its program reads them.
+cl::Buffer imageBuffer(const Device::Impl& device, const PatternNode& root) {
+  std::vector<float> texels;
+  for (const InputImage* image : patternImages(root)) {
+    texels.insert(texels.end(), image->texels.begin(), image->texels.end());
+  }
+  if (texels.empty()) texels.push_back(0.0f);  // OpenCL has no empty buffers
+  const std::size_t bytes = texels.size() * sizeof(float);
+  if (bytes > device.info.max_allocation) {
+    throw Error(fmt::format("the pattern's input images need {} MiB, more than device {} "
+                            "allocates at once ({} MiB): use smaller images",
+                            (bytes + (1 << 20) - 1) >> 20, device.info.id,
+                            device.info.max_allocation >> 20),
+                ExitCode::kRenderFailure);
+  }
+  return cl::Buffer(device.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, texels.data());
+}
+
 // The noise-space placement of a frame's pixels at `time`. Pixel (px, py) lies at origin +
 // (px + 0.5) step_x + (py + 0.5) step_y; noise-space y points up, so that what rises in noise
 // space rises on screen.
@@ -85,6 +103,7 @@ struct FrameRenderer::Impl {
   cl::Buffer values;
   cl::Buffer gradients;  // only when the job writes derivatives
   cl::Buffer pixels;
+  cl::Buffer images;  // what the pattern reads (patternImages())
   int pitch = 0;      // floats from one row to the next (pointwise rows are padded)
   int rows = 0;       // the frame's rows, padded to the work-group height
   int band_rows = 0;  // rows a band holds, a multiple of the work-group height
@@ -136,6 +155,7 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
       r.difference = cl::Kernel(program, "nf_difference_frame");
     }
     r.shade = cl::Kernel(program, "nf_shade_frame");
+    if (!root.wholeImage()) r.images = imageBuffer(d, root);
     r.display = (r.image_stage ? r.image_stage->displayRange() : std::nullopt)
                     .value_or(root.displayRange(job.pattern.footprint(job.output)));
     const std::size_t band_pixels = static_cast<std::size_t>(r.pitch) * r.band_rows;
@@ -182,6 +202,7 @@ void FrameRenderer::Impl::renderBand(Image& image, std::int64_t frame, int first
     evaluate.setArg(arg++, pitch);
     evaluate.setArg(arg++, frameDomain(job, time));
     evaluate.setArg(arg++, static_cast<cl_int>(first_row));
+    evaluate.setArg(arg++, images);
     d.queue.enqueueNDRangeKernel(evaluate, cl::NullRange, grid, local, nullptr, &started);
   }
   if (first_launch == std::chrono::steady_clock::time_point{}) {
@@ -268,11 +289,14 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
     kernel.setArg(0, cell_buffer);
     kernel.setArg(1, frac_buffer);
     kernel.setArg(2, out);
+    cl_uint arg = 3;
     cl::Buffer gradient_buffer;
     if (gradients != nullptr) {
       gradient_buffer = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, padded * sizeof(cl_float4));
-      kernel.setArg(3, gradient_buffer);
+      kernel.setArg(arg++, gradient_buffer);
     }
+    const cl::Buffer images = imageBuffer(d, root);
+    kernel.setArg(arg, images);
     const std::size_t limit = kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
     d.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(padded),
                                  cl::NDRange(std::min(kLocal, limit)));

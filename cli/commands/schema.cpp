@@ -81,6 +81,8 @@ Command addSchemaCommand(CLI::App& parent, const GlobalOptions&) {
                 "[pattern] keys of type = \"modulate\": child table [pattern.turbulence] "
                 "(default turbulence)",
                 modulateKeys(), *markdown);
+            printTable("[pattern] keys of type = \"image\": an input image", imageKeys(),
+                       *markdown);
             for (const MaterialInfo& material : materialRegistry()) {
               printTable(fmt::format("[pattern] keys of type = \"{}\": child table "
                                      "[pattern.{}] (default {})",

@@ -73,9 +73,10 @@ std::vector<TableSpec> jobSchema();
 std::string_view defaultJobText();
 
 // Parses, overrides (each "table.key=value", the value a TOML literal or a bare string) and
-// validates. Throws JobError naming the key, the allowed values and, where known, file:line.
+// validates, reading the pattern's input images (their paths relative to `folder`). Throws
+// JobError naming the key, the allowed values and, where known, file:line.
 Job parseJob(std::string_view toml_text, const std::string& source_name,
-             std::span<const std::string> overrides = {});
+             std::span<const std::string> overrides = {}, const std::filesystem::path& folder = {});
 Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides = {});
 
 // Checks that the output folder exists or can be created, and is writable; creates nothing.

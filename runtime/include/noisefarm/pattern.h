@@ -6,11 +6,13 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "noisefarm/fractal_registry.h"
 #include "noisefarm/function_registry.h"
+#include "noisefarm/input_image.h"
 #include "noisefarm/material_registry.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/ramp.h"
@@ -65,7 +67,17 @@ struct ModulateSpec {
   std::array<double, 4> alpha{}, beta{}, gamma{};  // per axis
 };
 
-enum class NodeKind { kNoise, kFractal, kFunction, kWarp, kModulate, kMaterial };
+// An input image placed in noise space: bilinear between its texel centres, and beyond its
+// edges by `edge`.
+struct ImageSpec {
+  enum class Edge { kClamp, kRepeat, kMirror };
+  std::shared_ptr<const InputImage> data;
+  Edge edge = Edge::kClamp;
+  std::array<double, 2> size{};    // the noise-space width and height it covers
+  std::array<double, 2> center{};  // the noise-space point its centre is at
+};
+
+enum class NodeKind { kNoise, kFractal, kFunction, kWarp, kModulate, kMaterial, kImage };
 
 // A node of the pattern tree. Children by kind: a fractal's {basis noise}, a warp's {source,
 // displacement}, a modulation's {turbulence}, a material's {its field}.
@@ -78,6 +90,7 @@ struct PatternNode {
   const FunctionInfo* function = nullptr;  // kFunction
   WarpSpec warp;                           // kWarp
   ModulateSpec modulate;                   // kModulate
+  ImageSpec image;                         // kImage
   const MaterialInfo* material = nullptr;  // kMaterial
   std::map<std::string, Value> params;     // kMaterial: its parameters, defaults filled in
   std::vector<PatternNode> children;
@@ -94,9 +107,11 @@ struct PatternNode {
   Range displayRange(double footprint) const;
 };
 
-// The keys of warp and modulate nodes, and their child tables with the type each defaults to.
+// The keys of warp, modulate and image nodes, and their child tables with the type each
+// defaults to.
 std::vector<KeySpec> warpKeys();
 std::vector<KeySpec> modulateKeys();
+std::vector<KeySpec> imageKeys();
 struct ChildSlot {
   std::string name;
   std::string default_type;
@@ -121,6 +136,10 @@ NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t se
 FractalSpec makeFractalSpec(const FractalInfo& fractal, std::uint32_t seed,
                             const std::map<std::string, Value>& values, const std::string& prefix);
 
+// The input images of a pattern, in the order they are packed into the one buffer its program
+// reads them from (depth first, children before their parent).
+std::vector<const InputImage*> patternImages(const PatternNode& root);
+
 // The node of a basis noise alone.
 PatternNode noiseNode(const NoiseSpec& spec);
 
@@ -133,7 +152,8 @@ NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t 
 
 // The generated OpenCL source (before includes are resolved): nf_normalize and nf_shade with the
 // frame passes of kernels/frame.cl, and for a pointwise pattern one function per node, nf_value
-// (the root's value with its gradient) and the entry points of kernels/render.cl. A whole-image
+// (the root's value with its gradient) and the entry points of kernels/render.cl, which take the
+// texels of patternImages(root) one after another. A whole-image
 // noise's kernel file brings its own. `footprint`: noise-space units a pixel spans (0: none);
 // `ramp`: what nf_shade colours with (none: grey).
 std::string generatePatternSource(const PatternNode& root, double footprint,
