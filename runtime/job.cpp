@@ -193,8 +193,8 @@ TableSpec patternTable() {
               {.name = "ramp",
                .type = ValueType::kString,
                .default_value = std::string("grey"),
-               .summary = "the colour ramp the display range is shown through; custom: "
-                          "ramp_stops",
+               .summary = "the colour ramp the display range is shown through (a material "
+                          "defaults to its own: marble, wood, clouds); custom: ramp_stops",
                .choices = rampChoices()},
               {.name = "ramp_stops",
                .type = ValueType::kNumberMatrix,
@@ -794,17 +794,23 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   }
   checkPath(job.output, where("output", "path"));
 
-  // The pattern tree: its default dimensions are 3, or the most its basis noise has.
+  // The pattern tree: its default dimensions are 3, or the most its basis noise has; a
+  // material's ramp is its own.
   const TableSpec& pattern_keys = *std::find_if(
       tables.begin(), tables.end(), [](const TableSpec& t) { return t.name == "pattern"; });
   TableSpec root_keys = pattern_keys;
   const TomlValue* pattern_table = table("pattern");
-  if (const NoiseInfo* leaf = PatternReader::leafNoise(pattern_table, kDefaultBasis)) {
-    for (KeySpec& key : root_keys.keys) {
-      if (key.name == "dimensions") {
-        key.default_value = std::int64_t{leaf->supports(3) ? 3 : leaf->dimensions.back()};
-      }
+  const NoiseInfo* leaf = PatternReader::leafNoise(pattern_table, kDefaultBasis);
+  const MaterialInfo* material =
+      pattern_table != nullptr && pattern_table->contains("type") &&
+              pattern_table->at("type").is_string()
+          ? findMaterial(pattern_table->at("type").as_string().str)
+          : nullptr;
+  for (KeySpec& key : root_keys.keys) {
+    if (key.name == "dimensions" && leaf != nullptr) {
+      key.default_value = std::int64_t{leaf->supports(3) ? 3 : leaf->dimensions.back()};
     }
+    if (key.name == "ramp" && material != nullptr) key.default_value = material->ramp;
   }
   std::vector<NodeTable> pattern_tables;
   job.pattern.root = PatternReader(source_name, folder, pattern_tables)

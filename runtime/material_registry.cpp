@@ -23,7 +23,8 @@ std::span<const MaterialInfo> materialRegistry() {
                    .summary = "how far the turbulence bends the bands (2: light, 10: strong)",
                    .min = 0.0,
                    .max = 1000.0}},
-       .range = {-1.0f, 1.0f}},
+       .range = {-1.0f, 1.0f},
+       .ramp = "marble"},
       {.name = "wood",
        .summary = "sin(2 pi rings r + grain t), r the distance from the trunk (the y axis)",
        .function = "nf_material_wood",
@@ -41,7 +42,8 @@ std::span<const MaterialInfo> materialRegistry() {
                    .summary = "how far the Brownian grain displaces the rings",
                    .min = 0.0,
                    .max = 1000.0}},
-       .range = {-1.0f, 1.0f}},
+       .range = {-1.0f, 1.0f},
+       .ramp = "wood"},
       {.name = "clouds",
        .summary = "clamp((t - (1 - 2 coverage)) density, 0, 1): a fractal thresholded to sky",
        .function = "nf_material_clouds",
@@ -59,7 +61,8 @@ std::span<const MaterialInfo> materialRegistry() {
                    .summary = "how sharply clouds rise from the sky",
                    .min = 0.01,
                    .max = 1000.0}},
-       .range = {0.0f, 1.0f}},
+       .range = {0.0f, 1.0f},
+       .ramp = "clouds"},
   };
   return kRegistry;
 }

@@ -83,3 +83,17 @@ TEST_CASE("bad ramp stops are job errors naming pattern.ramp_stops", "[ramp][job
   CHECK_THAT(error("[[0, 0, 0, 0]]"), Contains("at least two"));
   CHECK_THAT(error("[[0, 0, 0, 0], [1, -1, 1, 1]]"), Contains("pattern.ramp_stops"));
 }
+
+TEST_CASE("a material's pattern defaults to its own ramp; a job's ramp wins", "[ramp][job]") {
+  for (const MaterialInfo& material : materialRegistry()) {
+    INFO(material.name);
+    const std::vector<std::string> set = {"pattern.type=" + material.name};
+    const Job job = parseJob(defaultJobText(), "test", set);
+    const Ramp own = makeRamp(material.ramp, {}, "linear", 0, "pattern.");
+    REQUIRE(job.pattern.ramp.stops.size() == own.stops.size());
+    CHECK(job.pattern.ramp.stops.back().rgba[0] == own.stops.back().rgba[0]);
+    CHECK(job.canonical.find("ramp = \"" + material.ramp + "\"") != std::string::npos);
+    const std::vector<std::string> grey = {"pattern.type=" + material.name, "pattern.ramp=grey"};
+    CHECK(parseJob(defaultJobText(), "test", grey).pattern.ramp.stops.size() == 2);
+  }
+}

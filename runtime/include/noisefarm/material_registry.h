@@ -20,6 +20,7 @@ struct MaterialInfo {
   std::string child_default;    // the type that child defaults to
   std::vector<KeySpec> params;  // at most three numbers, passed to the function in order
   Range range;
+  std::string ramp;  // the built-in ramp a job whose pattern is the material defaults to
 };
 
 std::span<const MaterialInfo> materialRegistry();
