@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 
@@ -17,8 +18,7 @@ namespace {
 std::string footer() {
   std::string text =
       "\nExamples:\n"
-      "  noisefarm render                                 render the built-in default job to "
-      "./out/\n"
+      "  noisefarm render                                 48 looping frames of fire to ./out/\n"
       "  noisefarm render examples/perlin.toml --set output.width=1920 --set pattern.seed=7\n"
       "  noisefarm validate examples/perlin.toml          check a job without rendering\n"
       "  noisefarm render --set pattern.type=fbm --set pattern.octaves=auto \\\n"
@@ -43,6 +43,9 @@ std::string footer() {
 
 int main(int argc, char** argv) {
   using noisefarm::ExitCode;
+  // A preview encoder that exits early must not kill the render with SIGPIPE: its pipe's
+  // write fails instead, and the preview reports why.
+  std::signal(SIGPIPE, SIG_IGN);
   noisefarm::cli::GlobalOptions global;
   CLI::App app{fmt::format("noisefarm {}: procedural noise and turbulence rendered on every "
                            "OpenCL device to OpenEXR sequences",

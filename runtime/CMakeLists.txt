@@ -22,6 +22,7 @@ add_library(noisefarm_runtime
   output/csv_writer.cpp
   output/exr_writer.cpp
   output/png_writer.cpp
+  output/video_preview.cpp
   pattern.cpp
   ramp.cpp
   renderer.cpp

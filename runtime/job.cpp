@@ -29,25 +29,34 @@ namespace {
 
 constexpr std::string_view kOverrideSource = "--set";
 
-constexpr std::string_view kDefaultJob =
-    R"(# The built-in default job: improved Perlin noise drifting and evolving over 2 seconds.
-[output]
-path = "out/noise.####.exr"
-width = 960
+// The built-in default job's frames, shared by its two forms.
+constexpr std::string_view kDefaultFrames = R"(width = 960
 height = 540
 frames = "1-48"
 fps = 24
 pixel = "half"
 channels = "rgba"
 compression = "zip"
+)";
 
+constexpr std::string_view kDefaultFire = R"(
 [pattern]
-type = "perlin-improved"
+type = "fire"
+seed = 1
+frequency = 4.0
+loop = 48
+
+[pattern.turbulence]
+octaves = "auto"
+)";
+
+// What `--set pattern.type=...` on the default job starts from: the pattern drifts and evolves.
+constexpr std::string_view kDefaultPattern = R"(
+[pattern]
 seed = 1
 frequency = 4.0
 velocity = [0.25, 0.0, 0.5]
 )";
-
 // What a pattern node's `type` may be: a noise, a fractal, an explicit function, a warp or a
 // modulation.
 std::vector<std::string> nodeTypes() {
@@ -222,19 +231,39 @@ TableSpec patternTable() {
 
 TableSpec previewTable() {
   return {"preview",
-          "the PNG preview written beside the sequence",
+          "the previews written beside the sequence: a PNG of its first frame, MP4 and GIF",
           {
               {.name = "png",
                .type = ValueType::kBoolean,
                .default_value = true,
                .summary = "write an 8-bit sRGB PNG of the first frame next to the EXR files",
                .affects_image = false},
+              {.name = "mp4",
+               .type = ValueType::kBoolean,
+               .default_value = true,
+               .summary = "write an H.264 MP4 of a sequence (2 frames or more) next to it, "
+                          "where ffmpeg is installed",
+               .affects_image = false},
+              {.name = "gif",
+               .type = ValueType::kBoolean,
+               .default_value = true,
+               .summary = "write an animated GIF of a sequence next to it, where ffmpeg is "
+                          "installed",
+               .affects_image = false},
               {.name = "exposure",
                .type = ValueType::kNumber,
                .default_value = 0.0,
-               .summary = "stops of exposure applied to the preview before the sRGB transfer",
+               .summary = "stops of exposure applied to previews before the sRGB transfer",
                .min = -20.0,
                .max = 20.0,
+               .affects_image = false},
+              {.name = "tonemap",
+               .type = ValueType::kString,
+               .default_value = std::string("auto"),
+               .summary = "how previews show values above 1: clip them, or roll them off "
+                          "smoothly above 0.8 (shoulder); auto: shoulder when the ramp has "
+                          "HDR colours",
+               .choices = {"auto", "clip", "shoulder"},
                .affects_image = false},
           }};
 }
@@ -417,7 +446,8 @@ class PatternReader {
 
   PatternNode read(const TomlValue* table, const std::string& path, const TableSpec& root_keys,
                    std::int64_t parent_seed, int dimensions,
-                   const std::string& default_type = kDefaultBasis) {
+                   const std::string& default_type = kDefaultBasis,
+                   const std::string& default_basis = "") {
     const bool root = path == "pattern";
     const KeySpec& type_key = *root_keys.find("type");
     auto where = [&](const std::string& key) {
@@ -452,7 +482,8 @@ class PatternReader {
     if (kind == NodeKind::kMaterial) own = findMaterial(type)->params;
     if (kind == NodeKind::kImage) own = imageKeys();
     spec.keys.insert(spec.keys.end(), own.begin(), own.end());
-    const std::vector<ChildSlot> slots = childSlots(kind, type);
+    std::vector<ChildSlot> slots = childSlots(kind, type);
+    if (kind == NodeKind::kFractal && !default_basis.empty()) slots[0].default_type = default_basis;
     std::vector<std::string> children;
     for (const ChildSlot& slot : slots) children.push_back(slot.name);
     Resolved values = resolveTable(spec, table, source_, children);
@@ -470,8 +501,8 @@ class PatternReader {
         const std::string child_path = path + "." + slot.name;
         const TomlValue* child =
             table != nullptr && table->contains(slot.name) ? &table->at(slot.name) : nullptr;
-        node.children.push_back(
-            read(child, child_path, root_keys, seed, dimensions, slot.default_type));
+        node.children.push_back(read(child, child_path, root_keys, seed, dimensions,
+                                     slot.default_type, slot.default_basis));
         if (node.children.back().wholeImage()) {
           throw JobError(childWhere(child), child_path + ".type",
                          fmt::format("{} is a whole-image noise; a {} needs a pointwise node, "
@@ -530,7 +561,8 @@ class PatternReader {
 
   // The first noise in the tree, depth first, defaults included: what the default dimensions
   // follow. Null when the tree has none (explicit functions only).
-  static const NoiseInfo* leafNoise(const TomlValue* table, const std::string& default_type) {
+  static const NoiseInfo* leafNoise(const TomlValue* table, const std::string& default_type,
+                                    const std::string& default_basis = "") {
     std::string type = default_type;
     if (table != nullptr && table->contains("type") && table->at("type").is_string()) {
       type = table->at("type").as_string().str;
@@ -545,7 +577,10 @@ class PatternReader {
           table != nullptr && table->contains(slot.name) && table->at(slot.name).is_table()
               ? &table->at(slot.name)
               : nullptr;
-      if (const NoiseInfo* noise = leafNoise(child, slot.default_type)) return noise;
+      const std::string& slot_type = kindOf(type) == NodeKind::kFractal && !default_basis.empty()
+                                         ? default_basis
+                                         : slot.default_type;
+      if (const NoiseInfo* noise = leafNoise(child, slot_type, slot.default_basis)) return noise;
     }
     return nullptr;
   }
@@ -731,9 +766,35 @@ std::filesystem::path OutputSettings::framePath(std::int64_t frame) const {
   return std::string(path).replace(placeholder.position, placeholder.length, number);
 }
 
+std::filesystem::path OutputSettings::sequencePath(const std::string& extension) const {
+  std::string stem = path;
+  const Placeholder placeholder = findPlaceholder(path);
+  if (placeholder.position != std::string::npos) {
+    std::size_t start = placeholder.position;
+    // Its separator goes with it: fire.####.exr is fire.mp4, fire_%04d.exr fire.mp4.
+    if (start > 0 && (stem[start - 1] == '.' || stem[start - 1] == '_' || stem[start - 1] == '-')) {
+      --start;
+    }
+    stem.erase(start, placeholder.position + placeholder.length - start);
+  }
+  return std::filesystem::path(stem).replace_extension(extension);
+}
+
 std::vector<TableSpec> jobSchema() { return {outputTable(), patternTable(), previewTable()}; }
 
-std::string_view defaultJobText() { return kDefaultJob; }
+std::string_view defaultJobText() {
+  static const std::string kText = fmt::format(
+      "# The built-in default job: a row of flames, 2 seconds that loop seamlessly.\n"
+      "[output]\npath = \"out/fire.####.exr\"\n{}{}",
+      kDefaultFrames, kDefaultFire);
+  return kText;
+}
+
+std::string_view defaultJobWithoutPattern() {
+  static const std::string kText =
+      fmt::format("[output]\npath = \"out/noise.####.exr\"\n{}{}", kDefaultFrames, kDefaultPattern);
+  return kText;
+}
 
 Job parseJob(std::string_view toml_text, const std::string& source_name,
              std::span<const std::string> overrides, const std::filesystem::path& folder) {
@@ -801,11 +862,10 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   TableSpec root_keys = pattern_keys;
   const TomlValue* pattern_table = table("pattern");
   const NoiseInfo* leaf = PatternReader::leafNoise(pattern_table, kDefaultBasis);
-  const MaterialInfo* material =
-      pattern_table != nullptr && pattern_table->contains("type") &&
-              pattern_table->at("type").is_string()
-          ? findMaterial(pattern_table->at("type").as_string().str)
-          : nullptr;
+  const MaterialInfo* material = pattern_table != nullptr && pattern_table->contains("type") &&
+                                         pattern_table->at("type").is_string()
+                                     ? findMaterial(pattern_table->at("type").as_string().str)
+                                     : nullptr;
   for (KeySpec& key : root_keys.keys) {
     if (key.name == "dimensions" && leaf != nullptr) {
       key.default_value = std::int64_t{leaf->supports(3) ? 3 : leaf->dimensions.back()};
@@ -837,7 +897,16 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
 
   const Resolved& preview = values["preview"];
   job.preview.png = std::get<bool>(preview.at("png"));
-  job.preview.exposure = std::get<double>(preview.at("exposure"));
+  job.preview.mp4 = std::get<bool>(preview.at("mp4"));
+  job.preview.gif = std::get<bool>(preview.at("gif"));
+  job.preview.tone.exposure = std::get<double>(preview.at("exposure"));
+  const std::string tonemap = std::get<std::string>(preview.at("tonemap"));
+  const auto& stops = job.pattern.ramp.stops;
+  job.preview.tone.shoulder =
+      tonemap == "shoulder" ||
+      (tonemap == "auto" && std::any_of(stops.begin(), stops.end(), [](const RampStop& stop) {
+         return stop.rgba[0] > 1 || stop.rgba[1] > 1 || stop.rgba[2] > 1;
+       }));
 
   // The tables in the schema's order, the pattern's tree where [pattern] is.
   std::vector<NodeTable> all;

@@ -382,7 +382,7 @@ std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type) {
   switch (kind) {
     case NodeKind::kMaterial: {
       const MaterialInfo& material = *findMaterial(type);
-      return {{material.child, material.child_default}};
+      return {{material.child, material.child_default, material.child_basis}};
     }
     case NodeKind::kFractal:
       return {{"noise", "perlin-improved"}};
@@ -584,8 +584,7 @@ class SourceWriter {
     const std::string zeros[] = {"", ", 0.0f, 0.0f, 0.0f", ", 0.0f, 0.0f", ", 0.0f", ""};
     body_ += fmt::format(
         "// {} noise, {}D, seed {}\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
-        "images) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
         "  {} g;\n"
         "  float v = {};\n"
         "  *gradient = (float4)(g{}) * {};\n"
@@ -643,8 +642,7 @@ class SourceWriter {
     const Affine normal = normalization(spec.normalize, node.ownRange(footprint_));
     body_ += fmt::format(
         "// {0}: {1} octaves of {2}, lacunarity {3}, gain {4}\n"
-        "NF_INLINE float {5}(int4 cell, float4 frac, float4* gradient, __global const float* "
-        "images) {{\n"
+        "NF_INLINE float {5}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
         "  nf_fractal sum = nf_fractal_begin();\n"
         "  for (int i = 0; i < {1}; ++i) {{\n"
         "    int4 c;\n"
@@ -652,7 +650,7 @@ class SourceWriter {
         "    float4 f = nf_scale_point(cell, frac, (uint4)({5}_whole[i]), (uint4)({5}_low[i]),\n"
         "                              (float4)({5}_scale[i]), {5}_offset_cell[i],\n"
         "                              {5}_offset_frac[i], &c);\n"
-        "    float n = {2}(c, f, &g, images);\n"
+        "    float n = {2}(c, f, &g, ctx);\n"
         "    {6}(&sum, n, g * {5}_scale[i], {5}_amplitude[i]{7});\n"
         "  }}\n"
         "  *gradient = sum.gradient * {8};\n"
@@ -669,8 +667,7 @@ class SourceWriter {
     include("function/functions.cl");
     body_ += fmt::format(
         "// the function {}\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
-        "images) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
         "  return {}(nf_point_float(cell, frac), gradient);\n"
         "}}\n",
         info.name, name, info.function);
@@ -703,7 +700,7 @@ class SourceWriter {
           "g2 = (float4)(0.0f), g3 = (float4)(0.0f);\n",
           scale.whole, scale.low, scale.scale);
       for (int axis = 0; axis < dims; ++axis) {
-        body += fmt::format("    t.s{0} = {1}(sc + (int4)({2}), sf, &g{0}, images);\n", axis,
+        body += fmt::format("    t.s{0} = {1}(sc + (int4)({2}), sf, &g{0}, ctx);\n", axis,
                             displacement, 1000 * (axis + 1));
       }
       // Row a of J_(k+1) = e_a + strength_a scale (grad t_a . J_k).
@@ -724,11 +721,10 @@ class SourceWriter {
     }
     body_ += fmt::format(
         "// {}: {} warped by {}, depth {}\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
-        "images) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
         "{}"
         "  float4 gs;\n"
-        "  float v = {}(c, f, &gs, images);\n"
+        "  float v = {}(c, f, &gs, ctx);\n"
         "  *gradient = gs.x * r0 + gs.y * r1 + gs.z * r2 + gs.w * r3;\n"
         "  return v;\n"
         "}}\n",
@@ -758,13 +754,12 @@ class SourceWriter {
     };
     body_ += fmt::format(
         "// {}: {} of alpha p + beta {}(gamma p)\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
-        "images) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
         "  int4 sc;\n"
         "  float4 sf = nf_scale_point(cell, frac, (uint4)({}), (uint4)({}), (float4)({}), "
         "(int4)(0), (float4)(0.0f), &sc);\n"
         "  float4 gt, gf;\n"
-        "  float t = {}(sc, sf, &gt, images);\n"
+        "  float t = {}(sc, sf, &gt, ctx);\n"
         "  float v = {}({} * nf_point_float(cell, frac) + {} * t, &gf);\n"
         "  *gradient = {} * gf + dot(gf, {}) * ({} * gt);\n"
         "  return v;\n"
@@ -778,25 +773,89 @@ class SourceWriter {
 
   std::string material(const PatternNode& node) {
     const MaterialInfo& info = *node.material;
-    const std::string child = this->node(node.children[0]);
+    const std::string child = info.flow ? flow(node.children[0], info.flow(node.params), node.path)
+                                        : this->node(node.children[0]);
     const std::string name = fmt::format("nf_node_{}", count_++);
     include("common/point.h");
     include("material/materials.cl");
     std::string params;
-    for (std::size_t i = 0; i < 3; ++i) {
-      params += ", " + (i < info.params.size()
-                            ? clLiteral(info.params[i], node.params.at(info.params[i].name))
-                            : std::string("0.0f"));
+    for (std::size_t i = 0; i < info.shape_params; ++i) {
+      const KeySpec& key = info.params[i];
+      Value value = node.params.at(key.name);
+      // Vectors as long as the kernel's parameter: missing axes 0.
+      if (auto* list = std::get_if<std::vector<double>>(&value)) list->resize(key.max_length);
+      params += ", " + clLiteral(key, value);
     }
     body_ += fmt::format(
         "// {}: {} of {}\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
-        "images) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
         "  float4 gt;\n"
-        "  float t = {}(cell, frac, &gt, images);\n"
+        "  float t = {}(cell, frac, &gt, ctx);\n"
         "  return {}(nf_point_float(cell, frac), t, gt{}, gradient);\n"
         "}}\n",
         node.path, info.name, child, name, child, info.function, params);
+    return name;
+  }
+
+  // An animated material's child at q = scale (p - drift t). Looping every N frames, two
+  // phases of the drift, half a loop apart and at decorrelated places, are crossfaded: phase
+  // u = frac(frame / N + k / 2) moves its copy by drift u N / fps with weight sin^2(pi u), so
+  // each copy restarts where its weight is 0 and the weights sum to 1. The phase comes from
+  // fmod(frame, N), exact, so frame N + k is frame k bit for bit.
+  std::string flow(const PatternNode& child, const MaterialFlow& flow, const std::string& path) {
+    const std::string field = scaledChild(child, std::max(flow.scale[0], flow.scale[1]));
+    const std::string name = fmt::format("nf_node_{}", count_++);
+    include("common/point.h");
+    std::array<std::string, 4> wholes, lows, scales, drifts;
+    for (int axis = 0; axis < 4; ++axis) {
+      const FixedScale scale = fixedScale(flow.scale[axis]);
+      wholes[axis] = scale.whole;
+      lows[axis] = scale.low;
+      scales[axis] = scale.scale;
+      drifts[axis] = floatLiteral(flow.scale[axis] * flow.drift[axis]);
+    }
+    std::string body = fmt::format(
+        "  int4 sc;\n"
+        "  float4 sf = nf_scale_point(cell, frac, (uint4)({}), (uint4)({}), (float4)({}), "
+        "(int4)(0), (float4)(0.0f), &sc);\n"
+        "  float4 drift = (float4)({});\n",
+        fmt::join(wholes, ", "), fmt::join(lows, ", "), fmt::join(scales, ", "),
+        fmt::join(drifts, ", "));
+    if (flow.loop == 0) {
+      body += fmt::format(
+          "  int4 c;\n"
+          "  float4 f = nf_displace_point(sc, sf, -drift * nf_time(ctx), &c);\n"
+          "  float4 g;\n"
+          "  float v = {}(c, f, &g, ctx);\n",
+          field);
+    } else {
+      body += fmt::format(
+          "  float phase = fmod(ctx.frame, {0}.0f) / {0}.0f;\n"
+          "  float v = 0.0f;\n"
+          "  float4 g = (float4)(0.0f);\n"
+          "  for (int copy = 0; copy < 2; ++copy) {{\n"
+          "    float u = phase + 0.5f * (float)copy;\n"
+          "    u -= floor(u);\n"
+          "    float weight = sinpi(u);\n"
+          "    int4 c;\n"
+          "    float4 f = nf_displace_point(sc + (int4)(7919, 6007, 5003, 4001) * copy, sf,\n"
+          "                                 -drift * (u * ({0}.0f / ctx.fps)), &c);\n"
+          "    float4 gc;\n"
+          "    v += weight * weight * {1}(c, f, &gc, ctx);\n"
+          "    g += weight * weight * gc;\n"
+          "  }}\n",
+          flow.loop, field);
+    }
+    body_ += fmt::format(
+        "// {}: {} moving at {} a second{}\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
+        "{}"
+        "  *gradient = g * (float4)({});\n"
+        "  return v;\n"
+        "}}\n",
+        path, field, fmt::join(drifts, ", "),
+        flow.loop > 0 ? fmt::format(", looping every {} frames", flow.loop) : "", name, body,
+        fmt::join(scales, ", "));
     return name;
   }
 
@@ -824,11 +883,10 @@ class SourceWriter {
     }
     body_ += fmt::format(
         "// {}: the image '{}' ({} x {})\n"
-        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, __global const float* "
-        "images) {{\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
         "  float2 p = convert_float2(cell.xy - (int2)({}, {})) + (frac.xy - (float2)({}, {}));\n"
         "  float2 slope;\n"
-        "  float v = nf_image_bilinear(images + {}, {}, {}, {}, p.x * {} - 0.5f, p.y * {} - "
+        "  float v = nf_image_bilinear(ctx.images + {}, {}, {}, {}, p.x * {} - 0.5f, p.y * {} - "
         "0.5f, &slope);\n"
         "  *gradient = (float4)(slope.x * {}, slope.y * {}, 0.0f, 0.0f);\n"
         "  return v;\n"
@@ -911,7 +969,8 @@ std::string shadeSource(const Ramp* ramp) {
 std::string generatePatternSource(const PatternNode& root, double footprint, const Ramp* ramp) {
   std::string source = fmt::format(
       "// Generated by noisefarm.\n"
-      "#include \"common/compat.h\"\n");
+      "#include \"common/compat.h\"\n"
+      "#include \"common/context.h\"\n");
   SourceWriter writer(footprint);
   // Whole-image noises keep their raw values until the frame pass normalises them.
   Affine frame_normal;
@@ -931,9 +990,8 @@ std::string generatePatternSource(const PatternNode& root, double footprint, con
       floatLiteral(frame_normal.shift), floatLiteral(frame_normal.scale), shadeSource(ramp));
   if (root.wholeImage()) return source;
   source += fmt::format(
-      "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient, __global const float* "
-      "images) {{\n"
-      "  return {}(cell, frac, gradient, images);\n"
+      "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
+      "  return {}(cell, frac, gradient, ctx);\n"
       "}}\n"
       "#include \"render.cl\"\n",
       root_function);

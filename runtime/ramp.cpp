@@ -10,16 +10,18 @@
 namespace noisefarm {
 namespace {
 
-// Linear-light RGB (what EXR holds; the PNG preview applies the sRGB curve).
+// Linear-light RGB(A), premultiplied (what EXR holds; the PNG preview applies the sRGB curve).
 const std::map<std::string, Matrix>& builtInRamps() {
   static const std::map<std::string, Matrix> kRamps = {
       {"grey", {{0, 0, 0, 0}, {1, 1, 1, 1}}},
+      // Premultiplied, alpha rising with heat, and HDR (above 1) in the white-hot core.
       {"fire",
-       {{0, 0, 0, 0},
-        {0.3, 0.25, 0.01, 0},
-        {0.55, 0.9, 0.2, 0.01},
-        {0.8, 1, 0.7, 0.1},
-        {1, 1, 1, 0.75}}},
+       {{0, 0, 0, 0, 0},
+        {0.12, 0.05, 0.003, 0, 0.2},
+        {0.35, 0.5, 0.05, 0.003, 0.75},
+        {0.6, 1.4, 0.4, 0.04, 1},
+        {0.82, 2.4, 1.5, 0.35, 1},
+        {1, 4, 3.4, 2.4, 1}}},
       {"clouds",
        {{0, 0.05, 0.2, 0.65}, {0.45, 0.3, 0.5, 0.85}, {0.75, 0.85, 0.88, 0.95}, {1, 1, 1, 1}}},
       {"marble",

@@ -203,6 +203,8 @@ void FrameRenderer::Impl::renderBand(Image& image, std::int64_t frame, int first
     evaluate.setArg(arg++, frameDomain(job, time));
     evaluate.setArg(arg++, static_cast<cl_int>(first_row));
     evaluate.setArg(arg++, images);
+    evaluate.setArg(arg++, static_cast<cl_float>(frame));
+    evaluate.setArg(arg++, static_cast<cl_float>(job.output.fps));
     d.queue.enqueueNDRangeKernel(evaluate, cl::NullRange, grid, local, nullptr, &started);
   }
   if (first_launch == std::chrono::steady_clock::time_point{}) {
@@ -256,7 +258,7 @@ namespace {
 
 std::vector<float> samplePoints(const Device& device, const PatternNode& root,
                                 std::span<const double> coordinates, std::vector<float>* gradients,
-                                const std::string& type_key) {
+                                const std::string& type_key, double time) {
   if (root.wholeImage()) {
     throw JobError("", type_key,
                    fmt::format("{} is a whole-image noise, computed for whole frames only: render "
@@ -296,7 +298,10 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
       kernel.setArg(arg++, gradient_buffer);
     }
     const cl::Buffer images = imageBuffer(d, root);
-    kernel.setArg(arg, images);
+    kernel.setArg(arg++, images);
+    // Time as frames of a second each.
+    kernel.setArg(arg++, static_cast<cl_float>(time));
+    kernel.setArg(arg, cl_float{1});
     const std::size_t limit = kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
     d.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(padded),
                                  cl::NDRange(std::min(kLocal, limit)));
@@ -322,13 +327,13 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
 
 std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
                                std::span<const double> coordinates, std::vector<float>* gradients) {
-  return samplePoints(device, noiseNode(spec), coordinates, gradients, "--noise");
+  return samplePoints(device, noiseNode(spec), coordinates, gradients, "--noise", 0.0);
 }
 
 std::vector<float> samplePattern(const Device& device, const PatternNode& root,
-                                 std::span<const double> coordinates,
-                                 std::vector<float>* gradients) {
-  return samplePoints(device, root, coordinates, gradients, root.path + ".type");
+                                 std::span<const double> coordinates, std::vector<float>* gradients,
+                                 double time) {
+  return samplePoints(device, root, coordinates, gradients, root.path + ".type", time);
 }
 
 }  // namespace noisefarm

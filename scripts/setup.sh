@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config ccache
   pocl-opencl-icd ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers clinfo
-  libopenexr-dev openexr
+  libopenexr-dev openexr openimageio-tools ffmpeg
   catch2 libbenchmark-dev
   libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev libvkfft-dev
 )

@@ -17,6 +17,7 @@ add_executable(noisefarm_tests
   fractal/fractal_test.cpp
   image/convolution_test.cpp
   pattern/composition_test.cpp
+  pattern/fire_test.cpp
   pattern/image_source_test.cpp
   image/fourier_noise_test.cpp
   image/image_noise_test.cpp

@@ -145,7 +145,8 @@ TEST_CASE("sample rejects malformed input naming the line", "[cli]") {
   CHECK_THAT(param.err, Contains("--param a"));
 }
 
-TEST_CASE("render writes the EXR sequence and a PNG preview, nothing else", "[cli][render]") {
+TEST_CASE("render writes the EXR sequence and its PNG, MP4 and GIF previews, nothing else",
+          "[cli][render]") {
   test::TempDir dir;
   writeText(dir.path() / "job.toml", kSmallJob);
   const test::CliResult result = runCli({"render", "job.toml"}, "", dir.path());
@@ -153,11 +154,51 @@ TEST_CASE("render writes the EXR sequence and a PNG preview, nothing else", "[cl
   REQUIRE(result.exit_code == 0);
   CHECK(dir.files() == std::vector<std::string>{"frames/n.0001.exr", "frames/n.0001.png",
                                                 "frames/n.0002.exr", "frames/n.0003.exr",
-                                                "job.toml"});
+                                                "frames/n.gif", "frames/n.mp4", "job.toml"});
   // Not a terminal: one plain line per frame for farm logs.
   CHECK_THAT(result.out, Contains("frame 2 device 0:0"));
+  CHECK_THAT(result.out, Contains("preview frames/n.mp4"));
   CHECK(test::runProgram("exrheader", {(dir.path() / "frames/n.0002.exr").string()}).exit_code ==
         0);
+  // ffprobe sees three frames of the frame size (padded to even sizes for H.264).
+  const test::CliResult probe =
+      test::runProgram("ffprobe", {"-v", "error", "-count_frames", "-show_entries",
+                                   "stream=nb_read_frames,width,height", "-of", "csv=p=0",
+                                   (dir.path() / "frames/n.mp4").string()});
+  CHECK(probe.out == "48,32,3\n");
+}
+
+TEST_CASE("--preview chooses the previews; without ffmpeg there are no videos", "[cli][render]") {
+  test::TempDir dir;
+  writeText(dir.path() / "job.toml", kSmallJob);
+  const test::CliResult none = runCli({"render", "job.toml", "--preview", "none"}, "", dir.path());
+  REQUIRE(none.exit_code == 0);
+  CHECK(dir.files() == std::vector<std::string>{"frames/n.0001.exr", "frames/n.0002.exr",
+                                                "frames/n.0003.exr", "job.toml"});
+  const test::CliResult gif = runCli({"render", "job.toml", "--preview", "gif"}, "", dir.path());
+  REQUIRE(gif.exit_code == 0);
+  CHECK(std::filesystem::exists(dir.path() / "frames/n.gif"));
+  CHECK(!std::filesystem::exists(dir.path() / "frames/n.0001.png"));
+
+  test::TempDir other;
+  writeText(other.path() / "job.toml", kSmallJob);
+  const test::CliResult bad =
+      runCli({"render", "job.toml", "--preview", "png,avi"}, "", other.path());
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("--preview") && Contains("png | mp4 | gif"));
+  CHECK(other.files() == std::vector<std::string>{"job.toml"});
+  // No ffmpeg: the frames and the PNG, and a note.
+  const test::CliResult missing =
+      runCli({"render", "job.toml"}, "", other.path(), {"NOISEFARM_FFMPEG=/nonexistent/ffmpeg"});
+  CHECK(missing.exit_code == 0);
+  CHECK_THAT(missing.err, Contains("ffmpeg not found"));
+  // An ffmpeg that fails: exit code 3, and no partial video under any name.
+  const test::CliResult failing =
+      runCli({"render", "job.toml"}, "", other.path(), {"NOISEFARM_FFMPEG=false"});
+  CHECK(failing.exit_code == 3);
+  CHECK(other.files() == std::vector<std::string>{"frames/n.0001.exr", "frames/n.0001.png",
+                                                  "frames/n.0002.exr", "frames/n.0003.exr",
+                                                  "job.toml"});
 }
 
 TEST_CASE("render --frames and --set override the job", "[cli][render]") {
@@ -212,7 +253,7 @@ TEST_CASE("validate accepts the default job and prints it resolved", "[cli][job]
   const test::CliResult result = runCli({"validate", "--print"});
   REQUIRE(result.exit_code == 0);
   CHECK_THAT(result.out, Contains("[output]"));
-  CHECK_THAT(result.out, Contains("type = \"perlin-improved\""));
+  CHECK_THAT(result.out, Contains("type = \"fire\""));
   const test::CliResult summary = runCli({"validate"});
   CHECK(summary.exit_code == 0);
   CHECK_THAT(summary.out, Contains("valid"));

@@ -130,7 +130,7 @@ TEST_CASE("PNG preview: 8-bit sRGB of the colour over black", "[png]") {
   const auto path = dir.path() / "preview.png";
   Image image = testImage(10, 4, 12);
   image.rgba[0] = 0.5f;  // pixel (0, 0) red: linear 0.5 is sRGB 188
-  writePng(path, image, 0.0);
+  writePng(path, image);
   CHECK(dir.files() == std::vector<std::string>{"preview.png"});
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
@@ -143,11 +143,28 @@ TEST_CASE("PNG preview: 8-bit sRGB of the colour over black", "[png]") {
   CHECK(pixels[0] == 188);
   CHECK(pixels[2] == 255);  // 1.5 clips to white
   // One stop less exposure halves linear light: 0.25 is sRGB 137.
-  writePng(path, image, -1.0);
+  writePng(path, image, {.exposure = -1.0});
   png_image again{};
   again.version = PNG_IMAGE_VERSION;
   REQUIRE(png_image_begin_read_from_file(&again, path.c_str()));
   again.format = PNG_FORMAT_RGB;
   REQUIRE(png_image_finish_read(&again, nullptr, pixels.data(), 0, nullptr));
   CHECK(pixels[0] == 137);
+}
+
+TEST_CASE("the preview shoulder keeps values up to 0.8 and rolls HDR off below white",
+          "[png]") {
+  Image image = testImage(4, 1, 4);
+  const float values[] = {0.5f, 0.8f, 1.5f, 8.0f};
+  for (int x = 0; x < 4; ++x) image.rgba[x * 4] = values[x];
+  const std::vector<std::uint8_t> clip = previewRgb(image, {});
+  const std::vector<std::uint8_t> soft = previewRgb(image, {.shoulder = true});
+  CHECK(soft[0] == clip[0]);  // below the knee: untouched
+  CHECK(soft[3] == clip[3]);
+  // 0.8 + 0.2 (1 - e^-3.5) = 0.9940 is sRGB 254; clipped, 1.5 is white already.
+  CHECK(soft[6] == 254);
+  CHECK(clip[6] == 255);
+  CHECK(soft[9] == 255);  // 8: within rounding of white
+  CHECK(soft[0] < soft[3]);
+  CHECK(soft[3] < soft[6]);
 }

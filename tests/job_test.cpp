@@ -25,10 +25,14 @@ const std::string kMinimal = "[pattern]\ntype = \"white\"\n";
 
 }  // namespace
 
-TEST_CASE("the built-in default job is a valid animated sequence", "[job]") {
+TEST_CASE("the built-in default job is a looping fire sequence", "[job]") {
   const Job job = parseJob(defaultJobText(), "<default>");
-  CHECK(job.output.frames.size() >= 24);
-  CHECK(job.output.framePath(7) == "out/noise.0007.exr");
+  CHECK(job.output.frames.size() == 48);
+  CHECK(job.output.framePath(7) == "out/fire.0007.exr");
+  CHECK(job.pattern.root.type() == "fire");
+  CHECK(job.pattern.root.params.at("loop") == Value(std::int64_t{48}));
+  CHECK(job.output.channels == Channels::kRgba);
+  CHECK(job.output.pixel == PixelType::kHalf);
   CHECK(job.hash.size() == 16);
 }
 
@@ -85,7 +89,7 @@ TEST_CASE("every bad key is reported with file:line, the key and the allowed val
       {"[output]\npixel = \"double\"\n" + kMinimal, "output.pixel: must be half | float"},
       {"[output]\nchannels = \"rg\"\n" + kMinimal, "output.channels: must be y | rgb | rgba"},
       {"[output]\ncolour = 1\n" + kMinimal, "output.colour: unknown key; [output] takes path |"},
-      {"[pattern]\ntype = \"fire\"\n", "pattern.type: must be " + noiseNamesText()},
+      {"[pattern]\ntype = \"flame\"\n", "pattern.type: must be " + noiseNamesText()},
       {"[pattern]\nseed = 1\n", "pattern.type: missing"},
       {"[pattern]\ntype = \"simplex\"\ndimensions = 1\n",
        "job.toml:3: pattern.dimensions: simplex noise has dimensions 2 | 3 | 4, got 1"},

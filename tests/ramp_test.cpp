@@ -22,7 +22,7 @@ void checkRamp(const std::vector<std::string>& ramp, Expected expected, double p
   std::vector<std::string> overrides = {"pattern.type=fbm", "output.width=64", "output.height=16",
                                         "pattern.octaves=4"};
   overrides.insert(overrides.end(), ramp.begin(), ramp.end());
-  const Job job = parseJob(defaultJobText(), "<test>", overrides);
+  const Job job = parseJob(test::baseJobText(), "<test>", overrides);
   FrameRenderer renderer(test::testDevice(), job, {.values = true});
   const Image image = renderer.render(0);
   const Range display = job.pattern.root.displayRange(job.pattern.footprint(job.output));
@@ -88,12 +88,12 @@ TEST_CASE("a material's pattern defaults to its own ramp; a job's ramp wins", "[
   for (const MaterialInfo& material : materialRegistry()) {
     INFO(material.name);
     const std::vector<std::string> set = {"pattern.type=" + material.name};
-    const Job job = parseJob(defaultJobText(), "test", set);
+    const Job job = parseJob(test::baseJobText(), "test", set);
     const Ramp own = makeRamp(material.ramp, {}, "linear", 0, "pattern.");
     REQUIRE(job.pattern.ramp.stops.size() == own.stops.size());
     CHECK(job.pattern.ramp.stops.back().rgba[0] == own.stops.back().rgba[0]);
     CHECK(job.canonical.find("ramp = \"" + material.ramp + "\"") != std::string::npos);
     const std::vector<std::string> grey = {"pattern.type=" + material.name, "pattern.ramp=grey"};
-    CHECK(parseJob(defaultJobText(), "test", grey).pattern.ramp.stops.size() == 2);
+    CHECK(parseJob(test::baseJobText(), "test", grey).pattern.ramp.stops.size() == 2);
   }
 }

@@ -15,7 +15,7 @@ namespace {
 
 Job smallJob(std::vector<std::string> overrides) {
   overrides.insert(overrides.begin(), {"output.width=67", "output.height=45"});
-  return parseJob(defaultJobText(), "<test>", overrides);
+  return parseJob(test::baseJobText(), "<test>", overrides);
 }
 
 bool sameBits(const Image& a, const Image& b) {

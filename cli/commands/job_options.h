@@ -13,6 +13,7 @@ struct JobOptions {
   std::string file;  // empty: the built-in default job
   std::vector<std::string> overrides;
   std::string frames;
+  std::string previews;  // --preview: "png,mp4,gif" or "none"
 
   void addTo(CLI::App& app);
   // Loads and validates the job, output location included; throws JobError.

@@ -117,7 +117,7 @@ Command addPlotCommand(CLI::App& parent, const GlobalOptions&) {
             }
           }
         }
-        writePng(options->output, image, 0.0);
+        writePng(options->output, image);
         return 0;
       }};
 }

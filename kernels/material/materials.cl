@@ -4,8 +4,7 @@
 
 // Marble (the lecture's: the source sin(y) plus turbulence): sin(2 pi bands y + strength t).
 NF_INLINE float nf_material_marble(float4 p, float t, float4 dt, float bands, float strength,
-                                   float unused, float4* gradient) {
-  (void)unused;
+                                   float4* gradient) {
   float a = 2.0f * M_PI_F * bands * p.y + strength * t;
   *gradient = cos(a) * ((float4)(0.0f, 2.0f * M_PI_F * bands, 0.0f, 0.0f) + strength * dt);
   return sin(a);
@@ -14,8 +13,7 @@ NF_INLINE float nf_material_marble(float4 p, float t, float4 dt, float bands, fl
 // Wood (the lecture's rotational sine [u cos v, u sin v, sin u]: rings about the trunk, the y
 // axis, with Brownian-motion grain): sin(2 pi rings r + grain t), r = sqrt(x^2 + z^2).
 NF_INLINE float nf_material_wood(float4 p, float t, float4 dt, float rings, float grain,
-                                 float unused, float4* gradient) {
-  (void)unused;
+                                 float4* gradient) {
   float r = length(p.xz);
   float inverse = 1.0f / fmax(r, 1e-20f);
   float a = 2.0f * M_PI_F * rings * r + grain * t;
@@ -27,11 +25,41 @@ NF_INLINE float nf_material_wood(float4 p, float t, float4 dt, float rings, floa
 // Clouds: the fractal above a threshold set by coverage, sharpened by density, in [0, 1]:
 // clamp((t - (1 - 2 coverage)) density, 0, 1).
 NF_INLINE float nf_material_clouds(float4 p, float t, float4 dt, float coverage, float density,
-                                   float unused, float4* gradient) {
+                                   float4* gradient) {
   (void)p;
-  (void)unused;
   float v = (t - (1.0f - 2.0f * coverage)) * density;
   bool inside = v > 0.0f && v < 1.0f;
   *gradient = inside ? density * dt : (float4)(0.0f);
   return clamp(v, 0.0f, 1.0f);
+}
+
+// Fire: a flame profile s, 1 at the base's centre falling to 0 at `height` above it (and
+// quickly below it), carved by the rising turbulence t more deeply the higher it is:
+// max(s - strength t (1/4 + h), 0), h the height above the base in flame heights. A line base
+// burns along `width` with rounded ends; a point base is one flame, s = 1 - h - (2x/width)^2
+// (x from its axis), narrowing as it rises.
+NF_INLINE float nf_material_fire(float4 p, float t, float4 dt, int base, float2 origin, float width,
+                                 float height, float strength, float4* gradient) {
+  float2 d = p.xy - origin;
+  float h = d.y / height;
+  // Below the base the flame ends within a tenth of its height.
+  float rise = h >= 0.0f ? h : -10.0f * h;
+  float4 drise = (float4)(0.0f, (h >= 0.0f ? 1.0f : -10.0f) / height, 0.0f, 0.0f);
+  float side, dside;
+  if (base == 0) {  // line: flat along the base, rounded over a quarter height at its ends
+    float outside = fmax(fabs(d.x) - 0.5f * width, 0.0f) / (0.25f * height);
+    side = outside * outside;
+    dside = 2.0f * outside / (0.25f * height) * (d.x < 0.0f ? -1.0f : 1.0f);
+  } else {  // point
+    float across = 2.0f * d.x / width;
+    side = across * across;
+    dside = 4.0f * across / width;
+  }
+  float s = 1.0f - rise - side;
+  float carve = strength * (0.25f + fmax(h, 0.0f));
+  float4 dcarve = (float4)(0.0f, h > 0.0f ? strength / height : 0.0f, 0.0f, 0.0f);
+  float v = s - carve * t;
+  float4 dv = -drise - (float4)(dside, 0.0f, 0.0f, 0.0f) - carve * dt - t * dcarve;
+  *gradient = v > 0.0f ? dv : (float4)(0.0f);
+  return fmax(v, 0.0f);
 }

@@ -1,4 +1,5 @@
-// 8-bit sRGB PNG previews through libpng's simplified API, written into an AtomicFile.
+// 8-bit sRGB previews (the tone curve all previews share) and PNGs of them through libpng's
+// simplified API, written into an AtomicFile.
 #include <png.h>
 
 #include <algorithm>
@@ -17,20 +18,34 @@ std::uint8_t toSrgb8(float linear) {
   return static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
 }
 
+// Identity up to the knee, then an exponential shoulder with slope 1 at the knee, reaching 1
+// only at infinity.
+float shoulder(float c) {
+  constexpr float kKnee = 0.8f;
+  if (c <= kKnee) return c;
+  return kKnee + (1.0f - kKnee) * (1.0f - std::exp(-(c - kKnee) / (1.0f - kKnee)));
+}
+
 }  // namespace
 
-void writePng(const std::filesystem::path& path, const Image& image, double exposure) {
-  // Colour is premultiplied, so dropping alpha composites over black.
-  const float gain = static_cast<float>(std::exp2(exposure));
+std::vector<std::uint8_t> previewRgb(const Image& image, PreviewTone tone) {
+  const float gain = static_cast<float>(std::exp2(tone.exposure));
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const float* p = image.pixel(x, y);
       std::uint8_t* out = &rgb[(static_cast<std::size_t>(y) * image.width + x) * 3];
-      for (int c = 0; c < 3; ++c) out[c] = toSrgb8(p[c] * gain);
+      for (int c = 0; c < 3; ++c) {
+        const float exposed = p[c] * gain;
+        out[c] = toSrgb8(tone.shoulder ? shoulder(exposed) : exposed);
+      }
     }
   }
+  return rgb;
+}
 
+void writePng(const std::filesystem::path& path, const Image& image, PreviewTone tone) {
+  const std::vector<std::uint8_t> rgb = previewRgb(image, tone);
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
   png.width = static_cast<png_uint_32>(image.width);

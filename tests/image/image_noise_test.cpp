@@ -81,7 +81,7 @@ TEST_CASE("every whole-image noise is repeatable, seeded, finite and in its rang
     CHECK(same < first.size() / 10);
     CHECK(first != render(c, 1, 1));  // frames differ
     const Range range =
-        parseJob(defaultJobText(), "<test>", overridesOf(c, 1)).pattern.root.noise.range();
+        parseJob(test::baseJobText(), "<test>", overridesOf(c, 1)).pattern.root.noise.range();
     for (float v : first) {
       REQUIRE(std::isfinite(v));
       REQUIRE(v >= range.min);
@@ -95,7 +95,7 @@ TEST_CASE("every whole-image noise is repeatable, seeded, finite and in its rang
 }
 
 TEST_CASE("whole-image derivatives are central differences on the pixel lattice", "[image]") {
-  const Job job = parseJob(defaultJobText(), "<test>",
+  const Job job = parseJob(test::baseJobText(), "<test>",
                            std::vector<std::string>{"pattern.type=spectral", "output.width=40",
                                                     "output.height=30", "output.derivatives=true"});
   FrameRenderer renderer(test::testDevice(), job, {.values = true});

@@ -69,12 +69,18 @@ double gradientError(const std::string& name, int dimensions, const std::vector<
   return worst;
 }
 
+std::string_view baseJobText() {
+  return "[output]\nwidth = 960\nheight = 540\nframes = \"1-48\"\n"
+         "[pattern]\ntype = \"perlin-improved\"\nseed = 1\nfrequency = 4.0\n"
+         "velocity = [0.25, 0.0, 0.5]\n";
+}
+
 std::vector<float> renderValues(int width, int height, const std::vector<std::string>& overrides,
                                 std::int64_t frame) {
   std::vector<std::string> all = {fmt::format("output.width={}", width),
                                   fmt::format("output.height={}", height)};
   all.insert(all.end(), overrides.begin(), overrides.end());
-  const Job job = parseJob(defaultJobText(), "<test>", all);
+  const Job job = parseJob(baseJobText(), "<test>", all);
   FrameRenderer renderer(testDevice(), job, {.values = true});
   const Image image = renderer.render(frame);
   std::vector<float> values;
@@ -86,7 +92,7 @@ std::vector<float> renderValues(int width, int height, const std::vector<std::st
 }
 
 PatternNode patternOf(const std::vector<std::string>& overrides) {
-  return parseJob(defaultJobText(), "<test>", overrides).pattern.root;
+  return parseJob(baseJobText(), "<test>", overrides).pattern.root;
 }
 
 double gradientAgreement(const PatternNode& pattern, const std::vector<double>& points, double step,
@@ -113,7 +119,7 @@ double gradientAgreement(const PatternNode& pattern, const std::vector<double>& 
 
 std::string jobErrorOf(const std::vector<std::string>& overrides) {
   try {
-    parseJob(defaultJobText(), "<test>", overrides);
+    parseJob(baseJobText(), "<test>", overrides);
   } catch (const JobError& error) {
     if (error.exitCode() != ExitCode::kBadInput) return "a JobError without exit code 2";
     return error.what();

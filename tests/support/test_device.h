@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "noisefarm/device.h"
@@ -29,12 +30,16 @@ double gradientError(const std::string& name, int dimensions, const std::vector<
                      std::uint32_t seed, const std::map<std::string, std::string>& params,
                      double step);
 
-// Frame `frame` of the built-in default job with `overrides` ("pattern.type=integral", ...),
+// The job the helpers below override: improved Perlin noise, 3D, drifting (what the built-in
+// default job was before it became fire; tests override its type freely).
+std::string_view baseJobText();
+
+// Frame `frame` of the base job with `overrides` ("pattern.type=integral", ...),
 // rendered at width x height on the test device: the pattern's values, rows top to bottom.
 std::vector<float> renderValues(int width, int height, const std::vector<std::string>& overrides,
                                 std::int64_t frame = 0);
 
-// The pattern of the built-in default job with `overrides`.
+// The pattern of the base job with `overrides`.
 PatternNode patternOf(const std::vector<std::string>& overrides);
 
 // The fraction of `points` (3D) and axes where the pattern's analytic gradient agrees with
@@ -42,7 +47,7 @@ PatternNode patternOf(const std::vector<std::string>& overrides);
 double gradientAgreement(const PatternNode& pattern, const std::vector<double>& points, double step,
                          double tolerance);
 
-// The message of the JobError (exit code 2) that parsing the default job with `overrides`
+// The message of the JobError (exit code 2) that parsing the base job with `overrides`
 // throws; empty when it parses.
 std::string jobErrorOf(const std::vector<std::string>& overrides);
 

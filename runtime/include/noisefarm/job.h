@@ -39,11 +39,23 @@ struct OutputSettings {
 
   // The file of frame `frame`: the placeholder replaced by the zero-padded number.
   std::filesystem::path framePath(std::int64_t frame) const;
+  // A file about the whole sequence: the path without its placeholder and with `extension`
+  // (out/fire.####.exr: out/fire.mp4).
+  std::filesystem::path sequencePath(const std::string& extension) const;
+};
+
+// How previews map linear light to 8-bit sRGB: `exposure` stops, then values above 1 clipped
+// or, with `shoulder`, rolled off smoothly from 0.8 (HDR highlights keep their gradations).
+struct PreviewTone {
+  double exposure = 0.0;
+  bool shoulder = false;
 };
 
 struct PreviewSettings {
-  bool png = true;        // a PNG of the first frame beside the sequence
-  double exposure = 0.0;  // stops applied before the sRGB transfer
+  bool png = true;  // a PNG of the first frame beside the sequence
+  bool mp4 = true;  // videos of a sequence, where ffmpeg is installed
+  bool gif = true;
+  PreviewTone tone;
 };
 
 struct PatternSettings {
@@ -69,8 +81,13 @@ struct Job {
 // The tables and keys a job file accepts; `pattern` grows by the keys of its `type`.
 std::vector<TableSpec> jobSchema();
 
-// The TOML text of the built-in default job.
+// The TOML text of the built-in default job (looping fire).
 std::string_view defaultJobText();
+
+// The default job for a pattern type of the user's (`--set pattern.type=...` without a job
+// file): its frames, written to out/noise.####.exr, with [pattern] keys every type takes (seed,
+// frequency, a drifting velocity) but no type.
+std::string_view defaultJobWithoutPattern();
 
 // Parses, overrides (each "table.key=value", the value a TOML literal or a bare string) and
 // validates, reading the pattern's input images (their paths relative to `folder`). Throws

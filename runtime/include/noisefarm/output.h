@@ -1,11 +1,12 @@
-// Writing frames: OpenEXR through the general interface, 8-bit sRGB PNG previews and CSV values,
-// each to a temporary file in the destination folder renamed into place, so a crash never
-// leaves a truncated frame under its final name.
+// Writing frames: OpenEXR through the general interface, 8-bit sRGB PNG, MP4 and GIF previews,
+// and CSV values, each to a temporary file in the destination folder renamed into place, so a
+// crash never leaves a truncated frame under its final name.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "noisefarm/image.h"
 #include "noisefarm/job.h"
@@ -17,8 +18,40 @@ namespace noisefarm {
 void writeExr(const std::filesystem::path& path, const Image& image, const Job& job,
               std::int64_t frame);
 
-// Writes an 8-bit sRGB PNG of `image` composited over black, after `exposure` stops, clipped.
-void writePng(const std::filesystem::path& path, const Image& image, double exposure);
+// The 8-bit sRGB RGB pixels of `image` composited over black (its colour is premultiplied)
+// through `tone`, rows top to bottom: what PNG and video previews show.
+std::vector<std::uint8_t> previewRgb(const Image& image, PreviewTone tone);
+
+// Writes previewRgb(image, tone) as a PNG.
+void writePng(const std::filesystem::path& path, const Image& image, PreviewTone tone = {});
+
+// MP4 (H.264) and animated GIF previews of a sequence, encoded by ffmpeg from frames given in
+// order, through the PNG preview's tone curve. Each file is written under a temporary name and
+// renamed only by finish(), so an interrupted render leaves none. ffmpeg is found on PATH, or
+// at $NOISEFARM_FFMPEG.
+class VideoPreview {
+ public:
+  // Starts ffmpeg for the formats asked, writing output.sequencePath(".mp4") and (".gif").
+  // When ffmpeg cannot be started, active() is false and nothing is written.
+  VideoPreview(const OutputSettings& output, bool mp4, bool gif, PreviewTone tone);
+  ~VideoPreview();  // without finish(): stops ffmpeg and removes its temporary files
+  VideoPreview(const VideoPreview&) = delete;
+  VideoPreview& operator=(const VideoPreview&) = delete;
+
+  bool active() const { return pid_ > 0; }
+  void addFrame(const Image& image);
+  // Ends the stream, waits for ffmpeg and renames the files into place; returns their paths.
+  // Throws IoError with ffmpeg's last message when it failed.
+  std::vector<std::filesystem::path> finish();
+
+ private:
+  PreviewTone tone_;
+  std::vector<std::filesystem::path> outputs_;
+  std::vector<std::filesystem::path> temporaries_;
+  std::filesystem::path log_;
+  int pid_ = -1;
+  int stdin_ = -1;
+};
 
 // Writes the values of `image` (rendered with RenderOptions::values) as text: "x,value" lines
 // for a one-row frame, else one line of comma-separated values per row. Throws IoError.

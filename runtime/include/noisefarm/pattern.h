@@ -115,6 +115,7 @@ std::vector<KeySpec> imageKeys();
 struct ChildSlot {
   std::string name;
   std::string default_type;
+  std::string default_basis;  // when the default is a fractal: its basis, if not the usual
 };
 // The child tables of a node of `type` (of `kind`).
 std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type);

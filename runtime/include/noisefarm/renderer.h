@@ -54,10 +54,10 @@ std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
                                std::span<const double> coordinates,
                                std::vector<float>* gradients = nullptr);
 
-// The same for a pattern tree (noises and fractals); a fractal with auto octaves has no pixel
-// to follow here, so it is a JobError.
+// The same for a pattern tree at `time` seconds (what nodes that animate their children
+// read); a fractal with auto octaves has no pixel to follow here, so it is a JobError.
 std::vector<float> samplePattern(const Device& device, const PatternNode& root,
                                  std::span<const double> coordinates,
-                                 std::vector<float>* gradients = nullptr);
+                                 std::vector<float>* gradients = nullptr, double time = 0.0);
 
 }  // namespace noisefarm

@@ -1,0 +1,164 @@
+// MP4 and GIF previews: frames piped to one ffmpeg process as raw 8-bit sRGB (the same tone
+// curve as the PNG preview), encoded to temporary files renamed into place when the sequence is
+// complete.
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "noisefarm/error.h"
+#include "noisefarm/output.h"
+#include "output/atomic_file.h"
+
+extern char** environ;
+
+namespace noisefarm {
+namespace {
+
+std::filesystem::path temporaryFor(const std::filesystem::path& final_path) {
+  return final_path.parent_path() / fmt::format(".{}{}ffmpeg-{}", final_path.filename().string(),
+                                                detail::kTemporaryMarker, getpid());
+}
+
+std::string lastLines(const std::filesystem::path& log) {
+  std::ifstream stream(log);
+  std::string line, last;
+  while (std::getline(stream, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last.empty() ? "no message" : last;
+}
+
+}  // namespace
+
+VideoPreview::VideoPreview(const OutputSettings& output, bool mp4, bool gif, PreviewTone tone)
+    : tone_(tone) {
+  if (!mp4 && !gif) return;
+  const char* program = std::getenv("NOISEFARM_FFMPEG");
+  const std::string ffmpeg = program != nullptr ? program : "ffmpeg";
+  // Even sizes for H.264's 4:2:0; GIFs at most 480 pixels wide, their palette made from the
+  // whole sequence.
+  std::vector<std::string> args = {ffmpeg,     "-v",
+                                   "error",    "-y",
+                                   "-f",       "rawvideo",
+                                   "-pix_fmt", "rgb24",
+                                   "-s",       fmt::format("{}x{}", output.width, output.height),
+                                   "-r",       fmt::format("{}", output.fps),
+                                   "-i",       "-"};
+  std::string graph = "[0:v]split=2[video][gif];";
+  if (mp4) {
+    outputs_.push_back(output.sequencePath(".mp4"));
+    graph += "[video]pad=ceil(iw/2)*2:ceil(ih/2)*2[mp4];";
+  } else {
+    graph += "[video]nullsink;";
+  }
+  if (gif) {
+    outputs_.push_back(output.sequencePath(".gif"));
+    graph +=
+        "[gif]scale='min(480,iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=full[p];"
+        "[b][p]paletteuse=dither=sierra2_4a[out_gif]";
+  } else {
+    graph += "[gif]nullsink";
+  }
+  args.insert(args.end(), {"-filter_complex", graph});
+  for (const std::filesystem::path& file : outputs_) {
+    temporaries_.push_back(temporaryFor(file));
+    if (file.extension() == ".mp4") {
+      args.insert(args.end(), {"-map", "[mp4]", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf",
+                               "18", "-movflags", "+faststart", "-f", "mp4"});
+    } else {
+      args.insert(args.end(), {"-map", "[out_gif]", "-loop", "0", "-f", "gif"});
+    }
+    args.push_back(temporaries_.back().string());
+  }
+  log_ = std::filesystem::temp_directory_path() / fmt::format("noisefarm-ffmpeg-{}.log", getpid());
+
+  int pipe_fds[2];
+  if (pipe(pipe_fds) != 0) throw IoError(output.path, std::strerror(errno));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fds[0], 0);
+  posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  std::vector<char*> argv;
+  for (std::string& arg : args) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  const int status = posix_spawnp(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(pipe_fds[0]);
+  if (status != 0) {  // not installed: no video previews
+    close(pipe_fds[1]);
+    pid_ = -1;
+    outputs_.clear();
+    temporaries_.clear();
+    return;
+  }
+  stdin_ = pipe_fds[1];
+}
+
+VideoPreview::~VideoPreview() {
+  if (pid_ <= 0) return;
+  if (stdin_ >= 0) close(stdin_);
+  kill(pid_, SIGTERM);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  std::error_code error;
+  for (const std::filesystem::path& temporary : temporaries_) {
+    std::filesystem::remove(temporary, error);
+  }
+  std::filesystem::remove(log_, error);
+}
+
+void VideoPreview::addFrame(const Image& image) {
+  if (stdin_ < 0) return;
+  const std::vector<std::uint8_t> rgb = previewRgb(image, tone_);
+  const std::uint8_t* data = rgb.data();
+  std::size_t left = rgb.size();
+  while (left > 0) {
+    const ssize_t written = write(stdin_, data, left);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) {  // ffmpeg has gone: finish() reports why
+      close(stdin_);
+      stdin_ = -1;
+      return;
+    }
+    data += written;
+    left -= static_cast<std::size_t>(written);
+  }
+}
+
+std::vector<std::filesystem::path> VideoPreview::finish() {
+  if (pid_ <= 0) return {};
+  if (stdin_ >= 0) close(stdin_);
+  stdin_ = -1;
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  std::error_code error;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    const std::string reason = lastLines(log_);
+    for (const std::filesystem::path& temporary : temporaries_) {
+      std::filesystem::remove(temporary, error);
+    }
+    std::filesystem::remove(log_, error);
+    throw IoError(outputs_.front().string(), "ffmpeg failed: " + reason);
+  }
+  std::filesystem::remove(log_, error);
+  for (std::size_t i = 0; i < outputs_.size(); ++i) {
+    std::filesystem::rename(temporaries_[i], outputs_[i], error);
+    if (error) throw IoError(outputs_[i].string(), error.message());
+  }
+  return outputs_;
+}
+
+}  // namespace noisefarm
