@@ -15,7 +15,6 @@ render() {  # render NAME [JOB] [--set ...]: the first frame's PNG preview -> do
   cp "$work/$name.png" "docs/images/$name.png"
 }
 
-render default --set output.width=480 --set output.height=270
 render white examples/white.toml --set pattern.frequency=40
 for noise in value perlin-classic perlin-improved perlin-wavelet value-gradient \
              lattice-convolution simplex worley sparse-convolution; do
@@ -82,7 +81,7 @@ for octaves in 1 3 '"auto"'; do
     --set pattern.seed=3 --set pattern.frequency=3 --set pattern.octaves="$octaves" \
     --set pattern.velocity=[0,0,0]
 done
-for ramp in grey fire clouds marble wood terrain; do
+for ramp in grey fire clouds sky marble wood terrain; do
   render "ramp-$ramp" --set 'pattern.type="fbm"' --set pattern.seed=3 --set pattern.frequency=3 \
     --set pattern.octaves=6 --set pattern.normalize=true --set pattern.ramp="\"$ramp\"" \
     --set pattern.velocity=[0,0,0]
@@ -98,6 +97,18 @@ done
 for example in marble-light marble-strong wood clouds; do
   render "pattern-$example" "examples/$example.toml"
 done
+
+# Animations: an example's whole sequence as the GIF preview noisefarm writes, and its first
+# frame as a still.
+animate() {  # animate NAME JOB WIDTH HEIGHT
+  "$noisefarm" --quiet render "$2" --preview png,gif --set output.path="$work/$1/$1.####.exr" \
+    --set output.width="$3" --set output.height="$4"
+  cp "$work/$1/$1.gif" "docs/images/$1.gif"
+  cp "$(ls "$work/$1/"*.png | head -1)" "docs/images/$1.png"
+}
+animate fire examples/fire.toml 320 180
+animate fire-point examples/fire-point.toml 180 320
+animate clouds examples/clouds.toml 320 180
 
 # The lecture's 1D example: identity perturbed by 1D turbulence at two strengths, plotted.
 "$noisefarm" --quiet render examples/turbulence-1d.toml --csv --set output.path="$work/t1.exr"

@@ -5,14 +5,19 @@
 //                                     -- where a value falls on the ramp, 0..1: its place in the
 //                                        display range [lo, lo + 1 / inv_span], or its phase in
 //                                        the ramp's period
-//   float4 nf_shade(float t)          -- the ramp's linear RGBA at t
+//   float4 nf_shade(float t)          -- the ramp's linear RGBA at t, premultiplied
+//   float4 nf_background(float v)     -- what it is composited over at v, 0 the frame's top row
+//                                        and 1 its bottom row (0 where there is nothing)
 
 // Shades `values` into `pixels`, both with row pitch `pitch`, the display range [lo, lo + 1 /
-// inv_span] as black..white; one work-item a pixel.
+// inv_span] as black..white, over the background; one work-item a pixel. The band starts at
+// frame row `first_row`; `row_step` is 1 / (the frame's rows - 1).
 __kernel void nf_shade_frame(__global const float* values, __global float4* pixels, int pitch,
-                             float lo, float inv_span) {
+                             float lo, float inv_span, int first_row, float row_step) {
   int i = (int)get_global_id(1) * pitch + (int)get_global_id(0);
-  pixels[i] = nf_shade(nf_ramp_place(values[i], lo, inv_span));
+  float4 c = nf_shade(nf_ramp_place(values[i], lo, inv_span));
+  pixels[i] =
+      c + (1.0f - c.w) * nf_background((float)(first_row + (int)get_global_id(1)) * row_step);
 }
 
 // Normalises a frame of values in place (whole-image noises, whose stages write raw values).

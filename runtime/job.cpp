@@ -218,6 +218,15 @@ TableSpec patternTable() {
                .default_value = std::string("linear"),
                .summary = "between stops: straight lines, or smoothstep",
                .choices = {"linear", "smooth"}},
+              {.name = "background",
+               .type = ValueType::kNumberMatrix,
+               .default_value = Matrix{},
+               .summary = "what the ramp's colours are composited over: [] none, [[r, g, b]] "
+                          "one linear colour, [[r, g, b], [r, g, b]] a gradient from the top "
+                          "row to the bottom (a material may have its own: clouds' sky)",
+               .min = 0.0,
+               .max = 1e6,
+               .max_length = 3},
               {.name = "ramp_period",
                .type = ValueType::kNumber,
                .default_value = 0.0,
@@ -871,6 +880,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
       key.default_value = std::int64_t{leaf->supports(3) ? 3 : leaf->dimensions.back()};
     }
     if (key.name == "ramp" && material != nullptr) key.default_value = material->ramp;
+    if (key.name == "background" && material != nullptr) key.default_value = material->background;
   }
   std::vector<NodeTable> pattern_tables;
   job.pattern.root = PatternReader(source_name, folder, pattern_tables)
@@ -881,9 +891,11 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
         makeRamp(std::get<std::string>(pat.at("ramp")), std::get<Matrix>(pat.at("ramp_stops")),
                  std::get<std::string>(pat.at("ramp_interpolation")),
                  std::get<double>(pat.at("ramp_period")), "pattern.");
+    setBackground(job.pattern.ramp, std::get<Matrix>(pat.at("background")), "pattern.");
   } catch (const JobError& error) {
-    const TomlValue* at = pattern_table != nullptr && pattern_table->contains("ramp_stops")
-                              ? &pattern_table->at("ramp_stops")
+    const std::string key = error.key().substr(std::string_view("pattern.").size());
+    const TomlValue* at = pattern_table != nullptr && pattern_table->contains(key)
+                              ? &pattern_table->at(key)
                               : nullptr;
     throw JobError(at != nullptr ? whereOf(*at) : source_name, error.key(), error.message());
   }

@@ -82,7 +82,8 @@ std::span<const MaterialInfo> materialRegistry() {
        .range = {-1.0f, 1.0f},
        .ramp = "wood"},
       {.name = "clouds",
-       .summary = "clamp((t - (1 - 2 coverage)) density, 0, 1): a fractal thresholded to sky",
+       .summary = "clamp((t - (1 - 2 coverage)) / softness, 0, 1): a fractal thresholded to "
+                  "sky, drifting with the wind",
        .function = "nf_material_clouds",
        .child = "fractal",
        .child_default = "fbm",
@@ -92,12 +93,13 @@ std::span<const MaterialInfo> materialRegistry() {
                    .summary = "how much of the sky is cloud: 0 clear, 1 overcast",
                    .min = 0.0,
                    .max = 1.0},
-                  {.name = "density",
+                  {.name = "softness",
                    .type = ValueType::kNumber,
-                   .default_value = 2.0,
-                   .summary = "how sharply clouds rise from the sky",
-                   .min = 0.01,
-                   .max = 1000.0},
+                   .default_value = 0.5,
+                   .summary = "how gradually clouds rise from the sky: the span of the fractal "
+                              "from clear to opaque",
+                   .min = 0.001,
+                   .max = 100.0},
                   {.name = "wind",
                    .type = ValueType::kNumberList,
                    .default_value = std::vector<double>{0, 0},
@@ -116,7 +118,8 @@ std::span<const MaterialInfo> materialRegistry() {
                                  .loop = loopOf(params)};
            },
        .range = {0.0f, 1.0f},
-       .ramp = "clouds"},
+       .ramp = "clouds",
+       .background = {{0.05, 0.18, 0.55}, {0.45, 0.62, 0.85}}},
       {.name = "fire",
        .summary = "flames over (x, y, time): rising, evolving turbulence carving a flame "
                   "profile that narrows and fades with height",

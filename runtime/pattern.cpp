@@ -942,15 +942,28 @@ std::string shadeSource(const Ramp* ramp) {
           : "NF_INLINE float nf_ramp_place(float value, float lo, float inv_span) {\n"
             "  return (value - lo) * inv_span;\n"
             "}\n";
-  if (ramp == nullptr) {
-    return place + "NF_INLINE float4 nf_shade(float t) { return (float4)(t, t, t, 1.0f); }\n";
+  std::string background =
+      "NF_INLINE float4 nf_background(float v) {\n  (void)v;\n  return (float4)(0.0f);\n}\n";
+  if (ramp != nullptr && !ramp->background.empty()) {
+    auto opaque = [](const std::array<double, 3>& c) {
+      return fmt::format("(float4)({}, {}, {}, 1.0f)", floatLiteral(c[0]), floatLiteral(c[1]),
+                         floatLiteral(c[2]));
+    };
+    background =
+        fmt::format("NF_INLINE float4 nf_background(float v) {{ return mix({}, {}, v); }}\n",
+                    opaque(ramp->background.front()), opaque(ramp->background.back()));
   }
-  std::string text = place + fmt::format(
-                                 "NF_INLINE float4 nf_shade(float t) {{\n"
-                                 "  t = clamp(t, 0.0f, 1.0f);\n"
-                                 "  float4 c = {};\n"
-                                 "  float s;\n",
-                                 colour(ramp->stops.front()));
+  if (ramp == nullptr) {
+    return place + background +
+           "NF_INLINE float4 nf_shade(float t) { return (float4)(t, t, t, 1.0f); }\n";
+  }
+  std::string text = place + background +
+                     fmt::format(
+                         "NF_INLINE float4 nf_shade(float t) {{\n"
+                         "  t = clamp(t, 0.0f, 1.0f);\n"
+                         "  float4 c = {};\n"
+                         "  float s;\n",
+                         colour(ramp->stops.front()));
   for (std::size_t i = 0; i + 1 < ramp->stops.size(); ++i) {
     const RampStop& a = ramp->stops[i];
     const RampStop& b = ramp->stops[i + 1];

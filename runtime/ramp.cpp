@@ -22,7 +22,15 @@ const std::map<std::string, Matrix>& builtInRamps() {
         {0.6, 1.4, 0.4, 0.04, 1},
         {0.82, 2.4, 1.5, 0.35, 1},
         {1, 4, 3.4, 2.4, 1}}},
+      // Premultiplied: thin cloud lets the background through, thick cloud is white.
       {"clouds",
+       {{0, 0, 0, 0, 0},
+        {0.3, 0, 0, 0, 0},
+        {0.6, 0.5, 0.52, 0.56, 0.65},
+        {0.85, 0.93, 0.94, 0.96, 1},
+        {1, 1, 1, 1, 1}}},
+      // Opaque: blue sky to white, for clouds without a background.
+      {"sky",
        {{0, 0.05, 0.2, 0.65}, {0.45, 0.3, 0.5, 0.85}, {0.75, 0.85, 0.88, 0.95}, {1, 1, 1, 1}}},
       {"marble",
        {{0, 0.03, 0.03, 0.04},
@@ -76,6 +84,16 @@ Ramp makeRamp(const std::string& name, const Matrix& stops, const std::string& i
     throw JobError("", key, "the first stop must be at position 0 and the last at 1");
   }
   return ramp;
+}
+
+void setBackground(Ramp& ramp, const Matrix& rows, const std::string& prefix) {
+  if (rows.size() > 2 || (!rows.empty() && rows[0].size() != 3)) {
+    throw JobError("", prefix + "background",
+                   "must be [] (none), [[r, g, b]] (one colour) or [[r, g, b], [r, g, b]] (the "
+                   "top row's colour, then the bottom row's)");
+  }
+  ramp.background.clear();
+  for (const std::vector<double>& row : rows) ramp.background.push_back({row[0], row[1], row[2]});
 }
 
 }  // namespace noisefarm

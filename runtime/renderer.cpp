@@ -211,7 +211,9 @@ void FrameRenderer::Impl::renderBand(Image& image, std::int64_t frame, int first
     first_launch = std::chrono::steady_clock::now();
   }
   detail::setArgs(shade, values, pixels, pitch, static_cast<cl_float>(display.min),
-                  static_cast<cl_float>(1.0 / (double{display.max} - display.min)));
+                  static_cast<cl_float>(1.0 / (double{display.max} - display.min)),
+                  static_cast<cl_int>(first_row),
+                  static_cast<cl_float>(1.0 / std::max(1, image.height - 1)));
   d.queue.enqueueNDRangeKernel(shade, cl::NullRange, grid, local, nullptr, &shaded);
 
   const std::size_t offset = static_cast<std::size_t>(first_row) * pitch;

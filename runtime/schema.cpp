@@ -153,7 +153,11 @@ void checkValue(const KeySpec& spec, const Value& value, const std::string& path
       }
     }
   } else if (const auto* matrix = std::get_if<Matrix>(&value)) {
-    if (matrix->empty() || (spec.max_length != 0 && matrix->size() > spec.max_length)) {
+    // Empty only where that is the default: a matrix of "none".
+    const auto* default_matrix = std::get_if<Matrix>(&spec.default_value);
+    const bool empty_allowed = default_matrix != nullptr && default_matrix->empty();
+    if ((matrix->empty() && !empty_allowed) ||
+        (spec.max_length != 0 && matrix->size() > spec.max_length)) {
       fail(toTomlLiteral(value));
     }
     for (const std::vector<double>& row : *matrix) {

@@ -168,7 +168,8 @@ TEST_CASE("render writes the EXR sequence and its PNG, MP4 and GIF previews, not
   CHECK(probe.out == "48,32,3\n");
 }
 
-TEST_CASE("--preview chooses the previews; without ffmpeg there are no videos", "[cli][render]") {
+TEST_CASE("render chooses previews by --preview; without ffmpeg there are no videos",
+          "[cli][render]") {
   test::TempDir dir;
   writeText(dir.path() / "job.toml", kSmallJob);
   const test::CliResult none = runCli({"render", "job.toml", "--preview", "none"}, "", dir.path());

@@ -7,6 +7,7 @@
 
 #include "noisefarm/error.h"
 #include "noisefarm/job.h"
+#include "noisefarm/material_registry.h"
 #include "noisefarm/renderer.h"
 #include "support/test_device.h"
 
@@ -96,4 +97,45 @@ TEST_CASE("a material's pattern defaults to its own ramp; a job's ramp wins", "[
     const std::vector<std::string> grey = {"pattern.type=" + material.name, "pattern.ramp=grey"};
     CHECK(parseJob(test::baseJobText(), "test", grey).pattern.ramp.stops.size() == 2);
   }
+}
+
+TEST_CASE("a background shows through the ramp's alpha, top row to bottom row", "[ramp][job]") {
+  // Clear sky (coverage 0: no cloud anywhere) is the clouds material's own gradient.
+  const Job sky = parseJob(test::baseJobText(), "<test>",
+                           std::vector<std::string>{"pattern.type=clouds", "pattern.coverage=0",
+                                                    "output.width=8", "output.height=11"});
+  const MaterialInfo& clouds = *findMaterial("clouds");
+  const Image image = FrameRenderer(test::testDevice(), sky).render(0);
+  for (int y = 0; y < image.height; ++y) {
+    const double v = y / 10.0;
+    for (int c = 0; c < 3; ++c) {
+      const double expected =
+          (1 - v) * clouds.background.front()[c] + v * clouds.background.back()[c];
+      REQUIRE(image.pixel(3, y)[c] == Approx(expected).margin(1e-6));
+    }
+    REQUIRE(image.pixel(3, y)[3] == 1.0f);
+  }
+  // A flat colour under the fire ramp: `over`, premultiplied.
+  const Job fire = parseJob(test::baseJobText(), "<test>",
+                            std::vector<std::string>{"pattern.type=fbm", "pattern.ramp=fire",
+                                                     "pattern.background=[[0.2, 0.4, 0.6]]",
+                                                     "output.width=16", "output.height=8"});
+  FrameRenderer shaded(test::testDevice(), fire, {.values = true});
+  const Image over = shaded.render(0);
+  const Job bare_job = parseJob(test::baseJobText(), "<test>",
+                                std::vector<std::string>{"pattern.type=fbm", "pattern.ramp=fire",
+                                                         "output.width=16", "output.height=8"});
+  const Image bare = FrameRenderer(test::testDevice(), bare_job).render(0);
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 16; ++x) {
+      const float* a = bare.pixel(x, y);
+      const float* b = over.pixel(x, y);
+      for (int c = 0; c < 3; ++c) {
+        REQUIRE(b[c] == Approx(a[c] + (1 - a[3]) * (0.2 * (c + 1))).margin(1e-6));
+      }
+      REQUIRE(b[3] == Approx(1.0).margin(1e-6));
+    }
+  }
+  CHECK_THAT(test::jobErrorOf({"pattern.type=fbm", "pattern.background=[[1, 2]]"}),
+             Contains("pattern.background") && Contains("[[r, g, b]]"));
 }

@@ -22,14 +22,14 @@ NF_INLINE float nf_material_wood(float4 p, float t, float4 dt, float rings, floa
   return sin(a);
 }
 
-// Clouds: the fractal above a threshold set by coverage, sharpened by density, in [0, 1]:
-// clamp((t - (1 - 2 coverage)) density, 0, 1).
-NF_INLINE float nf_material_clouds(float4 p, float t, float4 dt, float coverage, float density,
+// Clouds: the fractal above a threshold set by coverage, from clear to opaque over softness,
+// in [0, 1]: clamp((t - (1 - 2 coverage)) / softness, 0, 1).
+NF_INLINE float nf_material_clouds(float4 p, float t, float4 dt, float coverage, float softness,
                                    float4* gradient) {
   (void)p;
-  float v = (t - (1.0f - 2.0f * coverage)) * density;
+  float v = (t - (1.0f - 2.0f * coverage)) / softness;
   bool inside = v > 0.0f && v < 1.0f;
-  *gradient = inside ? density * dt : (float4)(0.0f);
+  *gradient = inside ? dt / softness : (float4)(0.0f);
   return clamp(v, 0.0f, 1.0f);
 }
 

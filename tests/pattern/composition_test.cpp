@@ -150,7 +150,7 @@ TEST_CASE("materials are their formulas of position and their child field", "[pa
        [](const double* p, double t) {
          return std::sin(2 * kPi * 2 * std::hypot(p[0], p[2]) + 0.5 * t);
        }},
-      {{"pattern.type=clouds", "pattern.coverage=0.3", "pattern.density=4"},
+      {{"pattern.type=clouds", "pattern.coverage=0.3", "pattern.softness=0.25"},
        {"pattern.type=fbm"},
        [](const double*, double t) { return std::clamp((t - 0.4) * 4, 0.0, 1.0); }},
   };

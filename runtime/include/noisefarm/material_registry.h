@@ -39,7 +39,8 @@ struct MaterialInfo {
   // Animated materials: how the child moves, from the parameters. Static ones: empty.
   std::function<MaterialFlow(const std::map<std::string, Value>&)> flow;
   Range range;
-  std::string ramp;  // the built-in ramp a job whose pattern is the material defaults to
+  std::string ramp;   // the built-in ramp a job whose pattern is the material defaults to
+  Matrix background;  // and the background
 };
 
 std::span<const MaterialInfo> materialRegistry();
