@@ -152,8 +152,7 @@ TEST_CASE("PNG preview: 8-bit sRGB of the colour over black", "[png]") {
   CHECK(pixels[0] == 137);
 }
 
-TEST_CASE("the preview shoulder keeps values up to 0.8 and rolls HDR off below white",
-          "[png]") {
+TEST_CASE("the preview shoulder keeps values up to 0.8 and rolls HDR off below white", "[png]") {
   Image image = testImage(4, 1, 4);
   const float values[] = {0.5f, 0.8f, 1.5f, 8.0f};
   for (int x = 0; x < 4; ++x) image.rgba[x * 4] = values[x];
