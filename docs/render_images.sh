@@ -106,7 +106,14 @@ animate() {  # animate NAME JOB WIDTH HEIGHT
   cp "$work/$1/$1.gif" "docs/images/$1.gif"
   cp "$(ls "$work/$1/"*.png | head -1)" "docs/images/$1.png"
 }
+# The disc examples/fire-mask.toml burns: the rings function thresholded, as an input image.
+"$noisefarm" --quiet render --frames 1 --set pattern.type=rings --set pattern.frequency=1.4 \
+  --set output.width=128 --set output.height=128 --set 'pattern.ramp="custom"' \
+  --set 'pattern.ramp_stops=[[0,0,0,0],[0.5,0,0,0],[0.5,1,1,1],[1,1,1,1]]' \
+  --set output.path="$work/disc.exr"
+cp "$work/disc.png" examples/images/disc-mask.png
 animate fire examples/fire.toml 320 180
+animate fire-mask examples/fire-mask.toml 320 180
 animate fire-point examples/fire-point.toml 180 320
 animate clouds examples/clouds.toml 320 180
 

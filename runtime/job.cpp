@@ -531,6 +531,7 @@ class PatternReader {
           node.material = findMaterial(type);
           for (const KeySpec& key : node.material->params)
             node.params[key.name] = values.at(key.name);
+          if (values.contains("mask")) node.image = readMask(values, path);
           break;
         case NodeKind::kWarp:
           node.warp.strength = axes(values.at("strength"), 0.0);
@@ -611,6 +612,28 @@ class PatternReader {
     const std::array<double, 4> center = axes(values.at("center"), 0.0);
     spec.size = {size[0], size[1]};
     spec.center = {center[0], center[1]};
+    return spec;
+  }
+
+  // Fire's mask: read when its base is "mask", spanning its width with its bottom edge centred
+  // on its origin.
+  ImageSpec readMask(const Resolved& values, const std::string& path) const {
+    const std::string& mask = std::get<std::string>(values.at("mask"));
+    const bool wanted = std::get<std::string>(values.at("base")) == "mask";
+    if (wanted == mask.empty()) {
+      throw JobError("", path + ".mask",
+                     wanted ? "base = \"mask\" burns a mask image: give its file, e.g. mask = "
+                              "\"logo.png\""
+                            : "a mask is read only with base = \"mask\"");
+    }
+    ImageSpec spec;
+    if (!wanted) return spec;
+    spec.data = std::make_shared<const InputImage>(
+        readInputImage(folder_ / mask, ImageChannel::kLuminance, kMaxPixels, path + ".mask"));
+    const double width = std::get<double>(values.at("width"));
+    const std::array<double, 4> origin = axes(values.at("origin"), 0.0);
+    spec.size = {width, width * spec.data->height / spec.data->width};
+    spec.center = {origin[0], origin[1] + 0.5 * spec.size[1]};
     return spec;
   }
 

@@ -130,8 +130,9 @@ std::span<const MaterialInfo> materialRegistry() {
        .params = {{.name = "base",
                    .type = ValueType::kString,
                    .default_value = std::string("line"),
-                   .summary = "what burns: a row of flames along x, or a single flame",
-                   .choices = {"line", "point"}},
+                   .summary = "what burns: a row of flames along x, a single flame, or the "
+                              "light of a mask image",
+                   .choices = {"line", "point", "mask"}},
                   {.name = "origin",
                    .type = ValueType::kNumberList,
                    .default_value = std::vector<double>{0, -1},
@@ -157,6 +158,12 @@ std::span<const MaterialInfo> materialRegistry() {
                    .summary = "how deeply the turbulence carves the flame into tongues",
                    .min = 0.0,
                    .max = 100.0},
+                  {.name = "mask",
+                   .type = ValueType::kString,
+                   .default_value = std::string(),
+                   .summary = "base = \"mask\": the PNG or OpenEXR whose light (luminance) "
+                              "burns, relative to the job file's folder; it spans `width`, its "
+                              "bottom edge centred on `origin`"},
                   {.name = "scale",
                    .type = ValueType::kNumberList,
                    .default_value = std::vector<double>{2.5, 1.5},

@@ -371,7 +371,7 @@ std::vector<const InputImage*> patternImages(const PatternNode& root) {
       if (std::find(images.begin(), images.end(), image) == images.end()) images.push_back(image);
     }
   }
-  if (root.kind == NodeKind::kImage &&
+  if (root.image.data != nullptr &&
       std::find(images.begin(), images.end(), root.image.data.get()) == images.end()) {
     images.push_back(root.image.data.get());
   }
@@ -775,9 +775,10 @@ class SourceWriter {
     const MaterialInfo& info = *node.material;
     const std::string child = info.flow ? flow(node.children[0], info.flow(node.params), node.path)
                                         : this->node(node.children[0]);
-    const std::string name = fmt::format("nf_node_{}", count_++);
     include("common/point.h");
     include("material/materials.cl");
+    if (node.image.data != nullptr) return fireMask(node, child);
+    const std::string name = fmt::format("nf_node_{}", count_++);
     std::string params;
     for (std::size_t i = 0; i < info.shape_params; ++i) {
       const KeySpec& key = info.params[i];
@@ -859,18 +860,22 @@ class SourceWriter {
     return name;
   }
 
-  // Bilinear texels at the point's place in the image: texel (i, j)'s centre is at noise-space
-  // (left + (i + 0.5) width / columns, top - (j + 0.5) height / rows). The point is taken
-  // relative to the split top-left corner, so the image is as precise far from the origin.
-  std::string image(const PatternNode& node) {
-    const ImageSpec& spec = node.image;
+  // An image's texels and placement as the generated code reads them: `point` declares
+  // float2 p, the point relative to the image's top-left corner (split, so the image is as
+  // precise far from the origin), and texel (i, j)'s centre is at u = p.x * su - 0.5 = i,
+  // v = p.y * sv - 0.5 = j; `texels` are nf_image_bilinear's first four arguments.
+  struct ImagePlacement {
+    std::string point, texels, su, sv;
+  };
+
+  ImagePlacement placement(const ImageSpec& spec) {
     const InputImage& data = *spec.data;
-    const std::string name = fmt::format("nf_node_{}", count_++);
     include("function/image.cl");
     std::size_t offset = 0;
     auto packed = images_.begin();
-    for (; packed != images_.end() && *packed != &data; ++packed)
+    for (; packed != images_.end() && *packed != &data; ++packed) {
       offset += (*packed)->texels.size();
+    }
     if (packed == images_.end()) images_.push_back(&data);
     std::array<std::int64_t, 2> corner_cell;
     std::array<double, 2> corner_frac;
@@ -881,21 +886,67 @@ class SourceWriter {
       corner_cell[axis] = static_cast<std::int64_t>(whole);
       corner_frac[axis] = corner[axis] - whole;
     }
+    return {fmt::format("  float2 p = convert_float2(cell.xy - (int2)({}, {})) + (frac.xy - "
+                        "(float2)({}, {}));\n",
+                        corner_cell[0], corner_cell[1], floatLiteral(corner_frac[0]),
+                        floatLiteral(corner_frac[1])),
+            fmt::format("ctx.images + {}, {}, {}, {}", offset, data.width, data.height,
+                        static_cast<int>(spec.edge)),
+            floatLiteral(data.width / spec.size[0]), floatLiteral(-data.height / spec.size[1])};
+  }
+
+  // Bilinear texels at the point's place in the image.
+  std::string image(const PatternNode& node) {
+    const InputImage& data = *node.image.data;
+    const ImagePlacement at = placement(node.image);
+    const std::string name = fmt::format("nf_node_{}", count_++);
     body_ += fmt::format(
         "// {}: the image '{}' ({} x {})\n"
         "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
-        "  float2 p = convert_float2(cell.xy - (int2)({}, {})) + (frac.xy - (float2)({}, {}));\n"
+        "{}"
         "  float2 slope;\n"
-        "  float v = nf_image_bilinear(ctx.images + {}, {}, {}, {}, p.x * {} - 0.5f, p.y * {} - "
-        "0.5f, &slope);\n"
+        "  float v = nf_image_bilinear({}, p.x * {} - 0.5f, p.y * {} - 0.5f, &slope);\n"
         "  *gradient = (float4)(slope.x * {}, slope.y * {}, 0.0f, 0.0f);\n"
         "  return v;\n"
         "}}\n",
-        node.path, data.path, data.width, data.height, name, corner_cell[0], corner_cell[1],
-        floatLiteral(corner_frac[0]), floatLiteral(corner_frac[1]), offset, data.width, data.height,
-        static_cast<int>(spec.edge), floatLiteral(data.width / spec.size[0]),
-        floatLiteral(-data.height / spec.size[1]), floatLiteral(data.width / spec.size[0]),
-        floatLiteral(-data.height / spec.size[1]));
+        node.path, data.path, data.width, data.height, name, at.point, at.texels, at.su, at.sv,
+        at.su, at.sv);
+    return name;
+  }
+
+  // Fire rising from a mask: the profile s is the greatest of the mask's light at 33 points
+  // from the pixel down to a flame height below it, each less the height it lies below (so
+  // light burns where it is and fades by 1 a flame height above it); none outside the mask.
+  std::string fireMask(const PatternNode& node, const std::string& child) {
+    const InputImage& data = *node.image.data;
+    const ImagePlacement at = placement(node.image);
+    const std::string name = fmt::format("nf_node_{}", count_++);
+    constexpr int kTaps = 32;
+    const double step = std::get<double>(node.params.at("height")) / kTaps;
+    body_ += fmt::format(
+        "// {}: fire from the mask '{}' ({} x {})\n"
+        "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
+        "  float4 gt;\n"
+        "  float t = {}(cell, frac, &gt, ctx);\n"
+        "{}"
+        "  float s = -1.0f;\n"
+        "  float4 ds = (float4)(0.0f);\n"
+        "  for (int k = 0; k <= {}; ++k) {{\n"
+        "    float u = p.x * {} - 0.5f, v = (p.y - (float)k * {}) * {} - 0.5f;\n"
+        "    float2 slope = (float2)(0.0f);\n"
+        "    float light = u > -0.5f && u < {}.0f - 0.5f && v > -0.5f && v < {}.0f - 0.5f\n"
+        "                      ? nf_image_bilinear({}, u, v, &slope) : 0.0f;\n"
+        "    float c = light - (float)k / {}.0f;\n"
+        "    if (c > s) {{\n"
+        "      s = c;\n"
+        "      ds = (float4)(slope.x * {}, slope.y * {}, 0.0f, 0.0f);\n"
+        "    }}\n"
+        "  }}\n"
+        "  return nf_material_fire_mask(s, ds, t, gt, {}, gradient);\n"
+        "}}\n",
+        node.path, data.path, data.width, data.height, name, child, at.point, kTaps, at.su,
+        floatLiteral(step), at.sv, data.width, data.height, at.texels, kTaps, at.su, at.sv,
+        floatLiteral(std::get<double>(node.params.at("strength"))));
     return name;
   }
 

@@ -33,33 +33,47 @@ NF_INLINE float nf_material_clouds(float4 p, float t, float4 dt, float coverage,
   return clamp(v, 0.0f, 1.0f);
 }
 
-// Fire: a flame profile s, 1 at the base's centre falling to 0 at `height` above it (and
-// quickly below it), carved by the rising turbulence t more deeply the higher it is:
-// max(s - strength t (1/4 + h), 0), h the height above the base in flame heights. A line base
-// burns along `width` with rounded ends; a point base is one flame, s = 1 - h - (2x/width)^2
-// (x from its axis), narrowing as it rises.
+// Fire's burning: the profile s (1 at the fire's heart, falling to 0 where it ends) carved by
+// the rising turbulence t more deeply the higher h (in flame heights) it is:
+// max(s - strength t (1/4 + h), 0).
+NF_INLINE float nf_fire_burn(float s, float4 ds, float h, float4 dh, float t, float4 dt,
+                             float strength, float4* gradient) {
+  float carve = strength * (0.25f + h);
+  float v = s - carve * t;
+  *gradient = v > 0.0f ? ds - carve * dt - strength * t * dh : (float4)(0.0f);
+  return fmax(v, 0.0f);
+}
+
+// Fire from a line or point base: s = 1 - rise(h) - side(x), h = (y - origin y) / height and x
+// from the base's centre; rise is h above the base and 10 |h| below it (the flame ends a tenth
+// of its height under the base). A line burns along `width`, its ends rounded over a quarter
+// height, side = (distance beyond the ends / (height / 4))^2; a point base is one flame,
+// side = (2x / width)^2, narrowing as it rises.
 NF_INLINE float nf_material_fire(float4 p, float t, float4 dt, int base, float2 origin, float width,
                                  float height, float strength, float4* gradient) {
   float2 d = p.xy - origin;
   float h = d.y / height;
-  // Below the base the flame ends within a tenth of its height.
   float rise = h >= 0.0f ? h : -10.0f * h;
   float4 drise = (float4)(0.0f, (h >= 0.0f ? 1.0f : -10.0f) / height, 0.0f, 0.0f);
   float side, dside;
-  if (base == 0) {  // line: flat along the base, rounded over a quarter height at its ends
+  if (base == 0) {
     float outside = fmax(fabs(d.x) - 0.5f * width, 0.0f) / (0.25f * height);
     side = outside * outside;
     dside = 2.0f * outside / (0.25f * height) * (d.x < 0.0f ? -1.0f : 1.0f);
-  } else {  // point
+  } else {
     float across = 2.0f * d.x / width;
     side = across * across;
     dside = 4.0f * across / width;
   }
-  float s = 1.0f - rise - side;
-  float carve = strength * (0.25f + fmax(h, 0.0f));
-  float4 dcarve = (float4)(0.0f, h > 0.0f ? strength / height : 0.0f, 0.0f, 0.0f);
-  float v = s - carve * t;
-  float4 dv = -drise - (float4)(dside, 0.0f, 0.0f, 0.0f) - carve * dt - t * dcarve;
-  *gradient = v > 0.0f ? dv : (float4)(0.0f);
-  return fmax(v, 0.0f);
+  float above = fmax(h, 0.0f);
+  float4 dabove = (float4)(0.0f, h > 0.0f ? 1.0f / height : 0.0f, 0.0f, 0.0f);
+  return nf_fire_burn(1.0f - rise - side, -drise - (float4)(dside, 0.0f, 0.0f, 0.0f), above, dabove,
+                      t, dt, strength, gradient);
+}
+
+// Fire rising from a mask: s is the profile the generated program measured from the mask (its
+// light, fading by 1 a flame height above it), and the height carved by is 1 - s.
+NF_INLINE float nf_material_fire_mask(float s, float4 ds, float t, float4 dt, float strength,
+                                      float4* gradient) {
+  return nf_fire_burn(s, ds, 1.0f - s, -ds, t, dt, strength, gradient);
 }

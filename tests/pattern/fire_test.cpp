@@ -1,6 +1,7 @@
 // The fire material: its formula of the rising turbulence, determinism, exact loops, that it
 // rises at its speed, premultiplied HDR colour, a flame that fades with height, the two bases,
 // and what other tools read of its frames.
+#include <png.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -220,4 +221,42 @@ TEST_CASE("exrheader, oiiotool and ffmpeg read a fire sequence", "[pattern][fire
   INFO(ffmpeg.err);
   CHECK(ffmpeg.exit_code == 0);
   CHECK(std::filesystem::file_size(dir.path() / "fire.mp4") > 0);
+}
+
+TEST_CASE("fire burns a mask's light and rises a flame height above it", "[pattern][fire]") {
+  // A mask 2 units wide and 1 high, light in its middle half (x in [-0.5, 0.5]) and lower half.
+  test::TempDir dir;
+  const std::filesystem::path mask = dir.path() / "mask.png";
+  std::vector<std::uint8_t> grey(64 * 32, 0);
+  for (int y = 16; y < 32; ++y) {
+    for (int x = 16; x < 48; ++x) grey[y * 64 + x] = 255;
+  }
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = 64;
+  png.height = 32;
+  png.format = PNG_FORMAT_GRAY;
+  REQUIRE(png_image_write_to_file(&png, mask.c_str(), 0, grey.data(), 0, nullptr));
+  // Its bottom edge on (0, -1), so the light spans y in [-1, -0.5]; flames 0.5 high.
+  const PatternNode fire = test::patternOf(
+      {"pattern.type=fire", "pattern.base=mask", "pattern.mask=\"" + mask.string() + "\"",
+       "pattern.width=2", "pattern.height=0.5", "pattern.strength=0"});
+  auto at = [&](double x, double y) {
+    const std::vector<double> point = {x, y, 0};
+    return samplePattern(test::testDevice(), fire, point).front();
+  };
+  // Without carving (strength 0) the value is the profile: 1 on the light, 1 - rise above it.
+  CHECK(at(0, -0.75) == Approx(1).margin(1e-6));
+  CHECK(at(0, -0.5 + 0.25) == Approx(0.5).margin(1.0 / 32 + 1e-3));
+  CHECK(at(0, -0.5 + 0.6) == 0.0f);  // more than a flame height above the light
+  CHECK(at(0.8, -0.75) == 0.0f);     // beside it
+  CHECK(at(0, -1.2) == 0.0f);        // below the mask
+  CHECK(at(0, -0.5 + 0.1) > at(0, -0.5 + 0.3));
+  const auto error = test::jobErrorOf;
+  CHECK_THAT(error({"pattern.type=fire", "pattern.base=mask"}),
+             Contains("pattern.mask") && Contains("mask image"));
+  CHECK_THAT(error({"pattern.type=fire", "pattern.mask=\"" + mask.string() + "\""}),
+             Contains("pattern.mask") && Contains("base = \"mask\""));
+  CHECK_THAT(error({"pattern.type=fire", "pattern.base=mask", "pattern.mask=\"missing.png\""}),
+             Contains("pattern.mask") && Contains("no such file"));
 }

@@ -90,7 +90,7 @@ struct PatternNode {
   const FunctionInfo* function = nullptr;  // kFunction
   WarpSpec warp;                           // kWarp
   ModulateSpec modulate;                   // kModulate
-  ImageSpec image;                         // kImage
+  ImageSpec image;                         // kImage, and a fire's mask
   const MaterialInfo* material = nullptr;  // kMaterial
   std::map<std::string, Value> params;     // kMaterial: its parameters, defaults filled in
   std::vector<PatternNode> children;
