@@ -1,6 +1,7 @@
 // The fire material: its formula of the rising turbulence, determinism, exact loops, that it
 // rises at its speed, premultiplied HDR colour, a flame that fades with height, the two bases,
 // and what other tools read of its frames.
+#include <ImfRgbaFile.h>
 #include <png.h>
 #include <catch2/catch.hpp>
 
@@ -83,6 +84,34 @@ TEST_CASE("fire renders the same bits every time", "[pattern][fire]") {
   const Image a = first.render(5);
   CHECK(first.render(5).rgba == a.rgba);
   CHECK(second.render(5).rgba == a.rgba);
+}
+
+TEST_CASE("fire renders the same on two devices, within float rounding", "[pattern][fire][cli]") {
+  // PoCL's CPU device twice: two devices of one machine, each its own queue and programs.
+  std::vector<std::vector<Imf::Rgba>> frames;
+  for (const char* device : {"0:0", "0:1"}) {
+    test::TempDir dir;
+    const test::CliResult render =
+        test::runCli({"--quiet", "--device", device, "render", "--frames", "3", "--preview", "none",
+                      "--set", "output.width=96", "--set", "output.height=54"},
+                     "", dir.path(), {"POCL_DEVICES=pthread pthread"});
+    INFO(render.err);
+    REQUIRE(render.exit_code == 0);
+    Imf::RgbaInputFile file((dir.path() / "out/fire.0003.exr").c_str());
+    std::vector<Imf::Rgba> pixels(96 * 54);
+    file.setFrameBuffer(pixels.data(), 1, 96);
+    file.readPixels(0, 53);
+    frames.push_back(pixels);
+  }
+  double worst = 0;
+  for (std::size_t i = 0; i < frames[0].size(); ++i) {
+    const Imf::Rgba& a = frames[0][i];
+    const Imf::Rgba& b = frames[1][i];
+    for (float d : {a.r - b.r, a.g - b.g, a.b - b.b, a.a - b.a}) {
+      worst = std::max(worst, std::fabs(double{d}) / std::max(1.0f, std::fabs(float{a.r})));
+    }
+  }
+  CHECK(worst <= 1e-3);  // half's rounding
 }
 
 TEST_CASE("fire with loop = N repeats every N frames without a jump", "[pattern][fire]") {
