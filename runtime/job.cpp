@@ -57,6 +57,7 @@ seed = 1
 frequency = 4.0
 velocity = [0.25, 0.0, 0.5]
 )";
+
 // What a pattern node's `type` may be: a noise, a fractal, an explicit function, a warp or a
 // modulation.
 std::vector<std::string> nodeTypes() {
@@ -203,7 +204,7 @@ TableSpec patternTable() {
                .type = ValueType::kString,
                .default_value = std::string("grey"),
                .summary = "the colour ramp the display range is shown through (a material "
-                          "defaults to its own: marble, wood, clouds); custom: ramp_stops",
+                          "defaults to its own: marble, wood, clouds, fire); custom: ramp_stops",
                .choices = rampChoices()},
               {.name = "ramp_stops",
                .type = ValueType::kNumberMatrix,
