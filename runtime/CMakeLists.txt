@@ -26,6 +26,7 @@ add_library(noisefarm_runtime
   pattern.cpp
   ramp.cpp
   renderer.cpp
+  sequence.cpp
   schema.cpp)
 add_library(noisefarm::runtime ALIAS noisefarm_runtime)
 set_target_properties(noisefarm_runtime PROPERTIES OUTPUT_NAME noisefarm)
@@ -43,4 +44,4 @@ target_link_libraries(noisefarm_vkfft INTERFACE OpenCL::OpenCL)
 
 target_link_libraries(noisefarm_runtime
   PRIVATE noisefarm_strict_warnings noisefarm_vkfft fmt::fmt OpenCL::OpenCL OpenEXR::OpenEXR
-          toml11::toml11 PNG::PNG Threads::Threads)
+          toml11::toml11 PNG::PNG Threads::Threads nlohmann_json::nlohmann_json)

@@ -14,6 +14,7 @@ add_executable(noisefarm_tests
   ramp_test.cpp
   registry_test.cpp
   render_test.cpp
+  sequence_test.cpp
   fractal/fractal_test.cpp
   image/convolution_test.cpp
   pattern/composition_test.cpp

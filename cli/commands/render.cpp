@@ -1,15 +1,18 @@
-// `noisefarm render`: renders a job's frames to EXR (and a PNG preview of the first frame).
+// `noisefarm render`: renders a job's frames to EXR on every chosen device, with its previews.
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <mutex>
 
 #include "commands/job_options.h"
 #include "noisefarm/device.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
 #include "noisefarm/renderer.h"
+#include "noisefarm/sequence.h"
 
 namespace noisefarm::cli {
 namespace {
@@ -50,82 +53,105 @@ class Progress {
   bool bar_;
 };
 
+// MP4 and GIF previews of a sequence, from its EXR files in frame order.
+void writeVideos(const Job& job, bool quiet) {
+  const auto& frames = job.output.frames.frames();
+  if (frames.size() < 2 || (!job.preview.mp4 && !job.preview.gif)) return;
+  VideoPreview video(job.output, job.preview.mp4, job.preview.gif, job.preview.tone);
+  if (!video.active()) {
+    if (!quiet) {
+      std::fprintf(stderr,
+                   "noisefarm: ffmpeg not found, so no MP4/GIF preview (install ffmpeg, or "
+                   "--preview png)\n");
+    }
+    return;
+  }
+  for (std::int64_t frame : frames) video.addFrame(readExr(job.output.framePath(frame)));
+  for (const std::filesystem::path& preview : video.finish()) {
+    if (!quiet) std::printf("preview %s\n", preview.c_str());
+  }
+}
+
 }  // namespace
 
 Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
   auto options = std::make_shared<JobOptions>();
   auto csv = std::make_shared<bool>(false);
+  auto output = std::make_shared<std::string>("files");
+  auto stats_path = std::make_shared<std::string>();
   CLI::App* app = parent.add_subcommand("render", "Render a job's frames to OpenEXR");
   options->addTo(*app);
   app->add_flag("--csv", *csv,
                 "Also write each frame's values as text beside it (.csv): \"x,value\" lines for "
                 "a one-row frame (a 1D signal), else a row of values per line");
+  app->add_option("--output", *output,
+                  "files: write frames and previews; none: render and read back only (for "
+                  "measuring)")
+      ->check(CLI::IsMember({"files", "none"}));
+  app->add_option("--stats", *stats_path,
+                  "write a JSON summary: per device frames, busy, kernel, read-back and idle "
+                  "seconds; the writers' seconds; wall time")
+      ->type_name("FILE");
   app->footer(
       "\nWithout a job file, renders the built-in default job, 48 looping frames of fire, to\n"
       "./out/ (see `noisefarm validate --print`); with --set pattern.type=TYPE, 48 frames of\n"
       "TYPE drifting instead. Every key is validated before any device work or file is created.\n"
+      "Frames are shared among all the devices chosen (--device, --devices), in batches sized\n"
+      "to each one's speed, while writer threads encode earlier frames.\n"
       "\nExamples:\n"
       "  noisefarm render\n"
       "  noisefarm render examples/perlin.toml --frames 1-10\n"
       "  noisefarm render job.toml --set output.width=1920 --set output.height=1080\n"
       "  noisefarm render --set pattern.type=colored --set pattern.dimensions=1 \\\n"
       "      --set output.height=1 --set output.width=4096 --frames 1 --csv\n"
-      "  noisefarm --device 0:0 render job.toml --set output.compression=dwaa");
+      "  noisefarm --device 0:0 render job.toml --set output.compression=dwaa\n"
+      "  noisefarm render job.toml --output none --stats stats.json   # throughput only");
   return {
-      app, [options, csv, &global] {
+      app, [options, csv, output, stats_path, &global] {
         const Job job = options->load();
         global.trace(fmt::format("job {} validated: {} frames, hash {}", job.source,
                                  job.output.frames.size(), job.hash));
         std::vector<Device> devices = openDevices(global.devices);
-        global.trace(fmt::format("{} device(s) opened; rendering on {} ({})", devices.size(),
-                                 devices.front().info().id, devices.front().info().name));
+        global.trace(fmt::format("{} device(s) opened", devices.size()));
 
-        // Prepared before any file exists: a frame the device cannot hold is refused first.
-        FrameRenderer renderer(devices.front(), job, {.values = *csv});
-        global.trace("program built");
-
+        const bool files = *output == "files";
         const auto& frames = job.output.frames.frames();
-        const std::filesystem::path folder = job.output.framePath(frames.front()).parent_path();
-        std::error_code error;
-        if (!folder.empty() && !std::filesystem::create_directories(folder, error) && error) {
-          throw IoError(folder.string(), error.message());
-        }
-        // Videos of sequences only, fed frame by frame.
-        const bool sequence = frames.size() > 1;
-        VideoPreview video(job.output, sequence && job.preview.mp4, sequence && job.preview.gif,
-                           job.preview.tone);
-        if (sequence && (job.preview.mp4 || job.preview.gif) && !video.active() && !global.quiet) {
-          std::fprintf(stderr,
-                       "noisefarm: ffmpeg not found, so no MP4/GIF preview (install ffmpeg, "
-                       "or --preview png)\n");
-        }
+        std::once_flag folder_made;
         Progress progress(frames.size(), global.quiet);
-        for (std::size_t i = 0; i < frames.size(); ++i) {
-          const auto start = std::chrono::steady_clock::now();
-          const std::int64_t frame = frames[i];
-          Image image = renderer.render(frame);
-          if (i == 0) {
-            global.trace(fmt::format(
-                "first kernel launched at {:.1f} ms",
-                std::chrono::duration<double, std::milli>(renderer.firstLaunch() - global.started)
-                    .count()));
-          }
-          const std::filesystem::path path = job.output.framePath(frame);
-          writeExr(path, image, job, frame);
-          if (*csv) writeCsv(std::filesystem::path(path).replace_extension(".csv"), image);
-          if (i == 0 && job.preview.png) {
-            writePng(std::filesystem::path(path).replace_extension(".png"), image,
-                     job.preview.tone);
-          }
-          video.addFrame(image);
-          progress.frameDone(
-              frame, renderer.device().info().id,
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-              path);
+        SequenceOptions sequence;
+        sequence.render.values = *csv;
+        if (files) {
+          // The folder appears with the first frame: a job no device can render makes none.
+          sequence.write = [&](std::int64_t frame, const Image& image) {
+            std::call_once(folder_made, [&] {
+              const std::filesystem::path folder = job.output.framePath(frame).parent_path();
+              std::error_code error;
+              if (!folder.empty() && !std::filesystem::create_directories(folder, error) && error) {
+                throw IoError(folder.string(), error.message());
+              }
+            });
+            const std::filesystem::path path = job.output.framePath(frame);
+            writeExr(path, image, job, frame);
+            if (*csv) writeCsv(std::filesystem::path(path).replace_extension(".csv"), image);
+            if (frame == frames.front() && job.preview.png) {
+              writePng(std::filesystem::path(path).replace_extension(".png"), image,
+                       job.preview.tone);
+            }
+          };
         }
-        for (const std::filesystem::path& preview : video.finish()) {
-          if (!global.quiet) std::printf("preview %s\n", preview.c_str());
+        sequence.done = [&](const FrameDone& done) {
+          progress.frameDone(done.frame, done.device, done.seconds,
+                             files ? job.output.framePath(done.frame) : "-");
+        };
+        sequence.warn = [&](const std::string& message) {
+          std::fprintf(stderr, "noisefarm: %s\n", message.c_str());
+        };
+        const SequenceStats stats = renderSequence(devices, job, frames, sequence);
+        global.trace(fmt::format("{} frames in {:.2f} s", frames.size(), stats.wall_seconds));
+        if (!stats_path->empty()) {
+          std::ofstream(*stats_path) << statsJson(stats);
         }
+        if (files) writeVideos(job, global.quiet);
         global.trace("done");
         return 0;
       }};

@@ -1,5 +1,6 @@
 // OpenEXR output through the general interface (Header + ChannelList + FrameBuffer), streamed
-// into an AtomicFile.
+// into an AtomicFile, and frames read back (for the video previews).
+#include <ImfArray.h>
 #include <ImfChannelList.h>
 #include <ImfCompression.h>
 #include <ImfFrameBuffer.h>
@@ -8,6 +9,7 @@
 #include <ImfIO.h>
 #include <ImfIntAttribute.h>
 #include <ImfOutputFile.h>
+#include <ImfRgbaFile.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
 #include <half.h>
@@ -151,6 +153,31 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Job& 
   } catch (const std::exception& error) {
     // OpenEXR rewraps our stream's IoError in its own exception: keep the message, and the
     // meaning, that the output could not be written.
+    throw IoError(path.string(), error.what());
+  }
+}
+
+Image readExr(const std::filesystem::path& path) {
+  try {
+    Imf::RgbaInputFile input(path.c_str());
+    const Imath::Box2i window = input.dataWindow();
+    Image image;
+    image.width = window.max.x - window.min.x + 1;
+    image.height = window.max.y - window.min.y + 1;
+    image.pitch = image.width;
+    Imf::Array2D<Imf::Rgba> pixels(image.height, image.width);
+    input.setFrameBuffer(&pixels[0][0] - window.min.x - window.min.y * image.width, 1,
+                         static_cast<std::size_t>(image.width));
+    input.readPixels(window.min.y, window.max.y);
+    image.rgba.reserve(static_cast<std::size_t>(image.width) * image.height * 4);
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) {
+        const Imf::Rgba& p = pixels[y][x];
+        image.rgba.insert(image.rgba.end(), {p.r, p.g, p.b, p.a});
+      }
+    }
+    return image;
+  } catch (const std::exception& error) {
     throw IoError(path.string(), error.what());
   }
 }

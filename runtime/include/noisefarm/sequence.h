@@ -1,0 +1,69 @@
+// Rendering a job's frames on several devices at once: one shared queue of frames handed out in
+// batches sized to each device's measured speed, and a bounded pool of writer threads, so the
+// devices render while earlier frames are encoded and written. A device that fails leaves the
+// job; its unfinished frames go back to the queue for the others.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "noisefarm/device.h"
+#include "noisefarm/image.h"
+#include "noisefarm/job.h"
+#include "noisefarm/renderer.h"
+
+namespace noisefarm {
+
+struct DeviceStats {
+  std::string id;
+  std::size_t frames = 0;
+  double busy_seconds = 0;    // rendering (kernels, read-back and waiting on them)
+  double kernel_seconds = 0;  // from profiling events
+  double read_seconds = 0;
+  double idle_seconds = 0;  // waiting for work or for the writers to take a frame
+  std::string failure;      // why it left the job; empty if it did not
+};
+
+struct SequenceStats {
+  std::vector<DeviceStats> devices;
+  double write_seconds = 0;  // encoding and writing, summed over the writer threads
+  double wall_seconds = 0;
+};
+
+// A frame that has been written: which device rendered it and how long it took end to end.
+struct FrameDone {
+  std::int64_t frame;
+  std::string device;
+  double seconds;
+};
+
+struct SequenceOptions {
+  RenderOptions render;
+  int writers = 0;  // writer threads; 0: one per two hardware threads, at least one
+  // Called on a writer thread for each frame, concurrently and in any order: encode and write
+  // it. Its exceptions stop the sequence and are rethrown by renderSequence.
+  std::function<void(std::int64_t frame, const Image& image)> write;
+  // Called after `write`, one call at a time (progress).
+  std::function<void(const FrameDone&)> done;
+  // Called when a device leaves the job, one call at a time.
+  std::function<void(const std::string& message)> warn;
+};
+
+// Renders `frames` of `job` on `devices` and writes each exactly once. Each device's program
+// and buffers are prepared before any frame is rendered; devices that cannot render the job
+// leave it then, and when none can, that is the error. Throws the first writer's exception,
+// or Error (exit code 1) when every device has failed; frames written before stay valid.
+//
+// Fault injection for tests: NOISEFARM_FAULT="ID:fail-after=N" makes device ID throw a
+// CL_OUT_OF_RESOURCES error on its (N+1)th frame; "ID:slow=F" makes it F times slower (it
+// sleeps F - 1 times each frame's render time); several faults are separated by commas.
+SequenceStats renderSequence(std::span<const Device> devices, const Job& job,
+                             std::span<const std::int64_t> frames, const SequenceOptions& options);
+
+// The stats as JSON: per device its frames and seconds, the writers' seconds, the wall time.
+std::string statsJson(const SequenceStats& stats);
+
+}  // namespace noisefarm

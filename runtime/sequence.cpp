@@ -1,0 +1,365 @@
+// The multi-device frame scheduler and the writer pool behind it.
+#include "noisefarm/sequence.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <exception>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "cl/cl.h"
+#include "noisefarm/error.h"
+
+namespace noisefarm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsBetween(Clock::time_point start, Clock::time_point end) {
+  return std::chrono::duration<double>(end - start).count();
+}
+
+struct Fault {
+  double slow = 1.0;
+  std::int64_t fail_after = -1;  // frames rendered before failing; -1: never
+};
+
+// NOISEFARM_FAULT: "ID:fail-after=N" or "ID:slow=F", comma-separated.
+std::map<std::string, Fault> faultsFromEnvironment() {
+  std::map<std::string, Fault> faults;
+  const char* text = std::getenv("NOISEFARM_FAULT");
+  if (text == nullptr) return faults;
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    const std::size_t equals = item.find('=');
+    const std::size_t colon = item.rfind(':', equals);
+    if (equals == std::string::npos || colon == std::string::npos) continue;
+    const std::string id = item.substr(0, colon);
+    const std::string kind = item.substr(colon + 1, equals - colon - 1);
+    const double value = std::atof(item.c_str() + equals + 1);
+    if (kind == "slow") faults[id].slow = std::max(1.0, value);
+    if (kind == "fail-after") faults[id].fail_after = static_cast<std::int64_t>(value);
+  }
+  return faults;
+}
+
+// The frames not yet rendered, handed out in batches. A frame taken is "in flight" until it is
+// finished or given back, and a device finds no more work only when none is left anywhere:
+// frames a failing device gives back go to whoever asks next.
+class FrameQueue {
+ public:
+  explicit FrameQueue(std::span<const std::int64_t> frames)
+      : frames_(frames.begin(), frames.end()) {}
+
+  // Up to `count` frames; empty when the sequence is done or stopped.
+  std::vector<std::int64_t> take(std::size_t count) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return stopped_ || !frames_.empty() || in_flight_ == 0; });
+    std::vector<std::int64_t> batch;
+    if (stopped_) return batch;
+    while (!frames_.empty() && batch.size() < count) {
+      batch.push_back(frames_.front());
+      frames_.pop_front();
+    }
+    in_flight_ += batch.size();
+    return batch;
+  }
+
+  void finished() {
+    std::lock_guard lock(mutex_);
+    --in_flight_;
+    changed_.notify_all();
+  }
+
+  void giveBack(std::span<const std::int64_t> frames) {
+    std::lock_guard lock(mutex_);
+    frames_.insert(frames_.begin(), frames.begin(), frames.end());
+    in_flight_ -= frames.size();
+    changed_.notify_all();
+  }
+
+  void stop() {
+    std::lock_guard lock(mutex_);
+    stopped_ = true;
+    changed_.notify_all();
+  }
+
+  std::size_t remaining() {
+    std::lock_guard lock(mutex_);
+    return frames_.size();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::int64_t> frames_;
+  std::size_t in_flight_ = 0;
+  bool stopped_ = false;
+};
+
+struct RenderedFrame {
+  std::int64_t frame;
+  Image image;
+  std::string device;
+  Clock::time_point started;
+};
+
+// Rendered frames waiting for a writer. Bounded, so memory stays bounded however long the
+// sequence: a device waits here when the writers fall behind.
+class WriteQueue {
+ public:
+  explicit WriteQueue(std::size_t capacity) : capacity_(capacity) {}
+
+  // False when the queue was closed before there was room.
+  bool push(RenderedFrame frame) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return closed_ || items_.size() < capacity_; });
+    if (closed_) return false;
+    items_.push_back(std::move(frame));
+    changed_.notify_all();
+    return true;
+  }
+
+  // The next frame, or nothing once closed and drained (or aborted).
+  std::optional<RenderedFrame> pop() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return aborted_ || closed_ || !items_.empty(); });
+    if (aborted_ || items_.empty()) return std::nullopt;
+    RenderedFrame frame = std::move(items_.front());
+    items_.pop_front();
+    changed_.notify_all();
+    return frame;
+  }
+
+  void close() {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+    changed_.notify_all();
+  }
+
+  void abort() {
+    std::lock_guard lock(mutex_);
+    closed_ = aborted_ = true;
+    changed_.notify_all();
+  }
+
+ private:
+  std::size_t capacity_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<RenderedFrame> items_;
+  bool closed_ = false;
+  bool aborted_ = false;
+};
+
+class Scheduler {
+ public:
+  Scheduler(std::span<const Device> devices, const Job& job, std::span<const std::int64_t> frames,
+            const SequenceOptions& options)
+      : devices_(devices.begin(), devices.end()),
+        job_(job),
+        options_(options),
+        queue_(frames),
+        writes_(2 * devices.size() + static_cast<std::size_t>(writerCount(options))),
+        faults_(faultsFromEnvironment()) {
+    stats_.devices.resize(devices_.size());
+    seconds_per_frame_.assign(devices_.size(), 0.0);
+    for (std::size_t i = 0; i < devices_.size(); ++i) stats_.devices[i].id = devices_[i].info().id;
+  }
+
+  SequenceStats run() {
+    const Clock::time_point start = Clock::now();
+    // Programs and buffers first, one device after another: a device that cannot render the
+    // job (a failed build, a frame it cannot hold) leaves before any frame is rendered, and
+    // when none can, the first reason is the job's error.
+    std::exception_ptr first_error;
+    for (std::size_t i = 0; i < devices_.size(); ++i) {
+      try {
+        renderers_.push_back(std::make_unique<FrameRenderer>(devices_[i], job_, options_.render));
+      } catch (const Error& error) {
+        renderers_.push_back(nullptr);
+        if (!first_error) first_error = std::current_exception();
+        stats_.devices[i].failure = error.what();
+        if (options_.warn) {
+          options_.warn(fmt::format("device {} cannot render this job and leaves it: {}",
+                                    devices_[i].info().id, error.what()));
+        }
+      }
+    }
+    if (std::none_of(renderers_.begin(), renderers_.end(), [](const auto& r) { return r != nullptr; })) {
+      std::rethrow_exception(first_error);
+    }
+    std::vector<std::thread> writers;
+    for (int i = 0; i < writerCount(options_); ++i) writers.emplace_back([this] { writeFrames(); });
+    std::vector<std::thread> workers;
+    for (std::size_t i = 0; i < devices_.size(); ++i) {
+      if (renderers_[i]) workers.emplace_back([this, i] { renderFrames(i); });
+    }
+    for (std::thread& worker : workers) worker.join();
+    writes_.close();
+    for (std::thread& writer : writers) writer.join();
+    stats_.wall_seconds = secondsBetween(start, Clock::now());
+    if (error_) std::rethrow_exception(error_);
+    if (queue_.remaining() > 0) {
+      std::string reasons;
+      for (const DeviceStats& device : stats_.devices) {
+        reasons += fmt::format("\n  device {}: {}", device.id, device.failure);
+      }
+      throw Error(fmt::format("every device failed, {} frames not rendered:{}", queue_.remaining(),
+                              reasons),
+                  ExitCode::kRenderFailure);
+    }
+    return stats_;
+  }
+
+ private:
+  static int writerCount(const SequenceOptions& options) {
+    if (options.writers > 0) return options.writers;
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency() / 2));
+  }
+
+  // A quarter of the device's fair share of what is left, by its measured speed against the
+  // others': batches shrink towards the end, so no device holds a long batch while another
+  // idles. One frame until every device has been measured.
+  std::size_t batchSize(std::size_t device) {
+    std::lock_guard lock(mutex_);
+    double total_speed = 0;
+    for (std::size_t i = 0; i < devices_.size(); ++i) {
+      if (!stats_.devices[i].failure.empty()) continue;
+      if (seconds_per_frame_[i] == 0) return 1;
+      total_speed += 1.0 / seconds_per_frame_[i];
+    }
+    const double share = (1.0 / seconds_per_frame_[device]) / total_speed;
+    const double fair = share * static_cast<double>(queue_.remaining());
+    return static_cast<std::size_t>(std::max(1.0, std::floor(fair / 4)));
+  }
+
+  void renderFrames(std::size_t index) {
+    const Device& device = devices_[index];
+    DeviceStats local;
+    const Fault fault = faults_.contains(device.info().id) ? faults_.at(device.info().id) : Fault{};
+    std::vector<std::int64_t> batch;
+    std::size_t next = 0;
+    FrameRenderer& renderer = *renderers_[index];
+    try {
+      while (true) {
+        const Clock::time_point waiting = Clock::now();
+        batch = queue_.take(batchSize(index));
+        next = 0;
+        local.idle_seconds += secondsBetween(waiting, Clock::now());
+        if (batch.empty()) break;
+        for (; next < batch.size(); ++next) {
+          if (fault.fail_after >= 0 &&
+              static_cast<std::int64_t>(local.frames) >= fault.fail_after) {
+            throw ClError(-5 /* CL_OUT_OF_RESOURCES */, "NOISEFARM_FAULT",
+                          fmt::format("injected failure after {} frames", fault.fail_after));
+          }
+          const Clock::time_point started = Clock::now();
+          Image image = renderer.render(batch[next]);
+          const double seconds = secondsBetween(started, Clock::now());
+          if (fault.slow > 1) {
+            std::this_thread::sleep_for(std::chrono::duration<double>((fault.slow - 1) * seconds));
+          }
+          const double busy = secondsBetween(started, Clock::now());
+          local.busy_seconds += busy;
+          local.kernel_seconds += renderer.lastTimings().kernel_seconds;
+          local.read_seconds += renderer.lastTimings().read_seconds;
+          ++local.frames;
+          {
+            std::lock_guard lock(mutex_);
+            seconds_per_frame_[index] = local.busy_seconds / static_cast<double>(local.frames);
+          }
+          const Clock::time_point handing = Clock::now();
+          if (!writes_.push({batch[next], std::move(image), device.info().id, started})) return;
+          local.idle_seconds += secondsBetween(handing, Clock::now());
+        }
+      }
+    } catch (const Error& error) {
+      queue_.giveBack(std::span(batch).subspan(next));
+      local.failure = error.what();
+      std::lock_guard lock(mutex_);
+      if (options_.warn) {
+        options_.warn(
+            fmt::format("device {} failed and left the job; its frames go to the "
+                        "others: {}",
+                        device.info().id, local.failure));
+      }
+    }
+    std::lock_guard lock(mutex_);
+    local.id = device.info().id;
+    stats_.devices[index] = local;
+  }
+
+  void writeFrames() {
+    double seconds = 0;
+    while (std::optional<RenderedFrame> item = writes_.pop()) {
+      try {
+        const Clock::time_point start = Clock::now();
+        if (options_.write) options_.write(item->frame, item->image);
+        const Clock::time_point end = Clock::now();
+        seconds += secondsBetween(start, end);
+        queue_.finished();
+        std::lock_guard lock(mutex_);
+        if (options_.done) {
+          options_.done({item->frame, item->device, secondsBetween(item->started, end)});
+        }
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+        queue_.stop();
+        writes_.abort();
+      }
+    }
+    std::lock_guard lock(mutex_);
+    stats_.write_seconds += seconds;
+  }
+
+  std::vector<Device> devices_;
+  std::vector<std::unique_ptr<FrameRenderer>> renderers_;  // null: the device could not
+  const Job& job_;
+  const SequenceOptions& options_;
+  FrameQueue queue_;
+  WriteQueue writes_;
+  std::map<std::string, Fault> faults_;
+  std::mutex mutex_;  // stats_, seconds_per_frame_, error_ and the callbacks
+  SequenceStats stats_;
+  std::vector<double> seconds_per_frame_;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
+SequenceStats renderSequence(std::span<const Device> devices, const Job& job,
+                             std::span<const std::int64_t> frames, const SequenceOptions& options) {
+  return Scheduler(devices, job, frames, options).run();
+}
+
+std::string statsJson(const SequenceStats& stats) {
+  nlohmann::ordered_json json;
+  json["wall_seconds"] = stats.wall_seconds;
+  json["write_seconds"] = stats.write_seconds;
+  for (const DeviceStats& device : stats.devices) {
+    nlohmann::ordered_json entry = {{"id", device.id},
+                                    {"frames", device.frames},
+                                    {"busy_seconds", device.busy_seconds},
+                                    {"kernel_seconds", device.kernel_seconds},
+                                    {"read_seconds", device.read_seconds},
+                                    {"idle_seconds", device.idle_seconds}};
+    if (!device.failure.empty()) entry["failure"] = device.failure;
+    json["devices"].push_back(entry);
+  }
+  return json.dump(2) + "\n";
+}
+
+}  // namespace noisefarm

@@ -1,0 +1,135 @@
+// The multi-device scheduler, through the CLI on two PoCL CPU devices: every frame written
+// once and identical to a one-device render, the faster device rendering more, a failing
+// device's frames re-rendered elsewhere, every device failing, and measuring without output.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "noisefarm/output.h"
+#include "support/cli_runner.h"
+
+using Catch::Matchers::Contains;
+
+namespace {
+
+const std::string kTwoDevices = "POCL_DEVICES=pthread pthread";
+
+// Renders 12 small frames of the default fire into `dir` with `args` and `environment`.
+noisefarm::test::CliResult renderTwelve(const noisefarm::test::TempDir& dir,
+                                        std::vector<std::string> args,
+                                        std::vector<std::string> environment) {
+  std::vector<std::string> all = {"render",
+                                  "--frames",
+                                  "1-12",
+                                  "--preview",
+                                  "none",
+                                  "--set",
+                                  "output.width=64",
+                                  "--set",
+                                  "output.height=36",
+                                  "--stats",
+                                  (dir.path() / "stats.json").string()};
+  all.insert(all.begin(), args.begin(), args.end());
+  return noisefarm::test::runCli(all, "", dir.path(), environment);
+}
+
+nlohmann::json statsOf(const noisefarm::test::TempDir& dir) {
+  return nlohmann::json::parse(std::ifstream(dir.path() / "stats.json"));
+}
+
+std::vector<std::string> frameFiles() {
+  std::vector<std::string> files;
+  for (int frame = 1; frame <= 12; ++frame) {
+    files.push_back(fmt::format("out/fire.{:04d}.exr", frame));
+  }
+  files.push_back("stats.json");
+  return files;
+}
+
+// Every frame of `dir` has the pixels of the same frame of `reference`.
+void checkSameFrames(const noisefarm::test::TempDir& dir,
+                     const noisefarm::test::TempDir& reference) {
+  for (int frame = 1; frame <= 12; ++frame) {
+    const std::string name = fmt::format("out/fire.{:04d}.exr", frame);
+    INFO(name);
+    CHECK(noisefarm::readExr(dir.path() / name).rgba ==
+          noisefarm::readExr(reference.path() / name).rgba);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("two devices share a sequence; the faster renders more", "[sequence][cli]") {
+  noisefarm::test::TempDir single, shared;
+  REQUIRE(renderTwelve(single, {"--device", "0:0"}, {kTwoDevices}).exit_code == 0);
+  const noisefarm::test::CliResult result =
+      renderTwelve(shared, {}, {kTwoDevices, "NOISEFARM_FAULT=0:1:slow=4"});
+  INFO(result.err);
+  REQUIRE(result.exit_code == 0);
+  CHECK(shared.files() == frameFiles());
+  checkSameFrames(shared, single);
+  const nlohmann::json stats = statsOf(shared);
+  REQUIRE(stats["devices"].size() == 2);
+  const int fast = stats["devices"][0]["frames"], slow = stats["devices"][1]["frames"];
+  CHECK(fast + slow == 12);
+  CHECK(fast > slow);
+  CHECK(slow >= 1);
+  CHECK(stats["wall_seconds"].get<double>() > 0);
+  CHECK(stats["write_seconds"].get<double>() > 0);
+  // The log says which device rendered each frame.
+  CHECK_THAT(result.out, Contains("device 0:0") && Contains("device 0:1"));
+}
+
+TEST_CASE("a device that fails leaves the job and the others finish it", "[sequence][cli]") {
+  noisefarm::test::TempDir single, survived;
+  REQUIRE(renderTwelve(single, {"--device", "0:0"}, {kTwoDevices}).exit_code == 0);
+  const noisefarm::test::CliResult result =
+      renderTwelve(survived, {}, {kTwoDevices, "NOISEFARM_FAULT=0:1:fail-after=2"});
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.err, Contains("device 0:1 failed") && Contains("CL_OUT_OF_RESOURCES"));
+  CHECK(survived.files() == frameFiles());
+  checkSameFrames(survived, single);
+  const nlohmann::json stats = statsOf(survived);
+  CHECK(stats["devices"][1]["frames"] == 2);
+  CHECK(stats["devices"][0]["frames"] == 10);
+  CHECK_THAT(stats["devices"][1]["failure"].get<std::string>(), Contains("injected"));
+}
+
+TEST_CASE("when every device fails the job stops with exit code 1, its frames valid",
+          "[sequence][cli]") {
+  noisefarm::test::TempDir dir;
+  const noisefarm::test::CliResult result =
+      renderTwelve(dir, {}, {kTwoDevices, "NOISEFARM_FAULT=0:0:fail-after=1,0:1:fail-after=2"});
+  CHECK(result.exit_code == 1);
+  CHECK_THAT(result.err, Contains("every device failed") && Contains("9 frames not rendered"));
+  std::size_t written = 0;
+  for (const std::string& file : dir.files()) {
+    if (!file.ends_with(".exr")) continue;
+    INFO(file);
+    CHECK(noisefarm::readExr(dir.path() / file).width == 64);  // complete and readable
+    ++written;
+  }
+  CHECK(written == 3);
+}
+
+TEST_CASE("render --output none renders and reads back but writes no frame", "[sequence][cli]") {
+  noisefarm::test::TempDir dir;
+  const noisefarm::test::CliResult result =
+      noisefarm::test::runCli({"render", "--frames", "1-6", "--output", "none", "--stats", "s.json",
+                               "--set", "output.width=64", "--set", "output.height=36"},
+                              "", dir.path(), {kTwoDevices});
+  REQUIRE(result.exit_code == 0);
+  CHECK(dir.files() == std::vector<std::string>{"s.json"});
+  const nlohmann::json stats = nlohmann::json::parse(std::ifstream(dir.path() / "s.json"));
+  CHECK(stats["devices"][0]["frames"].get<int>() + stats["devices"][1]["frames"].get<int>() == 6);
+  CHECK(stats["devices"][0]["kernel_seconds"].get<double>() > 0);
+  const noisefarm::test::CliResult bad =
+      noisefarm::test::runCli({"render", "--output", "nowhere"}, "", dir.path());
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("--output"));
+}
