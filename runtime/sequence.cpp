@@ -197,7 +197,8 @@ class Scheduler {
         }
       }
     }
-    if (std::none_of(renderers_.begin(), renderers_.end(), [](const auto& r) { return r != nullptr; })) {
+    if (std::none_of(renderers_.begin(), renderers_.end(),
+                     [](const auto& r) { return r != nullptr; })) {
       std::rethrow_exception(first_error);
     }
     std::vector<std::thread> writers;
