@@ -59,6 +59,10 @@ int main(int argc, char** argv) {
          "--device", global.devices,
          "OpenCL device to use, repeatable (ids: `noisefarm devices`); default: every device")
       ->type_name("ID");
+  app.add_option("--devices", global.device_types,
+                 "which kinds of device to use: cpu, gpu or all (default); with --device, of "
+                 "those")
+      ->check(CLI::IsMember({"cpu", "gpu", "all"}));
   app.add_flag("-v,--verbose", global.verbose, "print timings and details on stderr");
   app.add_flag("-q,--quiet", global.quiet, "print nothing but errors");
 

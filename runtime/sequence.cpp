@@ -212,7 +212,8 @@ class Scheduler {
     for (std::thread& writer : writers) writer.join();
     stats_.wall_seconds = secondsBetween(start, Clock::now());
     if (error_) std::rethrow_exception(error_);
-    if (queue_.remaining() > 0) {
+    stats_.stopped = options_.stop && options_.stop() && queue_.remaining() > 0;
+    if (queue_.remaining() > 0 && !stats_.stopped) {
       std::string reasons;
       for (const DeviceStats& device : stats_.devices) {
         reasons += fmt::format("\n  device {}: {}", device.id, device.failure);
@@ -261,6 +262,12 @@ class Scheduler {
         local.idle_seconds += secondsBetween(waiting, Clock::now());
         if (batch.empty()) break;
         for (; next < batch.size(); ++next) {
+          if (options_.stop && options_.stop()) {
+            queue_.giveBack(std::span(batch).subspan(next));
+            queue_.stop();
+            batch.clear();
+            break;
+          }
           if (fault.fail_after >= 0 &&
               static_cast<std::int64_t>(local.frames) >= fault.fail_after) {
             throw ClError(-5 /* CL_OUT_OF_RESOURCES */, "NOISEFARM_FAULT",

@@ -133,3 +133,20 @@ TEST_CASE("render --output none renders and reads back but writes no frame", "[s
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Contains("--output"));
 }
+
+TEST_CASE("SIGTERM stops a render cleanly: exit 143, every file whole", "[sequence][cli]") {
+  noisefarm::test::TempDir dir;
+  const noisefarm::test::CliResult result = noisefarm::test::runProgram(
+      "timeout", {"--preserve-status", "-s", "TERM", "2", NOISEFARM_EXECUTABLE, "render",
+                  "--frames", "1-400", "--set", "output.width=160", "--set", "output.height=90"},
+      "", dir.path(), {kTwoDevices});
+  CHECK(result.exit_code == 143);
+  CHECK_THAT(result.err, Contains("stopped by SIGTERM"));
+  const std::vector<std::string> files = dir.files();
+  CHECK(files.size() < 400);
+  for (const std::string& file : files) {
+    INFO(file);
+    CHECK(file.find("nftmp") == std::string::npos);  // no temporary left behind
+    if (file.ends_with(".exr")) CHECK(noisefarm::readExr(dir.path() / file).width == 160);
+  }
+}

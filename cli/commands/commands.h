@@ -9,16 +9,21 @@
 #include <string>
 #include <vector>
 
+#include "noisefarm/device.h"
+
 namespace noisefarm::cli {
 
 // Options that apply to every subcommand.
 struct GlobalOptions {
   std::vector<std::string> devices;  // --device, repeatable; empty: every device
+  std::string device_types = "all";  // --devices: cpu | gpu | all
   bool verbose = false;
   bool quiet = false;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
   double millisecondsSinceStart() const;
+  // Opens the devices --device and --devices choose. Throws JobError when they choose none.
+  std::vector<Device> openChosenDevices() const;
   // A line on stderr with the time since start-up, when --verbose.
   void trace(const std::string& message) const;
 };

@@ -15,10 +15,11 @@ Command addDevicesCommand(CLI::App& parent, const GlobalOptions& global) {
   app->footer("\nExample:\n  noisefarm devices --json | jq -r '.[].id'");
   return {app, [json, &global] {
             std::vector<DeviceInfo> devices = listDevices();
-            if (!global.devices.empty()) {
-              // Show what --device selects, with the same errors as every other command.
+            if (!global.devices.empty() || global.device_types != "all") {
+              // Show what --device and --devices select, with the same errors as every other
+              // command: the devices a job would use.
               std::vector<DeviceInfo> selected;
-              for (const Device& device : openDevices(global.devices)) {
+              for (const Device& device : global.openChosenDevices()) {
                 selected.push_back(device.info());
               }
               devices = std::move(selected);

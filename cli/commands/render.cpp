@@ -2,9 +2,12 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 
 #include "commands/job_options.h"
@@ -17,7 +20,9 @@
 namespace noisefarm::cli {
 namespace {
 
-// Progress on a terminal is one redrawn bar; in a log, one plain line per frame.
+// Progress on a terminal is one redrawn bar (with each device's share: frames now finish on
+// several devices at once, so the rate is frames over wall time); in a log, one plain line per
+// frame.
 class Progress {
  public:
   Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), bar_(isatty(1) != 0) {
@@ -33,14 +38,22 @@ class Progress {
                   seconds, path.c_str());
       return;
     }
-    total_seconds_ += seconds;
+    (void)seconds;
+    ++per_device_[device];
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(kWidth * done_ / total_);
-    const double fps = static_cast<double>(done_) / total_seconds_;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    const double fps = static_cast<double>(done_) / elapsed;
     const double eta = static_cast<double>(total_ - done_) / fps;
-    std::printf("\r[%s%s] %zu/%zu frames  %.1f frames/s  ETA %.0f s ",
+    std::string shares;
+    for (const auto& [id, count] : per_device_) {
+      shares += fmt::format("  {} {:.0f}%", id,
+                            100.0 * static_cast<double>(count) / static_cast<double>(done_));
+    }
+    std::printf("\r[%s%s] %zu/%zu frames  %.1f frames/s  ETA %.0f s %s ",
                 std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(), done_,
-                total_, fps, eta);
+                total_, fps, eta, shares.c_str());
     if (done_ == total_) std::printf("\n");
     std::fflush(stdout);
   }
@@ -48,10 +61,20 @@ class Progress {
  private:
   std::size_t total_;
   std::size_t done_ = 0;
-  double total_seconds_ = 0;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  std::map<std::string, std::size_t> per_device_;  // frames each device rendered
   bool quiet_;
   bool bar_;
 };
+
+// The first SIGINT or SIGTERM stops a render cleanly (the frames rendered are written, no
+// file is left half-written); a second one ends the process at once.
+std::atomic<int> g_stop_signal{0};
+
+void onStopSignal(int signal_number) {
+  g_stop_signal = signal_number;
+  std::signal(signal_number, SIG_DFL);
+}
 
 // MP4 and GIF previews of a sequence, from its EXR files in frame order.
 void writeVideos(const Job& job, bool quiet) {
@@ -66,7 +89,10 @@ void writeVideos(const Job& job, bool quiet) {
     }
     return;
   }
-  for (std::int64_t frame : frames) video.addFrame(readExr(job.output.framePath(frame)));
+  for (std::int64_t frame : frames) {
+    if (g_stop_signal != 0) return;  // the preview's temporary files go with `video`
+    video.addFrame(readExr(job.output.framePath(frame)));
+  }
   for (const std::filesystem::path& preview : video.finish()) {
     if (!quiet) std::printf("preview %s\n", preview.c_str());
   }
@@ -111,7 +137,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
         const Job job = options->load();
         global.trace(fmt::format("job {} validated: {} frames, hash {}", job.source,
                                  job.output.frames.size(), job.hash));
-        std::vector<Device> devices = openDevices(global.devices);
+        std::vector<Device> devices = global.openChosenDevices();
         global.trace(fmt::format("{} device(s) opened", devices.size()));
 
         const bool files = *output == "files";
@@ -146,12 +172,23 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
         sequence.warn = [&](const std::string& message) {
           std::fprintf(stderr, "noisefarm: %s\n", message.c_str());
         };
+        sequence.stop = [] { return g_stop_signal != 0; };
+        std::signal(SIGINT, onStopSignal);
+        std::signal(SIGTERM, onStopSignal);
         const SequenceStats stats = renderSequence(devices, job, frames, sequence);
+        if (stats.stopped || g_stop_signal != 0) {
+          std::size_t rendered = 0;
+          for (const DeviceStats& device : stats.devices) rendered += device.frames;
+          std::fprintf(stderr, "noisefarm: stopped by %s: %zu of %zu frames rendered\n",
+                       g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM", rendered, frames.size());
+          return 128 + g_stop_signal.load();
+        }
         global.trace(fmt::format("{} frames in {:.2f} s", frames.size(), stats.wall_seconds));
         if (!stats_path->empty()) {
           std::ofstream(*stats_path) << statsJson(stats);
         }
         if (files) writeVideos(job, global.quiet);
+        if (g_stop_signal != 0) return 128 + g_stop_signal.load();
         global.trace("done");
         return 0;
       }};

@@ -153,7 +153,7 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
                                          "dimensions",
                                          dimensions, job->pattern.root.dimensions()));
             }
-            std::vector<Device> devices = openDevices(global.devices);
+            std::vector<Device> devices = global.openChosenDevices();
             global.trace(fmt::format("sampling {} points on {}", coordinates.size() / dimensions,
                                      devices.front().info().id));
             std::vector<float> gradients;

@@ -29,6 +29,7 @@ struct DeviceStats {
 
 struct SequenceStats {
   std::vector<DeviceStats> devices;
+  bool stopped = false;      // SequenceOptions::stop ended it before every frame was rendered
   double write_seconds = 0;  // encoding and writing, summed over the writer threads
   double wall_seconds = 0;
 };
@@ -50,6 +51,9 @@ struct SequenceOptions {
   std::function<void(const FrameDone&)> done;
   // Called when a device leaves the job, one call at a time.
   std::function<void(const std::string& message)> warn;
+  // Polled before each frame: once true, devices render no more frames, and the frames already
+  // rendered are written (a signal's clean stop).
+  std::function<bool()> stop;
 };
 
 // Renders `frames` of `job` on `devices` and writes each exactly once. Each device's program
