@@ -2,7 +2,6 @@
 // rises at its speed, premultiplied HDR colour, a flame that fades with height, the two bases,
 // and what other tools read of its frames.
 #include <ImfRgbaFile.h>
-#include <png.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include "noisefarm/renderer.h"
 #include "support/cli_runner.h"
 #include "support/test_device.h"
+#include "support/test_images.h"
 
 using namespace noisefarm;
 using Catch::Matchers::Contains;
@@ -260,12 +260,7 @@ TEST_CASE("fire burns a mask's light and rises a flame height above it", "[patte
   for (int y = 16; y < 32; ++y) {
     for (int x = 16; x < 48; ++x) grey[y * 64 + x] = 255;
   }
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  png.width = 64;
-  png.height = 32;
-  png.format = PNG_FORMAT_GRAY;
-  REQUIRE(png_image_write_to_file(&png, mask.c_str(), 0, grey.data(), 0, nullptr));
+  REQUIRE(test::writeTestPng(mask, 64, 32, PNG_FORMAT_GRAY, grey));
   // Its bottom edge on (0, -1), so the light spans y in [-1, -0.5]; flames 0.5 high.
   const PatternNode fire = test::patternOf(
       {"pattern.type=fire", "pattern.base=mask", "pattern.mask=\"" + mask.string() + "\"",

@@ -5,7 +5,6 @@
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
-#include <png.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -17,6 +16,7 @@
 #include "noisefarm/renderer.h"
 #include "support/cli_runner.h"
 #include "support/test_device.h"
+#include "support/test_images.h"
 
 using namespace noisefarm;
 using Catch::Matchers::Contains;
@@ -139,12 +139,7 @@ TEST_CASE("PNG images are read in linear light, colour premultiplied by alpha", 
     codes.push_back(static_cast<std::uint8_t>(x * 8));
     codes.push_back(static_cast<std::uint8_t>(255 - x * 4));
   }
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  png.width = 32;
-  png.height = 1;
-  png.format = PNG_FORMAT_GA;
-  REQUIRE(png_image_write_to_file(&png, file.c_str(), 0, codes.data(), 0, nullptr));
+  REQUIRE(test::writeTestPng(file, 32, 1, PNG_FORMAT_GA, codes));
   const std::vector<double> points = {-1.0 + 1.0 / 32, 0, 0, 0.5 + 1.0 / 32, 0, 0};
   for (const std::string channel : {"alpha", "luminance"}) {
     const PatternNode node =
