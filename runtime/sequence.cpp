@@ -211,6 +211,13 @@ class Scheduler {
     writes_.close();
     for (std::thread& writer : writers) writer.join();
     stats_.wall_seconds = secondsBetween(start, Clock::now());
+    for (const auto& renderer : renderers_) {
+      if (!renderer || renderer->firstLaunch() == Clock::time_point{}) continue;
+      if (stats_.first_launch == Clock::time_point{} ||
+          renderer->firstLaunch() < stats_.first_launch) {
+        stats_.first_launch = renderer->firstLaunch();
+      }
+    }
     if (error_) std::rethrow_exception(error_);
     stats_.stopped = options_.stop && options_.stop() && queue_.remaining() > 0;
     if (queue_.remaining() > 0 && !stats_.stopped) {

@@ -183,6 +183,10 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
                        g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM", rendered, frames.size());
           return 128 + g_stop_signal.load();
         }
+        global.trace(fmt::format(
+            "first kernel launched at {:.1f} ms",
+            std::chrono::duration<double, std::milli>(stats.first_launch - global.started)
+                .count()));
         global.trace(fmt::format("{} frames in {:.2f} s", frames.size(), stats.wall_seconds));
         if (!stats_path->empty()) {
           std::ofstream(*stats_path) << statsJson(stats);

@@ -4,6 +4,7 @@
 // job; its unfinished frames go back to the queue for the others.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -32,6 +33,8 @@ struct SequenceStats {
   bool stopped = false;      // SequenceOptions::stop ended it before every frame was rendered
   double write_seconds = 0;  // encoding and writing, summed over the writer threads
   double wall_seconds = 0;
+  // When the first kernel was enqueued, on any device (for start-up measurements).
+  std::chrono::steady_clock::time_point first_launch{};
 };
 
 // A frame that has been written: which device rendered it and how long it took end to end.
