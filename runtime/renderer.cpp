@@ -141,9 +141,23 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
     if (r.band_rows == 0) {
       d.checkAllocation(row_bytes * local_y, "one row of its pixels", width, height);
     }
+    // A tile limit of the caller's: pointwise patterns and stages that band take it.
+    const std::size_t tile_rows =
+        options.max_tile_pixels == 0
+            ? static_cast<std::size_t>(r.rows)
+            : std::max<std::size_t>(local_y, options.max_tile_pixels / r.pitch / local_y * local_y);
+    if (!root.wholeImage()) {
+      r.band_rows =
+          std::min(r.band_rows, static_cast<int>(std::min<std::size_t>(tile_rows, r.rows)));
+    }
     if (root.wholeImage()) {
       const NoiseSpec& spec = root.noise;
       r.image_stage = spec.noise->image_stage({d, program, spec, width, height, r.band_rows});
+      if (tile_rows < static_cast<std::size_t>(r.band_rows) && r.image_stage->bands() &&
+          !job.output.derivatives) {
+        r.band_rows = static_cast<int>(tile_rows);
+        r.image_stage = spec.noise->image_stage({d, program, spec, width, height, r.band_rows});
+      }
       // Differences need each pixel's neighbours, and most stages the whole frame at once.
       if (r.band_rows < height && (job.output.derivatives || !r.image_stage->bands())) {
         d.checkAllocation(static_cast<std::size_t>(height) * row_bytes,

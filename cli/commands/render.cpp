@@ -105,6 +105,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
   auto csv = std::make_shared<bool>(false);
   auto output = std::make_shared<std::string>("files");
   auto stats_path = std::make_shared<std::string>();
+  auto max_tile = std::make_shared<std::size_t>(0);
   CLI::App* app = parent.add_subcommand("render", "Render a job's frames to OpenEXR");
   options->addTo(*app);
   app->add_flag("--csv", *csv,
@@ -118,6 +119,11 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
                   "write a JSON summary: per device frames, busy, kernel, read-back and idle "
                   "seconds; the writers' seconds; wall time")
       ->type_name("FILE");
+  app->add_option("--max-tile", *max_tile,
+                  "render frames in bands of at most this many pixels (the result is identical; "
+                  "frames larger than a device allocates are banded anyway)")
+      ->type_name("PIXELS")
+      ->check(CLI::PositiveNumber);
   app->footer(
       "\nWithout a job file, renders the built-in default job, 48 looping frames of fire, to\n"
       "./out/ (see `noisefarm validate --print`); with --set pattern.type=TYPE, 48 frames of\n"
@@ -133,7 +139,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
       "  noisefarm --device 0:0 render job.toml --set output.compression=dwaa\n"
       "  noisefarm render job.toml --output none --stats stats.json   # throughput only");
   return {
-      app, [options, csv, output, stats_path, &global] {
+      app, [options, csv, output, stats_path, max_tile, &global] {
         const Job job = options->load();
         global.trace(fmt::format("job {} validated: {} frames, hash {}", job.source,
                                  job.output.frames.size(), job.hash));
@@ -146,6 +152,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
         Progress progress(frames.size(), global.quiet);
         SequenceOptions sequence;
         sequence.render.values = *csv;
+        sequence.render.max_tile_pixels = *max_tile;
         if (files) {
           // The folder appears with the first frame: a job no device can render makes none.
           sequence.write = [&](std::int64_t frame, const Image& image) {

@@ -111,7 +111,7 @@ TEST_CASE("whole-image derivatives are central differences on the pixel lattice"
   CHECK(image.gradient(0, 5)[0] == Approx(image.value(1, 5) - image.value(0, 5)).margin(1e-6));
 }
 
-TEST_CASE("frames larger than the device allocates render in bands or are refused",
+TEST_CASE("frames larger than the device allocates or --max-tile render in bands, or are refused",
           "[image][cli]") {
   // 600 x 500 pixels of RGBA floats are 4.6 MiB: with a 1 MiB limit, bands of ~100 rows.
   const std::vector<std::string> size = {
@@ -127,6 +127,12 @@ TEST_CASE("frames larger than the device allocates render in bands or are refuse
         test::runCli(args, "", banded.path(), {"NOISEFARM_MAX_ALLOCATION_MIB=1"});
     REQUIRE(result.exit_code == 0);
     CHECK(readText(banded.path() / "out/noise.0002.csv") ==
+          readText(whole.path() / "out/noise.0002.csv"));
+    // The same in tiles of the user's size (about 53 rows), on two devices at once.
+    test::TempDir tiled;
+    args.insert(args.end(), {"--max-tile", "32000"});
+    REQUIRE(test::runCli(args, "", tiled.path(), {"POCL_DEVICES=pthread pthread"}).exit_code == 0);
+    CHECK(readText(tiled.path() / "out/noise.0002.csv") ==
           readText(whole.path() / "out/noise.0002.csv"));
   }
   for (const char* type : {"colored", "spectral", "integral", "midpoint"}) {

@@ -22,6 +22,10 @@ struct FrameTimings {
 
 struct RenderOptions {
   bool values = false;  // also read back the pattern's values (Image::values)
+  // Render in bands of at most this many pixels (0: only as the device's allocation limit
+  // requires). The result is identical; whole-image noises that need the whole frame at once
+  // ignore it.
+  std::size_t max_tile_pixels = 0;
 };
 
 class FrameRenderer {
