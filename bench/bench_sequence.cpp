@@ -1,5 +1,6 @@
 // A frame of the default job (looping fire) at 1920x1080, RGBA half ZIP, end to end, with the
-// split that decides where time goes: kernels, read-back, EXR encoding and writing.
+// split that decides where time goes: kernels, read-back, EXR encoding and writing; and how
+// frames/s scales with the sub-devices of one CPU sharing a sequence.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -15,6 +16,7 @@
 #include "noisefarm/job.h"
 #include "noisefarm/output.h"
 #include "noisefarm/renderer.h"
+#include "noisefarm/sequence.h"
 
 namespace {
 
@@ -72,6 +74,22 @@ void defaultFire(benchmark::State& state, const noisefarm::Device& device) {
   std::filesystem::remove(folder / "noisefarm-bench-fire.raw");
 }
 
+// The default fire at 480x270 over `devices`, frames shared by renderSequence, written
+// nowhere: how frames/s scales with sub-devices of one CPU.
+void shared(benchmark::State& state, const std::vector<noisefarm::Device>& devices) {
+  const noisefarm::Job job =
+      noisefarm::parseJob(noisefarm::defaultJobText(), "<bench>",
+                          std::vector<std::string>{"output.width=480", "output.height=270"});
+  const std::vector<std::int64_t> frames = {1, 2, 3, 4, 5, 6, 7, 8};
+  noisefarm::renderSequence(devices, job, frames, {});  // builds, and PoCL's first launches
+  for (auto _ : state) {
+    const noisefarm::SequenceStats stats = noisefarm::renderSequence(devices, job, frames, {});
+    state.SetIterationTime(stats.wall_seconds);
+  }
+  state.counters["frames_per_second"] = benchmark::Counter(
+      static_cast<double>(frames.size() * state.iterations()), benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,6 +100,23 @@ int main(int argc, char** argv) {
         [device](benchmark::State& state) { defaultFire(state, device); })
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond);
+  }
+  // One CPU as sub-devices of one compute unit each: one of them alone, then all of them.
+  std::vector<noisefarm::Device> cpus;
+  for (const noisefarm::Device& device : noisefarm::openDevices()) {
+    if (device.info().type == "cpu") cpus.push_back(device);
+  }
+  if (!cpus.empty() && cpus.front().info().compute_units >= 2) {
+    const std::vector<noisefarm::Device> units = noisefarm::splitCpuDevices({cpus.front()}, 1);
+    for (std::size_t count : {std::size_t{1}, units.size()}) {
+      benchmark::RegisterBenchmark(
+          fmt::format("sequence/default-fire/480x270/cpu-units:1/sub-devices:{}", count).c_str(),
+          [devices =
+               std::vector(units.begin(), units.begin() + static_cast<std::ptrdiff_t>(count))](
+              benchmark::State& state) { shared(state, devices); })
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
+    }
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -63,6 +63,11 @@ int main(int argc, char** argv) {
                  "which kinds of device to use: cpu, gpu or all (default); with --device, of "
                  "those")
       ->check(CLI::IsMember({"cpu", "gpu", "all"}));
+  app.add_option("--cpu-units", global.cpu_units,
+                 "split each CPU device into sub-devices of this many compute units, rendering "
+                 "side by side (units left over stay free for encoding)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
   app.add_flag("-v,--verbose", global.verbose, "print timings and details on stderr");
   app.add_flag("-q,--quiet", global.quiet, "print nothing but errors");
 

@@ -51,7 +51,7 @@ void writeText(const std::filesystem::path& path, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("--help lists commands, examples and the noise types", "[cli]") {
+TEST_CASE("noisefarm --help lists commands, examples and the noise types", "[cli]") {
   const test::CliResult help = runCli({"--help"});
   CHECK(help.exit_code == 0);
   for (const char* text : {"render", "sample", "devices", "validate", "Examples:", "Exit codes"}) {

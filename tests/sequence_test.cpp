@@ -137,8 +137,9 @@ TEST_CASE("render --output none renders and reads back but writes no frame", "[s
 TEST_CASE("SIGTERM stops a render cleanly: exit 143, every file whole", "[sequence][cli]") {
   noisefarm::test::TempDir dir;
   const noisefarm::test::CliResult result = noisefarm::test::runProgram(
-      "timeout", {"--preserve-status", "-s", "TERM", "2", NOISEFARM_EXECUTABLE, "render",
-                  "--frames", "1-400", "--set", "output.width=160", "--set", "output.height=90"},
+      "timeout",
+      {"--preserve-status", "-s", "TERM", "2", NOISEFARM_EXECUTABLE, "render", "--frames", "1-400",
+       "--set", "output.width=160", "--set", "output.height=90"},
       "", dir.path(), {kTwoDevices});
   CHECK(result.exit_code == 143);
   CHECK_THAT(result.err, Contains("stopped by SIGTERM"));
@@ -149,4 +150,22 @@ TEST_CASE("SIGTERM stops a render cleanly: exit 143, every file whole", "[sequen
     CHECK(file.find("nftmp") == std::string::npos);  // no temporary left behind
     if (file.ends_with(".exr")) CHECK(noisefarm::readExr(dir.path() / file).width == 160);
   }
+}
+
+TEST_CASE("a CPU split by --cpu-units into sub-devices shares the frames", "[sequence][cli]") {
+  noisefarm::test::TempDir whole, split;
+  REQUIRE(renderTwelve(whole, {}, {}).exit_code == 0);
+  const noisefarm::test::CliResult result = renderTwelve(split, {"--cpu-units", "1"}, {});
+  INFO(result.err);
+  REQUIRE(result.exit_code == 0);
+  checkSameFrames(split, whole);
+  const nlohmann::json stats = statsOf(split);
+  // One sub-device a compute unit (the test machines' CPUs have 2 or more).
+  REQUIRE(stats["devices"].size() >= 2);
+  int frames = 0;
+  for (std::size_t i = 0; i < stats["devices"].size(); ++i) {
+    CHECK(stats["devices"][i]["id"] == fmt::format("0:0.{}", i));
+    frames += stats["devices"][i]["frames"].get<int>();
+  }
+  CHECK(frames == 12);
 }

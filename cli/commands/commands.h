@@ -17,6 +17,7 @@ namespace noisefarm::cli {
 struct GlobalOptions {
   std::vector<std::string> devices;  // --device, repeatable; empty: every device
   std::string device_types = "all";  // --devices: cpu | gpu | all
+  unsigned cpu_units = 0;            // --cpu-units: split CPUs into sub-devices this big
   bool verbose = false;
   bool quiet = false;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();

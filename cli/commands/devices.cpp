@@ -15,7 +15,7 @@ Command addDevicesCommand(CLI::App& parent, const GlobalOptions& global) {
   app->footer("\nExample:\n  noisefarm devices --json | jq -r '.[].id'");
   return {app, [json, &global] {
             std::vector<DeviceInfo> devices = listDevices();
-            if (!global.devices.empty() || global.device_types != "all") {
+            if (!global.devices.empty() || global.device_types != "all" || global.cpu_units > 0) {
               // Show what --device and --devices select, with the same errors as every other
               // command: the devices a job would use.
               std::vector<DeviceInfo> selected;

@@ -15,6 +15,7 @@ double GlobalOptions::millisecondsSinceStart() const {
 
 std::vector<Device> GlobalOptions::openChosenDevices() const {
   std::vector<Device> opened = openDevices(devices);
+  if (cpu_units > 0) opened = splitCpuDevices(opened, cpu_units);
   if (device_types == "all") return opened;
   std::vector<Device> chosen;
   std::string others;

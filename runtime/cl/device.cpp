@@ -127,6 +127,31 @@ std::vector<Device> openDevices(std::span<const std::string> ids) {
   return devices;
 }
 
+std::vector<Device> splitCpuDevices(const std::vector<Device>& devices, unsigned units) {
+  std::vector<Device> result;
+  for (const Device& whole : devices) {
+    Device::Impl& impl = whole.impl();
+    if (impl.info.type != "cpu" || impl.info.compute_units < units || units == 0) {
+      result.push_back(whole);
+      continue;
+    }
+    cl_util::checked(
+        fmt::format("partitioning device {} into {}-unit sub-devices", impl.info.id, units), [&] {
+          const cl_device_partition_property properties[] = {
+              CL_DEVICE_PARTITION_EQUALLY, static_cast<cl_device_partition_property>(units), 0};
+          std::vector<cl::Device> parts;
+          impl.device.createSubDevices(properties, &parts);
+          for (std::size_t k = 0; k < parts.size(); ++k) {
+            Found found{impl.info, parts[k]};
+            found.info.id = fmt::format("{}.{}", impl.info.id, k);
+            found.info.compute_units = units;
+            result.emplace_back(open(std::move(found)));
+          }
+        });
+  }
+  return result;
+}
+
 void Device::Impl::checkAllocation(std::size_t bytes, const std::string& what, int width,
                                    int height) const {
   if (bytes <= info.max_allocation) return;

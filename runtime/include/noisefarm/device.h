@@ -45,4 +45,11 @@ class Device {
 // naming `--device` and the ids that exist when an id is unknown, Error when there is none.
 std::vector<Device> openDevices(std::span<const std::string> ids = {});
 
+// Replaces every CPU device of at least `units` compute units by sub-devices of `units` each
+// (clCreateSubDevices, partitioned equally; as many as fit), each with its own context and
+// queue: "0:0" becomes "0:0.0", "0:0.1", ... Several small devices render frames side by side
+// (the scheduler's share of a CPU), and units left over stay free for the writer threads.
+// Other devices are kept whole. Throws Error when the driver cannot partition.
+std::vector<Device> splitCpuDevices(const std::vector<Device>& devices, unsigned units);
+
 }  // namespace noisefarm
