@@ -3,7 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
+#include <deque>
+#include <stdexcept>
 
 #include "cl/device_impl.h"
 #include "image/image_stage.h"
@@ -84,9 +87,19 @@ double eventSeconds(const cl::Event& event) {
 struct FrameRenderer::Impl {
   Impl(Device d, const Job& j, RenderOptions o) : device(std::move(d)), job(j), options(o) {}
 
-  // Renders rows [first_row, first_row + rows) of frame `frame` in the band buffers and reads
-  // them into `image`, adding the device time to `timings`.
-  void renderBand(Image& image, std::int64_t frame, int first_row, int rows);
+  // A frame in flight: its band buffers on the device, the host image its bands are read into,
+  // and the events of its bands (for timings).
+  struct Slot {
+    cl::Buffer values;
+    cl::Buffer gradients;  // only when the job writes derivatives
+    cl::Buffer pixels;
+    Image image;
+    std::vector<cl::Event> started, shaded, read;
+  };
+
+  // Enqueues rows [first_row, first_row + rows) of frame `frame` into the slot's buffers and
+  // their non-blocking read-back into its image.
+  void enqueueBand(Slot& slot, std::int64_t frame, int first_row, int rows);
 
   Device device;
   Job job;
@@ -98,11 +111,12 @@ struct FrameRenderer::Impl {
   cl::Kernel normalize;
   cl::Kernel difference;
   cl::Kernel shade;
-  // One band of rows: the whole frame unless a frame's pixels are more than the device
-  // allocates at once.
-  cl::Buffer values;
-  cl::Buffer gradients;  // only when the job writes derivatives
-  cl::Buffer pixels;
+  // Two frames in flight, each in bands of rows (the whole frame unless a frame's pixels are
+  // more than the device allocates at once): the device renders one while the other is read
+  // back and handed on.
+  std::array<Slot, 2> slots;
+  std::deque<std::size_t> pending;  // slots submitted and not yet finished, oldest first
+  std::size_t next_slot = 0;
   cl::Buffer images;  // what the pattern reads (patternImages())
   int pitch = 0;      // floats from one row to the next (pointwise rows are padded)
   int rows = 0;       // the frame's rows, padded to the work-group height
@@ -173,10 +187,12 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
     r.display = (r.image_stage ? r.image_stage->displayRange() : std::nullopt)
                     .value_or(root.displayRange(job.pattern.footprint(job.output)));
     const std::size_t band_pixels = static_cast<std::size_t>(r.pitch) * r.band_rows;
-    r.values = cl::Buffer(d.context, CL_MEM_READ_WRITE, band_pixels * sizeof(cl_float));
-    r.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
-    if (job.output.derivatives) {
-      r.gradients = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
+    for (Impl::Slot& slot : r.slots) {
+      slot.values = cl::Buffer(d.context, CL_MEM_READ_WRITE, band_pixels * sizeof(cl_float));
+      slot.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
+      if (job.output.derivatives) {
+        slot.gradients = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
+      }
     }
   });
 }
@@ -191,7 +207,11 @@ std::chrono::steady_clock::time_point FrameRenderer::firstLaunch() const {
   return impl_->first_launch;
 }
 
-void FrameRenderer::Impl::renderBand(Image& image, std::int64_t frame, int first_row, int band) {
+void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_row, int band) {
+  Image& image = slot.image;
+  const cl::Buffer& values = slot.values;
+  const cl::Buffer& gradients = slot.gradients;
+  const cl::Buffer& pixels = slot.pixels;
   Device::Impl& d = device.impl();
   const PatternNode& root = job.pattern.root;
   const double time = static_cast<double>(frame) / job.output.fps;
@@ -241,33 +261,64 @@ void FrameRenderer::Impl::renderBand(Image& image, std::int64_t frame, int first
                               image.values.data() + offset);
   }
   cl::Event read_done;
-  d.queue.enqueueReadBuffer(pixels, CL_TRUE, 0, count * sizeof(cl_float4),
+  d.queue.enqueueReadBuffer(pixels, CL_FALSE, 0, count * sizeof(cl_float4),
                             image.rgba.data() + offset * 4, nullptr, &read_done);
-  timings.kernel_seconds +=
-      static_cast<double>(shaded.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
-                          started.getProfilingInfo<CL_PROFILING_COMMAND_START>()) *
-      1e-9;
-  timings.read_seconds += eventSeconds(read_done);
+  d.queue.flush();  // start it now: the caller may wait on another frame first
+  slot.started.push_back(started);
+  slot.shaded.push_back(shaded);
+  slot.read.push_back(read_done);
 }
 
-Image FrameRenderer::render(std::int64_t frame) {
+void FrameRenderer::submit(std::int64_t frame) {
   Impl& r = *impl_;
-  Image image;
-  image.width = r.job.output.width;
-  image.height = r.job.output.height;
-  image.pitch = r.pitch;
+  if (r.pending.size() == r.slots.size()) {
+    throw std::logic_error("FrameRenderer::submit: two frames are in flight already");
+  }
+  Impl::Slot& slot = r.slots[r.next_slot];
+  slot.image = Image{};
+  slot.image.width = r.job.output.width;
+  slot.image.height = r.job.output.height;
+  slot.image.pitch = r.pitch;
   const std::size_t pixels = static_cast<std::size_t>(r.pitch) * r.rows;
-  image.rgba.resize(pixels * 4);
-  if (r.job.output.derivatives) image.gradients.resize(pixels * 4);
-  if (r.options.values) image.values.resize(pixels);
-  r.timings = {};
+  slot.image.rgba.resize(pixels * 4);
+  if (r.job.output.derivatives) slot.image.gradients.resize(pixels * 4);
+  if (r.options.values) slot.image.values.resize(pixels);
+  slot.started.clear();
+  slot.shaded.clear();
+  slot.read.clear();
   const Device::Impl& d = r.device.impl();
   cl_util::checked(fmt::format("rendering frame {} on device {}", frame, d.info.id), [&] {
     for (int first_row = 0; first_row < r.rows; first_row += r.band_rows) {
-      r.renderBand(image, frame, first_row, std::min(r.band_rows, r.rows - first_row));
+      r.enqueueBand(slot, frame, first_row, std::min(r.band_rows, r.rows - first_row));
     }
   });
-  return image;
+  r.pending.push_back(r.next_slot);
+  r.next_slot = (r.next_slot + 1) % r.slots.size();
+}
+
+Image FrameRenderer::finish() {
+  Impl& r = *impl_;
+  if (r.pending.empty()) throw std::logic_error("FrameRenderer::finish: no frame in flight");
+  Impl::Slot& slot = r.slots[r.pending.front()];
+  r.pending.pop_front();
+  const Device::Impl& d = r.device.impl();
+  cl_util::checked(fmt::format("reading a frame back from device {}", d.info.id), [&] {
+    cl::WaitForEvents(slot.read);
+    r.timings = {};
+    for (std::size_t band = 0; band < slot.read.size(); ++band) {
+      r.timings.kernel_seconds +=
+          static_cast<double>(slot.shaded[band].getProfilingInfo<CL_PROFILING_COMMAND_END>() -
+                              slot.started[band].getProfilingInfo<CL_PROFILING_COMMAND_START>()) *
+          1e-9;
+      r.timings.read_seconds += eventSeconds(slot.read[band]);
+    }
+  });
+  return std::move(slot.image);
+}
+
+Image FrameRenderer::render(std::int64_t frame) {
+  submit(frame);
+  return finish();
 }
 
 namespace {

@@ -254,60 +254,82 @@ class Scheduler {
     return static_cast<std::size_t>(std::max(1.0, std::floor(fair / 4)));
   }
 
+  // A device's thread: batches from the queue, two frames in flight (the device renders one
+  // while the one before is read back and handed to the writers).
   void renderFrames(std::size_t index) {
     const Device& device = devices_[index];
     DeviceStats local;
     const Fault fault = faults_.contains(device.info().id) ? faults_.at(device.info().id) : Fault{};
-    std::vector<std::int64_t> batch;
-    std::size_t next = 0;
     FrameRenderer& renderer = *renderers_[index];
+    std::vector<std::int64_t> batch;
+    std::size_t handed = 0;                   // batch[..handed) are with the writers
+    std::deque<Clock::time_point> submitted;  // when each frame in flight was submitted
+    // Waits for the oldest frame in flight and hands it to the writers; false when stopped.
+    auto handOff = [&] {
+      const Clock::time_point waiting = Clock::now();
+      Image image = renderer.finish();
+      const FrameTimings& timings = renderer.lastTimings();
+      if (fault.slow > 1) {
+        const double seconds = timings.kernel_seconds + timings.read_seconds;
+        std::this_thread::sleep_for(std::chrono::duration<double>((fault.slow - 1) * seconds));
+      }
+      local.busy_seconds += secondsBetween(waiting, Clock::now());
+      local.kernel_seconds += timings.kernel_seconds;
+      local.read_seconds += timings.read_seconds;
+      ++local.frames;
+      {
+        std::lock_guard lock(mutex_);
+        seconds_per_frame_[index] = local.busy_seconds / static_cast<double>(local.frames);
+      }
+      const Clock::time_point started = submitted.front();
+      submitted.pop_front();
+      const Clock::time_point handing = Clock::now();
+      const bool taken =
+          writes_.push({batch[handed++], std::move(image), device.info().id, started});
+      local.idle_seconds += secondsBetween(handing, Clock::now());
+      return taken;
+    };
     try {
       while (true) {
         const Clock::time_point waiting = Clock::now();
         batch = queue_.take(batchSize(index));
-        next = 0;
+        handed = 0;
         local.idle_seconds += secondsBetween(waiting, Clock::now());
         if (batch.empty()) break;
+        std::size_t next = 0;
         for (; next < batch.size(); ++next) {
-          if (options_.stop && options_.stop()) {
-            queue_.giveBack(std::span(batch).subspan(next));
-            queue_.stop();
-            batch.clear();
-            break;
-          }
+          if (options_.stop && options_.stop()) break;
           if (fault.fail_after >= 0 &&
-              static_cast<std::int64_t>(local.frames) >= fault.fail_after) {
+              static_cast<std::int64_t>(local.frames + submitted.size()) >= fault.fail_after) {
+            while (!submitted.empty()) {
+              if (!handOff()) return;
+            }
             throw ClError(-5 /* CL_OUT_OF_RESOURCES */, "NOISEFARM_FAULT",
                           fmt::format("injected failure after {} frames", fault.fail_after));
           }
-          const Clock::time_point started = Clock::now();
-          Image image = renderer.render(batch[next]);
-          const double seconds = secondsBetween(started, Clock::now());
-          if (fault.slow > 1) {
-            std::this_thread::sleep_for(std::chrono::duration<double>((fault.slow - 1) * seconds));
-          }
-          const double busy = secondsBetween(started, Clock::now());
-          local.busy_seconds += busy;
-          local.kernel_seconds += renderer.lastTimings().kernel_seconds;
-          local.read_seconds += renderer.lastTimings().read_seconds;
-          ++local.frames;
-          {
-            std::lock_guard lock(mutex_);
-            seconds_per_frame_[index] = local.busy_seconds / static_cast<double>(local.frames);
-          }
-          const Clock::time_point handing = Clock::now();
-          if (!writes_.push({batch[next], std::move(image), device.info().id, started})) return;
-          local.idle_seconds += secondsBetween(handing, Clock::now());
+          const Clock::time_point submitting = Clock::now();
+          renderer.submit(batch[next]);
+          local.busy_seconds += secondsBetween(submitting, Clock::now());
+          submitted.push_back(submitting);
+          if (submitted.size() == 2 && !handOff()) return;
+        }
+        while (!submitted.empty()) {
+          if (!handOff()) return;
+        }
+        if (next < batch.size()) {  // stopped
+          queue_.giveBack(std::span(batch).subspan(next));
+          queue_.stop();
+          break;
         }
       }
     } catch (const Error& error) {
-      queue_.giveBack(std::span(batch).subspan(next));
+      // The frames in flight are lost with the device: they go back with the rest.
+      queue_.giveBack(std::span(batch).subspan(handed));
       local.failure = error.what();
       std::lock_guard lock(mutex_);
       if (options_.warn) {
         options_.warn(
-            fmt::format("device {} failed and left the job; its frames go to the "
-                        "others: {}",
+            fmt::format("device {} failed and left the job; its frames go to the others: {}",
                         device.info().id, local.failure));
       }
     }

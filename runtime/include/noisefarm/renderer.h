@@ -40,6 +40,13 @@ class FrameRenderer {
   // Renders `frame` and reads it back; blocks until done.
   Image render(std::int64_t frame);
 
+  // The same in two halves, so that the device renders one frame while the host takes the
+  // one before: submit() enqueues a frame's kernels and its non-blocking read-back and
+  // returns; finish() waits for the oldest frame submitted and returns it. At most two frames
+  // are in flight (submit throws std::logic_error beyond); lastTimings() is the finished one's.
+  void submit(std::int64_t frame);
+  Image finish();
+
   const Device& device() const;
   const FrameTimings& lastTimings() const;
   // When the first kernel of this renderer was enqueued (for start-up measurements).
