@@ -269,13 +269,14 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
   slot.read.push_back(read_done);
 }
 
-void FrameRenderer::submit(std::int64_t frame) {
+void FrameRenderer::submit(std::int64_t frame, Image reuse) {
   Impl& r = *impl_;
   if (r.pending.size() == r.slots.size()) {
     throw std::logic_error("FrameRenderer::submit: two frames are in flight already");
   }
   Impl::Slot& slot = r.slots[r.next_slot];
-  slot.image = Image{};
+  // Memory of a frame already written: no fresh pages to fault in (resize keeps its size).
+  slot.image = std::move(reuse);
   slot.image.width = r.job.output.width;
   slot.image.height = r.job.output.height;
   slot.image.pitch = r.pitch;

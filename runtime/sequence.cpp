@@ -111,7 +111,7 @@ class FrameQueue {
 struct RenderedFrame {
   std::int64_t frame;
   Image image;
-  std::string device;
+  std::size_t device;  // its index
   Clock::time_point started;
 };
 
@@ -175,6 +175,7 @@ class Scheduler {
         faults_(faultsFromEnvironment()) {
     stats_.devices.resize(devices_.size());
     seconds_per_frame_.assign(devices_.size(), 0.0);
+    spare_.resize(devices_.size());
     for (std::size_t i = 0; i < devices_.size(); ++i) stats_.devices[i].id = devices_[i].info().id;
   }
 
@@ -241,6 +242,15 @@ class Scheduler {
   // A quarter of the device's fair share of what is left, by its measured speed against the
   // others': batches shrink towards the end, so no device holds a long batch while another
   // idles. One frame until every device has been measured.
+  // A written frame's image for device `device` to read its next frame into, if any.
+  Image recycled(std::size_t device) {
+    std::lock_guard lock(mutex_);
+    if (spare_[device].empty()) return {};
+    Image image = std::move(spare_[device].back());
+    spare_[device].pop_back();
+    return image;
+  }
+
   std::size_t batchSize(std::size_t device) {
     std::lock_guard lock(mutex_);
     double total_speed = 0;
@@ -284,8 +294,7 @@ class Scheduler {
       const Clock::time_point started = submitted.front();
       submitted.pop_front();
       const Clock::time_point handing = Clock::now();
-      const bool taken =
-          writes_.push({batch[handed++], std::move(image), device.info().id, started});
+      const bool taken = writes_.push({batch[handed++], std::move(image), index, started});
       local.idle_seconds += secondsBetween(handing, Clock::now());
       return taken;
     };
@@ -308,7 +317,7 @@ class Scheduler {
                           fmt::format("injected failure after {} frames", fault.fail_after));
           }
           const Clock::time_point submitting = Clock::now();
-          renderer.submit(batch[next]);
+          renderer.submit(batch[next], recycled(index));
           local.busy_seconds += secondsBetween(submitting, Clock::now());
           submitted.push_back(submitting);
           if (submitted.size() == 2 && !handOff()) return;
@@ -349,8 +358,11 @@ class Scheduler {
         queue_.finished();
         std::lock_guard lock(mutex_);
         if (options_.done) {
-          options_.done({item->frame, item->device, secondsBetween(item->started, end)});
+          options_.done(
+              {item->frame, devices_[item->device].info().id, secondsBetween(item->started, end)});
         }
+        // Its memory goes back to the device that rendered it, for a later frame.
+        spare_[item->device].push_back(std::move(item->image));
       } catch (...) {
         std::lock_guard lock(mutex_);
         if (!error_) error_ = std::current_exception();
@@ -369,9 +381,10 @@ class Scheduler {
   FrameQueue queue_;
   WriteQueue writes_;
   std::map<std::string, Fault> faults_;
-  std::mutex mutex_;  // stats_, seconds_per_frame_, error_ and the callbacks
+  std::mutex mutex_;  // stats_, seconds_per_frame_, spare_, error_ and the callbacks
   SequenceStats stats_;
   std::vector<double> seconds_per_frame_;
+  std::vector<std::vector<Image>> spare_;  // per device: written frames' memory, to reuse
   std::exception_ptr error_;
 };
 

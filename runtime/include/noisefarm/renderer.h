@@ -44,7 +44,9 @@ class FrameRenderer {
   // one before: submit() enqueues a frame's kernels and its non-blocking read-back and
   // returns; finish() waits for the oldest frame submitted and returns it. At most two frames
   // are in flight (submit throws std::logic_error beyond); lastTimings() is the finished one's.
-  void submit(std::int64_t frame);
+  // `reuse`: an image this renderer returned before and its caller is done with, whose memory
+  // the frame is read into (a fresh 1080p frame's 33 MB cost more to fault in than to render).
+  void submit(std::int64_t frame, Image reuse = {});
   Image finish();
 
   const Device& device() const;
