@@ -192,15 +192,17 @@ class Scheduler {
         renderers_.push_back(nullptr);
         if (!first_error) first_error = std::current_exception();
         stats_.devices[i].failure = error.what();
-        if (options_.warn) {
-          options_.warn(fmt::format("device {} cannot render this job and leaves it: {}",
-                                    devices_[i].info().id, error.what()));
-        }
       }
     }
     if (std::none_of(renderers_.begin(), renderers_.end(),
                      [](const auto& r) { return r != nullptr; })) {
       std::rethrow_exception(first_error);
+    }
+    for (std::size_t i = 0; i < devices_.size(); ++i) {
+      if (!renderers_[i] && options_.warn) {
+        options_.warn(fmt::format("device {} cannot render this job and leaves it: {}",
+                                  devices_[i].info().id, stats_.devices[i].failure));
+      }
     }
     std::vector<std::thread> writers;
     for (int i = 0; i < writerCount(options_); ++i) writers.emplace_back([this] { writeFrames(); });
