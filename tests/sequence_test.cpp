@@ -168,4 +168,15 @@ TEST_CASE("a CPU split by --cpu-units into sub-devices shares the frames", "[seq
     frames += stats["devices"][i]["frames"].get<int>();
   }
   CHECK(frames == 12);
+  // --device names one of them.
+  noisefarm::test::TempDir one;
+  REQUIRE(renderTwelve(one, {"--cpu-units", "1", "--device", "0:0.1"}, {}).exit_code == 0);
+  const nlohmann::json alone = statsOf(one);
+  REQUIRE(alone["devices"].size() == 1);
+  CHECK(alone["devices"][0]["id"] == "0:0.1");
+  CHECK(alone["devices"][0]["frames"] == 12);
+  const noisefarm::test::CliResult unknown =
+      noisefarm::test::runCli({"--cpu-units", "1", "--device", "0:0.99", "devices"});
+  CHECK(unknown.exit_code == 2);
+  CHECK_THAT(unknown.err, Contains("--device") && Contains("0:0.99"));
 }
