@@ -492,8 +492,7 @@ class PatternReader {
     if (kind == NodeKind::kMaterial) own = findMaterial(type)->params;
     if (kind == NodeKind::kImage) own = imageKeys();
     spec.keys.insert(spec.keys.end(), own.begin(), own.end());
-    std::vector<ChildSlot> slots = childSlots(kind, type);
-    if (kind == NodeKind::kFractal && !default_basis.empty()) slots[0].default_type = default_basis;
+    const std::vector<ChildSlot> slots = childSlots(kind, type, default_basis);
     std::vector<std::string> children;
     for (const ChildSlot& slot : slots) children.push_back(slot.name);
     Resolved values = resolveTable(spec, table, source_, children);
@@ -583,15 +582,14 @@ class PatternReader {
     if (std::find(types.begin(), types.end(), type) == types.end()) {
       return nullptr;  // reported when the tree is read
     }
-    for (const ChildSlot& slot : childSlots(kindOf(type), type)) {
+    for (const ChildSlot& slot : childSlots(kindOf(type), type, default_basis)) {
       const TomlValue* child =
           table != nullptr && table->contains(slot.name) && table->at(slot.name).is_table()
               ? &table->at(slot.name)
               : nullptr;
-      const std::string& slot_type = kindOf(type) == NodeKind::kFractal && !default_basis.empty()
-                                         ? default_basis
-                                         : slot.default_type;
-      if (const NoiseInfo* noise = leafNoise(child, slot_type, slot.default_basis)) return noise;
+      if (const NoiseInfo* noise = leafNoise(child, slot.default_type, slot.default_basis)) {
+        return noise;
+      }
     }
     return nullptr;
   }

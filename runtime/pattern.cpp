@@ -378,14 +378,15 @@ std::vector<const InputImage*> patternImages(const PatternNode& root) {
   return images;
 }
 
-std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type) {
+std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type,
+                                  const std::string& default_basis) {
   switch (kind) {
     case NodeKind::kMaterial: {
       const MaterialInfo& material = *findMaterial(type);
       return {{material.child, material.child_default, material.child_basis}};
     }
     case NodeKind::kFractal:
-      return {{"noise", "perlin-improved"}};
+      return {{"noise", default_basis.empty() ? "perlin-improved" : default_basis}};
     case NodeKind::kWarp:
       return {{"source", "sine"}, {"displacement", "turbulence"}};
     case NodeKind::kModulate:

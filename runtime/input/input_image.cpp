@@ -1,10 +1,8 @@
 // Reading input images: PNG through libpng's transforms (every colour type and bit depth to
 // 16-bit RGBA; the exact sRGB curve undone here, as the simplified API approximates it with a
-// 2.2 power), OpenEXR through its RGBA interface (which reads Y, RGB and RGBA files alike).
+// 2.2 power), OpenEXR through readExr (OpenEXR's RGBA interface: Y, RGB and RGBA files alike).
 #include "noisefarm/input_image.h"
 
-#include <ImfArray.h>
-#include <ImfRgbaFile.h>
 #include <fmt/format.h>
 #include <png.h>
 
@@ -15,6 +13,7 @@
 #include <memory>
 
 #include "noisefarm/error.h"
+#include "noisefarm/output.h"
 
 namespace noisefarm {
 namespace {
@@ -144,33 +143,23 @@ InputImage readPng(const std::filesystem::path& file, ImageChannel channel, std:
 
 InputImage readExr(const std::filesystem::path& file, ImageChannel channel, std::int64_t max_pixels,
                    const std::string& key) {
+  Image rgba;
   try {
-    Imf::RgbaInputFile input(file.c_str());
-    const Imath::Box2i window = input.dataWindow();
-    const std::int64_t width = std::int64_t{window.max.x} - window.min.x + 1;
-    const std::int64_t height = std::int64_t{window.max.y} - window.min.y + 1;
-    checkSize(width, height, max_pixels, file, key);
-    Imf::Array2D<Imf::Rgba> pixels(height, width);
-    input.setFrameBuffer(&pixels[0][0] - window.min.x - window.min.y * width, 1,
-                         static_cast<std::size_t>(width));
-    input.readPixels(window.min.y, window.max.y);
-    InputImage image;
-    image.width = static_cast<int>(width);
-    image.height = static_cast<int>(height);
-    image.texels.reserve(static_cast<std::size_t>(width * height));
-    for (std::int64_t y = 0; y < height; ++y) {
-      for (std::int64_t x = 0; x < width; ++x) {
-        const Imf::Rgba& p = pixels[y][x];
-        image.texels.push_back(channelOf({p.r, p.g, p.b, p.a}, channel));
-      }
-    }
-    return image;
-  } catch (const JobError&) {
-    throw;
-  } catch (const std::exception& error) {
-    throw JobError("", key,
-                   fmt::format("cannot read '{}' as OpenEXR: {}", file.string(), error.what()));
+    rgba = noisefarm::readExr(file, max_pixels);
+  } catch (const Error& error) {
+    throw JobError("", key, error.what());
   }
+  InputImage image;
+  image.width = rgba.width;
+  image.height = rgba.height;
+  image.texels.reserve(static_cast<std::size_t>(rgba.width) * rgba.height);
+  for (int y = 0; y < rgba.height; ++y) {
+    for (int x = 0; x < rgba.width; ++x) {
+      const float* p = rgba.pixel(x, y);
+      image.texels.push_back(channelOf({p[0], p[1], p[2], p[3]}, channel));
+    }
+  }
+  return image;
 }
 
 }  // namespace

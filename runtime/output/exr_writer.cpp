@@ -157,19 +157,26 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Job& 
   }
 }
 
-Image readExr(const std::filesystem::path& path) {
+Image readExr(const std::filesystem::path& path, std::int64_t max_pixels) {
   try {
     Imf::RgbaInputFile input(path.c_str());
     const Imath::Box2i window = input.dataWindow();
+    const std::int64_t width = std::int64_t{window.max.x} - window.min.x + 1;
+    const std::int64_t height = std::int64_t{window.max.y} - window.min.y + 1;
+    if (width * height > max_pixels) {
+      throw Error(fmt::format("'{}' is {} x {}: more than the {} pixels an image may have",
+                              path.string(), width, height, max_pixels),
+                  ExitCode::kOutputFailure);
+    }
     Image image;
-    image.width = window.max.x - window.min.x + 1;
-    image.height = window.max.y - window.min.y + 1;
+    image.width = static_cast<int>(width);
+    image.height = static_cast<int>(height);
     image.pitch = image.width;
-    Imf::Array2D<Imf::Rgba> pixels(image.height, image.width);
-    input.setFrameBuffer(&pixels[0][0] - window.min.x - window.min.y * image.width, 1,
-                         static_cast<std::size_t>(image.width));
+    Imf::Array2D<Imf::Rgba> pixels(height, width);
+    input.setFrameBuffer(&pixels[0][0] - window.min.x - window.min.y * width, 1,
+                         static_cast<std::size_t>(width));
     input.readPixels(window.min.y, window.max.y);
-    image.rgba.reserve(static_cast<std::size_t>(image.width) * image.height * 4);
+    image.rgba.reserve(static_cast<std::size_t>(width * height) * 4);
     for (int y = 0; y < image.height; ++y) {
       for (int x = 0; x < image.width; ++x) {
         const Imf::Rgba& p = pixels[y][x];
@@ -177,8 +184,11 @@ Image readExr(const std::filesystem::path& path) {
       }
     }
     return image;
+  } catch (const Error&) {
+    throw;
   } catch (const std::exception& error) {
-    throw IoError(path.string(), error.what());
+    throw Error(fmt::format("cannot read '{}' as OpenEXR: {}", path.string(), error.what()),
+                ExitCode::kOutputFailure);
   }
 }
 

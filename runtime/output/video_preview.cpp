@@ -12,7 +12,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
@@ -28,7 +27,7 @@ std::filesystem::path temporaryFor(const std::filesystem::path& final_path) {
                                                 detail::kTemporaryMarker, getpid());
 }
 
-std::string lastLines(const std::filesystem::path& log) {
+std::string lastLine(const std::filesystem::path& log) {
   std::ifstream stream(log);
   std::string line, last;
   while (std::getline(stream, line)) {
@@ -146,7 +145,7 @@ std::vector<std::filesystem::path> VideoPreview::finish() {
   pid_ = -1;
   std::error_code error;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    const std::string reason = lastLines(log_);
+    const std::string reason = lastLine(log_);
     for (const std::filesystem::path& temporary : temporaries_) {
       std::filesystem::remove(temporary, error);
     }

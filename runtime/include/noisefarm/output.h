@@ -18,8 +18,9 @@ namespace noisefarm {
 void writeExr(const std::filesystem::path& path, const Image& image, const Job& job,
               std::int64_t frame);
 
-// Reads an EXR frame back as RGBA (luminance as grey, no alpha as opaque). Throws IoError.
-Image readExr(const std::filesystem::path& path);
+// Reads an EXR file as RGBA (luminance as grey, no alpha as opaque), at most `max_pixels`.
+// Throws Error (exit code 3) saying why it cannot.
+Image readExr(const std::filesystem::path& path, std::int64_t max_pixels = kMaxPixels);
 
 // The 8-bit sRGB RGB pixels of `image` composited over black (its colour is premultiplied)
 // through `tone`, rows top to bottom: what PNG and video previews show.

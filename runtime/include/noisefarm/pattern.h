@@ -117,8 +117,10 @@ struct ChildSlot {
   std::string default_type;
   std::string default_basis;  // when the default is a fractal: its basis, if not the usual
 };
-// The child tables of a node of `type` (of `kind`).
-std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type);
+// The child tables of a node of `type` (of `kind`). A fractal's basis defaults to
+// `default_basis` when one is given (its parent's choice, as fire's simplex).
+std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type,
+                                  const std::string& default_basis = "");
 
 // The keys every noise takes besides its own parameters (`period`, `normalize`).
 std::vector<KeySpec> commonNoiseKeys();
