@@ -15,7 +15,7 @@ void writeFrame(benchmark::State& state, const std::string& compression, const s
   const noisefarm::Job job = noisefarm::parseJob(
       "[pattern]\ntype = \"white\"\n", "<bench>",
       std::vector<std::string>{"output.compression=" + compression, "output.pixel=" + pixel});
-  noisefarm::Image image{1920, 1080, 1920, std::vector<float>(1920 * 1080 * 4)};
+  noisefarm::Image image{1920, 1080, 1920, noisefarm::HostFloats(1920 * 1080 * 4)};
   // Smooth content, as noise frames are: compressors behave very differently on random data.
   for (int y = 0; y < 1080; ++y) {
     for (int x = 0; x < 1920; ++x) {

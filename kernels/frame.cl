@@ -9,14 +9,15 @@
 //   float4 nf_background(float v)     -- what it is composited over at v, 0 the frame's top row
 //                                        and 1 its bottom row (0 where there is nothing)
 
-// Shades `values` into `pixels`, both with row pitch `pitch`, the display range [lo, lo + 1 /
-// inv_span] as black..white, over the background; one work-item a pixel. The band starts at
-// frame row `first_row`; `row_step` is 1 / (the frame's rows - 1).
-__kernel void nf_shade_frame(__global const float* values, __global float4* pixels, int pitch,
-                             float lo, float inv_span, int first_row, float row_step) {
+// Shades `values` into `pixels` from `pixels_offset` on, both with row pitch `pitch`, the
+// display range [lo, lo + 1 / inv_span] as black..white, over the background; one work-item a
+// pixel. The band starts at frame row `first_row`; `row_step` is 1 / (the frame's rows - 1).
+__kernel void nf_shade_frame(__global const float* values, __global float4* pixels,
+                             int pixels_offset, int pitch, float lo, float inv_span, int first_row,
+                             float row_step) {
   int i = (int)get_global_id(1) * pitch + (int)get_global_id(0);
   float4 c = nf_shade(nf_ramp_place(values[i], lo, inv_span));
-  pixels[i] =
+  pixels[pixels_offset + i] =
       c + (1.0f - c.w) * nf_background((float)(first_row + (int)get_global_id(1)) * row_step);
 }
 

@@ -9,14 +9,15 @@ add_library(noisefarm_runtime
   frame_set.cpp
   function_registry.cpp
   hash.cpp
+  image.cpp
   image/convolution_stage.cpp
   image/fourier_stages.cpp
   image/integral_stage.cpp
   image/midpoint_stage.cpp
   input/input_image.cpp
   job.cpp
-  material_registry.cpp
   kernel_sources.cpp
+  material_registry.cpp
   noise_registry.cpp
   output/atomic_file.cpp
   output/csv_writer.cpp

@@ -76,6 +76,45 @@ nf_domain frameDomain(const Job& job, double time) {
   return domain;
 }
 
+// A buffer the host can map (CL_MEM_ALLOC_HOST_PTR: pinned memory on a discrete GPU, which
+// read-back fills by DMA; plain host memory on a CPU), mapped while the host holds its frame.
+struct HostBlock {
+  cl::CommandQueue queue;
+  cl::Buffer buffer;
+  void* mapped = nullptr;
+  std::size_t bytes = 0;
+
+  HostBlock() = default;
+  HostBlock(const HostBlock&) = delete;
+  HostBlock& operator=(const HostBlock&) = delete;
+  ~HostBlock() {
+    if (mapped != nullptr) {
+      clEnqueueUnmapMemObject(queue(), buffer(), mapped, 0, nullptr, nullptr);
+      clFlush(queue());
+    }
+  }
+};
+
+// `count` floats in a mapped host block of `device`, or on the heap where one allocation of
+// the device cannot hold them.
+HostFloats hostFloats(Device::Impl& device, std::size_t count) {
+  const std::size_t bytes = count * sizeof(float);
+  if (bytes > device.info.max_allocation) return HostFloats(count);
+  auto block = std::make_shared<HostBlock>();
+  block->queue = device.queue;
+  block->bytes = bytes;
+  block->buffer = cl::Buffer(device.context, CL_MEM_READ_WRITE | CL_MEM_ALLOC_HOST_PTR, bytes);
+  block->mapped =
+      device.queue.enqueueMapBuffer(block->buffer, CL_TRUE, CL_MAP_READ | CL_MAP_WRITE, 0, bytes);
+  float* data = static_cast<float*>(block->mapped);
+  return HostFloats(data, count, std::move(block), &device);
+}
+
+// Makes `floats` `count` floats of a host block of `device`, keeping its memory when it is one.
+void useHostBlock(HostFloats& floats, Device::Impl& device, std::size_t count) {
+  if (floats.owner() != &device || floats.size() != count) floats = hostFloats(device, count);
+}
+
 double eventSeconds(const cl::Event& event) {
   const auto start = event.getProfilingInfo<CL_PROFILING_COMMAND_START>();
   const auto end = event.getProfilingInfo<CL_PROFILING_COMMAND_END>();
@@ -92,14 +131,18 @@ struct FrameRenderer::Impl {
   struct Slot {
     cl::Buffer values;
     cl::Buffer gradients;  // only when the job writes derivatives
-    cl::Buffer pixels;
+    cl::Buffer pixels;     // only when the image's pixels are not written in place
     Image image;
+    HostBlock* pixels_in_place = nullptr;  // the image's block the shading writes, if any
     std::vector<cl::Event> started, shaded, read;
   };
 
   // Enqueues rows [first_row, first_row + rows) of frame `frame` into the slot's buffers and
   // their non-blocking read-back into its image.
   void enqueueBand(Slot& slot, std::int64_t frame, int first_row, int rows);
+  // Prepares the slot's image for a frame: its arrays in host blocks of the device, and its
+  // pixels unmapped for the shading to write when the device shares the host's memory.
+  void prepareImage(Slot& slot, Image reuse);
 
   Device device;
   Job job;
@@ -122,6 +165,9 @@ struct FrameRenderer::Impl {
   int rows = 0;       // the frame's rows, padded to the work-group height
   int band_rows = 0;  // rows a band holds, a multiple of the work-group height
   Range display;      // the values shading maps onto the ramp
+  // The device shares the host's memory: shading writes the frame's pixels into the host
+  // block itself, and read-back is a map (no copy).
+  bool shade_in_place = false;
   cl::NDRange local;
   std::chrono::steady_clock::time_point first_launch{};
   FrameTimings timings;
@@ -187,9 +233,14 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
     r.display = (r.image_stage ? r.image_stage->displayRange() : std::nullopt)
                     .value_or(root.displayRange(job.pattern.footprint(job.output)));
     const std::size_t band_pixels = static_cast<std::size_t>(r.pitch) * r.band_rows;
+    r.shade_in_place =
+        d.info.host_unified_memory &&
+        static_cast<std::size_t>(r.pitch) * r.rows * sizeof(cl_float4) <= d.info.max_allocation;
     for (Impl::Slot& slot : r.slots) {
       slot.values = cl::Buffer(d.context, CL_MEM_READ_WRITE, band_pixels * sizeof(cl_float));
-      slot.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
+      if (!r.shade_in_place) {
+        slot.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
+      }
       if (job.output.derivatives) {
         slot.gradients = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
       }
@@ -211,7 +262,7 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
   Image& image = slot.image;
   const cl::Buffer& values = slot.values;
   const cl::Buffer& gradients = slot.gradients;
-  const cl::Buffer& pixels = slot.pixels;
+  const cl::Buffer& pixels = slot.pixels_in_place ? slot.pixels_in_place->buffer : slot.pixels;
   Device::Impl& d = device.impl();
   const PatternNode& root = job.pattern.root;
   const double time = static_cast<double>(frame) / job.output.fps;
@@ -244,14 +295,15 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
   if (first_launch == std::chrono::steady_clock::time_point{}) {
     first_launch = std::chrono::steady_clock::now();
   }
-  detail::setArgs(shade, values, pixels, pitch, static_cast<cl_float>(display.min),
+  const std::size_t offset = static_cast<std::size_t>(first_row) * pitch;
+  const std::size_t count = static_cast<std::size_t>(band) * pitch;
+  detail::setArgs(shade, values, pixels, static_cast<cl_int>(slot.pixels_in_place ? offset : 0),
+                  pitch, static_cast<cl_float>(display.min),
                   static_cast<cl_float>(1.0 / (double{display.max} - display.min)),
                   static_cast<cl_int>(first_row),
                   static_cast<cl_float>(1.0 / std::max(1, image.height - 1)));
   d.queue.enqueueNDRangeKernel(shade, cl::NullRange, grid, local, nullptr, &shaded);
 
-  const std::size_t offset = static_cast<std::size_t>(first_row) * pitch;
-  const std::size_t count = static_cast<std::size_t>(band) * pitch;
   if (job.output.derivatives) {
     d.queue.enqueueReadBuffer(gradients, CL_FALSE, 0, count * sizeof(cl_float4),
                               image.gradients.data() + offset * 4);
@@ -261,8 +313,16 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
                               image.values.data() + offset);
   }
   cl::Event read_done;
-  d.queue.enqueueReadBuffer(pixels, CL_FALSE, 0, count * sizeof(cl_float4),
-                            image.rgba.data() + offset * 4, nullptr, &read_done);
+  if (!slot.pixels_in_place) {
+    d.queue.enqueueReadBuffer(pixels, CL_FALSE, 0, count * sizeof(cl_float4),
+                              image.rgba.data() + offset * 4, nullptr, &read_done);
+  } else if (first_row + band >= rows) {
+    HostBlock& block = *slot.pixels_in_place;
+    block.mapped = d.queue.enqueueMapBuffer(block.buffer, CL_FALSE, CL_MAP_READ | CL_MAP_WRITE, 0,
+                                            block.bytes, nullptr, &read_done);
+  } else {
+    d.queue.enqueueMarkerWithWaitList(nullptr, &read_done);
+  }
   d.queue.flush();  // start it now: the caller may wait on another frame first
   slot.started.push_back(started);
   slot.shaded.push_back(shaded);
@@ -275,26 +335,38 @@ void FrameRenderer::submit(std::int64_t frame, Image reuse) {
     throw std::logic_error("FrameRenderer::submit: two frames are in flight already");
   }
   Impl::Slot& slot = r.slots[r.next_slot];
-  // Memory of a frame already written: no fresh pages to fault in (resize keeps its size).
-  slot.image = std::move(reuse);
-  slot.image.width = r.job.output.width;
-  slot.image.height = r.job.output.height;
-  slot.image.pitch = r.pitch;
-  const std::size_t pixels = static_cast<std::size_t>(r.pitch) * r.rows;
-  slot.image.rgba.resize(pixels * 4);
-  if (r.job.output.derivatives) slot.image.gradients.resize(pixels * 4);
-  if (r.options.values) slot.image.values.resize(pixels);
   slot.started.clear();
   slot.shaded.clear();
   slot.read.clear();
   const Device::Impl& d = r.device.impl();
   cl_util::checked(fmt::format("rendering frame {} on device {}", frame, d.info.id), [&] {
+    r.prepareImage(slot, std::move(reuse));
     for (int first_row = 0; first_row < r.rows; first_row += r.band_rows) {
       r.enqueueBand(slot, frame, first_row, std::min(r.band_rows, r.rows - first_row));
     }
   });
   r.pending.push_back(r.next_slot);
   r.next_slot = (r.next_slot + 1) % r.slots.size();
+}
+
+void FrameRenderer::Impl::prepareImage(Slot& slot, Image reuse) {
+  Device::Impl& d = device.impl();
+  // Memory of a frame already written, when it is this device's: no fresh pages to fault in.
+  Image& image = slot.image;
+  image = std::move(reuse);
+  image.width = job.output.width;
+  image.height = job.output.height;
+  image.pitch = pitch;
+  const std::size_t count = static_cast<std::size_t>(pitch) * rows;
+  useHostBlock(image.rgba, d, count * 4);
+  if (job.output.derivatives) useHostBlock(image.gradients, d, count * 4);
+  if (options.values) useHostBlock(image.values, d, count);
+  slot.pixels_in_place = nullptr;
+  if (shade_in_place && image.rgba.owner() == &d) {
+    slot.pixels_in_place = static_cast<HostBlock*>(image.rgba.keeper().get());
+    d.queue.enqueueUnmapMemObject(slot.pixels_in_place->buffer, slot.pixels_in_place->mapped);
+    slot.pixels_in_place->mapped = nullptr;
+  }
 }
 
 Image FrameRenderer::finish() {
@@ -314,7 +386,15 @@ Image FrameRenderer::finish() {
       r.timings.read_seconds += eventSeconds(slot.read[band]);
     }
   });
-  return std::move(slot.image);
+  Image& image = slot.image;
+  if (slot.pixels_in_place != nullptr) {
+    // A map may place the block elsewhere in the host's address space.
+    HostBlock& block = *slot.pixels_in_place;
+    image.rgba = HostFloats(static_cast<float*>(block.mapped), image.rgba.size(),
+                            image.rgba.keeper(), &r.device.impl());
+    slot.pixels_in_place = nullptr;
+  }
+  return std::move(image);
 }
 
 Image FrameRenderer::render(std::int64_t frame) {

@@ -20,7 +20,7 @@ namespace {
 
 Image testImage(int width, int height, int pitch) {
   Image image{width, height, pitch,
-              std::vector<float>(static_cast<std::size_t>(pitch) * height * 4)};
+              HostFloats(static_cast<std::size_t>(pitch) * height * 4)};
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < pitch; ++x) {
       float* p = image.rgba.data() + (static_cast<std::size_t>(y) * pitch + x) * 4;

@@ -1,6 +1,7 @@
 // Rendering frames: repeatability, agreement with point sampling, and precision far from origin.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -102,4 +103,48 @@ TEST_CASE("derivative channels hold the noise-space gradient of each pixel", "[r
     }
   }
   CHECK(worst < 1e-4);
+}
+
+TEST_CASE("frames live in the device's host blocks, and a reused frame's memory is refilled",
+          "[render]") {
+  const Job job = smallJob({"output.derivatives=true"});
+  FrameRenderer renderer(test::testDevice(), job, {.values = true});
+  Image first = renderer.render(3);
+  for (const HostFloats* floats : {&first.rgba, &first.gradients, &first.values}) {
+    CHECK(floats->owner() != nullptr);
+  }
+  const Image copy = first;  // copies are the host's own memory
+  CHECK(copy.rgba.owner() == nullptr);
+  CHECK(sameBits(copy, first));
+
+  // Frame 4 rendered into frame 3's memory is frame 4, every array of it.
+  const void* block = first.rgba.keeper().get();
+  renderer.submit(4, std::move(first));
+  const Image reused = renderer.finish();
+  CHECK(reused.rgba.keeper().get() == block);
+  const Image fresh = FrameRenderer(test::testDevice(), job, {.values = true}).render(4);
+  CHECK(sameBits(reused, fresh));
+  CHECK(std::ranges::equal(reused.gradients, fresh.gradients));
+  CHECK(std::ranges::equal(reused.values, fresh.values));
+  CHECK(!sameBits(reused, copy));
+}
+
+TEST_CASE("host float arrays: copies are deep, resizing keeps and zero-fills", "[render]") {
+  HostFloats a(3, 2.0f);
+  HostFloats b = a;
+  b[0] = 5.0f;
+  CHECK(a[0] == 2.0f);
+  CHECK(!std::ranges::equal(a, b));
+  a.resize(5);
+  CHECK(a.size() == 5);
+  CHECK(a[2] == 2.0f);
+  CHECK(a[4] == 0.0f);
+  const float* memory = a.data();
+  a.resize(1);
+  a.resize(5);  // within the capacity: the same memory, the regrown floats zero again
+  CHECK(a.data() == memory);
+  CHECK(a[1] == 0.0f);
+  HostFloats moved = std::move(a);
+  CHECK(a.empty());
+  CHECK(moved.size() == 5);
 }

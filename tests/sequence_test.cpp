@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -57,8 +58,8 @@ void checkSameFrames(const noisefarm::test::TempDir& dir,
   for (int frame = 1; frame <= 12; ++frame) {
     const std::string name = fmt::format("out/fire.{:04d}.exr", frame);
     INFO(name);
-    CHECK(noisefarm::readExr(dir.path() / name).rgba ==
-          noisefarm::readExr(reference.path() / name).rgba);
+    CHECK(std::ranges::equal(noisefarm::readExr(dir.path() / name).rgba,
+                             noisefarm::readExr(reference.path() / name).rgba));
   }
 }
 

@@ -62,6 +62,7 @@ std::vector<Found> discover() {
         if (mib > 0) info.max_allocation = std::min<std::uint64_t>(info.max_allocation, mib << 20);
       }
       info.max_work_group_size = device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+      info.host_unified_memory = device.getInfo<CL_DEVICE_HOST_UNIFIED_MEMORY>() == CL_TRUE;
       // Some drivers pad names with spaces or NULs.
       for (std::string* text : {&info.platform, &info.name, &info.vendor, &info.driver_version,
                                 &info.opencl_c_version}) {

@@ -176,11 +176,12 @@ Image readExr(const std::filesystem::path& path, std::int64_t max_pixels) {
     input.setFrameBuffer(&pixels[0][0] - window.min.x - window.min.y * width, 1,
                          static_cast<std::size_t>(width));
     input.readPixels(window.min.y, window.max.y);
-    image.rgba.reserve(static_cast<std::size_t>(width * height) * 4);
+    image.rgba.resize(static_cast<std::size_t>(width * height) * 4);
+    float* out = image.rgba.data();
     for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) {
+      for (int x = 0; x < image.width; ++x, out += 4) {
         const Imf::Rgba& p = pixels[y][x];
-        image.rgba.insert(image.rgba.end(), {p.r, p.g, p.b, p.a});
+        out[0] = p.r, out[1] = p.g, out[2] = p.b, out[3] = p.a;
       }
     }
     return image;

@@ -11,6 +11,7 @@
 
 #include "noisefarm/job.h"
 #include "noisefarm/noise_registry.h"
+#include "noisefarm/output.h"
 #include "noisefarm/renderer.h"
 #include "support/cli_runner.h"
 #include "support/test_device.h"
@@ -19,6 +20,11 @@ using namespace noisefarm;
 using Catch::Matchers::Contains;
 
 namespace {
+
+// Whether two EXR files hold the same pixels (a bool: Catch would print every float).
+bool samePixels(const std::filesystem::path& a, const std::filesystem::path& b) {
+  return readExr(a).rgba == readExr(b).rgba;
+}
 
 struct Case {
   const NoiseInfo* noise;
@@ -128,12 +134,14 @@ TEST_CASE("frames larger than the device allocates or --max-tile render in bands
     REQUIRE(result.exit_code == 0);
     CHECK(readText(banded.path() / "out/noise.0002.csv") ==
           readText(whole.path() / "out/noise.0002.csv"));
+    CHECK(samePixels(banded.path() / "out/noise.0002.exr", whole.path() / "out/noise.0002.exr"));
     // The same in tiles of the user's size (about 53 rows), on two devices at once.
     test::TempDir tiled;
     args.insert(args.end(), {"--max-tile", "32000"});
     REQUIRE(test::runCli(args, "", tiled.path(), {"POCL_DEVICES=pthread pthread"}).exit_code == 0);
     CHECK(readText(tiled.path() / "out/noise.0002.csv") ==
           readText(whole.path() / "out/noise.0002.csv"));
+    CHECK(samePixels(tiled.path() / "out/noise.0002.exr", whole.path() / "out/noise.0002.exr"));
   }
   for (const char* type : {"colored", "spectral", "integral", "midpoint"}) {
     INFO(type);

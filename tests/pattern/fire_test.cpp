@@ -82,8 +82,8 @@ TEST_CASE("fire renders the same bits every time", "[pattern][fire]") {
   const Job job = fireJob({});
   FrameRenderer first(test::testDevice(), job), second(test::testDevice(), job);
   const Image a = first.render(5);
-  CHECK(first.render(5).rgba == a.rgba);
-  CHECK(second.render(5).rgba == a.rgba);
+  CHECK(std::ranges::equal(first.render(5).rgba, a.rgba));
+  CHECK(std::ranges::equal(second.render(5).rgba, a.rgba));
 }
 
 TEST_CASE("fire renders the same on two devices, within float rounding", "[pattern][fire][cli]") {

@@ -21,6 +21,7 @@ struct DeviceInfo {
   std::uint64_t global_memory = 0;   // bytes
   std::uint64_t max_allocation = 0;  // bytes
   std::size_t max_work_group_size = 0;
+  bool host_unified_memory = false;  // the device's memory is the host's (CPUs, integrated GPUs)
 };
 
 // Every device of every OpenCL platform, in platform then device order. An empty list when no
