@@ -2,9 +2,11 @@
 add_executable(noisefarm
   main.cpp
   commands/devices.cpp
+  commands/farm.cpp
   commands/global_options.cpp
   commands/job_options.cpp
   commands/plot.cpp
+  commands/previews.cpp
   commands/render.cpp
   commands/sample.cpp
   commands/schema.cpp

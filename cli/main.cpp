@@ -1,5 +1,5 @@
 // The `noisefarm` executable: parses the command line and runs one subcommand. This is the only
-// place that catches every exception, printing `noisefarm: <message>` with the documented code.
+// place that catches every exception, printing `ERROR: <message>` with the documented code.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -25,7 +25,10 @@ std::string footer() {
       "      --set pattern.noise.type=simplex             fBm of simplex noise\n"
       "  echo 0.5,1.25,3 | noisefarm sample --noise perlin-improved\n"
       "  noisefarm devices --json                         list OpenCL devices for scripts\n"
-      "\nExit codes: 0 success, 1 render failure, 2 bad arguments or job, 3 output I/O failure.\n"
+      "  noisefarm farm slurm job.toml --chunks 8 --submit   render on a Slurm cluster\n"
+      "\nExit codes: 0 success, 1 render failure (retryable), 2 bad arguments or job (not\n"
+      "retryable), 3 output I/O failure (disk full, permissions), 130/143 SIGINT/SIGTERM.\n"
+      "Errors are printed as `ERROR: ...` on stderr.\n"
       "\nNoise types in this build:\n";
   for (const noisefarm::NoiseInfo& noise : noisefarm::noiseRegistry()) {
     text += fmt::format("  {:<20} {:<8} {}\n", noise.name,
@@ -75,6 +78,7 @@ int main(int argc, char** argv) {
       addRenderCommand(app, global),   addSampleCommand(app, global),
       addValidateCommand(app, global), addDevicesCommand(app, global),
       addSchemaCommand(app, global),   addPlotCommand(app, global),
+      addPreviewCommand(app, global),  addFarmCommand(app, global),
   };
 
   try {
@@ -86,7 +90,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& version) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
-    std::fprintf(stderr, "noisefarm: %s\nRun `noisefarm --help` for usage.\n", error.what());
+    std::fprintf(stderr, "ERROR: %s\nRun `noisefarm --help` for usage.\n", error.what());
     return static_cast<int>(ExitCode::kBadInput);
   }
 
@@ -96,10 +100,10 @@ int main(int argc, char** argv) {
     }
     return static_cast<int>(ExitCode::kBadInput);
   } catch (const noisefarm::Error& error) {
-    std::fprintf(stderr, "noisefarm: %s\n", error.what());
+    std::fprintf(stderr, "ERROR: %s\n", error.what());
     return static_cast<int>(error.exitCode());
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "noisefarm: %s\n", error.what());
+    std::fprintf(stderr, "ERROR: %s\n", error.what());
     return static_cast<int>(ExitCode::kRenderFailure);
   }
 }

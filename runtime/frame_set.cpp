@@ -1,4 +1,4 @@
-// Parsing of frame specifications.
+// Parsing of frame specifications, and chunks of them.
 #include "noisefarm/frame_set.h"
 
 #include <fmt/format.h>
@@ -32,6 +32,42 @@ std::int64_t parseNumber(std::string_view text, std::string_view part) {
 }
 
 }  // namespace
+
+ChunkSpec ChunkSpec::parse(std::string_view text) {
+  const auto refuse = [&] {
+    return std::invalid_argument(fmt::format(
+        "'{}' is not a chunk: write I/N, the I-th of N chunks (1 <= I <= N <= {}), e.g. 3/8", text,
+        kMaxFrames));
+  };
+  const std::string_view trimmed = trim(text);
+  const std::size_t slash = trimmed.find('/');
+  if (slash == std::string_view::npos) throw refuse();
+  const auto number = [&](std::string_view digits) {
+    std::int64_t value = 0;
+    auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (digits.empty() || error != std::errc() || end != digits.data() + digits.size()) {
+      throw refuse();
+    }
+    return value;
+  };
+  const ChunkSpec chunk{number(trimmed.substr(0, slash)), number(trimmed.substr(slash + 1))};
+  if (chunk.count > kMaxFrames || chunk.index < 1 || chunk.index > chunk.count) throw refuse();
+  return chunk;
+}
+
+FrameSet FrameSet::chunk(std::int64_t index, std::int64_t count) const {
+  if (count < 1 || index < 1 || index > count) {
+    throw std::invalid_argument(fmt::format("chunk {}/{}: needs 1 <= I <= N", index, count));
+  }
+  // Chunk k holds frames [floor((k - 1) F / N), floor(k F / N)): contiguous, near-equal, and
+  // chunk N ends exactly on frame F.
+  const auto total = static_cast<std::int64_t>(frames_.size());
+  const std::int64_t begin = (index - 1) * total / count, end = index * total / count;
+  FrameSet part;
+  part.frames_.assign(frames_.begin() + begin, frames_.begin() + end);
+  part.spec_ = fmt::format("{} chunk {}/{}", spec_, index, count);
+  return part;
+}
 
 FrameSet FrameSet::parse(std::string_view spec) {
   FrameSet set;

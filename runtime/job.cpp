@@ -952,7 +952,15 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
     }
   }
   job.canonical = canonicalText(all, false);
-  job.hash = detail::hexDigits(detail::fnv1a64(canonicalText(all, true)));
+  // The pixels of input images belong to the job's identity as much as their paths: an image
+  // edited in place makes every frame stale (--resume renders them again).
+  std::uint64_t hash = detail::fnv1a64(canonicalText(all, true));
+  for (const InputImage* image : patternImages(job.pattern.root)) {
+    hash = detail::fnv1a64(std::string_view(reinterpret_cast<const char*>(image->texels.data()),
+                                            image->texels.size() * sizeof(float)),
+                           hash);
+  }
+  job.hash = detail::hexDigits(hash);
   return job;
 }
 

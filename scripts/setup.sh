@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages noisefarm needs to build, test and render; installs only what is missing.
+# With --test-cluster, also Slurm and munge, for the test that runs a single-node Slurm cluster
+# (CI does; a workstation need not: on a systemd machine their packages start daemons).
 set -euo pipefail
 
 packages=(
@@ -9,6 +11,9 @@ packages=(
   catch2 libbenchmark-dev
   libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev libvkfft-dev
 )
+if [ "${1:-}" = "--test-cluster" ]; then
+  packages+=(slurm-wlm slurm-client munge)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

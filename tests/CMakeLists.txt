@@ -10,6 +10,7 @@ add_executable(noisefarm_tests
   isotropy_test.cpp
   cli_test.cpp
   exr_test.cpp
+  farm_test.cpp
   job_test.cpp
   ramp_test.cpp
   registry_test.cpp
@@ -47,6 +48,13 @@ target_link_libraries(noisefarm_tests PRIVATE noisefarm::runtime noisefarm_warni
                       OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json)
 add_dependencies(noisefarm_tests noisefarm)
 catch_discover_tests(noisefarm_tests)
+
+# A real single-node Slurm cluster renders a job's chunks (skipped, saying why, where Slurm
+# cannot run: scripts/setup.sh --test-cluster installs it).
+add_test(NAME "a single-node Slurm cluster renders a job in array tasks like one local render"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_cluster_test.sh $<TARGET_FILE:noisefarm>)
+set_tests_properties("a single-node Slurm cluster renders a job in array tasks like one local render"
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS farm)
 
 # The copies under golden/ must stay identical to the shared golden data, where it is present.
 set(shared_golden ${PROJECT_SOURCE_DIR}/../shared/golden/public)

@@ -58,7 +58,8 @@ TEST_CASE("noisefarm --help lists commands, examples and the noise types", "[cli
     CHECK_THAT(help.out, Contains(text));
   }
   for (const NoiseInfo& noise : noiseRegistry()) CHECK_THAT(help.out, Contains(noise.name));
-  for (const char* command : {"render", "sample", "validate", "devices", "schema"}) {
+  for (const char* command :
+       {"render", "sample", "validate", "devices", "schema", "preview", "farm"}) {
     INFO(command);
     const test::CliResult sub = runCli({command, "--help"});
     CHECK(sub.exit_code == 0);
@@ -66,7 +67,7 @@ TEST_CASE("noisefarm --help lists commands, examples and the noise types", "[cli
   }
 }
 
-TEST_CASE("usage errors exit with code 2 and point at --help", "[cli]") {
+TEST_CASE("usage errors exit with code 2 as ERROR lines", "[cli]") {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{},
         {"frobnicate"},
@@ -75,7 +76,7 @@ TEST_CASE("usage errors exit with code 2 and point at --help", "[cli]") {
         {"sample", "--noise", "perlin-improved", "--seed", "x"}}) {
     const test::CliResult result = runCli(args);
     CHECK(result.exit_code == 2);
-    CHECK_THAT(result.err, Contains("noisefarm"));
+    CHECK(result.err.starts_with("ERROR: "));  // as farm log parsers look for errors
   }
 }
 
@@ -156,7 +157,7 @@ TEST_CASE("render writes the EXR sequence and its PNG, MP4 and GIF previews, not
                                                 "frames/n.0002.exr", "frames/n.0003.exr",
                                                 "frames/n.gif", "frames/n.mp4", "job.toml"});
   // Not a terminal: one plain line per frame for farm logs.
-  CHECK_THAT(result.out, Contains("frame 2 device 0:0"));
+  CHECK_THAT(result.out, Contains("Saved: 'frames/n.0002.exr' (frame 2, device 0:0"));
   CHECK_THAT(result.out, Contains("preview frames/n.mp4"));
   CHECK(test::runProgram("exrheader", {(dir.path() / "frames/n.0002.exr").string()}).exit_code ==
         0);

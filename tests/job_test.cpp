@@ -1,6 +1,8 @@
 // Job parsing, overrides, validation messages, canonical text and hash; frame specifications.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "noisefarm/error.h"
 #include "noisefarm/job.h"
 #include "noisefarm/noise_registry.h"
@@ -125,6 +127,43 @@ TEST_CASE("frame specs: single frames, ranges, steps and lists", "[job][frames]"
        {"", "a", "5-1", "1-", "1-5x0", "1-5x-1", "1,,2", "1-2000000000", "0-1000000"}) {
     INFO(bad);
     CHECK_THROWS_AS(FrameSet::parse(bad), std::invalid_argument);
+  }
+}
+
+TEST_CASE("chunks cover every frame exactly once, contiguous and near-equal", "[job][frames]") {
+  for (const char* spec : {"1", "1-48", "1001-1100x3", "1-7", "-5-5,20-30:2", "1-97"}) {
+    const FrameSet frames = FrameSet::parse(spec);
+    for (std::int64_t count = 1; count <= 12; ++count) {
+      INFO(spec << " in " << count << " chunks");
+      std::vector<std::int64_t> joined;
+      std::size_t smallest = frames.size(), largest = 0;
+      for (std::int64_t index = 1; index <= count; ++index) {
+        const FrameSet chunk = frames.chunk(index, count);
+        joined.insert(joined.end(), chunk.frames().begin(), chunk.frames().end());
+        smallest = std::min(smallest, chunk.size());
+        largest = std::max(largest, chunk.size());
+      }
+      // In order and complete: contiguous chunks, every frame once, the last on the last.
+      CHECK(joined == frames.frames());
+      CHECK(largest - smallest <= 1);
+      CHECK(frames.chunk(count, count).frames().back() == frames.frames().back());
+    }
+  }
+  // More chunks than frames: some chunks are empty, none is beyond the range.
+  CHECK(FrameSet::parse("1-3").chunk(2, 8).empty());
+  CHECK(FrameSet::parse("1-3").chunk(8, 8).frames() == std::vector<std::int64_t>{3});
+  CHECK_THROWS_AS(FrameSet::parse("1-3").chunk(0, 2), std::invalid_argument);
+  CHECK_THROWS_AS(FrameSet::parse("1-3").chunk(3, 2), std::invalid_argument);
+}
+
+TEST_CASE("chunk specs are I/N with 1 <= I <= N", "[job][frames]") {
+  CHECK(ChunkSpec::parse("3/8").index == 3);
+  CHECK(ChunkSpec::parse("3/8").count == 8);
+  CHECK(ChunkSpec::parse(" 1/1 ").count == 1);
+  for (const char* bad :
+       {"", "3", "/8", "3/", "0/8", "9/8", "-1/8", "3/0", "a/b", "3/8/2", "1/2000000"}) {
+    INFO(bad);
+    CHECK_THROWS_AS(ChunkSpec::parse(bad), std::invalid_argument);
   }
 }
 

@@ -40,5 +40,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global);
 Command addValidateCommand(CLI::App& parent, const GlobalOptions& global);
 Command addSchemaCommand(CLI::App& parent, const GlobalOptions& global);
 Command addPlotCommand(CLI::App& parent, const GlobalOptions& global);
+Command addPreviewCommand(CLI::App& parent, const GlobalOptions& global);
+Command addFarmCommand(CLI::App& parent, const GlobalOptions& global);
 
 }  // namespace noisefarm::cli

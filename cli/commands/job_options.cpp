@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -15,17 +16,48 @@ void JobOptions::addTo(CLI::App& app) {
   app.add_option("job", file, "job file (TOML); default: the built-in default job")
       ->type_name("JOB.toml");
   app.add_option("--set", overrides, "override a job key, repeatable")->type_name("KEY=VALUE");
-  app.add_option("--frames", frames, "frames to render, e.g. 1-48, 1001-1100x2, 1,5,10-20")
+  app.add_option("--frames", frames,
+                 "frames to render: N, A-B, A-BxS or A-B:S (every S-th), and comma lists of "
+                 "those, e.g. 1-48, 1001-1100x2, 1,5,10-20")
       ->type_name("SPEC");
+  app.add_option("--start", start, "first frame (with --end; instead of --frames)")->type_name("N");
+  app.add_option("--end", end, "last frame (with --start)")->type_name("N");
+  app.add_option("--step", step, "every how many frames (with --start and --end; default 1)")
+      ->type_name("S");
   app.add_option("--preview", previews,
                  "previews to write beside the frames: a comma-separated list of png, mp4, gif "
                  "(MP4 and GIF of sequences, where ffmpeg is installed), or none; default: all")
       ->type_name("LIST");
 }
 
+std::string JobOptions::frameSpec() const {
+  if (!start && !end && !step) return frames;
+  if (!frames.empty()) {
+    throw JobError("", "--frames", "give either --frames or --start/--end/--step, not both");
+  }
+  if (!start || !end) {
+    throw JobError("", start ? "--end" : "--start",
+                   "--start, --end and --step go together: give the first and last frame, e.g. "
+                   "--start 1001 --end 1100");
+  }
+  if (step && *step < 1) throw JobError("", "--step", "must be an integer >= 1");
+  return fmt::format("{}-{}x{}", *start, *end, step.value_or(1));
+}
+
+std::vector<std::string> JobOptions::arguments(const Job& job) const {
+  std::vector<std::string> args;
+  if (!file.empty()) args.push_back(std::filesystem::absolute(file).lexically_normal().string());
+  for (const std::string& set : overrides) args.insert(args.end(), {"--set", set});
+  args.insert(args.end(), {"--frames", job.output.frames.spec()});
+  if (!previews.empty()) args.insert(args.end(), {"--preview", previews});
+  return args;
+}
+
 Job JobOptions::load() const {
   std::vector<std::string> all = overrides;
-  if (!frames.empty()) all.push_back("output.frames=\"" + frames + "\"");
+  if (const std::string spec = frameSpec(); !spec.empty()) {
+    all.push_back("output.frames=\"" + spec + "\"");
+  }
   if (!previews.empty()) {
     std::map<std::string, bool> wanted = {{"png", false}, {"mp4", false}, {"gif", false}};
     std::stringstream list(previews);

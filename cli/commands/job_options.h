@@ -1,6 +1,9 @@
-// The options `render` and `validate` share: a job file and overrides of its keys.
+// The options `render`, `validate` and `farm` share: a job file, overrides of its keys and the
+// frames.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,11 +16,17 @@ struct JobOptions {
   std::string file;  // empty: the built-in default job
   std::vector<std::string> overrides;
   std::string frames;
-  std::string previews;  // --preview: "png,mp4,gif" or "none"
+  std::optional<std::int64_t> start, end, step;  // --start/--end/--step: another way to --frames
+  std::string previews;                          // --preview: "png,mp4,gif" or "none"
 
   void addTo(CLI::App& app);
   // Loads and validates the job, output location included; throws JobError.
   Job load() const;
+  // The frame spec the options give, or empty for the job's own; throws JobError.
+  std::string frameSpec() const;
+  // These options as arguments of another noisefarm command (the job file's path absolute,
+  // the frames `job`'s), for scripts that run it elsewhere.
+  std::vector<std::string> arguments(const Job& job) const;
 };
 
 }  // namespace noisefarm::cli

@@ -11,6 +11,7 @@
 #include <mutex>
 
 #include "commands/job_options.h"
+#include "commands/previews.h"
 #include "noisefarm/device.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
@@ -20,12 +21,14 @@
 namespace noisefarm::cli {
 namespace {
 
-// Progress on a terminal is one redrawn bar (with each device's share: frames now finish on
-// several devices at once, so the rate is frames over wall time); in a log, one plain line per
-// frame.
+// Progress on a terminal is one redrawn bar (with each device's share: frames finish on several
+// devices at once, so the rate is frames over wall time). In a log, lines farm software parses:
+// per frame `Saved: '<path>'` and `Progress: NN%` (as Blender's are matched), with
+// `ALF_PROGRESS NN%` for Tractor when asked.
 class Progress {
  public:
-  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), bar_(isatty(1) != 0) {
+  Progress(std::size_t total, bool quiet, bool alf)
+      : total_(total), quiet_(quiet), alf_(alf), bar_(isatty(1) != 0 && !alf) {
     if (!bar_) std::setvbuf(stdout, nullptr, _IOLBF, 0);
   }
 
@@ -33,12 +36,14 @@ class Progress {
                  const std::filesystem::path& path) {
     ++done_;
     if (quiet_) return;
+    const int percent = static_cast<int>(100 * done_ / total_);
     if (!bar_) {
-      std::printf("frame %lld device %s %.3f s %s\n", static_cast<long long>(frame), device.c_str(),
-                  seconds, path.c_str());
+      std::printf("Saved: '%s' (frame %lld, device %s, %.3f s)\nProgress: %d%% (%zu/%zu frames)\n",
+                  path.c_str(), static_cast<long long>(frame), device.c_str(), seconds, percent,
+                  done_, total_);
+      if (alf_) std::printf("ALF_PROGRESS %d%%\n", percent);
       return;
     }
-    (void)seconds;
     ++per_device_[device];
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(kWidth * done_ / total_);
@@ -64,6 +69,7 @@ class Progress {
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::map<std::string, std::size_t> per_device_;  // frames each device rendered
   bool quiet_;
+  bool alf_;
   bool bar_;
 };
 
@@ -76,28 +82,6 @@ void onStopSignal(int signal_number) {
   std::signal(signal_number, SIG_DFL);
 }
 
-// MP4 and GIF previews of a sequence, from its EXR files in frame order.
-void writeVideos(const Job& job, bool quiet) {
-  const auto& frames = job.output.frames.frames();
-  if (frames.size() < 2 || (!job.preview.mp4 && !job.preview.gif)) return;
-  VideoPreview video(job.output, job.preview.mp4, job.preview.gif, job.preview.tone);
-  if (!video.active()) {
-    if (!quiet) {
-      std::fprintf(stderr,
-                   "noisefarm: ffmpeg not found, so no MP4/GIF preview (install ffmpeg, or "
-                   "--preview png)\n");
-    }
-    return;
-  }
-  for (std::int64_t frame : frames) {
-    if (g_stop_signal != 0) return;  // the preview's temporary files go with `video`
-    video.addFrame(readExr(job.output.framePath(frame)));
-  }
-  for (const std::filesystem::path& preview : video.finish()) {
-    if (!quiet) std::printf("preview %s\n", preview.c_str());
-  }
-}
-
 }  // namespace
 
 Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
@@ -106,6 +90,9 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
   auto output = std::make_shared<std::string>("files");
   auto stats_path = std::make_shared<std::string>();
   auto max_tile = std::make_shared<std::size_t>(0);
+  auto chunk_text = std::make_shared<std::string>();
+  auto resume = std::make_shared<bool>(false);
+  auto alf_progress = std::make_shared<bool>(false);
   CLI::App* app = parent.add_subcommand("render", "Render a job's frames to OpenEXR");
   options->addTo(*app);
   app->add_flag("--csv", *csv,
@@ -124,6 +111,15 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
                   "frames larger than a device allocates are banded anyway)")
       ->type_name("PIXELS")
       ->check(CLI::PositiveNumber);
+  app->add_option("--chunk", *chunk_text,
+                  "render only the I-th of N contiguous, near-equal chunks of the frames (a farm "
+                  "task's share; the last chunk ends on the last frame)")
+      ->type_name("I/N");
+  app->add_flag("--resume", *resume,
+                "skip frames already written whole by this job (read back and checked against "
+                "the job's hash); render missing, truncated, foreign or stale ones");
+  app->add_flag("--alf-progress", *alf_progress,
+                "also print ALF_PROGRESS NN% lines, for Tractor (and never a progress bar)");
   app->footer(
       "\nWithout a job file, renders the built-in default job, 48 looping frames of fire, to\n"
       "./out/ (see `noisefarm validate --print`); with --set pattern.type=TYPE, 48 frames of\n"
@@ -137,19 +133,73 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
       "  noisefarm render --set pattern.type=colored --set pattern.dimensions=1 \\\n"
       "      --set output.height=1 --set output.width=4096 --frames 1 --csv\n"
       "  noisefarm --device 0:0 render job.toml --set output.compression=dwaa\n"
-      "  noisefarm render job.toml --output none --stats stats.json   # throughput only");
+      "  noisefarm render job.toml --output none --stats stats.json   # throughput only\n"
+      "  noisefarm render job.toml --frames 1001-1240 --chunk 3/8 --resume   # a farm task\n"
+      "\nLogs (stdout not a terminal): per frame \"Saved: '<path>'\" and \"Progress: NN%\" lines;\n"
+      "errors start with ERROR: on stderr. Exit codes: 0 every requested frame written, 1 render\n"
+      "failure (retry), 2 bad job or arguments (do not retry), 3 output I/O failure (disk full,\n"
+      "permissions), 130/143 interrupted by SIGINT/SIGTERM. See docs/farm.md.");
   return {
-      app, [options, csv, output, stats_path, max_tile, &global] {
+      app, [options, csv, output, stats_path, max_tile, chunk_text, resume, alf_progress, &global] {
         const Job job = options->load();
-        global.trace(fmt::format("job {} validated: {} frames, hash {}", job.source,
-                                 job.output.frames.size(), job.hash));
-        std::vector<Device> devices = global.openChosenDevices();
-        global.trace(fmt::format("{} device(s) opened", devices.size()));
-
+        FrameSet frames = job.output.frames;
+        if (!chunk_text->empty()) {
+          try {
+            const ChunkSpec chunk = ChunkSpec::parse(*chunk_text);
+            frames = frames.chunk(chunk.index, chunk.count);
+          } catch (const std::invalid_argument& error) {
+            throw JobError("", "--chunk", error.what());
+          }
+        }
+        global.trace(fmt::format("job {} validated: {} frames ({}), hash {}", job.source,
+                                 frames.size(), frames.spec(), job.hash));
         const bool files = *output == "files";
-        const auto& frames = job.output.frames.frames();
+        if (*resume && !files) throw JobError("", "--resume", "needs --output files");
+        if (frames.empty()) {
+          if (!global.quiet) {
+            std::printf("chunk %s of %zu frames holds none: nothing to render\n",
+                        chunk_text->c_str(), job.output.frames.size());
+          }
+          return 0;
+        }
+        std::vector<std::int64_t> todo = frames.frames();
+        if (files) {
+          // What a killed run left of these frames; other chunks' frames are theirs.
+          std::vector<std::filesystem::path> finals;
+          for (std::int64_t frame : todo) {
+            const std::filesystem::path path = job.output.framePath(frame);
+            finals.push_back(path);
+            if (*csv) finals.push_back(std::filesystem::path(path).replace_extension(".csv"));
+            if (job.preview.png) {
+              finals.push_back(std::filesystem::path(path).replace_extension(".png"));
+            }
+          }
+          const std::size_t stale = removeStaleTemporaries(finals);
+          global.trace(fmt::format("{} temporary file(s) of a killed run removed", stale));
+        }
+        if (*resume) {
+          std::erase_if(todo, [&](std::int64_t frame) {
+            const std::filesystem::path path = job.output.framePath(frame);
+            const FrameCheck check = checkFrame(path, job, frame);
+            if (check.state == FrameState::kDamaged || check.state == FrameState::kForeign) {
+              std::fprintf(stderr, "WARNING: %s is %s: rendering it again\n", path.c_str(),
+                           check.reason.c_str());
+            }
+            return check.state == FrameState::kComplete;
+          });
+          if (!global.quiet) {
+            std::printf("resume: %zu of %zu frames already written, %zu to render\n",
+                        frames.size() - todo.size(), frames.size(), todo.size());
+          }
+        }
+        std::vector<Device> devices;
+        if (!todo.empty()) {
+          devices = global.openChosenDevices();
+          global.trace(fmt::format("{} device(s) opened", devices.size()));
+        }
+
         std::once_flag folder_made;
-        Progress progress(frames.size(), global.quiet);
+        Progress progress(todo.size(), global.quiet, *alf_progress);
         SequenceOptions sequence;
         sequence.render.values = *csv;
         sequence.render.max_tile_pixels = *max_tile;
@@ -166,7 +216,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
             const std::filesystem::path path = job.output.framePath(frame);
             writeExr(path, image, job, frame);
             if (*csv) writeCsv(std::filesystem::path(path).replace_extension(".csv"), image);
-            if (frame == frames.front() && job.preview.png) {
+            if (frame == job.output.frames.frames().front() && job.preview.png) {
               writePng(std::filesystem::path(path).replace_extension(".png"), image,
                        job.preview.tone);
             }
@@ -177,28 +227,35 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
                              files ? job.output.framePath(done.frame) : "-");
         };
         sequence.warn = [&](const std::string& message) {
-          std::fprintf(stderr, "noisefarm: %s\n", message.c_str());
+          std::fprintf(stderr, "WARNING: %s\n", message.c_str());
         };
         sequence.stop = [] { return g_stop_signal != 0; };
         std::signal(SIGINT, onStopSignal);
         std::signal(SIGTERM, onStopSignal);
-        const SequenceStats stats = renderSequence(devices, job, frames, sequence);
+        const SequenceStats stats =
+            todo.empty() ? SequenceStats{} : renderSequence(devices, job, todo, sequence);
         if (stats.stopped || g_stop_signal != 0) {
           std::size_t rendered = 0;
           for (const DeviceStats& device : stats.devices) rendered += device.frames;
-          std::fprintf(stderr, "noisefarm: stopped by %s: %zu of %zu frames rendered\n",
-                       g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM", rendered, frames.size());
+          std::fprintf(stderr, "ERROR: stopped by %s: %zu of %zu frames rendered\n",
+                       g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM", rendered, todo.size());
           return 128 + g_stop_signal.load();
         }
-        global.trace(fmt::format(
-            "first kernel launched at {:.1f} ms",
-            std::chrono::duration<double, std::milli>(stats.first_launch - global.started)
-                .count()));
-        global.trace(fmt::format("{} frames in {:.2f} s", frames.size(), stats.wall_seconds));
+        if (!todo.empty()) {
+          global.trace(fmt::format(
+              "first kernel launched at {:.1f} ms",
+              std::chrono::duration<double, std::milli>(stats.first_launch - global.started)
+                  .count()));
+        }
+        global.trace(fmt::format("{} frames in {:.2f} s", todo.size(), stats.wall_seconds));
         if (!stats_path->empty()) {
           std::ofstream(*stats_path) << statsJson(stats);
         }
-        if (files) writeVideos(job, global.quiet);
+        // Previews of the whole sequence: a chunk has only part of it (a farm's final task
+        // makes them, with `noisefarm preview`).
+        if (files && chunk_text->empty()) {
+          writeVideos(job, global.quiet, [] { return g_stop_signal != 0; });
+        }
         if (g_stop_signal != 0) return 128 + g_stop_signal.load();
         global.trace("done");
         return 0;

@@ -7,6 +7,7 @@
 #include <ImfFramesPerSecond.h>
 #include <ImfHeader.h>
 #include <ImfIO.h>
+#include <ImfInputFile.h>
 #include <ImfIntAttribute.h>
 #include <ImfOutputFile.h>
 #include <ImfRgbaFile.h>
@@ -154,6 +155,49 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Job& 
     // OpenEXR rewraps our stream's IoError in its own exception: keep the message, and the
     // meaning, that the output could not be written.
     throw IoError(path.string(), error.what());
+  }
+}
+
+FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::int64_t frame) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return {FrameState::kMissing, "missing"};
+  try {
+    Imf::InputFile input(path.c_str());
+    const Imf::Header& header = input.header();
+    const auto* hash = header.findTypedAttribute<Imf::StringAttribute>(kJobHashAttribute);
+    const auto* number = header.findTypedAttribute<Imf::IntAttribute>(kFrameAttribute);
+    if (hash == nullptr || number == nullptr) {
+      return {FrameState::kForeign, "not written by noisefarm (no job hash)"};
+    }
+    if (hash->value() != job.hash) {
+      return {FrameState::kForeign,
+              fmt::format("another job's (hash {}, this job's {})", hash->value(), job.hash)};
+    }
+    if (number->value() != frame) {
+      return {FrameState::kForeign, fmt::format("frame {}'s pixels", number->value())};
+    }
+    if (!input.isComplete()) return {FrameState::kDamaged, "truncated (pixels missing)"};
+    // Decode every pixel: a file can hold all its chunks and still be corrupt.
+    const Imath::Box2i window = header.dataWindow();
+    const std::size_t width = static_cast<std::size_t>(window.max.x - window.min.x + 1);
+    const std::size_t height = static_cast<std::size_t>(window.max.y - window.min.y + 1);
+    Imf::FrameBuffer frame_buffer;
+    std::vector<std::vector<char>> planes;
+    for (auto channel = header.channels().begin(); channel != header.channels().end(); ++channel) {
+      const std::size_t size = channel.channel().type == Imf::PixelType::HALF ? 2 : 4;
+      std::vector<char>& plane = planes.emplace_back(size * width * height);
+      char* origin = plane.data() - (static_cast<std::ptrdiff_t>(window.min.x) +
+                                     static_cast<std::ptrdiff_t>(window.min.y) *
+                                         static_cast<std::ptrdiff_t>(width)) *
+                                        static_cast<std::ptrdiff_t>(size);
+      frame_buffer.insert(channel.name(),
+                          Imf::Slice(channel.channel().type, origin, size, size * width));
+    }
+    input.setFrameBuffer(frame_buffer);
+    input.readPixels(window.min.y, window.max.y);
+    return {FrameState::kComplete, ""};
+  } catch (const std::exception& failure) {
+    return {FrameState::kDamaged, fmt::format("unreadable ({})", failure.what())};
   }
 }
 

@@ -170,6 +170,19 @@ TEST_CASE("image paths are relative to the job file's folder", "[pattern][job]")
   CHECK(image.size[1] == job.pattern.frequency * kHeight / kWidth);
 }
 
+TEST_CASE("an input image's pixels are part of the job's hash", "[pattern][job]") {
+  test::TempDir dir;
+  const auto hashWith = [&](const std::string& name, std::uint8_t code) {
+    REQUIRE(test::writeTestPng(dir.path() / name, 2, 1, PNG_FORMAT_GRAY, {code, 7}));
+    std::ofstream(dir.path() / "job.toml")
+        << "[pattern]\ntype = \"image\"\npath = \"" << name << "\"\n";
+    return loadJob(dir.path() / "job.toml").hash;
+  };
+  const std::string first = hashWith("a.png", 10);
+  CHECK(hashWith("a.png", 10) == first);
+  CHECK(hashWith("a.png", 11) != first);  // edited in place: every frame is stale
+}
+
 TEST_CASE("input image errors name the key and the reason", "[pattern][job]") {
   test::TempDir dir;
   const std::string missing = (dir.path() / "missing.png").string();

@@ -1,5 +1,5 @@
 // Frame specifications as farms and renderers write them: "7", "1-48", "1-48x2", "1-48:2" and
-// comma lists of those.
+// comma lists of those; and the chunks a farm splits them into.
 #pragma once
 
 #include <cstdint>
@@ -13,13 +13,27 @@ namespace noisefarm {
 // otherwise allocate gigabytes before any error could be reported.
 inline constexpr std::int64_t kMaxFrames = 1'000'000;
 
+// A chunk "I/N" of a farm's job: the I-th (1-based) of N.
+struct ChunkSpec {
+  std::int64_t index = 1;
+  std::int64_t count = 1;
+  // Throws std::invalid_argument saying what "I/N" must be.
+  static ChunkSpec parse(std::string_view text);
+};
+
 class FrameSet {
  public:
   // Throws std::invalid_argument naming the offending part of `spec`.
   static FrameSet parse(std::string_view spec);
 
+  // The `index`-th (1-based) of `count` contiguous chunks of the frames, sizes differing by
+  // at most one, the last ending on the last frame; empty when there are fewer frames than
+  // chunks. Throws std::invalid_argument unless 1 <= index <= count.
+  FrameSet chunk(std::int64_t index, std::int64_t count) const;
+
   const std::vector<std::int64_t>& frames() const { return frames_; }  // ascending, unique
   std::size_t size() const { return frames_.size(); }
+  bool empty() const { return frames_.empty(); }
   const std::string& spec() const { return spec_; }
 
  private:

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,18 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Job& 
 // Reads an EXR file as RGBA (luminance as grey, no alpha as opaque), at most `max_pixels`.
 // Throws Error (exit code 3) saying why it cannot.
 Image readExr(const std::filesystem::path& path, std::int64_t max_pixels = kMaxPixels);
+
+// What a frame's file holds, for --resume: nothing, this frame of this job complete, damage
+// (truncated or unreadable), or another job's or frame's pixels.
+enum class FrameState { kMissing, kComplete, kDamaged, kForeign };
+struct FrameCheck {
+  FrameState state = FrameState::kMissing;
+  std::string reason;  // why it is not complete, for the log
+};
+
+// Checks the EXR at `path` against frame `frame` of `job`: its header's job hash and frame
+// number, and every pixel decoded (a truncated file's header alone reads fine).
+FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::int64_t frame);
 
 // The 8-bit sRGB RGB pixels of `image` composited over black (its colour is premultiplied)
 // through `tone`, rows top to bottom: what PNG and video previews show.
@@ -60,6 +73,11 @@ class VideoPreview {
 // Writes the values of `image` (rendered with RenderOptions::values) as text: "x,value" lines
 // for a one-row frame, else one line of comma-separated values per row. Throws IoError.
 void writeCsv(const std::filesystem::path& path, const Image& image);
+
+// Removes what a killed run left of writing `finals`: their temporary files (".<name>.nftmp-*"
+// beside each). Only these paths' own, so that other tasks writing other frames into the same
+// folder keep theirs. Returns how many were removed.
+std::size_t removeStaleTemporaries(std::span<const std::filesystem::path> finals);
 
 // The names of the EXR header attributes noisefarm adds.
 inline constexpr const char* kJobAttribute = "noisefarm/job";

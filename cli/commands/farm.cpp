@@ -1,0 +1,205 @@
+// `noisefarm farm slurm`: a Slurm job-array script whose tasks render chunks of a job, and
+// optionally its submission with a dependent task that makes the sequence's previews.
+#include <fmt/format.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "commands/job_options.h"
+#include "noisefarm/error.h"
+#include "noisefarm/version.h"
+
+namespace noisefarm::cli {
+namespace {
+
+// `text` as one word of a POSIX shell command line.
+std::string shellQuoted(const std::string& text) {
+  if (!text.empty() && std::regex_match(text, std::regex("[A-Za-z0-9_./:=,@%+-]+"))) return text;
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string commandLine(const std::vector<std::string>& words) {
+  std::string line;
+  for (const std::string& word : words) line += (line.empty() ? "" : " ") + shellQuoted(word);
+  return line;
+}
+
+// Runs a command line through the shell and returns its standard output; throws Error (exit
+// code 1: the farm may be back later) when it fails.
+std::string run(const std::string& line) {
+  FILE* pipe = ::popen(line.c_str(), "r");
+  if (pipe == nullptr) throw Error(fmt::format("cannot run `{}`", line), ExitCode::kRenderFailure);
+  std::string out;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  if (status != 0) {
+    throw Error(fmt::format("`{}` failed (exit status {}){}", line,
+                            WIFEXITED(status) ? WEXITSTATUS(status) : status,
+                            out.empty() ? "" : ": " + out),
+                ExitCode::kRenderFailure);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+  return out;
+}
+
+struct SlurmOptions {
+  JobOptions job;
+  std::int64_t chunks = 0;
+  std::string partition;
+  std::string time;  // Slurm's: minutes, M:S, H:M:S, D-H, D-H:M or D-H:M:S
+  std::int64_t throttle = 0;
+  std::string script;
+  std::string executable;  // the noisefarm the nodes run; default: this one
+  bool submit = false;
+};
+
+}  // namespace
+
+Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
+  CLI::App* farm = parent.add_subcommand("farm", "Write (and submit) render farm jobs");
+  farm->require_subcommand(1);
+  auto options = std::make_shared<SlurmOptions>();
+  CLI::App* app = farm->add_subcommand(
+      "slurm", "Write a Slurm job-array script rendering a job in chunks, one per array task");
+  options->job.addTo(*app);
+  app->add_option("--chunks", options->chunks,
+                  "how many chunks (array tasks) to split the frames into")
+      ->type_name("N")
+      ->required();
+  app->add_option("--partition", options->partition, "Slurm partition (sbatch --partition)")
+      ->type_name("P");
+  app->add_option("--time", options->time,
+                  "time limit of each task (sbatch --time: minutes, H:M:S, D-H:M, ...)")
+      ->type_name("T");
+  app->add_option("--throttle", options->throttle,
+                  "at most this many tasks running at once (--array=1-N%K)")
+      ->type_name("K");
+  app->add_option("-o,--script", options->script,
+                  "write the script to this file (default: standard output; with --submit, "
+                  "noisefarm-<job>.sbatch)")
+      ->type_name("SCRIPT");
+  app->add_option("--executable", options->executable,
+                  "the noisefarm the nodes run (default: this one, by absolute path)")
+      ->type_name("PATH");
+  app->add_flag("--submit", options->submit,
+                "submit the script with sbatch and print the job id; then, when the job asks "
+                "for MP4/GIF previews, a task that makes them once every chunk succeeded "
+                "(--dependency=afterok)");
+  app->footer(
+      "\nArray task i runs `noisefarm render JOB --frames SPEC --chunk i/N --resume`: chunks are\n"
+      "contiguous and near-equal, the last ends on the last frame, and a task run again (a\n"
+      "requeue, a retry) renders only what is missing. The job file, the output folder and\n"
+      "noisefarm must be at the same paths on every node (a shared file system); tasks start\n"
+      "in the current folder. See docs/farm.md for OpenCue, Deadline, Tractor and Flamenco.\n"
+      "\nExamples:\n"
+      "  noisefarm farm slurm job.toml --chunks 8 -o render.sbatch && sbatch render.sbatch\n"
+      "  noisefarm farm slurm job.toml --frames 1001-1240 --chunks 24 --partition gpu \\\n"
+      "      --time 0:30:00 --throttle 8 --submit");
+  return {
+      app, [options, &global] {
+        SlurmOptions& o = *options;
+        const Job job = o.job.load();
+        const std::int64_t frames = static_cast<std::int64_t>(job.output.frames.size());
+        if (o.chunks < 1 || o.chunks > frames) {
+          throw JobError("", "--chunks",
+                         fmt::format("must be an integer in [1, {}] (the job's frames), got {}",
+                                     frames, o.chunks));
+        }
+        if (o.throttle < 0) throw JobError("", "--throttle", "must be an integer >= 1");
+        if (!o.time.empty() &&
+            !std::regex_match(o.time, std::regex("[0-9]+|([0-9]+-)?[0-9]+(:[0-9]+){0,2}"))) {
+          throw JobError("", "--time",
+                         fmt::format("'{}' is not a Slurm time: minutes, M:S, H:M:S, D-H, "
+                                     "D-H:M or D-H:M:S, e.g. 0:30:00",
+                                     o.time));
+        }
+        if (!o.partition.empty() &&
+            !std::regex_match(o.partition, std::regex("[A-Za-z0-9_.,-]+"))) {
+          throw JobError("", "--partition",
+                         fmt::format("'{}' is not a partition name", o.partition));
+        }
+        std::filesystem::path executable = o.executable;
+        if (executable.empty()) executable = std::filesystem::read_symlink("/proc/self/exe");
+        executable = std::filesystem::absolute(executable);
+        const std::string name =
+            "noisefarm-" + (o.job.file.empty() ? std::string("default")
+                                               : std::filesystem::path(o.job.file).stem().string());
+
+        std::vector<std::string> render = {executable.string(), "render"};
+        const std::vector<std::string> job_args = o.job.arguments(job);
+        render.insert(render.end(), job_args.begin(), job_args.end());
+        if (global.device_types != "all")
+          render.insert(render.end(), {"--devices", global.device_types});
+        if (global.cpu_units > 0) {
+          render.insert(render.end(), {"--cpu-units", std::to_string(global.cpu_units)});
+        }
+        std::vector<std::string> preview = render;
+        preview[1] = "preview";
+        const bool videos = frames >= 2 && (job.preview.mp4 || job.preview.gif);
+
+        const std::string directory = std::filesystem::current_path().string();
+        std::string text = "#!/bin/bash\n";
+        text += fmt::format("# noisefarm {}: {} frames ({}) in {} chunks, one per array task.\n",
+                            kVersion, frames, job.output.frames.spec(), o.chunks);
+        text += "# Written by `noisefarm farm slurm`; submit with: sbatch THIS_FILE\n";
+        if (videos) {
+          text +=
+              "# Previews once every task succeeded:\n#   sbatch --dependency=afterok:<job "
+              "id> --wrap " +
+              shellQuoted(commandLine(preview)) + "\n";
+        }
+        text += fmt::format("#SBATCH --job-name={}\n", name);
+        text += fmt::format("#SBATCH --array=1-{}{}\n", o.chunks,
+                            o.throttle > 0 ? fmt::format("%{}", o.throttle) : "");
+        if (!o.partition.empty()) text += fmt::format("#SBATCH --partition={}\n", o.partition);
+        if (!o.time.empty()) text += fmt::format("#SBATCH --time={}\n", o.time);
+        text += fmt::format("#SBATCH --chdir={}\n", directory);
+        text += "#SBATCH --output=%x-%A_%a.log\n";
+        text += "set -euo pipefail\n";
+        // Exit codes go to Slurm as they are: 1 retryable, 2 never, 3 the output's fault.
+        std::vector<std::string> task = render;
+        task.insert(task.end(), {"--chunk"});
+        text += "exec " + commandLine(task) +
+                fmt::format(" \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume\n", o.chunks);
+
+        std::filesystem::path script = o.script;
+        if (script.empty() && o.submit) script = name + ".sbatch";
+        if (script.empty()) {
+          std::fputs(text.c_str(), stdout);
+          return 0;
+        }
+        {
+          std::ofstream out(script);
+          out << text;
+          out.close();
+          if (!out) throw IoError(script.string(), "cannot write the script");
+        }
+        std::filesystem::permissions(
+            script, std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec,
+            std::filesystem::perm_options::add);
+        if (!global.quiet) std::printf("script %s\n", script.c_str());
+        if (!o.submit) return 0;
+        // --parsable prints "ID" or "ID;CLUSTER".
+        const std::string submitted = run(commandLine({"sbatch", "--parsable", script.string()}));
+        const std::string array_id = submitted.substr(0, submitted.find(';'));
+        std::printf("submitted %s\n", array_id.c_str());
+        if (videos) {
+          const std::string preview_id =
+              run(commandLine({"sbatch", "--parsable", "--dependency=afterok:" + array_id,
+                               "--job-name=" + name + "-preview", "--chdir=" + directory,
+                               "--output=%x-%j.log", "--wrap", commandLine(preview)}));
+          std::printf("submitted %s (previews, after %s)\n", preview_id.c_str(), array_id.c_str());
+        }
+        return 0;
+      }};
+}
+
+}  // namespace noisefarm::cli

@@ -1,0 +1,74 @@
+// Sequence previews from EXR files, and `noisefarm preview`, a farm's final task.
+#include "commands/previews.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "commands/job_options.h"
+#include "noisefarm/error.h"
+#include "noisefarm/output.h"
+
+namespace noisefarm::cli {
+
+void writeVideos(const Job& job, bool quiet, const std::function<bool()>& stopped) {
+  const auto& frames = job.output.frames.frames();
+  if (frames.size() < 2 || (!job.preview.mp4 && !job.preview.gif)) return;
+  VideoPreview video(job.output, job.preview.mp4, job.preview.gif, job.preview.tone);
+  if (!video.active()) {
+    std::fprintf(stderr,
+                 "WARNING: ffmpeg not found, so no MP4/GIF preview (install ffmpeg, or "
+                 "--preview png)\n");
+    return;
+  }
+  for (std::int64_t frame : frames) {
+    if (stopped()) return;  // the preview's temporary files go with `video`
+    video.addFrame(readExr(job.output.framePath(frame)));
+  }
+  for (const std::filesystem::path& preview : video.finish()) {
+    if (!quiet) std::printf("preview %s\n", preview.c_str());
+  }
+}
+
+Command addPreviewCommand(CLI::App& parent, const GlobalOptions& global) {
+  auto options = std::make_shared<JobOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "preview", "Write a rendered sequence's previews (PNG, MP4, GIF) from its EXR frames");
+  options->addTo(*app);
+  app->footer(
+      "\nEvery frame of the job must be written whole by this job (as `render --resume` checks);\n"
+      "otherwise nothing is written and the exit code is 3. This is a farm's final task, run\n"
+      "after every chunk (`noisefarm farm slurm` submits it so).\n"
+      "\nExamples:\n"
+      "  noisefarm preview job.toml\n"
+      "  noisefarm preview job.toml --frames 1001-1240 --preview mp4");
+  return {app, [options, &global] {
+            const Job job = options->load();
+            std::size_t incomplete = 0;
+            std::string first;
+            for (std::int64_t frame : job.output.frames.frames()) {
+              const std::filesystem::path path = job.output.framePath(frame);
+              const FrameCheck check = checkFrame(path, job, frame);
+              if (check.state == FrameState::kComplete) continue;
+              if (incomplete++ == 0) first = fmt::format("{} is {}", path.string(), check.reason);
+            }
+            if (incomplete > 0) {
+              throw Error(fmt::format("{} of {} frames are not written whole ({}): render them "
+                                      "first (noisefarm render --resume)",
+                                      incomplete, job.output.frames.size(), first),
+                          ExitCode::kOutputFailure);
+            }
+            if (job.preview.png) {
+              const std::filesystem::path path =
+                  job.output.framePath(job.output.frames.frames().front());
+              const std::filesystem::path png =
+                  std::filesystem::path(path).replace_extension(".png");
+              writePng(png, readExr(path), job.preview.tone);
+              if (!global.quiet) std::printf("preview %s\n", png.c_str());
+            }
+            writeVideos(job, global.quiet, [] { return false; });
+            return 0;
+          }};
+}
+
+}  // namespace noisefarm::cli

@@ -1,0 +1,253 @@
+// Rendering as farm tasks do, through the CLI: frame ranges and chunks, --resume after damage
+// and after kill -9, the log lines farm software parses, and the Slurm script run task by task
+// (its tasks' commands, without a cluster; tests/farm/slurm_cluster_test.sh runs it on one).
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "noisefarm/output.h"
+#include "support/cli_runner.h"
+
+using namespace noisefarm;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// A small perlin job writing out/n.####.exr.
+const std::vector<std::string> kSmall = {"--set",     "pattern.type=perlin-improved",
+                                         "--set",     "output.width=48",
+                                         "--set",     "output.height=24",
+                                         "--set",     "output.path=out/n.####.exr",
+                                         "--preview", "none"};
+
+test::CliResult render(const test::TempDir& dir, std::vector<std::string> args,
+                       const std::vector<std::string>& environment = {}) {
+  args.insert(args.begin(), kSmall.begin(), kSmall.end());  // later --set keys override
+  args.insert(args.begin(), "render");
+  return test::runCli(args, "", dir.path(), environment);
+}
+
+std::string frameName(std::int64_t frame) { return fmt::format("out/n.{:04d}.exr", frame); }
+
+// Whether every frame of `frames` in `dir` has the pixels of the same frame in `reference`.
+bool sameFrames(const test::TempDir& dir, const test::TempDir& reference,
+                const std::vector<std::int64_t>& frames) {
+  return std::all_of(frames.begin(), frames.end(), [&](std::int64_t frame) {
+    return std::ranges::equal(readExr(dir.path() / frameName(frame)).rgba,
+                              readExr(reference.path() / frameName(frame)).rgba);
+  });
+}
+
+std::vector<std::int64_t> range(std::int64_t first, std::int64_t last) {
+  std::vector<std::int64_t> frames;
+  for (std::int64_t frame = first; frame <= last; ++frame) frames.push_back(frame);
+  return frames;
+}
+
+std::string readText(const std::filesystem::path& path) {
+  std::ifstream stream(path);
+  return {std::istreambuf_iterator<char>(stream), {}};
+}
+
+}  // namespace
+
+TEST_CASE("frames by --start/--end/--step and --chunk, chunks making the whole sequence",
+          "[farm][cli]") {
+  test::TempDir whole, chunked, stepped;
+  REQUIRE(render(whole, {"--frames", "1001-1010"}).exit_code == 0);
+  for (int index = 1; index <= 3; ++index) {
+    const test::CliResult result = render(
+        chunked, {"--start", "1001", "--end", "1010", "--chunk", fmt::format("{}/3", index)});
+    INFO(result.err);
+    REQUIRE(result.exit_code == 0);
+  }
+  CHECK(chunked.files() == whole.files());
+  CHECK(sameFrames(chunked, whole, range(1001, 1010)));
+
+  REQUIRE(render(stepped, {"--start", "1001", "--end", "1010", "--step", "4"}).exit_code == 0);
+  CHECK(stepped.files() ==
+        std::vector<std::string>{frameName(1001), frameName(1005), frameName(1009)});
+  // The last of more chunks than frames is the last frame, and an empty chunk is no error.
+  test::TempDir last, empty;
+  REQUIRE(render(last, {"--frames", "1-3", "--chunk", "8/8"}).exit_code == 0);
+  CHECK(last.files() == std::vector<std::string>{frameName(3)});
+  const test::CliResult nothing = render(empty, {"--frames", "1-3", "--chunk", "2/8"});
+  CHECK(nothing.exit_code == 0);
+  CHECK_THAT(nothing.out, Contains("nothing to render"));
+  CHECK(empty.files().empty());
+}
+
+TEST_CASE("bad frame and chunk flags are refused with exit code 2, nothing written",
+          "[farm][cli]") {
+  struct Bad {
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const std::vector<Bad> cases = {
+      {{"--chunk", "0/4"}, "--chunk: '0/4' is not a chunk: write I/N"},
+      {{"--chunk", "5/4"}, "--chunk: '5/4'"},
+      {{"--chunk", "two"}, "--chunk: 'two'"},
+      {{"--start", "1"}, "--end: --start, --end and --step go together"},
+      {{"--step", "2"}, "--start: --start, --end and --step go together"},
+      {{"--start", "1", "--end", "4", "--step", "0"}, "--step: must be an integer >= 1"},
+      {{"--frames", "1-4", "--start", "1", "--end", "4"}, "--frames: give either --frames or"},
+      {{"--start", "9", "--end", "4"}, "runs backwards"},
+      {{"--frames", "1-90000000"}, "more than 1000000 frames"},
+      {{"--resume", "--output", "none"}, "--resume: needs --output files"},
+  };
+  for (const Bad& bad : cases) {
+    test::TempDir dir;
+    const test::CliResult result = render(dir, bad.args);
+    INFO(fmt::format("{}", fmt::join(bad.args, " ")));
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains("ERROR: ") && Contains(bad.expected));
+    CHECK(dir.files().empty());
+  }
+}
+
+TEST_CASE("resuming keeps whole frames and renders missing, truncated, foreign and stale ones",
+          "[farm][cli]") {
+  test::TempDir reference, dir;
+  REQUIRE(render(reference, {"--frames", "1-6"}).exit_code == 0);
+  REQUIRE(render(dir, {"--frames", "1-6"}).exit_code == 0);
+  const auto kept = std::filesystem::last_write_time(dir.path() / frameName(1));
+  // Damage: a truncated frame, a frame holding another frame's pixels, a missing frame,
+  // another job's frame, and a killed run's temporary file.
+  std::filesystem::resize_file(dir.path() / frameName(2),
+                               std::filesystem::file_size(dir.path() / frameName(2)) / 2);
+  std::filesystem::copy_file(dir.path() / frameName(1), dir.path() / frameName(3),
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::remove(dir.path() / frameName(4));
+  test::TempDir other;
+  REQUIRE(render(other, {"--frames", "5", "--set", "pattern.seed=9"}).exit_code == 0);
+  std::filesystem::copy_file(other.path() / frameName(5), dir.path() / frameName(5),
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir.path() / "out/.n.0006.exr.nftmp-abc123") << "partial";
+
+  const test::CliResult result = render(dir, {"--frames", "1-6", "--resume"});
+  INFO(result.err);
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.out, Contains("resume: 2 of 6 frames already written, 4 to render"));
+  CHECK_THAT(result.err,
+             Contains(frameName(2) + " is unreadable") || Contains(frameName(2) + " is truncated"));
+  CHECK_THAT(result.err, Contains(frameName(3) + " is frame 1's pixels"));
+  CHECK_THAT(result.err, Contains(frameName(5) + " is another job's"));
+  CHECK(dir.files() == reference.files());  // the temporary file is gone
+  CHECK(sameFrames(dir, reference, range(1, 6)));
+  CHECK(std::filesystem::last_write_time(dir.path() / frameName(1)) == kept);
+}
+
+TEST_CASE("killed with SIGKILL mid-render, --resume completes the same sequence", "[farm][cli]") {
+  // Frames big enough for the injected slowdown (a multiple of the kernel's time) to make 30
+  // of them take many seconds: the kill lands mid-sequence.
+  const std::vector<std::string> frames = {"--frames",         "1-30",  "--set",
+                                           "output.width=320", "--set", "output.height=180"};
+  test::TempDir reference, dir;
+  REQUIRE(render(reference, frames).exit_code == 0);
+  std::vector<std::string> args = {"-s", "KILL", "1.5", NOISEFARM_EXECUTABLE, "render"};
+  args.insert(args.end(), kSmall.begin(), kSmall.end());
+  args.insert(args.end(), frames.begin(), frames.end());
+  const test::CliResult killed =
+      test::runProgram("timeout", args, "", dir.path(), {"NOISEFARM_FAULT=0:0:slow=300"});
+  REQUIRE(killed.exit_code == 137);
+  const std::vector<std::string> left = dir.files();
+  CHECK(left.size() < 30);
+  for (const std::string& file : left) {
+    INFO(file);
+    if (file.find("nftmp") == std::string::npos) {  // a frame under its final name is whole
+      CHECK_NOTHROW(readExr(dir.path() / file));
+    }
+  }
+  std::vector<std::string> resume = frames;
+  resume.push_back("--resume");
+  const test::CliResult resumed = render(dir, resume);
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(dir.files() == reference.files());
+  CHECK(sameFrames(dir, reference, range(1, 30)));
+}
+
+TEST_CASE("logs for farms: Saved and Progress lines, ALF_PROGRESS, errors as ERROR:",
+          "[farm][cli]") {
+  test::TempDir dir;
+  const test::CliResult result = render(dir, {"--frames", "1-4", "--alf-progress"});
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.out, Contains("Saved: '" + frameName(2) + "'") &&
+                             Contains("Progress: 50% (2/4 frames)") &&
+                             Contains("ALF_PROGRESS 100%"));
+  CHECK(result.out.find('\r') == std::string::npos);
+  const test::CliResult bad = render(dir, {"--set", "output.width=0"});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.starts_with("ERROR: "));
+}
+
+TEST_CASE("farm slurm writes an array script whose tasks render the sequence chunk by chunk",
+          "[farm][cli]") {
+  test::TempDir reference, dir;
+  REQUIRE(render(reference, {"--frames", "1-10"}).exit_code == 0);
+  std::vector<std::string> args = {"farm",        "slurm",  "--chunks", "4",          "--frames",
+                                   "1-10",        "--time", "0:10:00",  "--throttle", "2",
+                                   "--partition", "render", "-o",       "job.sbatch"};
+  args.insert(args.end(), kSmall.begin(), kSmall.end());
+  const test::CliResult written = test::runCli(args, "", dir.path());
+  INFO(written.err);
+  REQUIRE(written.exit_code == 0);
+  const std::string script = readText(dir.path() / "job.sbatch");
+  CHECK_THAT(script, Contains("#SBATCH --array=1-4%2\n") && Contains("#SBATCH --time=0:10:00\n") &&
+                         Contains("#SBATCH --partition=render\n") &&
+                         Contains("--chunk \"${SLURM_ARRAY_TASK_ID}/4\" --resume"));
+  // Run as Slurm would, one array task after another (#SBATCH lines are comments to bash).
+  for (int task = 1; task <= 4; ++task) {
+    const test::CliResult ran = test::runProgram("bash", {"job.sbatch"}, "", dir.path(),
+                                                 {fmt::format("SLURM_ARRAY_TASK_ID={}", task)});
+    INFO(ran.err);
+    REQUIRE(ran.exit_code == 0);
+  }
+  std::vector<std::string> frames = dir.files();
+  std::erase(frames, "job.sbatch");
+  CHECK(frames == reference.files());
+  CHECK(sameFrames(dir, reference, range(1, 10)));
+
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {"--chunks", "11"}, {"--chunks", "0"}, {"--chunks", "2", "--time", "soon"}}) {
+    std::vector<std::string> refused = {"farm", "slurm", "--frames", "1-10", "-o", "x.sbatch"};
+    refused.insert(refused.end(), bad.begin(), bad.end());
+    test::TempDir empty;
+    const test::CliResult result = test::runCli(refused, "", empty.path());
+    INFO(fmt::format("{}", fmt::join(bad, " ")));
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains(bad[bad.size() - 2] + ":"));
+    CHECK(empty.files().empty());
+  }
+}
+
+TEST_CASE("preview makes a sequence's videos once every frame is whole, else exit code 3",
+          "[farm][cli]") {
+  test::TempDir dir;
+  std::vector<std::string> args = {"render", "--frames", "1-4", "--chunk", "1/2"};
+  args.insert(args.end(), kSmall.begin(), kSmall.end() - 2);  // previews on
+  REQUIRE(test::runCli(args, "", dir.path()).exit_code == 0);
+  CHECK(!std::filesystem::exists(dir.path() / "out/n.mp4"));  // a chunk makes no video
+
+  std::vector<std::string> preview = {"preview", "--frames", "1-4"};
+  preview.insert(preview.end(), kSmall.begin(), kSmall.end() - 2);
+  const test::CliResult early = test::runCli(preview, "", dir.path());
+  CHECK(early.exit_code == 3);
+  CHECK_THAT(early.err, Contains("2 of 4 frames are not written whole") &&
+                            Contains(frameName(3) + " is missing"));
+  args[4] = "2/2";
+  REQUIRE(test::runCli(args, "", dir.path()).exit_code == 0);
+  const test::CliResult done = test::runCli(preview, "", dir.path());
+  INFO(done.err);
+  CHECK(done.exit_code == 0);
+  CHECK(std::filesystem::exists(dir.path() / "out/n.mp4"));
+  CHECK(std::filesystem::exists(dir.path() / "out/n.gif"));
+  CHECK(std::filesystem::exists(dir.path() / "out/n.0001.png"));
+}
