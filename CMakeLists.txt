@@ -6,6 +6,7 @@ project(noisefarm VERSION 0.1.0 LANGUAGES CXX
 option(NOISEFARM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(NOISEFARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(NOISEFARM_WERROR "Treat compiler warnings as errors" OFF)
+option(NOISEFARM_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -15,8 +16,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
+# The fuzz preset turns it off: clang 14 through Debian 12's ccache fails on this code
+# (garbled preprocessor input), which plain clang compiles.
+option(NOISEFARM_CCACHE "Compile through ccache where it is installed" ON)
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+if(CCACHE_PROGRAM AND NOISEFARM_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
@@ -54,4 +58,7 @@ if(NOISEFARM_BUILD_TESTS)
 endif()
 if(NOISEFARM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(NOISEFARM_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -6,6 +6,7 @@ add_executable(noisefarm
   commands/global_options.cpp
   commands/job_options.cpp
   commands/plot.cpp
+  commands/point_reader.cpp
   commands/previews.cpp
   commands/render.cpp
   commands/sample.cpp

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -788,6 +789,44 @@ std::string canonicalText(const std::vector<NodeTable>& tables, bool image_only)
   return text;
 }
 
+// TOML is UTF-8. Checked before toml11 sees the text: Debian 12's toml11 (3.7) reads past its
+// buffer when reporting invalid UTF-8 inside a literal string (found by tests/fuzz/fuzz_job;
+// upstream issue ToruNiina/toml11#199).
+void checkUtf8(std::string_view text, const std::string& source_name) {
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if (byte == '\n') ++line;
+    // The sequence length and the smallest code point it may encode (overlong forms are not
+    // UTF-8), from the lead byte.
+    std::size_t length = 1;
+    std::uint32_t code = byte, smallest = 0;
+    if (byte >= 0xF0 && byte <= 0xF4) {
+      length = 4, code = byte & 0x07u, smallest = 0x10000;
+    } else if (byte >= 0xE0 && byte <= 0xEF) {
+      length = 3, code = byte & 0x0Fu, smallest = 0x800;
+    } else if (byte >= 0xC2 && byte <= 0xDF) {
+      length = 2, code = byte & 0x1Fu, smallest = 0x80;
+    } else if (byte >= 0x80) {
+      length = 0;  // a continuation byte or an invalid lead byte
+    }
+    bool valid = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      valid = (next & 0xC0u) == 0x80u;
+      code = (code << 6) | (next & 0x3Fu);
+    }
+    if (valid && length > 1) {
+      valid = code >= smallest && code <= 0x10FFFF && (code < 0xD800 || code > 0xDFFF);
+    }
+    if (!valid) {
+      throw JobError(fmt::format("{}:{}", source_name, line), "TOML",
+                     fmt::format("byte {} is not UTF-8 (job files are UTF-8 text)", i + 1));
+    }
+    i += length;
+  }
+}
+
 }  // namespace
 
 std::filesystem::path OutputSettings::framePath(std::int64_t frame) const {
@@ -829,6 +868,7 @@ std::string_view defaultJobWithoutPattern() {
 
 Job parseJob(std::string_view toml_text, const std::string& source_name,
              std::span<const std::string> overrides, const std::filesystem::path& folder) {
+  checkUtf8(toml_text, source_name);
   TomlValue root;
   try {
     std::istringstream stream{std::string(toml_text)};
@@ -843,7 +883,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
 
   for (const auto& [name, value] : orderedEntries(root)) {
     auto spec = std::find_if(tables.begin(), tables.end(),
-                             [&](const TableSpec& t) { return t.name == name; });
+                             [&name = name](const TableSpec& t) { return t.name == name; });
     if (spec == tables.end()) {
       throw JobError(
           whereOf(*value), name,
@@ -991,7 +1031,8 @@ void checkOutputLocation(const Job& job) {
   }
   if (::access(existing.c_str(), W_OK | X_OK) != 0) {
     throw JobError(job.source, "output.path",
-                   fmt::format("the folder '{}' is not writable", existing.string()));
+                   fmt::format("the folder '{}' is not writable ({})", existing.string(),
+                               std::strerror(errno)));
   }
   if (std::filesystem::is_directory(first, error)) {
     throw JobError(job.source, "output.path",

@@ -411,8 +411,8 @@ NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t 
   const std::vector<KeySpec> keys = noiseKeys(*noise);
   std::map<std::string, Value> values;
   for (const auto& [key, text] : params) {
-    auto spec =
-        std::find_if(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.name == key; });
+    auto spec = std::find_if(keys.begin(), keys.end(),
+                             [&key = key](const KeySpec& k) { return k.name == key; });
     if (spec == keys.end()) {
       std::string known;
       for (const KeySpec& k : keys) known += (known.empty() ? "" : " | ") + k.name;

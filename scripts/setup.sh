@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages noisefarm needs to build, test and render; installs only what is missing.
-# With --test-cluster, also Slurm and munge, for the test that runs a single-node Slurm cluster
-# (CI does; a workstation need not: on a systemd machine their packages start daemons).
+# With --ci, also what CI runs beyond the build: Slurm and munge for the test that runs a
+# single-node Slurm cluster, clang and its libFuzzer runtime for the fuzz targets. A
+# workstation need not (on a systemd machine the Slurm and munge packages start daemons).
 set -euo pipefail
 
 packages=(
@@ -11,8 +12,8 @@ packages=(
   catch2 libbenchmark-dev
   libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev libvkfft-dev
 )
-if [ "${1:-}" = "--test-cluster" ]; then
-  packages+=(slurm-wlm slurm-client munge)
+if [ "${1:-}" = "--ci" ]; then
+  packages+=(slurm-wlm slurm-client munge clang libclang-rt-14-dev)
 fi
 
 missing=()

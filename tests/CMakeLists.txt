@@ -50,11 +50,18 @@ add_dependencies(noisefarm_tests noisefarm)
 catch_discover_tests(noisefarm_tests)
 
 # A real single-node Slurm cluster renders a job's chunks (skipped, saying why, where Slurm
-# cannot run: scripts/setup.sh --test-cluster installs it).
+# cannot run: scripts/setup.sh --ci installs it).
 add_test(NAME "a single-node Slurm cluster renders a job in array tasks like one local render"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_cluster_test.sh $<TARGET_FILE:noisefarm>)
 set_tests_properties("a single-node Slurm cluster renders a job in array tasks like one local render"
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS farm)
+
+# A disk that fills up mid-sequence and a read-only one, on tmpfs mounts (skipped, saying why,
+# where the test cannot mount).
+add_test(NAME "a full disk stops a render with exit code 3, frames whole, and --resume completes it"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/storage_test.sh $<TARGET_FILE:noisefarm>)
+set_tests_properties("a full disk stops a render with exit code 3, frames whole, and --resume completes it"
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS faults)
 
 # The copies under golden/ must stay identical to the shared golden data, where it is present.
 set(shared_golden ${PROJECT_SOURCE_DIR}/../shared/golden/public)

@@ -215,6 +215,17 @@ TEST_CASE("render --frames and --set override the job", "[cli][render]") {
   CHECK(dir.files() == std::vector<std::string>{"job.toml", "single.exr"});
 }
 
+TEST_CASE("output paths are file names, never shell: metacharacters stay literal", "[cli]") {
+  test::TempDir dir;
+  const test::CliResult result =
+      runCli({"render", "--frames", "1", "--preview", "none", "--set", "output.width=8", "--set",
+              "output.height=8", "--set", "output.path=$(touch pwned);`touch pwned`/n.####.exr"},
+             "", dir.path());
+  INFO(result.err);
+  REQUIRE(result.exit_code == 0);
+  CHECK(dir.files() == std::vector<std::string>{"$(touch pwned);`touch pwned`/n.0001.exr"});
+}
+
 TEST_CASE("a bad job exits with code 2, names the key, and creates no file", "[cli][job]") {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"[output]\nwidth = 0\n", "job.toml:2: output.width"},
@@ -224,6 +235,7 @@ TEST_CASE("a bad job exits with code 2, names the key, and creates no file", "[c
       {"[output]\nframes = \"5-1\"\n", "output.frames"},
       {"[output]\nframes = \"1-3\"\npath = \"frames/n.exr\"\n", "output.path"},
       {"[output]\npath = \"blocker/sub/n.####.exr\"\n", "output.path: cannot create the folder"},
+      {"[output]\npath = \"taken/n.####.exr\"\n", "'taken/n.0001.exr' is a folder, not a file"},
       {"[output]\nnosuch = 1\n", "output.nosuch: unknown key"},
       {"[pattern]\nfrequency = 4\n", "pattern.type: missing"},
       {"[pattern]\ntype = \"nope\"\n", "pattern.type: must be"},
@@ -232,6 +244,7 @@ TEST_CASE("a bad job exits with code 2, names the key, and creates no file", "[c
     INFO(text);
     test::TempDir dir;
     writeText(dir.path() / "blocker", "a file where a folder should be");
+    std::filesystem::create_directories(dir.path() / "taken/n.0001.exr");  // where a frame goes
     const bool has_pattern = text.find("[pattern]") != std::string::npos;
     writeText(dir.path() / "job.toml", text + (has_pattern ? "" : "[pattern]\ntype = \"white\"\n"));
     for (const char* command : {"validate", "render"}) {

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include "noisefarm/error.h"
 #include "noisefarm/job.h"
@@ -110,6 +112,30 @@ TEST_CASE("every bad key is reported with file:line, the key and the allowed val
   for (const Bad& bad : cases) {
     INFO(bad.text);
     CHECK_THAT(errorOf(bad.text), Contains(bad.expected));
+  }
+}
+
+TEST_CASE("job files must be UTF-8; inputs that once crashed the parser are job errors", "[job]") {
+  for (const std::string& bad : {std::string("# caf\xe9\n"), std::string("x = 'a\xff'\n"),
+                                 std::string("x = \"\xc0\xaf\"\n"),      // overlong '/'
+                                 std::string("x = \"\xed\xa0\x80\"\n"),  // a surrogate
+                                 std::string("# \xf4\x90\x80\x80\n"),    // beyond U+10FFFF
+                                 std::string("\n\n# \xe2\x82")}) {       // cut short
+    INFO(bad);
+    CHECK_THAT(errorOf(bad), Contains("is not UTF-8"));
+  }
+  CHECK_THAT(errorOf("\n\n# \xe2\x82"), Contains("job.toml:3"));
+  CHECK_NOTHROW(parseJob("# caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x94\xa5\n" + kMinimal, "j"));
+  // What the fuzzer found (tests/fuzz/regressions/job/): an error, not a crash.
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(NOISEFARM_SOURCE_DIR) / "tests/fuzz/regressions/job")) {
+    INFO(entry.path());
+    std::ifstream stream(entry.path(), std::ios::binary);
+    const std::string text{std::istreambuf_iterator<char>(stream), {}};
+    try {
+      parseJob(text, "regression.toml");
+    } catch (const JobError&) {
+    }
   }
 }
 

@@ -175,7 +175,11 @@ InputImage readInputImage(const std::filesystem::path& file, ImageChannel channe
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
-    throw JobError("", key, fmt::format("no such file: '{}'", file.string()));
+    // A folder, a FIFO or a device is refused too: reading one could block or never end.
+    throw JobError("", key,
+                   std::filesystem::exists(file, error)
+                       ? fmt::format("'{}' is not a regular file", file.string())
+                       : fmt::format("no such file: '{}'", file.string()));
   }
   InputImage image;
   if (extension == ".png") {

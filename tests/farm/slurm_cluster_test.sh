@@ -19,7 +19,7 @@ fail() {
 
 for program in slurmctld slurmd sbatch squeue scontrol sinfo munged munge unmunge idiff; do
   command -v "$program" > /dev/null ||
-    skip "$program is not installed (scripts/setup.sh --test-cluster installs Slurm and munge)"
+    skip "$program is not installed (scripts/setup.sh --ci installs Slurm and munge)"
 done
 [ "$(id -u)" -eq 0 ] || skip "slurmd and munged are started as root here, and this is uid $(id -u)"
 [ -r /etc/munge/munge.key ] || skip "/etc/munge/munge.key is missing (the munge package makes it)"

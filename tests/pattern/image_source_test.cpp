@@ -199,6 +199,11 @@ TEST_CASE("input image errors name the key and the reason", "[pattern][job]") {
       error({"pattern.type=image", "pattern.path=\"" + (dir.path() / "notes.txt").string() + "\""}),
       Contains("pattern.path") && Contains(".png nor .exr"));
   CHECK_THAT(error({"pattern.type=image"}), Contains("pattern.path") && Contains("missing"));
+  // A folder or a device (reading /dev/zero would never end) is no image.
+  for (const std::string& path : {dir.path().string() + "/", std::string("/dev/zero")}) {
+    CHECK_THAT(error({"pattern.type=image", "pattern.path=\"" + path + "\""}),
+               Contains("pattern.path") && Contains("is not a regular file"));
+  }
   CHECK_THAT(error({"pattern.type=image", "pattern.path=\"" + missing + "\"", "pattern.edge=wrap"}),
              Contains("pattern.edge") && Contains("mirror"));
 }

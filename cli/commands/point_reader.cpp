@@ -1,0 +1,78 @@
+// Points for `noisefarm sample`: comma-separated coordinates, one point a line.
+#include "commands/point_reader.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "noisefarm/error.h"
+
+namespace noisefarm::cli {
+
+namespace {
+
+// Splits "a,b,c" into numbers; false when any field is not a finite number.
+bool parseFields(std::string_view line, std::vector<double>& fields) {
+  fields.clear();
+  while (true) {
+    std::size_t comma = line.find(',');
+    std::string_view field = line.substr(0, comma);
+    while (!field.empty() && (field.front() == ' ' || field.front() == '\t'))
+      field.remove_prefix(1);
+    while (!field.empty() &&
+           (field.back() == ' ' || field.back() == '\t' || field.back() == '\r')) {
+      field.remove_suffix(1);
+    }
+    if (!field.empty() && field.front() == '+') field.remove_prefix(1);
+    double value = 0;
+    auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (field.empty() || error != std::errc() || end != field.data() + field.size() ||
+        !std::isfinite(value)) {
+      return false;
+    }
+    fields.push_back(value);
+    if (comma == std::string_view::npos) return true;
+    line.remove_prefix(comma + 1);
+  }
+}
+
+}  // namespace
+
+std::vector<double> readPoints(std::istream& in, int& dimensions) {
+  std::vector<double> coordinates;
+  std::vector<double> fields;
+  std::string line;
+  int line_number = 0;
+  bool first = true;
+  dimensions = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    std::string_view text = line;
+    while (!text.empty() && (text.back() == '\r' || text.back() == ' ')) text.remove_suffix(1);
+    if (text.empty() || text.front() == '#') continue;
+    const bool numeric = parseFields(text, fields);
+    const bool was_first = first;
+    first = false;
+    if (!numeric) {
+      if (was_first) continue;  // a header such as "x,y,z"
+      throw JobError(fmt::format("stdin:{}", line_number), "point",
+                     fmt::format("'{}' is not 1 to 4 comma-separated finite numbers", text));
+    }
+    const int count = static_cast<int>(fields.size());
+    if (count > 4) {
+      throw JobError(fmt::format("stdin:{}", line_number), "point",
+                     fmt::format("{} coordinates; noise has 1 to 4 dimensions", count));
+    }
+    if (dimensions == 0) dimensions = count;
+    if (count != dimensions) {
+      throw JobError(fmt::format("stdin:{}", line_number), "point",
+                     fmt::format("{} coordinates, but earlier points have {}", count, dimensions));
+    }
+    coordinates.insert(coordinates.end(), fields.begin(), fields.end());
+  }
+  return coordinates;
+}
+
+}  // namespace noisefarm::cli
