@@ -8,14 +8,7 @@
 set -euo pipefail
 
 noisefarm=$(realpath "$1")
-skip() {
-  echo "SKIPPED: $*"
-  exit 77
-}
-fail() {
-  echo "FAILED: $*"
-  exit 1
-}
+source "$(dirname "$0")/../support/script_test.sh"
 
 for program in slurmctld slurmd sbatch squeue scontrol sinfo munged munge unmunge idiff; do
   command -v "$program" > /dev/null ||

@@ -9,14 +9,7 @@
 set -euo pipefail
 
 noisefarm=$(realpath "$1")
-skip() {
-  echo "SKIPPED: $*"
-  exit 77
-}
-fail() {
-  echo "FAILED: $*"
-  exit 1
-}
+source "$(dirname "$0")/../support/script_test.sh"
 
 [ "$(id -u)" -eq 0 ] || skip "mounting a tmpfs needs root, and this is uid $(id -u)"
 command -v idiff > /dev/null || skip "idiff is not installed (scripts/setup.sh installs it)"
