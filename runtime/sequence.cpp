@@ -236,11 +236,6 @@ class Scheduler {
   }
 
  private:
-  static int writerCount(const SequenceOptions& options) {
-    if (options.writers > 0) return options.writers;
-    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency() / 2));
-  }
-
   // A quarter of the device's fair share of what is left, by its measured speed against the
   // others': batches shrink towards the end, so no device holds a long batch while another
   // idles. One frame until every device has been measured.
@@ -412,6 +407,29 @@ std::string statsJson(const SequenceStats& stats) {
     json["devices"].push_back(entry);
   }
   return json.dump(2) + "\n";
+}
+
+int writerCount(const SequenceOptions& options) {
+  if (options.writers > 0) return options.writers;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency() / 2));
+}
+
+std::uint64_t sequenceHostBytes(const Job& job, const SequenceOptions& options,
+                                std::size_t devices) {
+  // Rows are padded to the work-group shape (at most 4 rows, 32 pixels): count them so.
+  const std::uint64_t pixels = (std::uint64_t(job.output.width) + 31) / 32 * 32 *
+                               ((std::uint64_t(job.output.height) + 3) / 4 * 4);
+  const std::uint64_t frame =
+      pixels * (16 + (job.output.derivatives ? 16 : 0) + (options.render.values ? 4 : 0));
+  // A writer interleaves a frame in the file's pixel type, and compresses from a copy.
+  const std::uint64_t channel_bytes = job.output.pixel == PixelType::kHalf ? 2 : 4;
+  const std::uint64_t channels = 4 + (job.output.derivatives ? 4 : 0);
+  const std::uint64_t encoding = 2 * pixels * channel_bytes * channels;
+  const auto writers = static_cast<std::uint64_t>(writerCount(options));
+  // Per device two frames in flight and two queued (plus one queued a writer); each writer
+  // one frame it writes.
+  const std::uint64_t frames = 4 * devices + 2 * writers;
+  return frames * frame + writers * encoding;
 }
 
 }  // namespace noisefarm

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -73,6 +74,22 @@ class Progress {
   bool bar_;
 };
 
+// The host memory a job may use: what the kernel says is available, or less where a cgroup
+// (a container, a farm's task) allows less.
+std::uint64_t availableHostBytes() {
+  std::uint64_t available = 0;
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string line; std::getline(meminfo, line);) {
+    if (line.starts_with("MemAvailable:")) available = std::stoull(line.substr(13)) * 1024;
+  }
+  std::ifstream cgroup("/sys/fs/cgroup/memory.max");
+  std::string limit;
+  if (cgroup >> limit && !limit.empty() && std::isdigit(static_cast<unsigned char>(limit[0]))) {
+    available = std::min<std::uint64_t>(available, std::stoull(limit));
+  }
+  return available;
+}
+
 // The first SIGINT or SIGTERM stops a render cleanly (the frames rendered are written, no
 // file is left half-written); a second one ends the process at once.
 std::atomic<int> g_stop_signal{0};
@@ -93,6 +110,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
   auto chunk_text = std::make_shared<std::string>();
   auto resume = std::make_shared<bool>(false);
   auto alf_progress = std::make_shared<bool>(false);
+  auto max_memory_mib = std::make_shared<std::uint64_t>(0);
   CLI::App* app = parent.add_subcommand("render", "Render a job's frames to OpenEXR");
   options->addTo(*app);
   app->add_flag("--csv", *csv,
@@ -118,6 +136,11 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
   app->add_flag("--resume", *resume,
                 "skip frames already written whole by this job (read back and checked against "
                 "the job's hash); render missing, truncated, foreign or stale ones");
+  app->add_option("--max-memory", *max_memory_mib,
+                  "host memory the frames in flight may take (default: what is available); a "
+                  "job that needs more is refused before rendering")
+      ->type_name("MIB")
+      ->check(CLI::PositiveNumber);
   app->add_flag("--alf-progress", *alf_progress,
                 "also print ALF_PROGRESS NN% lines, for Tractor (and never a progress bar)");
   app->footer(
@@ -140,7 +163,8 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
       "failure (retry), 2 bad job or arguments (do not retry), 3 output I/O failure (disk full,\n"
       "permissions), 130/143 interrupted by SIGINT/SIGTERM. See docs/farm.md.");
   return {
-      app, [options, csv, output, stats_path, max_tile, chunk_text, resume, alf_progress, &global] {
+      app, [options, csv, output, stats_path, max_tile, chunk_text, resume, alf_progress,
+            max_memory_mib, &global] {
         const Job job = options->load();
         FrameSet frames = job.output.frames;
         if (!chunk_text->empty()) {
@@ -198,11 +222,26 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
           global.trace(fmt::format("{} device(s) opened", devices.size()));
         }
 
-        std::once_flag folder_made;
-        Progress progress(todo.size(), global.quiet, *alf_progress);
         SequenceOptions sequence;
         sequence.render.values = *csv;
         sequence.render.max_tile_pixels = *max_tile;
+        if (!todo.empty()) {
+          const std::uint64_t needed = sequenceHostBytes(job, sequence, devices.size());
+          const std::uint64_t limit =
+              *max_memory_mib > 0 ? *max_memory_mib << 20 : availableHostBytes();
+          if (limit > 0 && needed > limit) {
+            throw JobError(
+                "", *max_memory_mib > 0 ? "--max-memory" : "output.width",
+                fmt::format("{}x{} frames on {} device(s) need about {} MiB of host memory in "
+                            "flight, more than the {} MiB {}: render smaller frames, on fewer "
+                            "devices (--device), or raise the limit with --max-memory MIB",
+                            job.output.width, job.output.height, devices.size(), needed >> 20,
+                            limit >> 20,
+                            *max_memory_mib > 0 ? "--max-memory allows" : "available"));
+          }
+        }
+        std::once_flag folder_made;
+        Progress progress(todo.size(), global.quiet, *alf_progress);
         if (files) {
           // The folder appears with the first frame: a job no device can render makes none.
           sequence.write = [&](std::int64_t frame, const Image& image) {

@@ -70,6 +70,15 @@ struct SequenceOptions {
 SequenceStats renderSequence(std::span<const Device> devices, const Job& job,
                              std::span<const std::int64_t> frames, const SequenceOptions& options);
 
+// The most host memory, in bytes, a sequence of `job` holds on `devices` devices: the frames in
+// flight and queued for the writers (however long the sequence: the queue is bounded) and the
+// writers' encoding buffers. For refusing, before any frame, a job the machine cannot hold.
+std::uint64_t sequenceHostBytes(const Job& job, const SequenceOptions& options,
+                                std::size_t devices);
+
+// The writer threads renderSequence starts with `options`.
+int writerCount(const SequenceOptions& options);
+
 // The stats as JSON: per device its frames and seconds, the writers' seconds, the wall time.
 std::string statsJson(const SequenceStats& stats);
 
