@@ -3,6 +3,7 @@ configure_file(include/noisefarm/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/includ
 
 add_library(noisefarm_runtime
   cl/device.cpp
+  cl/fault_injection.cpp
   error.cpp
   fft/real_fft.cpp
   fractal_registry.cpp

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cl/device_impl.h"
+#include "cl/fault_injection.h"
 #include "image/image_stage.h"
 #include "kernel_sources.h"
 #include "noisefarm/error.h"
@@ -104,6 +105,7 @@ HostFloats hostFloats(Device::Impl& device, std::size_t count) {
   block->queue = device.queue;
   block->bytes = bytes;
   block->buffer = cl::Buffer(device.context, CL_MEM_READ_WRITE | CL_MEM_ALLOC_HOST_PTR, bytes);
+  detail::injectFault(device.info.id, detail::FaultSite::kMap);
   block->mapped =
       device.queue.enqueueMapBuffer(block->buffer, CL_TRUE, CL_MAP_READ | CL_MAP_WRITE, 0, bytes);
   float* data = static_cast<float*>(block->mapped);
@@ -237,6 +239,7 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
         d.info.host_unified_memory &&
         static_cast<std::size_t>(r.pitch) * r.rows * sizeof(cl_float4) <= d.info.max_allocation;
     for (Impl::Slot& slot : r.slots) {
+      detail::injectFault(d.info.id, detail::FaultSite::kAllocate);
       slot.values = cl::Buffer(d.context, CL_MEM_READ_WRITE, band_pixels * sizeof(cl_float));
       if (!r.shade_in_place) {
         slot.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
@@ -290,6 +293,7 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
     evaluate.setArg(arg++, images);
     evaluate.setArg(arg++, static_cast<cl_float>(frame));
     evaluate.setArg(arg++, static_cast<cl_float>(job.output.fps));
+    detail::injectFault(d.info.id, detail::FaultSite::kEnqueue);
     d.queue.enqueueNDRangeKernel(evaluate, cl::NullRange, grid, local, nullptr, &started);
   }
   if (first_launch == std::chrono::steady_clock::time_point{}) {
@@ -376,6 +380,7 @@ Image FrameRenderer::finish() {
   r.pending.pop_front();
   const Device::Impl& d = r.device.impl();
   cl_util::checked(fmt::format("reading a frame back from device {}", d.info.id), [&] {
+    detail::injectFault(d.info.id, detail::FaultSite::kRead);
     cl::WaitForEvents(slot.read);
     r.timings = {};
     for (std::size_t band = 0; band < slot.read.size(); ++band) {

@@ -101,6 +101,33 @@ TEST_CASE("a device that fails leaves the job and the others finish it", "[seque
   CHECK_THAT(stats["devices"][1]["failure"].get<std::string>(), Contains("injected"));
 }
 
+TEST_CASE("a failure at any OpenCL call site takes only that device out of the job",
+          "[sequence][cli]") {
+  noisefarm::test::TempDir single;
+  REQUIRE(renderTwelve(single, {"--device", "0:0"}, {kTwoDevices}).exit_code == 0);
+  const std::vector<std::pair<std::string, std::string>> sites = {
+      {"build", "the device rejects the program"},
+      {"allocate", "CL_MEM_OBJECT_ALLOCATION_FAILURE"},
+      {"enqueue", "CL_OUT_OF_RESOURCES"},
+      {"map", "CL_MAP_FAILURE"},
+      {"read", "CL_EXEC_STATUS_ERROR_FOR_EVENTS_IN_WAIT_LIST"}};
+  for (const auto& [site, status] : sites) {
+    INFO(site);
+    noisefarm::test::TempDir survived, alone;
+    const noisefarm::test::CliResult result =
+        renderTwelve(survived, {}, {kTwoDevices, "NOISEFARM_FAULT=0:1:fail-at=" + site});
+    CHECK(result.exit_code == 0);
+    CHECK_THAT(result.err, Contains("WARNING: device 0:1") && Contains(status));
+    CHECK(survived.files() == frameFiles());
+    checkSameFrames(survived, single);
+    // The only device failing there: the job's error, exit code 1.
+    const noisefarm::test::CliResult failed =
+        renderTwelve(alone, {"--device", "0:0"}, {"NOISEFARM_FAULT=0:0:fail-at=" + site});
+    CHECK(failed.exit_code == 1);
+    CHECK_THAT(failed.err, Contains("ERROR: ") && Contains(status));
+  }
+}
+
 TEST_CASE("when every device fails the job stops with exit code 1, its frames valid",
           "[sequence][cli]") {
   noisefarm::test::TempDir dir;

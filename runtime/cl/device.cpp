@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "cl/device_impl.h"
+#include "cl/fault_injection.h"
 #include "hash.h"
 #include "noisefarm/error.h"
 
@@ -171,6 +172,10 @@ cl::Program Device::Impl::program(const std::string& source, const std::string& 
       cl_util::checked(fmt::format("building the OpenCL program for device {}", info.id), [&] {
         cl::Program program(context, source);
         try {
+          if (detail::faultFor(info.id).fail_at == detail::FaultSite::kBuild) {
+            throw BuildError(fmt::format("{} ({})", info.id, info.name), options,
+                             "error: the device rejects the program (injected: NOISEFARM_FAULT)");
+          }
           program.build(std::vector<cl::Device>{device}, options.c_str());
         } catch (const cl::BuildError& error) {
           std::string log;

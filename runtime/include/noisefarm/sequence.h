@@ -66,7 +66,8 @@ struct SequenceOptions {
 //
 // Fault injection for tests: NOISEFARM_FAULT="ID:fail-after=N" makes device ID throw a
 // CL_OUT_OF_RESOURCES error on its (N+1)th frame; "ID:slow=F" makes it F times slower (it
-// sleeps F - 1 times each frame's render time); several faults are separated by commas.
+// sleeps F - 1 times each frame's render time); "ID:fail-at=build|allocate|enqueue|map|read"
+// fails that OpenCL call; several faults are separated by commas (runtime/cl/fault_injection.h).
 SequenceStats renderSequence(std::span<const Device> devices, const Job& job,
                              std::span<const std::int64_t> frames, const SequenceOptions& options);
 
