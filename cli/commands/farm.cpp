@@ -4,6 +4,8 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -129,9 +131,16 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
         std::filesystem::path executable = o.executable;
         if (executable.empty()) executable = std::filesystem::read_symlink("/proc/self/exe");
         executable = std::filesystem::absolute(executable);
-        const std::string name =
+        // The Slurm job's name, which also names its logs: the job file's, as one safe word.
+        std::string name =
             "noisefarm-" + (o.job.file.empty() ? std::string("default")
                                                : std::filesystem::path(o.job.file).stem().string());
+        std::replace_if(
+            name.begin(), name.end(),
+            [](char c) {
+              return !std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_';
+            },
+            '_');
 
         std::vector<std::string> render = {executable.string(), "render"};
         const std::vector<std::string> job_args = o.job.arguments(job);
