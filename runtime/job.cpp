@@ -701,8 +701,8 @@ void applyOverride(TomlValue& root, const std::string& assignment,
 }
 
 std::string firstLine(std::string text) {
-  text = text.substr(0, text.find('\n'));
-  if (text.starts_with("[error] ")) text = text.substr(8);
+  text.resize(std::min(text.size(), text.find('\n')));
+  if (text.starts_with("[error] ")) text.erase(0, 8);
   return text;
 }
 
@@ -947,6 +947,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   std::vector<NodeTable> pattern_tables;
   job.pattern.root = PatternReader(source_name, folder, pattern_tables)
                          .read(pattern_table, "pattern", root_keys, 0, 0);
+  // cppcheck-suppress containerOutOfBounds ; read() appends the root's table before any other
   Resolved& pat = pattern_tables.front().values;
   try {
     job.pattern.ramp =

@@ -399,7 +399,7 @@ Image FrameRenderer::finish() {
                             image.rgba.keeper(), &r.device.impl());
     slot.pixels_in_place = nullptr;
   }
-  return std::move(image);
+  return std::move(slot.image);
 }
 
 Image FrameRenderer::render(std::int64_t frame) {

@@ -95,6 +95,7 @@ bool readPngCodes(std::FILE* stream, std::int64_t max_pixels, PngCodes& codes,
   codes.rgba.resize(std::size_t{codes.width} * codes.height * 4);
   rows.resize(codes.height);
   for (png_uint_32 y = 0; y < codes.height; ++y) {
+    // cppcheck-suppress constStatement ; libpng's png_bytep, whose header cppcheck is not given
     rows[y] = reinterpret_cast<png_bytep>(codes.rgba.data() + std::size_t{y} * codes.width * 4);
   }
   png_read_image(png, rows.data());

@@ -185,11 +185,11 @@ FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::in
     std::vector<std::vector<char>> planes;
     for (auto channel = header.channels().begin(); channel != header.channels().end(); ++channel) {
       const std::size_t size = channel.channel().type == Imf::PixelType::HALF ? 2 : 4;
-      std::vector<char>& plane = planes.emplace_back(size * width * height);
-      char* origin = plane.data() - (static_cast<std::ptrdiff_t>(window.min.x) +
-                                     static_cast<std::ptrdiff_t>(window.min.y) *
-                                         static_cast<std::ptrdiff_t>(width)) *
-                                        static_cast<std::ptrdiff_t>(size);
+      char* plane = planes.emplace_back(size * width * height).data();
+      char* origin =
+          plane - (static_cast<std::ptrdiff_t>(window.min.x) +
+                   static_cast<std::ptrdiff_t>(window.min.y) * static_cast<std::ptrdiff_t>(width)) *
+                      static_cast<std::ptrdiff_t>(size);
       frame_buffer.insert(channel.name(),
                           Imf::Slice(channel.channel().type, origin, size, size * width));
     }
