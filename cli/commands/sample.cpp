@@ -106,6 +106,7 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
               out += fmt::format("{:.9g}", values[i]);
               if (options->derivatives) {
                 for (int axis = 0; axis < dimensions; ++axis) {
+                  // cppcheck-suppress containerOutOfBounds ; filled through `wanted` above
                   out += fmt::format(",{:.9g}", gradients[i * dimensions + axis]);
                 }
               }

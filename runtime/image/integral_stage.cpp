@@ -16,15 +16,15 @@ class IntegralStage final : public ImageStage {
         seed_(c.spec.seed),
         two_dimensional_(c.spec.dimensions == 2),
         order_(static_cast<int>(std::get<std::int64_t>(c.spec.params.at("order")))),
-        detrend_(std::get<bool>(c.spec.params.at("detrend"))) {
-    white_ = cl::Kernel(c.program, "integral_white");
-    initial_ = cl::Kernel(c.program, "integral_initial");
-    scan_rows_ = cl::Kernel(c.program, "integral_scan_rows");
-    scan_columns_ = cl::Kernel(c.program, "integral_scan_columns");
-    row_sums_ = cl::Kernel(c.program, "integral_row_sums");
-    frame_sums_ = cl::Kernel(c.program, "integral_frame_sums");
-    subtract_fit_ = cl::Kernel(c.program, "integral_subtract_fit");
-    scale_ = cl::Kernel(c.program, "integral_scale");
+        detrend_(std::get<bool>(c.spec.params.at("detrend"))),
+        white_(c.program, "integral_white"),
+        initial_(c.program, "integral_initial"),
+        scan_rows_(c.program, "integral_scan_rows"),
+        scan_columns_(c.program, "integral_scan_columns"),
+        row_sums_(c.program, "integral_row_sums"),
+        frame_sums_(c.program, "integral_frame_sums"),
+        subtract_fit_(c.program, "integral_subtract_fit"),
+        scale_(c.program, "integral_scale") {
     // A power of two (the sums' tree reduction needs one) that every row kernel can run with.
     std::size_t limit = 256;
     for (const cl::Kernel* kernel : {&scan_rows_, &row_sums_}) {
@@ -92,10 +92,10 @@ class IntegralStage final : public ImageStage {
   cl_int two_dimensional_;
   int order_;
   bool detrend_;
-  std::size_t row_group_ = 1;
-  cl::Buffer sums_;
   cl::Kernel white_, initial_, scan_rows_, scan_columns_, row_sums_, frame_sums_, subtract_fit_,
       scale_;
+  std::size_t row_group_ = 1;
+  cl::Buffer sums_;
 };
 
 }  // namespace
