@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
 #include <stdexcept>
 
 namespace noisefarm {
@@ -18,12 +19,20 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
-std::int64_t parseNumber(std::string_view text, std::string_view part) {
+// The whole of `text` as a decimal integer, or nothing.
+std::optional<std::int64_t> integerOf(std::string_view text) {
   std::int64_t value = 0;
   auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return {};
+  return value;
+}
+
+std::int64_t parseNumber(std::string_view text, std::string_view part) {
+  const std::optional<std::int64_t> number = integerOf(text);
+  if (!number) {
     throw std::invalid_argument(fmt::format("'{}' is not a frame number or range", part));
   }
+  const std::int64_t value = *number;
   if (value < -kMaxFrameNumber || value > kMaxFrameNumber) {
     throw std::invalid_argument(fmt::format("'{}': frame numbers lie in [-{}, {}]", part,
                                             kMaxFrameNumber, kMaxFrameNumber));
@@ -42,17 +51,10 @@ ChunkSpec ChunkSpec::parse(std::string_view text) {
   const std::string_view trimmed = trim(text);
   const std::size_t slash = trimmed.find('/');
   if (slash == std::string_view::npos) throw refuse();
-  const auto number = [&](std::string_view digits) {
-    std::int64_t value = 0;
-    auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (digits.empty() || error != std::errc() || end != digits.data() + digits.size()) {
-      throw refuse();
-    }
-    return value;
-  };
-  const ChunkSpec chunk{number(trimmed.substr(0, slash)), number(trimmed.substr(slash + 1))};
-  if (chunk.count > kMaxFrames || chunk.index < 1 || chunk.index > chunk.count) throw refuse();
-  return chunk;
+  const std::optional<std::int64_t> index = integerOf(trimmed.substr(0, slash));
+  const std::optional<std::int64_t> count = integerOf(trimmed.substr(slash + 1));
+  if (!index || !count || *count > kMaxFrames || *index < 1 || *index > *count) throw refuse();
+  return {*index, *count};
 }
 
 FrameSet FrameSet::chunk(std::int64_t index, std::int64_t count) const {

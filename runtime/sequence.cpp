@@ -151,210 +151,209 @@ class Scheduler {
     for (std::size_t i = 0; i < devices_.size(); ++i) stats_.devices[i].id = devices_[i].info().id;
   }
 
-SequenceStats
-run() {
-  const Clock::time_point start = Clock::now();
-  // Programs and buffers first, one device after another: a device that cannot render the
-  // job (a failed build, a frame it cannot hold) leaves before any frame is rendered, and
-  // when none can, the first reason is the job's error.
-  std::exception_ptr first_error;
-  for (std::size_t i = 0; i < devices_.size(); ++i) {
-    try {
-      renderers_.push_back(std::make_unique<FrameRenderer>(devices_[i], job_, options_.render));
-    } catch (const Error& error) {
-      renderers_.push_back(nullptr);
-      if (!first_error) first_error = std::current_exception();
-      stats_.devices[i].failure = error.what();
-    }
-  }
-  if (std::none_of(renderers_.begin(), renderers_.end(),
-                   [](const auto& r) { return r != nullptr; })) {
-    std::rethrow_exception(first_error);
-  }
-  for (std::size_t i = 0; i < devices_.size(); ++i) {
-    if (!renderers_[i] && options_.warn) {
-      options_.warn(fmt::format("device {} cannot render this job and leaves it: {}",
-                                devices_[i].info().id, stats_.devices[i].failure));
-    }
-  }
-  std::vector<std::thread> writers;
-  for (int i = 0; i < writerCount(options_); ++i) writers.emplace_back([this] { writeFrames(); });
-  std::vector<std::thread> workers;
-  for (std::size_t i = 0; i < devices_.size(); ++i) {
-    if (renderers_[i]) workers.emplace_back([this, i] { renderFrames(i); });
-  }
-  for (std::thread& worker : workers) worker.join();
-  writes_.close();
-  for (std::thread& writer : writers) writer.join();
-  stats_.wall_seconds = secondsBetween(start, Clock::now());
-  for (const auto& renderer : renderers_) {
-    if (!renderer || renderer->firstLaunch() == Clock::time_point{}) continue;
-    if (stats_.first_launch == Clock::time_point{} ||
-        renderer->firstLaunch() < stats_.first_launch) {
-      stats_.first_launch = renderer->firstLaunch();
-    }
-  }
-  if (error_) std::rethrow_exception(error_);
-  stats_.stopped = options_.stop && options_.stop() && queue_.remaining() > 0;
-  if (queue_.remaining() > 0 && !stats_.stopped) {
-    std::string reasons;
-    for (const DeviceStats& device : stats_.devices) {
-      reasons += fmt::format("\n  device {}: {}", device.id, device.failure);
-    }
-    throw Error(
-        fmt::format("every device failed, {} frames not rendered:{}", queue_.remaining(), reasons),
-        ExitCode::kRenderFailure);
-  }
-  return stats_;
-}
-
-private:
-// A quarter of the device's fair share of what is left, by its measured speed against the
-// others': batches shrink towards the end, so no device holds a long batch while another
-// idles. One frame until every device has been measured.
-// A written frame's image for device `device` to read its next frame into, if any.
-Image recycled(std::size_t device) {
-  std::lock_guard lock(mutex_);
-  if (spare_[device].empty()) return {};
-  Image image = std::move(spare_[device].back());
-  spare_[device].pop_back();
-  return image;
-}
-
-std::size_t batchSize(std::size_t device) {
-  std::lock_guard lock(mutex_);
-  double total_speed = 0;
-  for (std::size_t i = 0; i < devices_.size(); ++i) {
-    if (!stats_.devices[i].failure.empty()) continue;
-    if (seconds_per_frame_[i] == 0) return 1;
-    total_speed += 1.0 / seconds_per_frame_[i];
-  }
-  const double share = (1.0 / seconds_per_frame_[device]) / total_speed;
-  const double fair = share * static_cast<double>(queue_.remaining());
-  return static_cast<std::size_t>(std::max(1.0, std::floor(fair / 4)));
-}
-
-// A device's thread: batches from the queue, two frames in flight (the device renders one
-// while the one before is read back and handed to the writers).
-void renderFrames(std::size_t index) {
-  const Device& device = devices_[index];
-  DeviceStats local;
-  const detail::Fault& fault = detail::faultFor(device.info().id);
-  FrameRenderer& renderer = *renderers_[index];
-  std::vector<std::int64_t> batch;
-  std::size_t handed = 0;                   // batch[..handed) are with the writers
-  std::deque<Clock::time_point> submitted;  // when each frame in flight was submitted
-  // Waits for the oldest frame in flight and hands it to the writers; false when stopped.
-  auto handOff = [&] {
-    const Clock::time_point waiting = Clock::now();
-    Image image = renderer.finish();
-    const FrameTimings& timings = renderer.lastTimings();
-    if (fault.slow > 1) {
-      const double seconds = timings.kernel_seconds + timings.read_seconds;
-      std::this_thread::sleep_for(std::chrono::duration<double>((fault.slow - 1) * seconds));
-    }
-    local.busy_seconds += secondsBetween(waiting, Clock::now());
-    local.kernel_seconds += timings.kernel_seconds;
-    local.read_seconds += timings.read_seconds;
-    ++local.frames;
-    {
-      std::lock_guard lock(mutex_);
-      seconds_per_frame_[index] = local.busy_seconds / static_cast<double>(local.frames);
-    }
-    const Clock::time_point started = submitted.front();
-    submitted.pop_front();
-    const Clock::time_point handing = Clock::now();
-    const bool taken = writes_.push({batch[handed++], std::move(image), index, started});
-    local.idle_seconds += secondsBetween(handing, Clock::now());
-    return taken;
-  };
-  try {
-    while (true) {
-      const Clock::time_point waiting = Clock::now();
-      batch = queue_.take(batchSize(index));
-      handed = 0;
-      local.idle_seconds += secondsBetween(waiting, Clock::now());
-      if (batch.empty()) break;
-      std::size_t next = 0;
-      for (; next < batch.size(); ++next) {
-        if (options_.stop && options_.stop()) break;
-        if (fault.fail_after >= 0 &&
-            static_cast<std::int64_t>(local.frames + submitted.size()) >= fault.fail_after) {
-          while (!submitted.empty()) {
-            if (!handOff()) return;
-          }
-          throw ClError(-5 /* CL_OUT_OF_RESOURCES */, "NOISEFARM_FAULT",
-                        fmt::format("injected failure after {} frames", fault.fail_after));
-        }
-        const Clock::time_point submitting = Clock::now();
-        renderer.submit(batch[next], recycled(index));
-        local.busy_seconds += secondsBetween(submitting, Clock::now());
-        submitted.push_back(submitting);
-        if (submitted.size() == 2 && !handOff()) return;
-      }
-      while (!submitted.empty()) {
-        if (!handOff()) return;
-      }
-      if (next < batch.size()) {  // stopped
-        queue_.giveBack(std::span(batch).subspan(next));
-        queue_.stop();
-        break;
+  SequenceStats run() {
+    const Clock::time_point start = Clock::now();
+    // Programs and buffers first, one device after another: a device that cannot render the
+    // job (a failed build, a frame it cannot hold) leaves before any frame is rendered, and
+    // when none can, the first reason is the job's error.
+    std::exception_ptr first_error;
+    for (std::size_t i = 0; i < devices_.size(); ++i) {
+      try {
+        renderers_.push_back(std::make_unique<FrameRenderer>(devices_[i], job_, options_.render));
+      } catch (const Error& error) {
+        renderers_.push_back(nullptr);
+        if (!first_error) first_error = std::current_exception();
+        stats_.devices[i].failure = error.what();
       }
     }
-  } catch (const Error& error) {
-    // The frames in flight are lost with the device: they go back with the rest.
-    queue_.giveBack(std::span(batch).subspan(handed));
-    local.failure = error.what();
+    if (std::none_of(renderers_.begin(), renderers_.end(),
+                     [](const auto& r) { return r != nullptr; })) {
+      std::rethrow_exception(first_error);
+    }
+    for (std::size_t i = 0; i < devices_.size(); ++i) {
+      if (!renderers_[i] && options_.warn) {
+        options_.warn(fmt::format("device {} cannot render this job and leaves it: {}",
+                                  devices_[i].info().id, stats_.devices[i].failure));
+      }
+    }
+    std::vector<std::thread> writers;
+    for (int i = 0; i < writerCount(options_); ++i) writers.emplace_back([this] { writeFrames(); });
+    std::vector<std::thread> workers;
+    for (std::size_t i = 0; i < devices_.size(); ++i) {
+      if (renderers_[i]) workers.emplace_back([this, i] { renderFrames(i); });
+    }
+    for (std::thread& worker : workers) worker.join();
+    writes_.close();
+    for (std::thread& writer : writers) writer.join();
+    stats_.wall_seconds = secondsBetween(start, Clock::now());
+    for (const auto& renderer : renderers_) {
+      if (!renderer || renderer->firstLaunch() == Clock::time_point{}) continue;
+      if (stats_.first_launch == Clock::time_point{} ||
+          renderer->firstLaunch() < stats_.first_launch) {
+        stats_.first_launch = renderer->firstLaunch();
+      }
+    }
+    if (error_) std::rethrow_exception(error_);
+    stats_.stopped = options_.stop && options_.stop() && queue_.remaining() > 0;
+    if (queue_.remaining() > 0 && !stats_.stopped) {
+      std::string reasons;
+      for (const DeviceStats& device : stats_.devices) {
+        reasons += fmt::format("\n  device {}: {}", device.id, device.failure);
+      }
+      throw Error(fmt::format("every device failed, {} frames not rendered:{}", queue_.remaining(),
+                              reasons),
+                  ExitCode::kRenderFailure);
+    }
+    return stats_;
+  }
+
+ private:
+  // A written frame's image for device `device` to read its next frame into, if any.
+  Image recycled(std::size_t device) {
     std::lock_guard lock(mutex_);
-    if (options_.warn) {
-      options_.warn(
-          fmt::format("device {} failed and left the job; its frames go to the others: {}",
-                      device.info().id, local.failure));
-    }
+    if (spare_[device].empty()) return {};
+    Image image = std::move(spare_[device].back());
+    spare_[device].pop_back();
+    return image;
   }
-  std::lock_guard lock(mutex_);
-  local.id = device.info().id;
-  stats_.devices[index] = local;
-}
 
-void writeFrames() {
-  double seconds = 0;
-  while (std::optional<RenderedFrame> item = writes_.pop()) {
-    try {
-      const Clock::time_point start = Clock::now();
-      if (options_.write) options_.write(item->frame, item->image);
-      const Clock::time_point end = Clock::now();
-      seconds += secondsBetween(start, end);
-      queue_.finished();
-      std::lock_guard lock(mutex_);
-      if (options_.done) {
-        options_.done(
-            {item->frame, devices_[item->device].info().id, secondsBetween(item->started, end)});
+  // A quarter of the device's fair share of what is left, by its measured speed against the
+  // others': batches shrink towards the end, so no device holds a long batch while another
+  // idles. One frame until every device has been measured.
+  std::size_t batchSize(std::size_t device) {
+    std::lock_guard lock(mutex_);
+    double total_speed = 0;
+    for (std::size_t i = 0; i < devices_.size(); ++i) {
+      if (!stats_.devices[i].failure.empty()) continue;
+      if (seconds_per_frame_[i] == 0) return 1;
+      total_speed += 1.0 / seconds_per_frame_[i];
+    }
+    const double share = (1.0 / seconds_per_frame_[device]) / total_speed;
+    const double fair = share * static_cast<double>(queue_.remaining());
+    return static_cast<std::size_t>(std::max(1.0, std::floor(fair / 4)));
+  }
+
+  // A device's thread: batches from the queue, two frames in flight (the device renders one
+  // while the one before is read back and handed to the writers).
+  void renderFrames(std::size_t index) {
+    const Device& device = devices_[index];
+    DeviceStats local;
+    const detail::Fault& fault = detail::faultFor(device.info().id);
+    FrameRenderer& renderer = *renderers_[index];
+    std::vector<std::int64_t> batch;
+    std::size_t handed = 0;                   // batch[..handed) are with the writers
+    std::deque<Clock::time_point> submitted;  // when each frame in flight was submitted
+    // Waits for the oldest frame in flight and hands it to the writers; false when stopped.
+    auto handOff = [&] {
+      const Clock::time_point waiting = Clock::now();
+      Image image = renderer.finish();
+      const FrameTimings& timings = renderer.lastTimings();
+      if (fault.slow > 1) {
+        const double seconds = timings.kernel_seconds + timings.read_seconds;
+        std::this_thread::sleep_for(std::chrono::duration<double>((fault.slow - 1) * seconds));
       }
-      // Its memory goes back to the device that rendered it, for a later frame.
-      spare_[item->device].push_back(std::move(item->image));
-    } catch (...) {
+      local.busy_seconds += secondsBetween(waiting, Clock::now());
+      local.kernel_seconds += timings.kernel_seconds;
+      local.read_seconds += timings.read_seconds;
+      ++local.frames;
+      {
+        std::lock_guard lock(mutex_);
+        seconds_per_frame_[index] = local.busy_seconds / static_cast<double>(local.frames);
+      }
+      const Clock::time_point started = submitted.front();
+      submitted.pop_front();
+      const Clock::time_point handing = Clock::now();
+      const bool taken = writes_.push({batch[handed++], std::move(image), index, started});
+      local.idle_seconds += secondsBetween(handing, Clock::now());
+      return taken;
+    };
+    try {
+      while (true) {
+        const Clock::time_point waiting = Clock::now();
+        batch = queue_.take(batchSize(index));
+        handed = 0;
+        local.idle_seconds += secondsBetween(waiting, Clock::now());
+        if (batch.empty()) break;
+        std::size_t next = 0;
+        for (; next < batch.size(); ++next) {
+          if (options_.stop && options_.stop()) break;
+          if (fault.fail_after >= 0 &&
+              static_cast<std::int64_t>(local.frames + submitted.size()) >= fault.fail_after) {
+            while (!submitted.empty()) {
+              if (!handOff()) return;
+            }
+            throw ClError(CL_OUT_OF_RESOURCES, "NOISEFARM_FAULT",
+                          fmt::format("injected failure after {} frames", fault.fail_after));
+          }
+          const Clock::time_point submitting = Clock::now();
+          renderer.submit(batch[next], recycled(index));
+          local.busy_seconds += secondsBetween(submitting, Clock::now());
+          submitted.push_back(submitting);
+          if (submitted.size() == 2 && !handOff()) return;
+        }
+        while (!submitted.empty()) {
+          if (!handOff()) return;
+        }
+        if (next < batch.size()) {  // stopped
+          queue_.giveBack(std::span(batch).subspan(next));
+          queue_.stop();
+          break;
+        }
+      }
+    } catch (const Error& error) {
+      // The frames in flight are lost with the device: they go back with the rest.
+      queue_.giveBack(std::span(batch).subspan(handed));
+      local.failure = error.what();
       std::lock_guard lock(mutex_);
-      if (!error_) error_ = std::current_exception();
-      queue_.stop();
-      writes_.abort();
+      if (options_.warn) {
+        options_.warn(
+            fmt::format("device {} failed and left the job; its frames go to the others: {}",
+                        device.info().id, local.failure));
+      }
     }
+    std::lock_guard lock(mutex_);
+    local.id = device.info().id;
+    stats_.devices[index] = local;
   }
-  std::lock_guard lock(mutex_);
-  stats_.write_seconds += seconds;
-}
 
-std::vector<Device> devices_;
-std::vector<std::unique_ptr<FrameRenderer>> renderers_;  // null: the device could not
-const Job& job_;
-const SequenceOptions& options_;
-FrameQueue queue_;
-WriteQueue writes_;
-std::mutex mutex_;  // stats_, seconds_per_frame_, spare_, error_ and the callbacks
-SequenceStats stats_;
-std::vector<double> seconds_per_frame_;
-std::vector<std::vector<Image>> spare_;  // per device: written frames' memory, to reuse
-std::exception_ptr error_;
+  void writeFrames() {
+    double seconds = 0;
+    while (std::optional<RenderedFrame> item = writes_.pop()) {
+      try {
+        const Clock::time_point start = Clock::now();
+        if (options_.write) options_.write(item->frame, item->image);
+        const Clock::time_point end = Clock::now();
+        seconds += secondsBetween(start, end);
+        queue_.finished();
+        std::lock_guard lock(mutex_);
+        if (options_.done) {
+          options_.done(
+              {item->frame, devices_[item->device].info().id, secondsBetween(item->started, end)});
+        }
+        // Its memory goes back to the device that rendered it, for a later frame.
+        spare_[item->device].push_back(std::move(item->image));
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+        queue_.stop();
+        writes_.abort();
+      }
+    }
+    std::lock_guard lock(mutex_);
+    stats_.write_seconds += seconds;
+  }
+
+  std::vector<Device> devices_;
+  std::vector<std::unique_ptr<FrameRenderer>> renderers_;  // null: the device could not
+  const Job& job_;
+  const SequenceOptions& options_;
+  FrameQueue queue_;
+  WriteQueue writes_;
+  std::mutex mutex_;  // stats_, seconds_per_frame_, spare_, error_ and the callbacks
+  SequenceStats stats_;
+  std::vector<double> seconds_per_frame_;
+  std::vector<std::vector<Image>> spare_;  // per device: written frames' memory, to reuse
+  std::exception_ptr error_;
 };
 
 }  // namespace

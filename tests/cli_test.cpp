@@ -215,13 +215,11 @@ TEST_CASE("render --frames and --set override the job", "[cli][render]") {
   CHECK(dir.files() == std::vector<std::string>{"job.toml", "single.exr"});
 }
 
-TEST_CASE("a job needing more host memory than allowed is refused before rendering",
-          "[cli]") {
+TEST_CASE("a job needing more host memory than allowed is refused before rendering", "[cli]") {
   test::TempDir dir;
-  const test::CliResult result =
-      runCli({"render", "--frames", "1-3", "--set", "output.width=1920", "--set",
-              "output.height=1080", "--max-memory", "64"},
-             "", dir.path());
+  const test::CliResult result = runCli({"render", "--frames", "1-3", "--set", "output.width=1920",
+                                         "--set", "output.height=1080", "--max-memory", "64"},
+                                        "", dir.path());
   CHECK(result.exit_code == 2);
   CHECK_THAT(result.err, Contains("--max-memory: 1920x1080 frames on 1 device(s) need about") &&
                              Contains("raise the limit with --max-memory"));

@@ -19,8 +19,7 @@ using namespace noisefarm;
 namespace {
 
 Image testImage(int width, int height, int pitch) {
-  Image image{width, height, pitch,
-              HostFloats(static_cast<std::size_t>(pitch) * height * 4)};
+  Image image{width, height, pitch, HostFloats(static_cast<std::size_t>(pitch) * height * 4)};
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < pitch; ++x) {
       float* p = image.rgba.data() + (static_cast<std::size_t>(y) * pitch + x) * 4;

@@ -21,7 +21,8 @@ namespace {
 
 // `text` as one word of a POSIX shell command line.
 std::string shellQuoted(const std::string& text) {
-  if (!text.empty() && std::regex_match(text, std::regex("[A-Za-z0-9_./:=,@%+-]+"))) return text;
+  static const std::regex plain("[A-Za-z0-9_./:=,@%+-]+");
+  if (!text.empty() && std::regex_match(text, plain)) return text;
   std::string quoted = "'";
   for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return quoted + "'";

@@ -90,6 +90,21 @@ std::uint64_t availableHostBytes() {
   return available;
 }
 
+// Refuses, before any frame, a job whose frames in flight on `devices` devices need more host
+// memory than `limit_mib` (0: what is available). Throws JobError naming the limit.
+void checkHostMemory(const Job& job, const SequenceOptions& sequence, std::size_t devices,
+                     std::uint64_t limit_mib) {
+  const std::uint64_t needed = sequenceHostBytes(job, sequence, devices);
+  const std::uint64_t limit = limit_mib > 0 ? limit_mib << 20 : availableHostBytes();
+  if (limit == 0 || needed <= limit) return;
+  throw JobError("", limit_mib > 0 ? "--max-memory" : "output.width",
+                 fmt::format("{}x{} frames on {} device(s) need about {} MiB of host memory in "
+                             "flight, more than the {} MiB {}: render smaller frames, on fewer "
+                             "devices (--device), or raise the limit with --max-memory MIB",
+                             job.output.width, job.output.height, devices, needed >> 20,
+                             limit >> 20, limit_mib > 0 ? "--max-memory allows" : "available"));
+}
+
 // The first SIGINT or SIGTERM stops a render cleanly (the frames rendered are written, no
 // file is left half-written); a second one ends the process at once.
 std::atomic<int> g_stop_signal{0};
@@ -216,29 +231,14 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
                         frames.size() - todo.size(), frames.size(), todo.size());
           }
         }
+        SequenceOptions sequence;
+        sequence.render.values = *csv;
+        sequence.render.max_tile_pixels = *max_tile;
         std::vector<Device> devices;
         if (!todo.empty()) {
           devices = global.openChosenDevices();
           global.trace(fmt::format("{} device(s) opened", devices.size()));
-        }
-
-        SequenceOptions sequence;
-        sequence.render.values = *csv;
-        sequence.render.max_tile_pixels = *max_tile;
-        if (!todo.empty()) {
-          const std::uint64_t needed = sequenceHostBytes(job, sequence, devices.size());
-          const std::uint64_t limit =
-              *max_memory_mib > 0 ? *max_memory_mib << 20 : availableHostBytes();
-          if (limit > 0 && needed > limit) {
-            throw JobError(
-                "", *max_memory_mib > 0 ? "--max-memory" : "output.width",
-                fmt::format("{}x{} frames on {} device(s) need about {} MiB of host memory in "
-                            "flight, more than the {} MiB {}: render smaller frames, on fewer "
-                            "devices (--device), or raise the limit with --max-memory MIB",
-                            job.output.width, job.output.height, devices.size(), needed >> 20,
-                            limit >> 20,
-                            *max_memory_mib > 0 ? "--max-memory allows" : "available"));
-          }
+          checkHostMemory(job, sequence, devices.size(), *max_memory_mib);
         }
         std::once_flag folder_made;
         Progress progress(todo.size(), global.quiet, *alf_progress);

@@ -38,7 +38,6 @@ class HostFloats {
   // stays where it is (a given block stays given), beyond it moves to the heap.
   void resize(std::size_t count);
   void assign(std::size_t count, float value);
-  void clear() { *this = HostFloats(); }
 
   // The `owner` of a given block (null for heap memory) and what keeps the block alive.
   const void* owner() const { return owner_; }
