@@ -42,9 +42,7 @@ std::string footer() {
   return text;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   using noisefarm::ExitCode;
   // A preview encoder that exits early must not kill the render with SIGPIPE: its pipe's
   // write fails instead, and the preview reports why.
@@ -102,8 +100,19 @@ int main(int argc, char** argv) {
   } catch (const noisefarm::Error& error) {
     std::fprintf(stderr, "ERROR: %s\n", error.what());
     return static_cast<int>(error.exitCode());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Anything else (setting up the command line included) is a failure with its message.
+  try {
+    return run(argc, argv);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "ERROR: %s\n", error.what());
-    return static_cast<int>(ExitCode::kRenderFailure);
+  } catch (...) {
+    std::fprintf(stderr, "ERROR: unknown failure\n");
   }
+  return static_cast<int>(noisefarm::ExitCode::kRenderFailure);
 }

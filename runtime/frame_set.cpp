@@ -75,7 +75,7 @@ FrameSet FrameSet::parse(std::string_view spec) {
   FrameSet set;
   set.spec_ = std::string(trim(spec));
   if (set.spec_.empty()) {
-    throw std::invalid_argument("empty frame spec (expected e.g. \"7\", \"1-48\", \"1-48x2\")");
+    throw std::invalid_argument(R"(empty frame spec (expected e.g. "7", "1-48", "1-48x2"))");
   }
   std::string_view rest = set.spec_;
   while (true) {

@@ -15,6 +15,7 @@
 #pragma GCC diagnostic ignored "-Wshadow"
 #pragma GCC diagnostic ignored "-Wconversion"
 #include <toml.hpp>
+#include <utility>
 #pragma GCC diagnostic pop
 
 #include "hash.h"
@@ -67,9 +68,9 @@ std::vector<std::string> nodeTypes() {
   for (const FractalInfo& fractal : fractalRegistry()) names.push_back(fractal.name);
   for (const FunctionInfo& function : functionRegistry()) names.push_back(function.name);
   for (const MaterialInfo& material : materialRegistry()) names.push_back(material.name);
-  names.push_back("warp");
-  names.push_back("modulate");
-  names.push_back("image");
+  names.emplace_back("warp");
+  names.emplace_back("modulate");
+  names.emplace_back("image");
   return names;
 }
 
@@ -93,7 +94,7 @@ std::array<double, 4> axes(const Value& value, double fill) {
 
 std::vector<std::string> rampChoices() {
   std::vector<std::string> names = rampNames();
-  names.push_back("custom");
+  names.emplace_back("custom");
   return names;
 }
 
@@ -124,7 +125,7 @@ TableSpec outputTable() {
               {.name = "frames",
                .type = ValueType::kFrames,
                .default_value = std::string("1"),
-               .summary = "frame numbers to render, e.g. \"1-48\", \"1001-1100x2\", \"1,5,10-20\"",
+               .summary = R"(frame numbers to render, e.g. "1-48", "1001-1100x2", "1,5,10-20")",
                .affects_image = false},
               {.name = "fps",
                .type = ValueType::kNumber,
@@ -451,9 +452,12 @@ struct NodeTable {
 // decided by its type.
 class PatternReader {
  public:
-  PatternReader(const std::string& source_name, std::filesystem::path folder,
+  PatternReader(std::string source_name, std::filesystem::path folder, std::int64_t max_pixels,
                 std::vector<NodeTable>& tables)
-      : source_(source_name), folder_(std::move(folder)), tables_(tables) {}
+      : source_(std::move(source_name)),
+        folder_(std::move(folder)),
+        max_pixels_(max_pixels),
+        tables_(tables) {}
 
   PatternNode read(const TomlValue* table, const std::string& path, const TableSpec& root_keys,
                    std::int64_t parent_seed, int dimensions,
@@ -495,6 +499,7 @@ class PatternReader {
     spec.keys.insert(spec.keys.end(), own.begin(), own.end());
     const std::vector<ChildSlot> slots = childSlots(kind, type, default_basis);
     std::vector<std::string> children;
+    children.reserve(slots.size());
     for (const ChildSlot& slot : slots) children.push_back(slot.name);
     Resolved values = resolveTable(spec, table, source_, children);
     if (root) dimensions = static_cast<int>(std::get<std::int64_t>(values.at("dimensions")));
@@ -604,7 +609,7 @@ class PatternReader {
     const std::filesystem::path file = folder_ / text("path");
     ImageSpec spec;
     spec.data = std::make_shared<const InputImage>(
-        readInputImage(file, channel, kMaxPixels, path + ".path"));
+        readInputImage(file, channel, max_pixels_, path + ".path"));
     static const std::vector<std::string> kEdges = {"clamp", "repeat", "mirror"};
     spec.edge = static_cast<ImageSpec::Edge>(std::find(kEdges.begin(), kEdges.end(), text("edge")) -
                                              kEdges.begin());
@@ -618,7 +623,7 @@ class PatternReader {
   // Fire's mask: read when its base is "mask", spanning its width with its bottom edge centred
   // on its origin.
   ImageSpec readMask(const Resolved& values, const std::string& path) const {
-    const std::string& mask = std::get<std::string>(values.at("mask"));
+    const auto& mask = std::get<std::string>(values.at("mask"));
     const bool wanted = std::get<std::string>(values.at("base")) == "mask";
     if (wanted == mask.empty()) {
       throw JobError("", path + ".mask",
@@ -629,7 +634,7 @@ class PatternReader {
     ImageSpec spec;
     if (!wanted) return spec;
     spec.data = std::make_shared<const InputImage>(
-        readInputImage(folder_ / mask, ImageChannel::kLuminance, kMaxPixels, path + ".mask"));
+        readInputImage(folder_ / mask, ImageChannel::kLuminance, max_pixels_, path + ".mask"));
     const double width = std::get<double>(values.at("width"));
     const std::array<double, 4> origin = axes(values.at("origin"), 0.0);
     spec.size = {width, width * spec.data->height / spec.data->width};
@@ -643,6 +648,7 @@ class PatternReader {
 
   std::string source_;
   std::filesystem::path folder_;  // what input images' paths are relative to
+  std::int64_t max_pixels_;       // of an input image
   std::vector<NodeTable>& tables_;
 };
 
@@ -867,7 +873,8 @@ std::string_view defaultJobWithoutPattern() {
 }
 
 Job parseJob(std::string_view toml_text, const std::string& source_name,
-             std::span<const std::string> overrides, const std::filesystem::path& folder) {
+             std::span<const std::string> overrides, const std::filesystem::path& folder,
+             const JobLimits& limits) {
   checkUtf8(toml_text, source_name);
   TomlValue root;
   try {
@@ -919,10 +926,12 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   job.output.channels = channels(std::get<std::string>(out.at("channels")));
   job.output.compression = compression(std::get<std::string>(out.at("compression")));
   job.output.derivatives = std::get<bool>(out.at("derivatives"));
-  if (static_cast<std::int64_t>(job.output.width) * job.output.height > kMaxPixels) {
-    throw JobError(where("output", "width"), "output.width",
-                   fmt::format("{} x {} is more than the {} pixels a frame may have",
-                               job.output.width, job.output.height, kMaxPixels));
+  if (job.output.pixels() > limits.max_pixels) {
+    throw JobError(
+        where("output", "width"), "output.width",
+        fmt::format("{} x {} is more than the {} pixels a frame may have; raise the "
+                    "limit with --max-pixels N (at most {})",
+                    job.output.width, job.output.height, limits.max_pixels, kLargestMaxPixels));
   }
   checkPath(job.output, where("output", "path"));
 
@@ -945,7 +954,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
     if (key.name == "background" && material != nullptr) key.default_value = material->background;
   }
   std::vector<NodeTable> pattern_tables;
-  job.pattern.root = PatternReader(source_name, folder, pattern_tables)
+  job.pattern.root = PatternReader(source_name, folder, limits.max_pixels, pattern_tables)
                          .read(pattern_table, "pattern", root_keys, 0, 0);
   // cppcheck-suppress containerOutOfBounds ; read() appends the root's table before any other
   Resolved& pat = pattern_tables.front().values;
@@ -1005,14 +1014,15 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   return job;
 }
 
-Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides) {
+Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides,
+            const JobLimits& limits) {
   std::ifstream stream(file, std::ios::binary);
   if (!stream) {
     throw JobError("", file.string(), "cannot read the job file (missing or unreadable)");
   }
   std::ostringstream text;
   text << stream.rdbuf();
-  return parseJob(text.str(), file.string(), overrides, file.parent_path());
+  return parseJob(text.str(), file.string(), overrides, file.parent_path(), limits);
 }
 
 void checkOutputLocation(const Job& job) {

@@ -36,10 +36,10 @@ KeySpec interpKey() {
 // the point's own feature (f1) or, for f2, the nearer of two own-and-adjacent features, with
 // every coordinate offset below 1 and 2 respectively.
 Range worleyRange(int dims, const Params& params) {
-  const std::string& output = std::get<std::string>(params.at("output"));
-  const std::string& metric = std::get<std::string>(params.at("metric"));
+  const auto& output = std::get<std::string>(params.at("output"));
+  const auto& metric = std::get<std::string>(params.at("metric"));
   const double p = std::get<double>(params.at("exponent"));
-  auto norm = [&](std::vector<double> d) {
+  auto norm = [&](const std::vector<double>& d) {
     double sum = 0, maximum = 0;
     for (double x : d) {
       sum += metric == "manhattan" ? x : metric == "minkowski" ? std::pow(x, p) : x * x;
@@ -49,10 +49,10 @@ Range worleyRange(int dims, const Params& params) {
     if (metric == "manhattan" || metric == "euclidean-squared") return sum;
     return metric == "minkowski" ? std::pow(sum, 1.0 / p) : std::sqrt(sum);
   };
-  const float f1 = static_cast<float>(norm(std::vector<double>(dims, 1.0)));
+  const auto f1 = static_cast<float>(norm(std::vector<double>(dims, 1.0)));
   std::vector<double> second(dims, 1.0);
   second[0] = 2.0;
-  const float f2 = static_cast<float>(norm(second));
+  const auto f2 = static_cast<float>(norm(second));
   if (output == "cell-id") return {-1.0f, 1.0f};
   if (output == "f1" || output == "edge") return {0.0f, f1};
   if (output == "smooth-f1") {
@@ -66,7 +66,7 @@ Range worleyRange(int dims, const Params& params) {
 // Spot noise has variance density / 3 * integral of h^2 (intensities uniform in [-1, 1]).
 Range spotDisplayRange(int dims, const Params& params) {
   const double size = std::get<double>(params.at("size"));
-  const std::string& spot = std::get<std::string>(params.at("spot"));
+  const auto& spot = std::get<std::string>(params.at("spot"));
   const double sigma = size / 3;
   double integral = dims == 1 ? 2 * size : std::numbers::pi * size * size;  // the disk's
   if (spot == "gaussian")
@@ -244,7 +244,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                 const double integral = dims == 2 ? std::numbers::pi / 7 : 0.285669;
                 const double sigma =
                     std::sqrt(std::get<double>(params.at("density")) / 3 * integral);
-                const float bound = static_cast<float>(24 * std::pow(3, dims) / sigma);
+                const auto bound = static_cast<float>(24 * std::pow(3, dims) / sigma);
                 return Range{-bound, bound};
               },
           // Unit variance: +-3 holds all but the outermost fraction of a percent.
@@ -265,7 +265,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           .dimensions = {1, 2},
           .range =
               [](int dims, const Params&) {  // 24 spots a cell, 3^N cells, |a h| <= 1
-                const float bound = static_cast<float>(24 * std::pow(3, dims));
+                const auto bound = static_cast<float>(24 * std::pow(3, dims));
                 return Range{-bound, bound};
               },
           .display_range = spotDisplayRange,

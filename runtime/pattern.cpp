@@ -439,6 +439,7 @@ double FractalSpec::octaveCount(double footprint, const std::string& path) const
 std::vector<double> FractalSpec::amplitudes(double octave_count) const {
   std::vector<double> result;
   const int count = static_cast<int>(std::ceil(octave_count));
+  result.reserve(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) result.push_back(std::pow(gain, i));
   const double fraction = octave_count - std::floor(octave_count);
   if (fraction > 0) result.back() *= fraction;
@@ -549,7 +550,7 @@ class SourceWriter {
   std::string noise(const NoiseSpec& spec) {
     const NoiseInfo& noise = *spec.noise;
     const int dims = spec.dimensions;
-    const std::string name = fmt::format("nf_node_{}", count_++);
+    std::string name = newFunctionName();
     include(noise.source);
     std::string call = fmt::format("{}{}(cell{}, frac{}, {}u", noise.function, dims, swizzle(dims),
                                    swizzle(dims), spec.seed);
@@ -563,6 +564,7 @@ class SourceWriter {
       const std::vector<float> table = gradientTable(dims, spec.seed);
       for (std::size_t i = 0; i < table.size(); i += dims) {
         std::vector<std::string> components;
+        components.reserve(static_cast<std::size_t>(dims));
         for (int a = 0; a < dims; ++a) components.push_back(floatLiteral(table[i + a]));
         vectors.push_back(dims == 1 ? components[0]
                                     : fmt::format("({})({})", vectorType("float", dims),
@@ -599,7 +601,7 @@ class SourceWriter {
   std::string fractal(const PatternNode& node) {
     const FractalSpec& spec = node.fractal;
     const std::string child = this->node(node.children.front());
-    const std::string name = fmt::format("nf_node_{}", count_++);
+    std::string name = newFunctionName();
     include("fractal/fractal.cl");
     const std::vector<double> amplitudes = spec.amplitudes(spec.octaveCount(footprint_, node.path));
     std::string params;
@@ -663,7 +665,7 @@ class SourceWriter {
   }
 
   std::string function(const FunctionInfo& info) {
-    const std::string name = fmt::format("nf_node_{}", count_++);
+    std::string name = newFunctionName();
     include("common/point.h");
     include("function/functions.cl");
     body_ += fmt::format(
@@ -681,7 +683,7 @@ class SourceWriter {
     const WarpSpec& spec = node.warp;
     const std::string source = this->node(node.children[0]);
     const std::string displacement = scaledChild(node.children[1], spec.scale);
-    const std::string name = fmt::format("nf_node_{}", count_++);
+    std::string name = newFunctionName();
     include("common/point.h");
     const FixedScale scale = fixedScale(spec.scale);
     const int dims = node.dimensions();
@@ -739,7 +741,7 @@ class SourceWriter {
     // A pixel spans gamma times more of the turbulence, along the frame's finer axis.
     const std::string turbulence =
         scaledChild(node.children[0], std::max(spec.gamma[0], spec.gamma[1]));
-    const std::string name = fmt::format("nf_node_{}", count_++);
+    std::string name = newFunctionName();
     include("common/point.h");
     include("function/functions.cl");
     std::array<std::string, 4> wholes, lows, scales;
@@ -779,7 +781,7 @@ class SourceWriter {
     include("common/point.h");
     include("material/materials.cl");
     if (node.image.data != nullptr) return fireMask(node, child);
-    const std::string name = fmt::format("nf_node_{}", count_++);
+    std::string name = newFunctionName();
     std::string params;
     for (std::size_t i = 0; i < info.shape_params; ++i) {
       const KeySpec& key = info.params[i];
@@ -806,7 +808,7 @@ class SourceWriter {
   // fmod(frame, N), exact, so frame N + k is frame k bit for bit.
   std::string flow(const PatternNode& child, const MaterialFlow& flow, const std::string& path) {
     const std::string field = scaledChild(child, std::max(flow.scale[0], flow.scale[1]));
-    const std::string name = fmt::format("nf_node_{}", count_++);
+    std::string name = newFunctionName();
     include("common/point.h");
     std::array<std::string, 4> wholes, lows, scales, drifts;
     for (int axis = 0; axis < 4; ++axis) {
@@ -900,7 +902,7 @@ class SourceWriter {
   std::string image(const PatternNode& node) {
     const InputImage& data = *node.image.data;
     const ImagePlacement at = placement(node.image);
-    const std::string name = fmt::format("nf_node_{}", count_++);
+    std::string name = newFunctionName();
     body_ += fmt::format(
         "// {}: the image '{}' ({} x {})\n"
         "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
@@ -921,7 +923,7 @@ class SourceWriter {
   std::string fireMask(const PatternNode& node, const std::string& child) {
     const InputImage& data = *node.image.data;
     const ImagePlacement at = placement(node.image);
-    const std::string name = fmt::format("nf_node_{}", count_++);
+    std::string name = newFunctionName();
     constexpr int kTaps = 32;
     const double step = std::get<double>(node.params.at("height")) / kTaps;
     body_ += fmt::format(
@@ -960,6 +962,9 @@ class SourceWriter {
     footprint_ = parent;
     return name;
   }
+
+  // A name for the next node's OpenCL function.
+  std::string newFunctionName() { return fmt::format("nf_node_{}", count_++); }
 
   double footprint_;
   int count_ = 0;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <deque>
 #include <stdexcept>
+#include <utility>
 
 #include "cl/device_impl.h"
 #include "cl/fault_injection.h"
@@ -40,7 +41,7 @@ cl::Program buildPattern(Device::Impl& device, const PatternNode& root, double f
 }
 
 // The texels of the pattern's input images one after another, as its program reads them.
-cl::Buffer imageBuffer(const Device::Impl& device, const PatternNode& root) {
+cl::Buffer imageBuffer(Device::Impl& device, const PatternNode& root) {
   std::vector<float> texels;
   for (const InputImage* image : patternImages(root)) {
     texels.insert(texels.end(), image->texels.begin(), image->texels.end());
@@ -54,7 +55,8 @@ cl::Buffer imageBuffer(const Device::Impl& device, const PatternNode& root) {
                             device.info.max_allocation >> 20),
                 ExitCode::kRenderFailure);
   }
-  return cl::Buffer(device.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, texels.data());
+  return device.buffer(CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, "the input images",
+                       texels.data());
 }
 
 // The noise-space placement of a frame's pixels at `time`. Pixel (px, py) lies at origin +
@@ -104,11 +106,11 @@ HostFloats hostFloats(Device::Impl& device, std::size_t count) {
   auto block = std::make_shared<HostBlock>();
   block->queue = device.queue;
   block->bytes = bytes;
-  block->buffer = cl::Buffer(device.context, CL_MEM_READ_WRITE | CL_MEM_ALLOC_HOST_PTR, bytes);
+  block->buffer = device.buffer(CL_MEM_READ_WRITE | CL_MEM_ALLOC_HOST_PTR, bytes, "a frame");
   detail::injectFault(device.info.id, detail::FaultSite::kMap);
   block->mapped =
       device.queue.enqueueMapBuffer(block->buffer, CL_TRUE, CL_MAP_READ | CL_MAP_WRITE, 0, bytes);
-  float* data = static_cast<float*>(block->mapped);
+  auto* data = static_cast<float*>(block->mapped);
   return HostFloats(data, count, std::move(block), &device);
 }
 
@@ -126,7 +128,7 @@ double eventSeconds(const cl::Event& event) {
 }  // namespace
 
 struct FrameRenderer::Impl {
-  Impl(Device d, const Job& j, RenderOptions o) : device(std::move(d)), job(j), options(o) {}
+  Impl(Device d, Job j, RenderOptions o) : device(std::move(d)), job(std::move(j)), options(o) {}
 
   // A frame in flight: its band buffers on the device, the host image its bands are read into,
   // and the events of its bands (for timings).
@@ -239,13 +241,14 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
         d.info.host_unified_memory &&
         static_cast<std::size_t>(r.pitch) * r.rows * sizeof(cl_float4) <= d.info.max_allocation;
     for (Impl::Slot& slot : r.slots) {
-      detail::injectFault(d.info.id, detail::FaultSite::kAllocate);
-      slot.values = cl::Buffer(d.context, CL_MEM_READ_WRITE, band_pixels * sizeof(cl_float));
+      slot.values = d.buffer(CL_MEM_READ_WRITE, band_pixels * sizeof(cl_float), "a frame's values");
       if (!r.shade_in_place) {
-        slot.pixels = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
+        slot.pixels =
+            d.buffer(CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4), "a frame's pixels");
       }
       if (job.output.derivatives) {
-        slot.gradients = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4));
+        slot.gradients =
+            d.buffer(CL_MEM_WRITE_ONLY, band_pixels * sizeof(cl_float4), "a frame's gradients");
       }
     }
   });
@@ -418,7 +421,7 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
                                "it (noisefarm render --set pattern.type={})",
                                root.type(), root.type()));
   }
-  const std::size_t dims = static_cast<std::size_t>(root.dimensions());
+  const auto dims = static_cast<std::size_t>(root.dimensions());
   const std::size_t count = coordinates.size() / dims;
   if (count == 0) return {};
   Device::Impl& d = device.impl();
@@ -435,11 +438,12 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
   std::vector<float> values(padded);
   std::vector<cl_float4> gradient_values(gradients != nullptr ? padded : 0);
   cl_util::checked(fmt::format("sampling {} on device {}", root.path, d.info.id), [&] {
-    cl::Buffer cell_buffer(d.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                           padded * sizeof(cl_int4), cells.data());
-    cl::Buffer frac_buffer(d.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                           padded * sizeof(cl_float4), fracs.data());
-    cl::Buffer out(d.context, CL_MEM_WRITE_ONLY, padded * sizeof(float));
+    const cl_mem_flags input = CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR;
+    const cl::Buffer cell_buffer =
+        d.buffer(input, padded * sizeof(cl_int4), "the points' lattice cells", cells.data());
+    const cl::Buffer frac_buffer =
+        d.buffer(input, padded * sizeof(cl_float4), "the points' offsets", fracs.data());
+    const cl::Buffer out = d.buffer(CL_MEM_WRITE_ONLY, padded * sizeof(float), "the values");
     cl::Kernel kernel(program, gradients != nullptr ? "nf_sample_gradient" : "nf_sample");
     kernel.setArg(0, cell_buffer);
     kernel.setArg(1, frac_buffer);
@@ -447,7 +451,7 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
     cl_uint arg = 3;
     cl::Buffer gradient_buffer;
     if (gradients != nullptr) {
-      gradient_buffer = cl::Buffer(d.context, CL_MEM_WRITE_ONLY, padded * sizeof(cl_float4));
+      gradient_buffer = d.buffer(CL_MEM_WRITE_ONLY, padded * sizeof(cl_float4), "the gradients");
       kernel.setArg(arg++, gradient_buffer);
     }
     const cl::Buffer images = imageBuffer(d, root);

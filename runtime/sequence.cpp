@@ -177,6 +177,7 @@ class Scheduler {
       }
     }
     std::vector<std::thread> writers;
+    writers.reserve(static_cast<std::size_t>(writerCount(options_)));
     for (int i = 0; i < writerCount(options_); ++i) writers.emplace_back([this] { writeFrames(); });
     std::vector<std::thread> workers;
     for (std::size_t i = 0; i < devices_.size(); ++i) {

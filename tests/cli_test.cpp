@@ -232,6 +232,64 @@ TEST_CASE("a job needing more host memory than allowed is refused before renderi
   CHECK(within.exit_code == 0);
 }
 
+TEST_CASE("the pixel limit names --max-pixels, which raises it within its bounds", "[cli][job]") {
+  test::TempDir dir;
+  const std::vector<std::string> large = {"--set", "output.width=20000", "--set",
+                                          "output.height=20000"};
+  std::vector<std::string> args = {"validate"};
+  args.insert(args.end(), large.begin(), large.end());
+  const test::CliResult refused = runCli(args, "", dir.path());
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Contains("20000 x 20000 is more than the 268435456 pixels") &&
+                              Contains("--max-pixels"));
+  args.insert(args.end(), {"--max-pixels", "400000000"});
+  CHECK(runCli(args, "", dir.path()).exit_code == 0);
+  // Above what the kernels' 32-bit pixel indices allow, or below one pixel: the flag's error.
+  for (const char* bad : {"2000000000", "0", "many"}) {
+    const test::CliResult result =
+        runCli({"render", "--max-pixels", bad, "--frames", "1"}, "", dir.path());
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains("--max-pixels"));
+  }
+  // A lowered limit is kept by the farm's tasks.
+  const test::CliResult script =
+      runCli({"farm", "slurm", "--chunks", "2", "--max-pixels", "5000000"}, "", dir.path());
+  REQUIRE(script.exit_code == 0);
+  CHECK_THAT(script.out, Contains("--max-pixels 5000000"));
+  CHECK(dir.files().empty());
+}
+
+TEST_CASE("a job whose buffers exceed a device's memory is refused naming the limit", "[cli]") {
+  // 1920 x 1080 values are 8 MiB a frame slot: more than a 4 MiB device holds, unless banded.
+  const std::vector<std::string> args = {"render",
+                                         "--set",
+                                         "pattern.type=perlin-improved",
+                                         "--set",
+                                         "output.width=1920",
+                                         "--set",
+                                         "output.height=1080",
+                                         "--frames",
+                                         "1",
+                                         "--preview",
+                                         "none",
+                                         "--csv"};
+  test::TempDir small;
+  const test::CliResult refused = runCli(args, "", small.path(), {"NOISEFARM_DEVICE_MEMORY_MIB=4"});
+  CHECK(refused.exit_code == 1);
+  CHECK_THAT(refused.err, Contains("has 4 MiB of memory") && Contains("--max-tile"));
+  CHECK(small.files().empty());
+  // In bands of 64 rows it fits, and renders the same frame.
+  std::vector<std::string> banded_args = args;
+  banded_args.insert(banded_args.end(), {"--max-tile", "122880"});
+  const test::CliResult banded =
+      runCli(banded_args, "", small.path(), {"NOISEFARM_DEVICE_MEMORY_MIB=4"});
+  REQUIRE(banded.exit_code == 0);
+  test::TempDir whole;
+  REQUIRE(runCli(args, "", whole.path()).exit_code == 0);
+  CHECK(test::readFile(small.path() / "out/noise.0001.csv") ==
+        test::readFile(whole.path() / "out/noise.0001.csv"));
+}
+
 TEST_CASE("output paths are file names, never shell: metacharacters stay literal", "[cli]") {
   test::TempDir dir;
   const test::CliResult result =
@@ -294,11 +352,9 @@ TEST_CASE("validate accepts the default job and prints it resolved", "[cli][job]
 TEST_CASE("docs/jobs.md shows the schema noisefarm validates against", "[cli][docs]") {
   const test::CliResult schema = runCli({"schema", "--markdown"});
   REQUIRE(schema.exit_code == 0);
-  std::ifstream file(std::string(NOISEFARM_SOURCE_DIR) + "/docs/jobs.md");
-  std::ostringstream docs;
-  docs << file.rdbuf();
+  const std::string docs = test::readFile(std::string(NOISEFARM_SOURCE_DIR) + "/docs/jobs.md");
   INFO("regenerate with: noisefarm schema --markdown, into docs/jobs.md");
-  CHECK_THAT(docs.str(), Contains(schema.out));
+  CHECK_THAT(docs, Contains(schema.out));
 }
 
 TEST_CASE("the same job renders byte-identical files in two processes", "[cli][render]") {
@@ -311,12 +367,9 @@ TEST_CASE("the same job renders byte-identical files in two processes", "[cli][r
   }
   for (const char* name : {"frames/n.0001.exr", "frames/n.0003.exr", "frames/n.0001.png"}) {
     INFO(name);
-    std::ifstream fa(a.path() / name, std::ios::binary), fb(b.path() / name, std::ios::binary);
-    std::ostringstream ta, tb;
-    ta << fa.rdbuf();
-    tb << fb.rdbuf();
-    CHECK(!ta.str().empty());
-    CHECK(ta.str() == tb.str());
+    const std::string first = test::readFile(a.path() / name);
+    CHECK(!first.empty());
+    CHECK(first == test::readFile(b.path() / name));
   }
 }
 
@@ -326,11 +379,7 @@ TEST_CASE("a kernel that does not build is reported with its file:line and optio
   const std::filesystem::path kernels = dir.path() / "kernels";
   std::filesystem::copy(std::string(NOISEFARM_SOURCE_DIR) + "/kernels", kernels,
                         std::filesystem::copy_options::recursive);
-  std::ifstream original(kernels / "noise" / "white.cl");
-  std::ostringstream buffer;
-  buffer << original.rdbuf();
-  original.close();
-  const std::string text = buffer.str();
+  const std::string text = test::readFile(kernels / "noise" / "white.cl");
   writeText(kernels / "noise" / "white.cl", text + "\nthis is not OpenCL C;\n");
   const int broken_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 2;
   const test::CliResult result = runCli({"sample", "--noise", "white"}, "1,2\n", {},

@@ -51,11 +51,6 @@ std::vector<std::int64_t> range(std::int64_t first, std::int64_t last) {
   return frames;
 }
 
-std::string readText(const std::filesystem::path& path) {
-  std::ifstream stream(path);
-  return {std::istreambuf_iterator<char>(stream), {}};
-}
-
 }  // namespace
 
 TEST_CASE("frames by --start/--end/--step and --chunk, chunks making the whole sequence",
@@ -199,7 +194,7 @@ TEST_CASE("farm slurm writes an array script whose tasks render the sequence chu
   const test::CliResult written = test::runCli(args, "", dir.path());
   INFO(written.err);
   REQUIRE(written.exit_code == 0);
-  const std::string script = readText(dir.path() / "job.sbatch");
+  const std::string script = test::readFile(dir.path() / "job.sbatch");
   CHECK_THAT(script, Contains("#SBATCH --array=1-4%2\n") && Contains("#SBATCH --time=0:10:00\n") &&
                          Contains("#SBATCH --partition=render\n") &&
                          Contains("--chunk \"${SLURM_ARRAY_TASK_ID}/4\" --resume"));

@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 #include "noisefarm/error.h"
 #include "noisefarm/job.h"
 #include "noisefarm/noise_registry.h"
+#include "support/cli_runner.h"
 
 using namespace noisefarm;
 using Catch::Matchers::Contains;
@@ -130,10 +130,8 @@ TEST_CASE("job files must be UTF-8; inputs that once crashed the parser are job 
   for (const auto& entry : std::filesystem::directory_iterator(
            std::filesystem::path(NOISEFARM_SOURCE_DIR) / "tests/fuzz/regressions/job")) {
     INFO(entry.path());
-    std::ifstream stream(entry.path(), std::ios::binary);
-    const std::string text{std::istreambuf_iterator<char>(stream), {}};
     try {
-      parseJob(text, "regression.toml");
+      parseJob(test::readFile(entry.path()), "regression.toml");
     } catch (const JobError&) {
     }
   }

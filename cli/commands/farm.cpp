@@ -110,7 +110,7 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
       app, [options, &global] {
         SlurmOptions& o = *options;
         const Job job = o.job.load();
-        const std::int64_t frames = static_cast<std::int64_t>(job.output.frames.size());
+        const auto frames = static_cast<std::int64_t>(job.output.frames.size());
         if (o.chunks < 1 || o.chunks > frames) {
           throw JobError("", "--chunks",
                          fmt::format("must be an integer in [1, {}] (the job's frames), got {}",

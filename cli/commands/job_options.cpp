@@ -28,6 +28,12 @@ void JobOptions::addTo(CLI::App& app) {
                  "previews to write beside the frames: a comma-separated list of png, mp4, gif "
                  "(MP4 and GIF of sequences, where ffmpeg is installed), or none; default: all")
       ->type_name("LIST");
+  app.add_option("--max-pixels", limits.max_pixels,
+                 fmt::format("the most pixels a frame or input image may have (a guard against "
+                             "typos; default {}, at most {})",
+                             kMaxPixels, kLargestMaxPixels))
+      ->type_name("N")
+      ->check(CLI::Range(std::int64_t{1}, kLargestMaxPixels).description(""));
 }
 
 std::string JobOptions::frameSpec() const {
@@ -50,6 +56,9 @@ std::vector<std::string> JobOptions::arguments(const Job& job) const {
   for (const std::string& set : overrides) args.insert(args.end(), {"--set", set});
   args.insert(args.end(), {"--frames", job.output.frames.spec()});
   if (!previews.empty()) args.insert(args.end(), {"--preview", previews});
+  if (limits.max_pixels != kMaxPixels) {
+    args.insert(args.end(), {"--max-pixels", std::to_string(limits.max_pixels)});
+  }
   return args;
 }
 
@@ -77,7 +86,7 @@ Job JobOptions::load() const {
     }
   }
   if (!file.empty()) {
-    Job job = loadJob(file, all);
+    Job job = loadJob(file, all, limits);
     checkOutputLocation(job);
     return job;
   }
@@ -85,8 +94,8 @@ Job JobOptions::load() const {
   const bool own_type = std::any_of(overrides.begin(), overrides.end(), [](const std::string& set) {
     return set.starts_with("pattern.type=");
   });
-  Job job =
-      parseJob(own_type ? defaultJobWithoutPattern() : defaultJobText(), "<built-in default>", all);
+  Job job = parseJob(own_type ? defaultJobWithoutPattern() : defaultJobText(), "<built-in default>",
+                     all, {}, limits);
   checkOutputLocation(job);
   return job;
 }

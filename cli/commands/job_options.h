@@ -18,6 +18,7 @@ struct JobOptions {
   std::string frames;
   std::optional<std::int64_t> start, end, step;  // --start/--end/--step: another way to --frames
   std::string previews;                          // --preview: "png,mp4,gif" or "none"
+  JobLimits limits;                              // --max-pixels
 
   void addTo(CLI::App& app);
   // Loads and validates the job, output location included; throws JobError.

@@ -23,7 +23,7 @@ void writeVideos(const Job& job, bool quiet, const std::function<bool()>& stoppe
   }
   for (std::int64_t frame : frames) {
     if (stopped()) return;  // the preview's temporary files go with `video`
-    video.addFrame(readExr(job.output.framePath(frame)));
+    video.addFrame(readExr(job.output.framePath(frame), job.output.pixels()));
   }
   for (const std::filesystem::path& preview : video.finish()) {
     if (!quiet) std::printf("preview %s\n", preview.c_str());
@@ -63,7 +63,7 @@ Command addPreviewCommand(CLI::App& parent, const GlobalOptions& global) {
                   job.output.framePath(job.output.frames.frames().front());
               const std::filesystem::path png =
                   std::filesystem::path(path).replace_extension(".png");
-              writePng(png, readExr(path), job.preview.tone);
+              writePng(png, readExr(path, job.output.pixels()), job.preview.tone);
               if (!global.quiet) std::printf("preview %s\n", png.c_str());
             }
             writeVideos(job, global.quiet, [] { return false; });

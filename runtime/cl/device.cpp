@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include <algorithm>
+#include <memory>
 
 #include "cl/device_impl.h"
 #include "cl/fault_injection.h"
@@ -18,6 +19,13 @@ std::string typeName(cl_device_type type) {
   if (type & CL_DEVICE_TYPE_CPU) return "cpu";
   if (type & CL_DEVICE_TYPE_ACCELERATOR) return "accelerator";
   return "other";
+}
+
+void lowerFromEnvironment(std::uint64_t& bytes, const char* variable) {
+  if (const char* limit = std::getenv(variable)) {
+    const std::uint64_t mib = std::strtoull(limit, nullptr, 10);
+    if (mib > 0) bytes = std::min<std::uint64_t>(bytes, mib << 20);
+  }
 }
 
 struct Found {
@@ -56,12 +64,10 @@ std::vector<Found> discover() {
       info.compute_units = device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
       info.global_memory = device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
       info.max_allocation = device.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
-      // $NOISEFARM_MAX_ALLOCATION_MIB lowers the limit, to see how a job fares on a smaller
-      // device (and to test it).
-      if (const char* limit = std::getenv("NOISEFARM_MAX_ALLOCATION_MIB")) {
-        const std::uint64_t mib = std::strtoull(limit, nullptr, 10);
-        if (mib > 0) info.max_allocation = std::min<std::uint64_t>(info.max_allocation, mib << 20);
-      }
+      // $NOISEFARM_MAX_ALLOCATION_MIB and $NOISEFARM_DEVICE_MEMORY_MIB lower the limits, to see
+      // how a job fares on a smaller device (and to test it).
+      lowerFromEnvironment(info.max_allocation, "NOISEFARM_MAX_ALLOCATION_MIB");
+      lowerFromEnvironment(info.global_memory, "NOISEFARM_DEVICE_MEMORY_MIB");
       info.max_work_group_size = device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
       info.host_unified_memory = device.getInfo<CL_DEVICE_HOST_UNIFIED_MEMORY>() == CL_TRUE;
       // Some drivers pad names with spaces or NULs.
@@ -162,6 +168,50 @@ void Device::Impl::checkAllocation(std::size_t bytes, const std::string& what, i
                           width, height, (bytes + (1 << 20) - 1) >> 20, what, info.id,
                           info.max_allocation >> 20),
               ExitCode::kRenderFailure);
+}
+
+cl::Buffer Device::Impl::buffer(cl_mem_flags flags, std::size_t bytes, const std::string& what,
+                                void* host) {
+  detail::injectFault(info.id, detail::FaultSite::kAllocate);
+  if ((flags & CL_MEM_ALLOC_HOST_PTR) != 0) return cl::Buffer(context, flags, bytes, host);
+  const std::uint64_t before = buffer_bytes_->fetch_add(bytes);
+  if (before + bytes > info.global_memory) {
+    buffer_bytes_->fetch_sub(bytes);
+    throw Error(
+        fmt::format("device {} has {} MiB of memory and this job's buffers there would "
+                    "take {} MiB ({} MiB for {}): render in bands (--max-tile PIXELS, "
+                    "for noises that band), smaller frames (output.width, "
+                    "output.height) or on another device (--device)",
+                    info.id, info.global_memory >> 20, (before + bytes + (1 << 20) - 1) >> 20,
+                    (bytes + (1 << 20) - 1) >> 20, what),
+        ExitCode::kRenderFailure);
+  }
+  cl::Buffer made;
+  try {
+    made = cl::Buffer(context, flags, bytes, host);
+  } catch (...) {
+    buffer_bytes_->fetch_sub(bytes);
+    throw;
+  }
+  // The count drops when OpenCL frees the buffer, whoever held the last reference.
+  struct Release {
+    std::shared_ptr<std::atomic<std::uint64_t>> counter;
+    std::size_t bytes;
+  };
+  auto release = std::make_unique<Release>(Release{buffer_bytes_, bytes});
+  const cl_int status = clSetMemObjectDestructorCallback(
+      made(),
+      [](cl_mem, void* data) {
+        const std::unique_ptr<Release> owned(static_cast<Release*>(data));
+        owned->counter->fetch_sub(owned->bytes);
+      },
+      release.get());
+  if (status == CL_SUCCESS) {
+    static_cast<void>(release.release());  // the callback owns it now
+  } else {
+    buffer_bytes_->fetch_sub(bytes);  // uncounted from now on, rather than counted forever
+  }
+  return made;
 }
 
 cl::Program Device::Impl::program(const std::string& source, const std::string& options) {

@@ -1,8 +1,10 @@
 // What an opened Device holds: the OpenCL objects and the programs built for it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -24,9 +26,22 @@ struct Device::Impl {
   // height frame is more than one allocation may have.
   void checkAllocation(std::size_t bytes, const std::string& what, int width, int height) const;
 
+  // A buffer of `bytes` for `what`, counted against the device's memory while it lives: one
+  // that would take the device's buffers past info.global_memory is refused with an Error
+  // naming the limit, rather than failing later as CL_MEM_OBJECT_ALLOCATION_FAILURE (drivers
+  // allocate lazily). Host-mapped buffers (CL_MEM_ALLOC_HOST_PTR) live in host memory and do
+  // not count. `host` as clCreateBuffer's host_ptr.
+  cl::Buffer buffer(cl_mem_flags flags, std::size_t bytes, const std::string& what,
+                    void* host = nullptr);
+  // Bytes of the device's memory its live buffers take.
+  std::uint64_t bufferBytes() const { return *buffer_bytes_; }
+
  private:
   std::mutex programs_mutex_;
   std::map<std::uint64_t, cl::Program> programs_;
+  // Shared with the buffers' destructor callbacks, which may run after the device is closed.
+  std::shared_ptr<std::atomic<std::uint64_t>> buffer_bytes_ =
+      std::make_shared<std::atomic<std::uint64_t>>(0);
 };
 
 }  // namespace noisefarm

@@ -21,7 +21,9 @@
 #pragma GCC diagnostic ignored "-Wunused-variable"
 #pragma GCC diagnostic ignored "-Wunused-but-set-variable"
 #pragma GCC diagnostic ignored "-Wunused-function"
+#if !defined(__clang__)  // clang (and clang-tidy) has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <vkFFT.h>
 #pragma GCC diagnostic pop
 
@@ -105,8 +107,8 @@ RealFft::RealFft(Device::Impl& device, int width, int rows, bool two_dimensional
   cl::Buffer real;
   cl::Buffer spectrum;
   cl_util::checked("allocating the buffers to plan the " + plan.what, [&] {
-    real = cl::Buffer(plan.context, CL_MEM_READ_WRITE, realBytes());
-    spectrum = cl::Buffer(plan.context, CL_MEM_READ_WRITE, spectrumBytes());
+    real = device.buffer(CL_MEM_READ_WRITE, realBytes(), "an FFT's real array");
+    spectrum = device.buffer(CL_MEM_READ_WRITE, spectrumBytes(), "an FFT's spectrum");
     plan.queue.enqueueFillBuffer(real, 0.0f, 0, realBytes());
   });
   plan.real_handle = real();

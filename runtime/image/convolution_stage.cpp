@@ -3,6 +3,7 @@
 // is defined everywhere, so any band of rows is computed exactly from its own halo.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -16,7 +17,7 @@ constexpr int kTile = 16;  // CONVOLUTION_TILE of kernels/image/convolution.cl
 
 // The filter the parameters choose, rows top to bottom, before the weights are normalised.
 Matrix chosenFilter(const Params& params) {
-  const std::string& filter = std::get<std::string>(params.at("filter"));
+  const auto& filter = std::get<std::string>(params.at("filter"));
   if (filter == "box") return Matrix(3, std::vector<double>(3, 1.0 / 9.0));
   if (filter == "lecture") {
     Matrix k = {
@@ -98,17 +99,20 @@ class ConvolutionStage final : public ImageStage {
     distribution_ = gaussianWhite(params) ? 1 : 0;
     // Flipped, so the kernel's correlation is a convolution with K.
     std::vector<cl_float> flipped;
-    for (auto row = k.rbegin(); row != k.rend(); ++row) {
-      for (auto w = row->rbegin(); w != row->rend(); ++w) flipped.push_back(static_cast<float>(*w));
+    for (const std::vector<double>& row : k) {
+      for (const double w : row) flipped.push_back(static_cast<float>(w));
     }
+    std::reverse(flipped.begin(), flipped.end());  // row-major: both axes at once
     const std::size_t largest = static_cast<std::size_t>(width_ + 2 * passes_ * radius_x_) *
                                 static_cast<std::size_t>(band_rows_ + 2 * passes_ * radius_y_);
     device_.checkAllocation(largest * sizeof(cl_float), "convolution noise's halo", width_,
                             c.height);
-    weights_ = cl::Buffer(device_.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                          flipped.size() * sizeof(cl_float), flipped.data());
+    weights_ =
+        device_.buffer(CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, flipped.size() * sizeof(cl_float),
+                       "convolution noise's kernel", flipped.data());
     for (cl::Buffer& scratch : scratch_) {
-      scratch = cl::Buffer(device_.context, CL_MEM_READ_WRITE, largest * sizeof(cl_float));
+      scratch =
+          device_.buffer(CL_MEM_READ_WRITE, largest * sizeof(cl_float), "convolution noise's halo");
     }
     white_ = cl::Kernel(c.program, "convolution_white");
     pass_ = cl::Kernel(c.program, "convolution_pass");
@@ -186,7 +190,7 @@ Range convolutionDisplayRange(int, const Params& params) {
 
 void checkConvolution(const Params& params, const std::string& prefix) {
   if (std::get<std::string>(params.at("filter")) != "custom") return;
-  const Matrix& k = std::get<Matrix>(params.at("weights"));
+  const auto& k = std::get<Matrix>(params.at("weights"));
   if (k.size() % 2 == 0 || k[0].size() % 2 == 0) {
     throw JobError("", prefix + "weights",
                    fmt::format("the kernel is {}x{} (columns x rows): both must be odd, so that "

@@ -42,8 +42,9 @@ class ColoredStage final : public ImageStage {
         alpha == 0.0f ? samples : powerSum(width_, rows_, two_dimensional_, alpha);
     const auto gain = static_cast<cl_float>(1.0 / std::sqrt(samples * filter_power));
     device_.checkAllocation(fft_.spectrumBytes(), "coloured noise's spectrum", width_, rows_);
-    spectrum_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, fft_.spectrumBytes());
-    gains_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, bins() * sizeof(cl_float));
+    spectrum_ =
+        device_.buffer(CL_MEM_READ_WRITE, fft_.spectrumBytes(), "coloured noise's spectrum");
+    gains_ = device_.buffer(CL_MEM_READ_WRITE, bins() * sizeof(cl_float), "coloured noise's gains");
     cl::Kernel gains(c.program, "colored_gains");
     setArgs(gains, gains_, width_, rows_, two_dimensional_, alpha, gain);
     device_.queue.enqueueNDRangeKernel(gains, cl::NullRange, cl::NDRange(width_ / 2 + 1, rows_));
@@ -88,8 +89,10 @@ class SpectralStage final : public ImageStage {
     bin_count_ = (static_cast<std::size_t>(c.width) / 2 + 1) * c.height;
     device_.checkAllocation(bin_count_ * sizeof(cl_float4), "spectral synthesis's spectrum",
                             c.width, c.height);
-    spectrum_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, fft_.spectrumBytes());
-    bins_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, bin_count_ * sizeof(cl_float4));
+    spectrum_ =
+        device_.buffer(CL_MEM_READ_WRITE, fft_.spectrumBytes(), "spectral synthesis's spectrum");
+    bins_ = device_.buffer(CL_MEM_READ_WRITE, bin_count_ * sizeof(cl_float4),
+                           "spectral synthesis's bins");
     cl::Kernel prepare(c.program, "spectral_bins");
     setArgs(prepare, bins_, c.width, c.height, static_cast<cl_int>(two_dimensional), beta, gain,
             static_cast<cl_float>(std::get<double>(params.at("evolution"))),

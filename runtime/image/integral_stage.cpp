@@ -31,8 +31,9 @@ class IntegralStage final : public ImageStage {
       limit = std::min(limit, kernel->getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device_.device));
     }
     while (row_group_ * 2 <= limit) row_group_ *= 2;
-    sums_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE,
-                       (static_cast<std::size_t>(height_) + 1) * sizeof(cl_float4));
+    sums_ = device_.buffer(CL_MEM_READ_WRITE,
+                           (static_cast<std::size_t>(height_) + 1) * sizeof(cl_float4),
+                           "integral noise's row sums");
   }
 
   void enqueue(const cl::Buffer& values, std::int64_t frame, double, int, int) override {

@@ -32,7 +32,7 @@ class MidpointStage final : public ImageStage {
     const std::size_t bytes =
         static_cast<std::size_t>(grid_width_) * static_cast<std::size_t>(grid_height_) * 4;
     device_.checkAllocation(bytes, "midpoint displacement's power-of-two grid", width_, height_);
-    grid_ = cl::Buffer(device_.context, CL_MEM_READ_WRITE, bytes);
+    grid_ = device_.buffer(CL_MEM_READ_WRITE, bytes, "midpoint displacement's grid");
     corners_ = cl::Kernel(c.program, "midpoint_corners");
     diamond_ = cl::Kernel(c.program, "midpoint_diamond");
     square_ = cl::Kernel(c.program, "midpoint_square");

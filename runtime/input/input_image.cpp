@@ -39,7 +39,8 @@ void checkSize(std::int64_t width, std::int64_t height, std::int64_t max_pixels,
                const std::filesystem::path& file, const std::string& key) {
   if (width * height > max_pixels) {
     throw JobError("", key,
-                   fmt::format("'{}' is {} x {}: more than the {} pixels an input image may have",
+                   fmt::format("'{}' is {} x {}: more than the {} pixels an input image may "
+                               "have; raise the limit with --max-pixels N",
                                file.string(), width, height, max_pixels));
   }
 }
@@ -133,7 +134,7 @@ InputImage readPng(const std::filesystem::path& file, ImageChannel channel, std:
         static_cast<float>(pngToLinear(static_cast<double>(code) / 65535.0, codes.file_gamma));
   }
   for (std::size_t i = 0; i < image.texels.size(); ++i) {
-    const float alpha = codes.rgba[i * 4 + 3] / 65535.0f;
+    const float alpha = static_cast<float>(codes.rgba[i * 4 + 3]) / 65535.0f;
     image.texels[i] =
         channelOf({linear[codes.rgba[i * 4]] * alpha, linear[codes.rgba[i * 4 + 1]] * alpha,
                    linear[codes.rgba[i * 4 + 2]] * alpha, alpha},

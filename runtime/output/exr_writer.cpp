@@ -79,7 +79,7 @@ std::vector<std::string> channelNames(Channels channels, int gradient_axes) {
                                        ? std::vector<std::string>{"R", "G", "B"}
                                        : std::vector<std::string>{"R", "G", "B", "A"};
   static constexpr const char* kGradients[] = {"dx", "dy", "dz", "dw"};
-  for (int axis = 0; axis < gradient_axes; ++axis) names.push_back(kGradients[axis]);
+  for (int axis = 0; axis < gradient_axes; ++axis) names.emplace_back(kGradients[axis]);
   return names;
 }
 
@@ -179,8 +179,8 @@ FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::in
     if (!input.isComplete()) return {FrameState::kDamaged, "truncated (pixels missing)"};
     // Decode every pixel: a file can hold all its chunks and still be corrupt.
     const Imath::Box2i window = header.dataWindow();
-    const std::size_t width = static_cast<std::size_t>(window.max.x - window.min.x + 1);
-    const std::size_t height = static_cast<std::size_t>(window.max.y - window.min.y + 1);
+    const auto width = static_cast<std::size_t>(std::int64_t{window.max.x} - window.min.x + 1);
+    const auto height = static_cast<std::size_t>(std::int64_t{window.max.y} - window.min.y + 1);
     Imf::FrameBuffer frame_buffer;
     std::vector<std::vector<char>> planes;
     for (auto channel = header.channels().begin(); channel != header.channels().end(); ++channel) {

@@ -29,7 +29,7 @@ float shoulder(float c) {
 }  // namespace
 
 std::vector<std::uint8_t> previewRgb(const Image& image, PreviewTone tone) {
-  const float gain = static_cast<float>(std::exp2(tone.exposure));
+  const auto gain = static_cast<float>(std::exp2(tone.exposure));
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {

@@ -66,13 +66,6 @@ std::vector<float> render(const Case& c, std::uint32_t seed, std::int64_t frame,
   return test::renderValues(96, 64, overridesOf(c, seed, extra), frame);
 }
 
-std::string readText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 TEST_CASE("every whole-image noise is repeatable, seeded, finite and in its range", "[image]") {
@@ -132,15 +125,15 @@ TEST_CASE("frames larger than the device allocates or --max-tile render in bands
     const test::CliResult result =
         test::runCli(args, "", banded.path(), {"NOISEFARM_MAX_ALLOCATION_MIB=1"});
     REQUIRE(result.exit_code == 0);
-    CHECK(readText(banded.path() / "out/noise.0002.csv") ==
-          readText(whole.path() / "out/noise.0002.csv"));
+    CHECK(test::readFile(banded.path() / "out/noise.0002.csv") ==
+          test::readFile(whole.path() / "out/noise.0002.csv"));
     CHECK(samePixels(banded.path() / "out/noise.0002.exr", whole.path() / "out/noise.0002.exr"));
     // The same in tiles of the user's size (about 53 rows), on two devices at once.
     test::TempDir tiled;
     args.insert(args.end(), {"--max-tile", "32000"});
     REQUIRE(test::runCli(args, "", tiled.path(), {"POCL_DEVICES=pthread pthread"}).exit_code == 0);
-    CHECK(readText(tiled.path() / "out/noise.0002.csv") ==
-          readText(whole.path() / "out/noise.0002.csv"));
+    CHECK(test::readFile(tiled.path() / "out/noise.0002.csv") ==
+          test::readFile(whole.path() / "out/noise.0002.csv"));
     CHECK(samePixels(tiled.path() / "out/noise.0002.exr", whole.path() / "out/noise.0002.exr"));
   }
   for (const char* type : {"colored", "spectral", "integral", "midpoint"}) {
@@ -168,7 +161,7 @@ TEST_CASE("sample refuses whole-image noises; render --csv writes their values",
        "output.width=256", "--set", "output.height=1", "--frames", "1", "--csv"},
       "", folder.path());
   REQUIRE(render.exit_code == 0);
-  std::istringstream csv(readText(folder.path() / "out/noise.0001.csv"));
+  std::istringstream csv(test::readFile(folder.path() / "out/noise.0001.csv"));
   std::string line;
   std::getline(csv, line);
   CHECK(line == "x,value");

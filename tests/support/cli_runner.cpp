@@ -11,7 +11,6 @@
 #include <stdexcept>
 
 namespace noisefarm::test {
-namespace {
 
 std::string readFile(const std::filesystem::path& path) {
   std::ifstream file(path, std::ios::binary);
@@ -19,8 +18,6 @@ std::string readFile(const std::filesystem::path& path) {
   text << file.rdbuf();
   return text.str();
 }
-
-}  // namespace
 
 CliResult runProgram(const std::string& program, const std::vector<std::string>& args,
                      const std::string& input, const std::filesystem::path& working_dir,

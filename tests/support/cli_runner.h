@@ -24,6 +24,9 @@ CliResult runProgram(const std::string& program, const std::vector<std::string>&
                      const std::string& input = "", const std::filesystem::path& working_dir = {},
                      const std::vector<std::string>& environment = {});
 
+// A file's bytes; empty when it cannot be read.
+std::string readFile(const std::filesystem::path& path);
+
 // A fresh empty folder, removed with everything in it when the object goes.
 class TempDir {
  public:

@@ -25,6 +25,14 @@ enum class Compression { kNone, kZip, kZips, kPiz, kDwaa, kDwab };
 // Limits that keep a job from exhausting memory before any error can be reported.
 inline constexpr std::int64_t kMaxDimension = 65536;
 inline constexpr std::int64_t kMaxPixels = std::int64_t{1} << 28;  // 268 Mpixels: 4 GiB RGBA
+// What --max-pixels may raise the limit to: kernels index a frame's pixels with 32-bit ints,
+// and a padded frame of 2^30 pixels stays below 2^31.
+inline constexpr std::int64_t kLargestMaxPixels = std::int64_t{1} << 30;
+
+// The limits a job is validated against, where a user may raise them.
+struct JobLimits {
+  std::int64_t max_pixels = kMaxPixels;  // per frame, and per input image
+};
 
 struct OutputSettings {
   std::string path;  // "out/noise.####.exr": #### or %04d is the frame number
@@ -37,6 +45,7 @@ struct OutputSettings {
   Compression compression = Compression::kZip;
   bool derivatives = false;  // also write the noise-space gradient as channels dx, dy, ...
 
+  std::int64_t pixels() const { return std::int64_t{width} * height; }
   // The file of frame `frame`: the placeholder replaced by the zero-padded number.
   std::filesystem::path framePath(std::int64_t frame) const;
   // A file about the whole sequence: the path without its placeholder and with `extension`
@@ -93,8 +102,10 @@ std::string_view defaultJobWithoutPattern();
 // validates, reading the pattern's input images (their paths relative to `folder`). Throws
 // JobError naming the key, the allowed values and, where known, file:line.
 Job parseJob(std::string_view toml_text, const std::string& source_name,
-             std::span<const std::string> overrides = {}, const std::filesystem::path& folder = {});
-Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides = {});
+             std::span<const std::string> overrides = {}, const std::filesystem::path& folder = {},
+             const JobLimits& limits = {});
+Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides = {},
+            const JobLimits& limits = {});
 
 // Checks that the output folder exists or can be created, and is writable; creates nothing.
 void checkOutputLocation(const Job& job);
