@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages noisefarm needs to build, test and render; installs only what is missing.
 # With --ci, also what CI runs beyond the build: Slurm and munge for the test that runs a
-# single-node Slurm cluster, clang and its libFuzzer runtime for the fuzz targets, cppcheck. A
-# workstation need not (on a systemd machine the Slurm and munge packages start daemons).
+# single-node Slurm cluster, clang and its libFuzzer runtime for the fuzz targets, clang-tidy and
+# cppcheck. A workstation need not (on a systemd machine the Slurm and munge packages start
+# daemons).
 set -euo pipefail
 
 packages=(
@@ -13,7 +14,7 @@ packages=(
   libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev libvkfft-dev
 )
 if [ "${1:-}" = "--ci" ]; then
-  packages+=(slurm-wlm slurm-client munge clang libclang-rt-14-dev cppcheck)
+  packages+=(slurm-wlm slurm-client munge clang libclang-rt-14-dev clang-tidy cppcheck)
 fi
 
 missing=()
