@@ -16,7 +16,7 @@ render() {  # render NAME [JOB] [--set ...]: the first frame's PNG preview -> do
 }
 
 render white examples/white.toml --set pattern.frequency=40
-for noise in value perlin-classic perlin-improved perlin-wavelet value-gradient \
+for noise in value perlin perlin-classic perlin-improved perlin-wavelet value-gradient \
              lattice-convolution simplex worley sparse-convolution; do
   render "$noise" --set pattern.type="\"$noise\"" --set pattern.frequency=6 --set pattern.seed=3
 done

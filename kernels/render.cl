@@ -2,26 +2,47 @@
 // file, nf_value(cell, frac, gradient, context): the pattern at a split point and its
 // noise-space gradient in frame `frame` (`fps` a second), reading its input images' texels from
 // `images` (one buffer for all of them, a single unused float when there are none).
-#include "common/domain.h"
 
-// The split noise-space point of pixel (px, py): its centre is origin + (px + 0.5) step_x +
-// (py + 0.5) step_y.
-NF_INLINE float4 nf_pixel_point(nf_domain domain, int px, int py, int4* cell) {
-  float4 offset =
-      domain.origin_frac + ((float)px + 0.5f) * domain.step_x + ((float)py + 0.5f) * domain.step_y;
-  float4 whole = floor(offset);
-  *cell = domain.origin_cell + convert_int4(whole);
+// The frame's nf_domain, one scalar argument per component: PoCL does not vectorise the work-item
+// loop over a kernel that reads a struct argument (by value or through a pointer) or that
+// computes in vector types, which cost 12x on value noise.
+#define NF_DOMAIN_ARGS                                                                      \
+  int cell_x, int cell_y, int cell_z, int cell_w, float frac_x, float frac_y, float frac_z, \
+      float frac_w, float step_x_x, float step_x_y, float step_x_z, float step_x_w,         \
+      float step_y_x, float step_y_y, float step_y_z, float step_y_w
+
+// One axis of the split noise-space point of pixel (qx - 0.5, qy - 0.5): the centre is
+// origin + qx step_x + qy step_y.
+NF_INLINE float nf_pixel_axis(int origin_cell, float origin_frac, float step_x, float step_y,
+                              float qx, float qy, int* cell) {
+  float offset = origin_frac + qx * step_x + qy * step_y;
+  float whole = floor(offset);
+  *cell = origin_cell + (int)whole;
   return offset - whole;
 }
+
+// The split point of pixel (px, py), in scalars (see NF_DOMAIN_ARGS).
+#define NF_PIXEL_POINT(px, py, cell, frac)                                         \
+  do {                                                                             \
+    float qx_ = (float)(px) + 0.5f, qy_ = (float)(py) + 0.5f;                      \
+    int cx_, cy_, cz_, cw_;                                                        \
+    float fx_ = nf_pixel_axis(cell_x, frac_x, step_x_x, step_y_x, qx_, qy_, &cx_); \
+    float fy_ = nf_pixel_axis(cell_y, frac_y, step_x_y, step_y_y, qx_, qy_, &cy_); \
+    float fz_ = nf_pixel_axis(cell_z, frac_z, step_x_z, step_y_z, qx_, qy_, &cz_); \
+    float fw_ = nf_pixel_axis(cell_w, frac_w, step_x_w, step_y_w, qx_, qy_, &cw_); \
+    cell = (int4)(cx_, cy_, cz_, cw_);                                             \
+    frac = (float4)(fx_, fy_, fz_, fw_);                                           \
+  } while (0)
 
 // Evaluates the pattern at the pixels of a band of a frame, its rows from `first_row` on, into
 // `values` (row pitch `pitch`). The global size is padded to the work-group size and the buffer
 // with it: a per-item bounds check costs PoCL its vectorisation.
-__kernel void nf_render(__global float* values, int pitch, nf_domain domain, int first_row,
+__kernel void nf_render(__global float* values, int pitch, NF_DOMAIN_ARGS, int first_row,
                         __global const float* images, float frame, float fps) {
   int px = (int)get_global_id(0), row = (int)get_global_id(1);
   int4 cell;
-  float4 frac = nf_pixel_point(domain, px, first_row + row, &cell);
+  float4 frac;
+  NF_PIXEL_POINT(px, first_row + row, cell, frac);
   float4 unused;
   nf_context context = {images, frame, fps};
   values[row * pitch + px] = nf_value(cell, frac, &unused, context);
@@ -29,11 +50,12 @@ __kernel void nf_render(__global float* values, int pitch, nf_domain domain, int
 
 // The same, and the pattern's noise-space gradient of every pixel into `gradients`.
 __kernel void nf_render_gradient(__global float* values, __global float4* gradients, int pitch,
-                                 nf_domain domain, int first_row, __global const float* images,
+                                 NF_DOMAIN_ARGS, int first_row, __global const float* images,
                                  float frame, float fps) {
   int px = (int)get_global_id(0), row = (int)get_global_id(1);
   int4 cell;
-  float4 frac = nf_pixel_point(domain, px, first_row + row, &cell);
+  float4 frac;
+  NF_PIXEL_POINT(px, first_row + row, cell, frac);
   float4 gradient;
   nf_context context = {images, frame, fps};
   values[row * pitch + px] = nf_value(cell, frac, &gradient, context);

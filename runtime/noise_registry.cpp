@@ -135,6 +135,21 @@ std::span<const NoiseInfo> noiseRegistry() {
           .uses_permutation = true,
       },
       {
+          .name = "perlin",
+          .summary = "improved Perlin noise with an integer hash for his table: the fast default",
+          .source = "noise/perlin.cl",
+          .function = "perlin",
+          .dimensions = {1, 2, 3, 4},
+          // perlin-improved's gradients and fade, so its ranges (10^6 random points: 1D
+          // -1.000..1.000, 2D -0.991..0.982, 3D -0.979..0.988, 4D -1.066..1.088).
+          .range =
+              [](int dims, const Params&) {
+                static constexpr Range kByDimension[] = {
+                    {}, {-1.0f, 1.0f}, {-1.0f, 1.0f}, {-1.04f, 1.04f}, {-1.2f, 1.2f}};
+                return kByDimension[dims];
+              },
+      },
+      {
           .name = "perlin-classic",
           .summary = "Perlin's 1985 gradient noise: seeded unit gradients, cubic fade",
           .source = "noise/perlin_classic.cl",

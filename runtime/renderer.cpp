@@ -33,11 +33,13 @@ void splitCoordinate(double x, cl_int& cell, cl_float& frac) {
   cell = static_cast<cl_int>(static_cast<std::uint32_t>(static_cast<std::int64_t>(wrapped)));
 }
 
+std::string programSource(const PatternNode& root, double footprint, const Ramp* ramp) {
+  return detail::resolveIncludes(generatePatternSource(root, footprint, ramp), "<pattern>");
+}
+
 cl::Program buildPattern(Device::Impl& device, const PatternNode& root, double footprint,
                          const Ramp* ramp = nullptr) {
-  const std::string source =
-      detail::resolveIncludes(generatePatternSource(root, footprint, ramp), "<pattern>");
-  return device.program(source, kBuildOptions);
+  return device.program(programSource(root, footprint, ramp), kBuildOptions);
 }
 
 // The texels of the pattern's input images one after another, as its program reads them.
@@ -77,6 +79,15 @@ nf_domain frameDomain(const Job& job, double time) {
   domain.step_x.s[0] = static_cast<cl_float>(scale);
   domain.step_y.s[1] = static_cast<cl_float>(-scale);
   return domain;
+}
+
+// Sets `domain` as the NF_DOMAIN_ARGS of `kernel` from argument `arg` on; returns the next.
+cl_uint setDomainArgs(cl::Kernel& kernel, cl_uint arg, const nf_domain& domain) {
+  for (const cl_int c : domain.origin_cell.s) kernel.setArg(arg++, c);
+  for (const cl_float4* vector : {&domain.origin_frac, &domain.step_x, &domain.step_y}) {
+    for (const cl_float c : vector->s) kernel.setArg(arg++, c);
+  }
+  return arg;
 }
 
 // A buffer the host can map (CL_MEM_ALLOC_HOST_PTR: pinned memory on a discrete GPU, which
@@ -256,6 +267,10 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
 
 FrameRenderer::~FrameRenderer() = default;
 
+std::string renderProgramSource(const Job& job) {
+  return programSource(job.pattern.root, job.pattern.footprint(job.output), &job.pattern.ramp);
+}
+
 const Device& FrameRenderer::device() const { return impl_->device; }
 
 const FrameTimings& FrameRenderer::lastTimings() const { return impl_->timings; }
@@ -291,7 +306,7 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
     evaluate.setArg(arg++, values);
     if (job.output.derivatives) evaluate.setArg(arg++, gradients);
     evaluate.setArg(arg++, pitch);
-    evaluate.setArg(arg++, frameDomain(job, time));
+    arg = setDomainArgs(evaluate, arg, frameDomain(job, time));
     evaluate.setArg(arg++, static_cast<cl_int>(first_row));
     evaluate.setArg(arg++, images);
     evaluate.setArg(arg++, static_cast<cl_float>(frame));

@@ -27,6 +27,7 @@ add_executable(noisefarm_tests
   image/midpoint_test.cpp
   noise/lattice_convolution_test.cpp
   noise/perlin_classic_test.cpp
+  noise/perlin_test.cpp
   noise/perlin_improved_test.cpp
   noise/simplex_test.cpp
   noise/sparse_convolution_test.cpp

@@ -1,4 +1,5 @@
-// The affine map from a frame's pixels to noise space, shared by the host and the render kernel.
+// The affine map from a frame's pixels to noise space, which the host computes and the render
+// kernels receive one component per argument (NF_DOMAIN_ARGS in render.cl).
 //
 // The host splits the frame origin, in double precision, into an integer lattice cell and a float
 // fraction; the kernel adds only small per-pixel offsets in float. A float32 kernel therefore

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "noisefarm/device.h"
@@ -58,6 +59,10 @@ class FrameRenderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The whole OpenCL C program a device builds to render `job` (its headers included), for
+// reading what the generator made of a job.
+std::string renderProgramSource(const Job& job);
 
 // Evaluates `spec` at the points given as consecutive groups of spec.dimensions doubles; with
 // `gradients`, also stores there the noise-space gradient of each (spec.dimensions floats a
