@@ -22,6 +22,14 @@ auto fixedRange(float min, float max) {
   return [=](int, const Params&) { return Range{min, max}; };
 }
 
+// The range of Perlin's 2002 gradients and fade (perlin-improved, perlin): 1D a bound; 2D-4D
+// beyond the extremes of 10^6 random points and, in 3D, of a local search (+-1.036).
+Range improvedPerlinRange(int dims, const Params&) {
+  static constexpr Range kByDimension[] = {
+      {}, {-1.0f, 1.0f}, {-1.0f, 1.0f}, {-1.04f, 1.04f}, {-1.2f, 1.2f}};
+  return kByDimension[dims];
+}
+
 // The interpolation schemes of value noise, in the order of kernels/common/interp.h's
 // NF_FADE_* and kernels/noise/value.cl's VALUE_* numbers.
 KeySpec interpKey() {
@@ -124,30 +132,19 @@ std::span<const NoiseInfo> noiseRegistry() {
           .source = "noise/perlin_improved.cl",
           .function = "perlin_improved",
           .dimensions = {1, 2, 3, 4},
-          // 1D: a bound. 2D-4D: beyond the extremes of 10^6 random points (2D -0.89..0.98, 3D
-          // -0.94..1.00, 4D -1.06..1.08) and of a local search in 3D (+-1.036).
-          .range =
-              [](int dims, const Params&) {
-                static constexpr Range kByDimension[] = {
-                    {}, {-1.0f, 1.0f}, {-1.0f, 1.0f}, {-1.04f, 1.04f}, {-1.2f, 1.2f}};
-                return kByDimension[dims];
-              },
+          // 10^6 random points: 2D -0.89..0.98, 3D -0.94..1.00, 4D -1.06..1.08.
+          .range = improvedPerlinRange,
           .uses_permutation = true,
       },
       {
           .name = "perlin",
-          .summary = "improved Perlin noise with an integer hash for his table: the fast default",
+          .summary = "improved Perlin noise with an integer hash in place of his table",
           .source = "noise/perlin.cl",
           .function = "perlin",
           .dimensions = {1, 2, 3, 4},
-          // perlin-improved's gradients and fade, so its ranges (10^6 random points: 1D
-          // -1.000..1.000, 2D -0.991..0.982, 3D -0.979..0.988, 4D -1.066..1.088).
-          .range =
-              [](int dims, const Params&) {
-                static constexpr Range kByDimension[] = {
-                    {}, {-1.0f, 1.0f}, {-1.0f, 1.0f}, {-1.04f, 1.04f}, {-1.2f, 1.2f}};
-                return kByDimension[dims];
-              },
+          // 10^6 random points: 1D -1.000..1.000, 2D -0.991..0.982, 3D -0.979..0.988, 4D
+          // -1.066..1.088.
+          .range = improvedPerlinRange,
       },
       {
           .name = "perlin-classic",
