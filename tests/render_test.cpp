@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <memory>
 
 #include "noisefarm/job.h"
 #include "noisefarm/renderer.h"
@@ -147,4 +149,25 @@ TEST_CASE("host float arrays: copies are deep, resizing keeps and zero-fills", "
   HostFloats moved = std::move(a);
   CHECK(a.empty());
   CHECK(moved.size() == 5);
+}
+
+TEST_CASE("a device's buffers count against its memory while they live, and no longer",
+          "[render]") {
+  // The test device again, told it has 24 MiB. A 1920x1080 renderer holds two frame slots of
+  // values, 8 MiB each (its pixels live in host memory on a device that shades in place).
+  const std::string id = test::testDevice().info().id;
+  ::setenv("NOISEFARM_DEVICE_MEMORY_MIB", "24", 1);
+  const Device device = openDevices(std::vector<std::string>{id}).front();
+  ::unsetenv("NOISEFARM_DEVICE_MEMORY_MIB");
+  if (!device.info().host_unified_memory) {
+    WARN("device " << id << " does not shade in place: its pixels would not fit in 24 MiB");
+    return;
+  }
+  const std::vector<std::string> size = {"output.width=1920", "output.height=1080"};
+  const Job job = parseJob(test::baseJobText(), "<test>", size);
+  auto first = std::make_unique<FrameRenderer>(device, job);
+  CHECK_THROWS_WITH(FrameRenderer(device, job), Catch::Matchers::Contains("has 24 MiB of memory") &&
+                                                    Catch::Matchers::Contains("a frame's values"));
+  first.reset();  // its buffers are freed, so a renderer fits again
+  CHECK_NOTHROW(FrameRenderer(device, job));
 }

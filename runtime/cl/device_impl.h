@@ -33,8 +33,6 @@ struct Device::Impl {
   // not count. `host` as clCreateBuffer's host_ptr.
   cl::Buffer buffer(cl_mem_flags flags, std::size_t bytes, const std::string& what,
                     void* host = nullptr);
-  // Bytes of the device's memory its live buffers take.
-  std::uint64_t bufferBytes() const { return *buffer_bytes_; }
 
  private:
   std::mutex programs_mutex_;
