@@ -4,8 +4,8 @@
 // `images` (one buffer for all of them, a single unused float when there are none).
 
 // The frame's nf_domain, one scalar argument per component: PoCL does not vectorise the work-item
-// loop over a kernel that reads a struct argument (by value or through a pointer) or that
-// computes in vector types, which cost 12x on value noise.
+// loop of a kernel that reads a struct argument, by value or through a pointer (6.5x on value
+// noise's kernel; docs/performance.md, "What stops PoCL vectorising").
 #define NF_DOMAIN_ARGS                                                                      \
   int cell_x, int cell_y, int cell_z, int cell_w, float frac_x, float frac_y, float frac_z, \
       float frac_w, float step_x_x, float step_x_y, float step_x_z, float step_x_w,         \
