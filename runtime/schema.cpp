@@ -103,8 +103,15 @@ std::string toTomlLiteral(const Value& value) {
     std::string operator()(double v) const { return formatNumber(v); }
     std::string operator()(bool v) const { return v ? "true" : "false"; }
     std::string operator()(const std::string& v) const {
+      // A TOML basic string: quotes and backslashes escaped, and control characters (which
+      // TOML forbids raw, e.g. a backspace in a file name) as \uXXXX.
       std::string quoted = "\"";
       for (char c : v) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte < 0x20 || byte == 0x7f) {
+          quoted += fmt::format("\\u{:04X}", byte);
+          continue;
+        }
         if (c == '"' || c == '\\') quoted += '\\';
         quoted += c;
       }

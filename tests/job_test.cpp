@@ -130,10 +130,16 @@ TEST_CASE("job files must be UTF-8; inputs that once crashed the parser are job 
   for (const auto& entry : std::filesystem::directory_iterator(
            std::filesystem::path(NOISEFARM_SOURCE_DIR) / "tests/fuzz/regressions/job")) {
     INFO(entry.path());
+    std::string canonical;
     try {
-      parseJob(test::readFile(entry.path()), "regression.toml");
+      canonical = parseJob(test::readFile(entry.path()), "regression.toml").canonical;
     } catch (const JobError&) {
+      continue;
     }
+    // A job that validates must parse again from its canonical text, which frames store.
+    std::string again;
+    CHECK_NOTHROW(again = parseJob(canonical, "canonical.toml").canonical);
+    CHECK(again == canonical);
   }
 }
 
