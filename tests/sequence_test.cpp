@@ -162,15 +162,31 @@ TEST_CASE("render --output none renders and reads back but writes no frame", "[s
   CHECK_THAT(bad.err, Contains("--output"));
 }
 
+// Runs `noisefarm -v render` in the background from bash, its stderr in `log`, and sends it
+// `signals` (shell commands using $pid) once `ready` (a shell condition) holds.
+noisefarm::test::CliResult renderSignalled(const noisefarm::test::TempDir& dir,
+                                           const std::string& ready, const std::string& signals,
+                                           std::vector<std::string> environment) {
+  const std::string script = fmt::format(
+      "\"$0\" -v render --frames 1-400 --set output.width=160 --set output.height=90 2>log &\n"
+      "pid=$!\n"
+      "while ! ({}) && kill -0 $pid 2>/dev/null; do sleep 0.05; done\n"
+      "{}\n"
+      "wait $pid; status=$?; cat log >&2; exit $status",
+      ready, signals);
+  environment.push_back(kTwoDevices);
+  return noisefarm::test::runProgram("bash", {"-c", script, NOISEFARM_EXECUTABLE}, "", dir.path(),
+                                     environment);
+}
+
 TEST_CASE("SIGTERM stops a render cleanly: exit 143, every file whole", "[sequence][cli]") {
   noisefarm::test::TempDir dir;
-  const noisefarm::test::CliResult result = noisefarm::test::runProgram(
-      "timeout",
-      {"--preserve-status", "-s", "TERM", "2", NOISEFARM_EXECUTABLE, "render", "--frames", "1-400",
-       "--set", "output.width=160", "--set", "output.height=90"},
-      "", dir.path(), {kTwoDevices});
+  // Twice at once, as `timeout` and farm schedulers send it (to the process, then its group):
+  // still one clean stop.
+  const noisefarm::test::CliResult result = renderSignalled(
+      dir, "ls out/*.0002.exr >/dev/null 2>&1", "kill -TERM $pid; kill -TERM $pid", {});
   CHECK(result.exit_code == 143);
-  CHECK_THAT(result.err, Contains("stopped by SIGTERM"));
+  CHECK_THAT(result.err, Contains("ERROR: stopped by SIGTERM"));
   const std::vector<std::string> files = dir.files();
   CHECK(files.size() < 400);
   for (const std::string& file : files) {
@@ -178,6 +194,21 @@ TEST_CASE("SIGTERM stops a render cleanly: exit 143, every file whole", "[sequen
     CHECK(file.find("nftmp") == std::string::npos);  // no temporary left behind
     if (file.ends_with(".exr")) CHECK(noisefarm::readExr(dir.path() / file).width == 160);
   }
+}
+
+TEST_CASE("a second stop signal a second after the first ends the render at once",
+          "[sequence][cli]") {
+  noisefarm::test::TempDir dir;
+  // Both devices take minutes a frame: a clean stop would wait for them.
+  const noisefarm::test::CliResult result =
+      renderSignalled(dir, "grep -q 'device(s) opened' log && sleep 0.5",
+                      // Not gone 5 s after the second signal: killed, and the exit code says so.
+                      "kill -INT $pid; sleep 1.5; kill -INT $pid\n"
+                      "for i in $(seq 50); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done\n"
+                      "kill -KILL $pid 2>/dev/null",
+                      {"NOISEFARM_FAULT=0:0:slow=1e7,0:1:slow=1e7"});
+  CHECK(result.exit_code == 130);
+  CHECK_THAT(result.err, !Contains("stopped by SIGINT"));
 }
 
 TEST_CASE("a CPU split by --cpu-units into sub-devices shares the frames", "[sequence][cli]") {

@@ -5,7 +5,9 @@
 #include <atomic>
 #include <cctype>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -106,12 +108,24 @@ void checkHostMemory(const Job& job, const SequenceOptions& sequence, std::size_
 }
 
 // The first SIGINT or SIGTERM stops a render cleanly (the frames rendered are written, no
-// file is left half-written); a second one ends the process at once.
+// file is left half-written); one that comes a second or more later ends the process at once.
+// Repeats within that second are the same request: `timeout`, and farm schedulers, signal the
+// process and then its whole process group, so one stop often arrives twice.
 std::atomic<int> g_stop_signal{0};
+std::atomic<std::int64_t> g_first_stop_ns{0};
+constexpr std::int64_t kRepeatedStopNs = 1'000'000'000;
 
 void onStopSignal(int signal_number) {
-  g_stop_signal = signal_number;
-  std::signal(signal_number, SIG_DFL);
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe, unlike std::chrono's clocks
+  const std::int64_t now_ns = std::int64_t{now.tv_sec} * 1'000'000'000 + now.tv_nsec;
+  std::int64_t unset = 0;
+  if (g_first_stop_ns.compare_exchange_strong(unset, now_ns)) {
+    g_stop_signal = signal_number;
+  } else if (now_ns - unset >= kRepeatedStopNs) {
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+  }
 }
 
 }  // namespace
