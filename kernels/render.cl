@@ -16,7 +16,7 @@
 NF_INLINE float nf_pixel_axis(int origin_cell, float origin_frac, float step_x, float step_y,
                               float qx, float qy, int* cell) {
   float offset = origin_frac + qx * step_x + qy * step_y;
-  float whole = floor(offset);
+  float whole = NF_FLOOR(offset);
   *cell = origin_cell + (int)whole;
   return offset - whole;
 }

@@ -647,6 +647,7 @@ class SourceWriter {
         "// {0}: {1} octaves of {2}, lacunarity {3}, gain {4}\n"
         "NF_INLINE float {5}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
         "  nf_fractal sum = nf_fractal_begin();\n"
+        "#pragma unroll\n"
         "  for (int i = 0; i < {1}; ++i) {{\n"
         "    int4 c;\n"
         "    float4 g;\n"

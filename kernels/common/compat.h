@@ -7,6 +7,13 @@
 #define NF_INLINE inline __attribute__((always_inline))
 typedef int4 nf_int4;
 typedef float4 nf_float4;
+// Scalar floor for the hot paths: PoCL's library floor() is a branchy call, clang's builtin
+// one rounding instruction (value and perlin noise 13-20% faster; docs/performance.md).
+#ifdef __clang__
+#define NF_FLOOR(x) __builtin_floorf(x)
+#else
+#define NF_FLOOR(x) floor(x)
+#endif
 #else
 #include <CL/cl_platform.h>
 #define NF_INLINE inline

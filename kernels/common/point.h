@@ -5,31 +5,64 @@
 
 #include "common/compat.h"
 
-// The split point s x + o for x = cell + frac, per axis: s as a 32.32 fixed-point number,
-// whole + low / 2^32 (and as the float `scale` for the fraction), o as o_cell + o_frac. cell *
-// low is an exact 64-bit product whose high word is whole cells and low word a fraction, so the
-// result's cell is exact: integer cells wrap modulo 2^32 like the hashed lattice itself.
-NF_INLINE float4 nf_scale_point(int4 cell, float4 frac, uint4 whole, uint4 low, float4 scale,
-                                int4 offset_cell, float4 offset_frac, int4* out_cell) {
-  long4 product = convert_long4(cell) * convert_long4(low);
-  uint4 carried = as_uint4(convert_int4(product >> 32));
-  float4 carried_frac = convert_float4(convert_uint4(product & 0xffffffffL)) * 0x1p-32f;
-  float4 f = frac * scale + carried_frac + offset_frac;
-  float4 w = floor(f);
-  *out_cell =
-      as_int4(as_uint4(cell) * whole + carried + as_uint4(offset_cell) + as_uint4(convert_int4(w)));
+// Each function below works axis by axis in scalars and builds its vectors from them only at
+// the end: vector arithmetic here (long4 products, float4 floors) stops PoCL vectorising every
+// kernel that scales or displaces points (docs/performance.md, "What stops PoCL vectorising").
+
+// One axis of the split point s x + o for x = cell + frac: s as a 32.32 fixed-point number,
+// whole + low / 2^32 (and as the float `scale` for the fraction), o as offset_cell +
+// offset_frac. cell * low is an exact 64-bit product whose high word is whole cells and low word
+// a fraction, so the result's cell is exact: integer cells wrap modulo 2^32 like the hashed
+// lattice itself.
+NF_INLINE float nf_scale_axis(int cell, float frac, uint whole, uint low, float scale,
+                              int offset_cell, float offset_frac, int* out_cell) {
+  long product = (long)cell * (long)low;
+  uint carried = (uint)(int)(product >> 32);
+  float carried_frac = (float)(uint)(product & 0xffffffffL) * 0x1p-32f;
+  float f = frac * scale + carried_frac + offset_frac;
+  float w = NF_FLOOR(f);
+  *out_cell = (int)((uint)cell * whole + carried + (uint)offset_cell + (uint)(int)w);
   return f - w;
 }
 
-// The split point x + d for a displacement d small against 2^24 cells.
-NF_INLINE float4 nf_displace_point(int4 cell, float4 frac, float4 d, int4* out_cell) {
-  float4 f = frac + d;
-  float4 w = floor(f);
-  *out_cell = as_int4(as_uint4(cell) + as_uint4(convert_int4(w)));
+// The split point s x + o, per axis as nf_scale_axis.
+NF_INLINE float4 nf_scale_point(int4 cell, float4 frac, uint4 whole, uint4 low, float4 scale,
+                                int4 offset_cell, float4 offset_frac, int4* out_cell) {
+  int cx, cy, cz, cw;
+  float fx = nf_scale_axis(cell.x, frac.x, whole.x, low.x, scale.x, offset_cell.x, offset_frac.x,
+                           &cx);
+  float fy = nf_scale_axis(cell.y, frac.y, whole.y, low.y, scale.y, offset_cell.y, offset_frac.y,
+                           &cy);
+  float fz = nf_scale_axis(cell.z, frac.z, whole.z, low.z, scale.z, offset_cell.z, offset_frac.z,
+                           &cz);
+  float fw = nf_scale_axis(cell.w, frac.w, whole.w, low.w, scale.w, offset_cell.w, offset_frac.w,
+                           &cw);
+  *out_cell = (int4)(cx, cy, cz, cw);
+  return (float4)(fx, fy, fz, fw);
+}
+
+// One axis of the split point x + d for a displacement d small against 2^24 cells.
+NF_INLINE float nf_displace_axis(int cell, float frac, float d, int* out_cell) {
+  float f = frac + d;
+  float w = NF_FLOOR(f);
+  *out_cell = (int)((uint)cell + (uint)(int)w);
   return f - w;
+}
+
+NF_INLINE float4 nf_displace_point(int4 cell, float4 frac, float4 d, int4* out_cell) {
+  int cx, cy, cz, cw;
+  float fx = nf_displace_axis(cell.x, frac.x, d.x, &cx);
+  float fy = nf_displace_axis(cell.y, frac.y, d.y, &cy);
+  float fz = nf_displace_axis(cell.z, frac.z, d.z, &cz);
+  float fw = nf_displace_axis(cell.w, frac.w, d.w, &cw);
+  *out_cell = (int4)(cx, cy, cz, cw);
+  return (float4)(fx, fy, fz, fw);
 }
 
 // The point as floats, for explicit functions of position: exact up to 2^24 cells.
-NF_INLINE float4 nf_point_float(int4 cell, float4 frac) { return convert_float4(cell) + frac; }
+NF_INLINE float4 nf_point_float(int4 cell, float4 frac) {
+  return (float4)((float)cell.x + frac.x, (float)cell.y + frac.y, (float)cell.z + frac.z,
+                  (float)cell.w + frac.w);
+}
 
 #endif  // NF_COMMON_POINT_H

@@ -12,7 +12,7 @@ NF_INLINE float nf_function_identity(float4 p, float4* gradient) {
 // x - floor(x): a sawtooth rising from 0 to 1 in every unit of x.
 NF_INLINE float nf_function_ramp(float4 p, float4* gradient) {
   *gradient = (float4)(1.0f, 0.0f, 0.0f, 0.0f);
-  return p.x - floor(p.x);
+  return p.x - NF_FLOOR(p.x);
 }
 
 // sin(2 pi x): one wave a unit.

@@ -26,7 +26,7 @@ NF_INLINE float nf_image_bilinear(__global const float* texels, int width, int h
                                   float u, float v, float2* slope) {
   u = clamp(u, -0x1p30f, 0x1p30f);
   v = clamp(v, -0x1p30f, 0x1p30f);
-  float u0 = floor(u), v0 = floor(v);
+  float u0 = NF_FLOOR(u), v0 = NF_FLOOR(v);
   float fu = u - u0, fv = v - v0;
   int i = (int)u0, j = (int)v0;
   int x0 = nf_edge_index(i, width, edge), x1 = nf_edge_index(i + 1, width, edge);

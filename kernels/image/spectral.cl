@@ -49,6 +49,6 @@ __kernel void spectral_spectrum(__global const float4* bins, __global float2* sp
   size_t i = get_global_id(0);
   float4 bin = bins[i];
   float turns = bin.y + bin.z * time;
-  float twice = 2.0f * (turns - floor(turns));
+  float twice = 2.0f * (turns - NF_FLOOR(turns));
   spectrum[i] = bin.x * (float2)(cospi(twice), bin.w * sinpi(twice));
 }
