@@ -2,9 +2,15 @@
 # the default job end to end.
 # Figures and how to reproduce them: docs/performance.md.
 find_package(benchmark REQUIRED)
+# libnoise (Debian's libnoise-dev ships no CMake or pkg-config files), the peer bench_noise
+# compares against.
+find_path(LIBNOISE_INCLUDE_DIR libnoise/noise.h REQUIRED)
+find_library(LIBNOISE_LIBRARY noise REQUIRED)
 
 foreach(name bench_noise bench_exr bench_sequence)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE noisefarm::runtime noisefarm_warnings benchmark::benchmark
                         fmt::fmt)
 endforeach()
+target_include_directories(bench_noise SYSTEM PRIVATE ${LIBNOISE_INCLUDE_DIR})
+target_link_libraries(bench_noise PRIVATE ${LIBNOISE_LIBRARY} Threads::Threads)

@@ -1,7 +1,16 @@
 // Kernel throughput of every registered noise in every dimension, and of fractals of each: a
-// 1920x1080 frame on each OpenCL device, timed by OpenCL profiling events. items/s = samples/s.
+// 1920x1080 frame on each OpenCL device, the pattern's evaluation timed by OpenCL profiling
+// events (shading the frame is not counted, as noise libraries only generate values).
+// items/s = samples/s. A peer in the same run: libnoise's Perlin module over the same grid, on
+// every core, alternating frame by frame with noisefarm's perlin, their ratio as a counter.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
+#include <libnoise/noise.h>
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+#include <vector>
 
 #include "noisefarm/device.h"
 #include "noisefarm/job.h"
@@ -10,22 +19,78 @@
 
 namespace {
 
-// Renders 1920x1080 frames of the pattern whose [pattern] table is `pattern`.
+constexpr int kWidth = 1920, kHeight = 1080;
+constexpr double kFrequency = 16.0;  // cells across the frame's width
+
+// A job rendering the pattern whose [pattern] table is `pattern` on 1920x1080 frames.
+noisefarm::Job benchJob(const std::string& pattern) {
+  return noisefarm::parseJob(
+      fmt::format("[output]\nwidth = {}\nheight = {}\n[pattern]\nfrequency = {}\n"
+                  "velocity = [0, 0, 1, 1]\n{}",
+                  kWidth, kHeight, kFrequency, pattern),
+      "<bench>");
+}
+
+// Renders frames of the pattern whose [pattern] table is `pattern`.
 void renderFrames(benchmark::State& state, const noisefarm::Device& device,
                   const std::string& pattern) {
-  const noisefarm::Job job = noisefarm::parseJob(
-      "[output]\nwidth = 1920\nheight = 1080\n[pattern]\nfrequency = 16.0\n"
-      "velocity = [0, 0, 1, 1]\n" +
-          pattern,
-      "<bench>");
+  const noisefarm::Job job = benchJob(pattern);
   noisefarm::FrameRenderer renderer(device, job);
   renderer.render(0);  // PoCL compiles the kernel again at its first launch
   std::int64_t frame = 1;
   for (auto _ : state) {
     renderer.render(frame++);
-    state.SetIterationTime(renderer.lastTimings().kernel_seconds);
+    state.SetIterationTime(renderer.lastTimings().pattern_seconds);
   }
-  state.SetItemsProcessed(state.iterations() * 1920 * 1080);
+  state.SetItemsProcessed(state.iterations() * kWidth * kHeight);
+}
+
+// libnoise's Perlin module (Debian's libnoise-dev) with `octaves` octaves over the frame's
+// grid at depth z, rows split across every hardware thread: the machine's whole throughput,
+// like the OpenCL device's. Returns the wall time.
+double libnoiseFrame(int octaves, double z, std::vector<float>& out) {
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<std::thread> workers;
+  for (unsigned t = 0; t < threads; ++t) {
+    workers.emplace_back([&, t] {
+      noise::module::Perlin perlin;  // modules are not thread-safe to share
+      perlin.SetOctaveCount(octaves);
+      perlin.SetFrequency(1.0);
+      for (int y = static_cast<int>(t); y < kHeight; y += static_cast<int>(threads)) {
+        for (int x = 0; x < kWidth; ++x) {
+          out[static_cast<std::size_t>(y) * kWidth + x] = static_cast<float>(
+              perlin.GetValue((x + 0.5) * kFrequency / kWidth, (y + 0.5) * kFrequency / kWidth, z));
+        }
+      }
+    });
+  }
+  for (std::thread& worker : workers) worker.join();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+// libnoise against noisefarm's perlin (fbm for several octaves) on `device`, frame for frame.
+void libnoisePeer(benchmark::State& state, const noisefarm::Device& device, int octaves) {
+  const std::string pattern = octaves == 1 ? std::string("type = \"perlin\"\n")
+                                           : fmt::format(
+                                                 "type = \"fbm\"\noctaves = {}\n[pattern.noise]\n"
+                                                 "type = \"perlin\"\n",
+                                                 octaves);
+  noisefarm::FrameRenderer renderer(device, benchJob(pattern));
+  renderer.render(0);
+  std::vector<float> values(static_cast<std::size_t>(kWidth) * kHeight);
+  double noisefarm_seconds = 0, libnoise_seconds = 0;
+  std::int64_t frame = 1;
+  for (auto _ : state) {
+    renderer.render(frame);
+    noisefarm_seconds += renderer.lastTimings().pattern_seconds;
+    const double seconds = libnoiseFrame(octaves, static_cast<double>(frame++), values);
+    libnoise_seconds += seconds;
+    state.SetIterationTime(seconds);
+    benchmark::DoNotOptimize(values.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kWidth * kHeight);
+  state.counters["noisefarm_speedup"] = libnoise_seconds / noisefarm_seconds;
 }
 
 }  // namespace
@@ -62,6 +127,18 @@ int main(int argc, char** argv) {
               ->Unit(benchmark::kMillisecond);
         }
       }
+    }
+  }
+  if (const std::vector<noisefarm::Device> devices = noisefarm::openDevices(); !devices.empty()) {
+    for (int octaves : {1, 8}) {
+      benchmark::RegisterBenchmark(fmt::format("peer/libnoise/perlin/3D/octaves:{}/device:{}",
+                                               octaves, devices.front().info().id)
+                                       .c_str(),
+                                   [device = devices.front(), octaves](benchmark::State& state) {
+                                     libnoisePeer(state, device, octaves);
+                                   })
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
     }
   }
   benchmark::RunSpecifiedBenchmarks();

@@ -402,9 +402,14 @@ Image FrameRenderer::finish() {
     cl::WaitForEvents(slot.read);
     r.timings = {};
     for (std::size_t band = 0; band < slot.read.size(); ++band) {
+      const auto start = slot.started[band].getProfilingInfo<CL_PROFILING_COMMAND_START>();
       r.timings.kernel_seconds +=
           static_cast<double>(slot.shaded[band].getProfilingInfo<CL_PROFILING_COMMAND_END>() -
-                              slot.started[band].getProfilingInfo<CL_PROFILING_COMMAND_START>()) *
+                              start) *
+          1e-9;
+      r.timings.pattern_seconds +=
+          static_cast<double>(slot.shaded[band].getProfilingInfo<CL_PROFILING_COMMAND_START>() -
+                              start) *
           1e-9;
       r.timings.read_seconds += eventSeconds(slot.read[band]);
     }

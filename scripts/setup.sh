@@ -10,7 +10,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache
   pocl-opencl-icd ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers clinfo
   libopenexr-dev openexr openimageio-tools ffmpeg
-  catch2 libbenchmark-dev
+  catch2 libbenchmark-dev libnoise-dev
   libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev libvkfft-dev
 )
 if [ "${1:-}" = "--ci" ]; then

@@ -17,7 +17,8 @@ namespace noisefarm {
 
 // Where the time of one frame went, from OpenCL profiling events.
 struct FrameTimings {
-  double kernel_seconds = 0;
+  double kernel_seconds = 0;   // from evaluating the pattern to the end of shading
+  double pattern_seconds = 0;  // evaluating the pattern alone (what noise libraries compare)
   double read_seconds = 0;
 };
 
