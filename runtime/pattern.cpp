@@ -829,7 +829,7 @@ class SourceWriter {
     if (flow.loop == 0) {
       body += fmt::format(
           "  int4 c;\n"
-          "  float4 f = nf_displace_point(sc, sf, -drift * nf_time(ctx), &c);\n"
+          "  float4 f = nf_displace_point(sc, sf, nf_scaled(drift, -nf_time(ctx)), &c);\n"
           "  float4 g;\n"
           "  float v = {}(c, f, &g, ctx);\n",
           field);
@@ -838,13 +838,15 @@ class SourceWriter {
           "  float phase = fmod(ctx.frame, {0}.0f) / {0}.0f;\n"
           "  float v = 0.0f;\n"
           "  float4 g = (float4)(0.0f);\n"
+          "#pragma unroll\n"
           "  for (int copy = 0; copy < 2; ++copy) {{\n"
           "    float u = phase + 0.5f * (float)copy;\n"
-          "    u -= floor(u);\n"
+          "    u -= NF_FLOOR(u);\n"
           "    float weight = sinpi(u);\n"
           "    int4 c;\n"
-          "    float4 f = nf_displace_point(sc + (int4)(7919, 6007, 5003, 4001) * copy, sf,\n"
-          "                                 -drift * (u * ({0}.0f / ctx.fps)), &c);\n"
+          "    float4 f = nf_displace_point(nf_cell_sum(sc, (int4)(7919, 6007, 5003, 4001) * "
+          "copy),\n"
+          "                                 sf, nf_scaled(drift, -(u * ({0}.0f / ctx.fps))), &c);\n"
           "    float4 gc;\n"
           "    v += weight * weight * {1}(c, f, &gc, ctx);\n"
           "    g += weight * weight * gc;\n"

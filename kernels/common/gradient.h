@@ -6,14 +6,21 @@
 
 // Ken Perlin's 2002 gradients, the 12 edges of the cube (1, 1, 0) ... by h & 15, 12..15
 // repeating four of them: the vector his grad(h, x, y, z) takes the dot product with. Indices
-// 0..11 are also Gustavson's grad3 table, in the same order.
-NF_INLINE float3 nf_cube_edge_gradient(uint h) {
+// 0..11 are also Gustavson's grad3 table, in the same order. Built from scalar selects: a
+// select between vectors would stop PoCL vectorising the kernel.
+NF_INLINE void nf_cube_edge_components(uint h, float* gx, float* gy, float* gz) {
   h &= 15u;
-  float3 u_axis = h < 8u ? (float3)(1.0f, 0.0f, 0.0f) : (float3)(0.0f, 1.0f, 0.0f);
-  float3 v_axis = h < 4u                   ? (float3)(0.0f, 1.0f, 0.0f)
-                  : (h == 12u || h == 14u) ? (float3)(1.0f, 0.0f, 0.0f)
-                                           : (float3)(0.0f, 0.0f, 1.0f);
-  return ((h & 1u) ? -u_axis : u_axis) + ((h & 2u) ? -v_axis : v_axis);
+  float su = (h & 1u) ? -1.0f : 1.0f, sv = (h & 2u) ? -1.0f : 1.0f;
+  bool v_is_x = h == 12u || h == 14u;
+  *gx = (h < 8u ? su : 0.0f) + (v_is_x ? sv : 0.0f);
+  *gy = (h >= 8u ? su : 0.0f) + (h < 4u ? sv : 0.0f);
+  *gz = (h >= 4u && !v_is_x) ? sv : 0.0f;
+}
+
+NF_INLINE float3 nf_cube_edge_gradient(uint h) {
+  float gx, gy, gz;
+  nf_cube_edge_components(h, &gx, &gy, &gz);
+  return (float3)(gx, gy, gz);
 }
 
 // The 32 edges of the tesseract, one zero component and three of +-1, in the order of

@@ -29,14 +29,14 @@ NF_INLINE float nf_scale_axis(int cell, float frac, uint whole, uint low, float 
 NF_INLINE float4 nf_scale_point(int4 cell, float4 frac, uint4 whole, uint4 low, float4 scale,
                                 int4 offset_cell, float4 offset_frac, int4* out_cell) {
   int cx, cy, cz, cw;
-  float fx = nf_scale_axis(cell.x, frac.x, whole.x, low.x, scale.x, offset_cell.x, offset_frac.x,
-                           &cx);
-  float fy = nf_scale_axis(cell.y, frac.y, whole.y, low.y, scale.y, offset_cell.y, offset_frac.y,
-                           &cy);
-  float fz = nf_scale_axis(cell.z, frac.z, whole.z, low.z, scale.z, offset_cell.z, offset_frac.z,
-                           &cz);
-  float fw = nf_scale_axis(cell.w, frac.w, whole.w, low.w, scale.w, offset_cell.w, offset_frac.w,
-                           &cw);
+  float fx =
+      nf_scale_axis(cell.x, frac.x, whole.x, low.x, scale.x, offset_cell.x, offset_frac.x, &cx);
+  float fy =
+      nf_scale_axis(cell.y, frac.y, whole.y, low.y, scale.y, offset_cell.y, offset_frac.y, &cy);
+  float fz =
+      nf_scale_axis(cell.z, frac.z, whole.z, low.z, scale.z, offset_cell.z, offset_frac.z, &cz);
+  float fw =
+      nf_scale_axis(cell.w, frac.w, whole.w, low.w, scale.w, offset_cell.w, offset_frac.w, &cw);
   *out_cell = (int4)(cx, cy, cz, cw);
   return (float4)(fx, fy, fz, fw);
 }
@@ -57,6 +57,15 @@ NF_INLINE float4 nf_displace_point(int4 cell, float4 frac, float4 d, int4* out_c
   float fw = nf_displace_axis(cell.w, frac.w, d.w, &cw);
   *out_cell = (int4)(cx, cy, cz, cw);
   return (float4)(fx, fy, fz, fw);
+}
+
+// d t and a + b, axis by axis (as one vector instruction each they would stop the vectoriser).
+NF_INLINE float4 nf_scaled(float4 d, float t) {
+  return (float4)(d.x * t, d.y * t, d.z * t, d.w * t);
+}
+
+NF_INLINE int4 nf_cell_sum(int4 a, int4 b) {
+  return (int4)(a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w);
 }
 
 // The point as floats, for explicit functions of position: exact up to 2^24 cells.

@@ -51,17 +51,17 @@ NF_INLINE float nf_fire_burn(float s, float4 ds, float h, float4 dh, float t, fl
 // side = (2x / width)^2, narrowing as it rises.
 NF_INLINE float nf_material_fire(float4 p, float t, float4 dt, int base, float2 origin, float width,
                                  float height, float strength, float4* gradient) {
-  float2 d = p.xy - origin;
-  float h = d.y / height;
+  float dx = p.x - origin.x, dy = p.y - origin.y;  // scalars: see kernels/common/point.h
+  float h = dy / height;
   float rise = h >= 0.0f ? h : -10.0f * h;
   float4 drise = (float4)(0.0f, (h >= 0.0f ? 1.0f : -10.0f) / height, 0.0f, 0.0f);
   float side, dside;
   if (base == 0) {
-    float outside = fmax(fabs(d.x) - 0.5f * width, 0.0f) / (0.25f * height);
+    float outside = fmax(fabs(dx) - 0.5f * width, 0.0f) / (0.25f * height);
     side = outside * outside;
-    dside = 2.0f * outside / (0.25f * height) * (d.x < 0.0f ? -1.0f : 1.0f);
+    dside = 2.0f * outside / (0.25f * height) * (dx < 0.0f ? -1.0f : 1.0f);
   } else {
-    float across = 2.0f * d.x / width;
+    float across = 2.0f * dx / width;
     side = across * across;
     dside = 4.0f * across / width;
   }

@@ -42,15 +42,10 @@ NF_INLINE float perlin1(int cell, float frac, uint seed, int period, float* grad
 // value is left, and its SLP pass packs the per-corner float3 arithmetic into vectors
 // (docs/performance.md, "What stops PoCL vectorising").
 
-// Corner gradient h >> 28 of the cube edges (as nf_cube_edge_gradient) dotted with the
-// offset (x, y, z) from the corner, and the gradient itself.
+// Corner gradient h >> 28 of the cube edges dotted with the offset (x, y, z) from the
+// corner, and the gradient itself.
 NF_INLINE float perlin_corner(uint h, float x, float y, float z, float* gx, float* gy, float* gz) {
-  h >>= 28;
-  float su = (h & 1u) ? -1.0f : 1.0f, sv = (h & 2u) ? -1.0f : 1.0f;
-  bool v_is_x = h == 12u || h == 14u;
-  *gx = (h < 8u ? su : 0.0f) + (v_is_x ? sv : 0.0f);
-  *gy = (h >= 8u ? su : 0.0f) + (h < 4u ? sv : 0.0f);
-  *gz = (h >= 4u && !v_is_x) ? sv : 0.0f;
+  nf_cube_edge_components(h >> 28, gx, gy, gz);
   return *gx * x + *gy * y + *gz * z;
 }
 

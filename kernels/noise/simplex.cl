@@ -75,6 +75,23 @@ NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* pe
   return 70.0f * n;
 }
 
+// One corner of a 3D simplex, the cube edge gradient of hash h at offset (x, y, z): as
+// simplex_corner, in scalars, which PoCL vectorises (a vector-typed value would stop it); the
+// corner's gradient is added to (dx, dy, dz). Past the radius, t is clamped to 0, where both
+// vanish, instead of branching.
+NF_INLINE float simplex_corner3(uint h, float x, float y, float z, float* dx, float* dy,
+                                float* dz) {
+  float gx, gy, gz;
+  nf_cube_edge_components(h, &gx, &gy, &gz);
+  float t = fmax(0.6f - (x * x + y * y + z * z), 0.0f);
+  float t2 = t * t, dot = gx * x + gy * y + gz * z;
+  float slope = t2 * t, radial = 8.0f * dot;
+  *dx += slope * (t * gx - radial * x);
+  *dy += slope * (t * gy - radial * y);
+  *dz += slope * (t * gz - radial * z);
+  return t2 * t2 * dot;
+}
+
 NF_INLINE float simplex3(int3 cell, float3 frac, uint seed, __constant uchar* perm,
                          float3* gradient) {
   (void)seed;
@@ -82,53 +99,33 @@ NF_INLINE float simplex3(int3 cell, float3 frac, uint seed, __constant uchar* pe
   int sum = cell.x + cell.y + cell.z;
   float a, b;
   int A = simplex_mul_split(sum, 0x5555555555555555ul, &a);
-  float3 skewed = frac + a + F3 * (frac.x + frac.y + frac.z);
-  int3 d = convert_int3(floor(skewed));
-  int3 ijk = cell + A + d;
-  int B = simplex_mul_split(sum + 3 * A + d.x + d.y + d.z, 0x2aaaaaaaaaaaaaabul, &b);
-  float3 x0 = convert_float3(B - A - d) + frac + b;
+  float skew = F3 * (frac.x + frac.y + frac.z);
+  int dx = (int)NF_FLOOR(frac.x + a + skew), dy = (int)NF_FLOOR(frac.y + a + skew);
+  int dz = (int)NF_FLOOR(frac.z + a + skew);
+  int B = simplex_mul_split(sum + 3 * A + dx + dy + dz, 0x2aaaaaaaaaaaaaabul, &b);
+  float x0 = (float)(B - A - dx) + frac.x + b, y0 = (float)(B - A - dy) + frac.y + b;
+  float z0 = (float)(B - A - dz) + frac.z + b;
 
-  // Gustavson's ranking of x0, y0, z0 picks the second and third corners.
-  int3 i1, i2;
-  if (x0.x >= x0.y) {
-    if (x0.y >= x0.z) {
-      i1 = (int3)(1, 0, 0);
-      i2 = (int3)(1, 1, 0);
-    } else if (x0.x >= x0.z) {
-      i1 = (int3)(1, 0, 0);
-      i2 = (int3)(1, 0, 1);
-    } else {
-      i1 = (int3)(0, 0, 1);
-      i2 = (int3)(1, 0, 1);
-    }
-  } else {
-    if (x0.y < x0.z) {
-      i1 = (int3)(0, 0, 1);
-      i2 = (int3)(0, 1, 1);
-    } else if (x0.x < x0.z) {
-      i1 = (int3)(0, 1, 0);
-      i2 = (int3)(0, 1, 1);
-    } else {
-      i1 = (int3)(0, 1, 0);
-      i2 = (int3)(1, 1, 0);
-    }
-  }
-  float3 x1 = x0 - convert_float3(i1) + G3;
-  float3 x2 = x0 - convert_float3(i2) + 2.0f * G3;
-  float3 x3 = x0 - 1.0f + 3.0f * G3;
-  uint3 k = convert_uint3(ijk) & 255u;
-  uint3 k1 = k + convert_uint3(i1), k2 = k + convert_uint3(i2), k3 = k + 1u;
-  uint g0 = perm[k.x + perm[k.y + perm[k.z]]] % 12u;
-  uint g1 = perm[k1.x + perm[k1.y + perm[k1.z]]] % 12u;
-  uint g2 = perm[k2.x + perm[k2.y + perm[k2.z]]] % 12u;
-  uint g3 = perm[k3.x + perm[k3.y + perm[k3.z]]] % 12u;
-  float4 d0, d1, d2, d3;
-  float n =
-      simplex_corner((float4)(x0, 0.0f), (float4)(nf_cube_edge_gradient(g0), 0.0f), 0.6f, &d0) +
-      simplex_corner((float4)(x1, 0.0f), (float4)(nf_cube_edge_gradient(g1), 0.0f), 0.6f, &d1) +
-      simplex_corner((float4)(x2, 0.0f), (float4)(nf_cube_edge_gradient(g2), 0.0f), 0.6f, &d2) +
-      simplex_corner((float4)(x3, 0.0f), (float4)(nf_cube_edge_gradient(g3), 0.0f), 0.6f, &d3);
-  *gradient = 32.0f * (d0 + d1 + d2 + d3).xyz;
+  // Gustavson's ranking of x0, y0, z0 picks the second and third corners; his branches,
+  // as selects.
+  bool xy = x0 >= y0, yz = y0 >= z0, xz = x0 >= z0;
+  int i1 = xy && xz, j1 = !xy && yz, k1 = !yz && (!xy || !xz);
+  int i2 = xy || (yz && xz), j2 = !xy || yz, k2 = !yz || (!xy && !xz);
+  uint ii = (uint)(cell.x + A + dx) & 255u, jj = (uint)(cell.y + A + dy) & 255u;
+  uint kk = (uint)(cell.z + A + dz) & 255u;
+  uint g0 = perm[ii + perm[jj + perm[kk]]] % 12u;
+  uint g1 = perm[ii + i1 + perm[jj + j1 + perm[kk + k1]]] % 12u;
+  uint g2 = perm[ii + i2 + perm[jj + j2 + perm[kk + k2]]] % 12u;
+  uint g3 = perm[ii + 1u + perm[jj + 1u + perm[kk + 1u]]] % 12u;
+  float gx = 0.0f, gy = 0.0f, gz = 0.0f;
+  float n = simplex_corner3(g0, x0, y0, z0, &gx, &gy, &gz) +
+            simplex_corner3(g1, x0 - (float)i1 + G3, y0 - (float)j1 + G3, z0 - (float)k1 + G3, &gx,
+                            &gy, &gz) +
+            simplex_corner3(g2, x0 - (float)i2 + 2.0f * G3, y0 - (float)j2 + 2.0f * G3,
+                            z0 - (float)k2 + 2.0f * G3, &gx, &gy, &gz) +
+            simplex_corner3(g3, x0 - 1.0f + 3.0f * G3, y0 - 1.0f + 3.0f * G3, z0 - 1.0f + 3.0f * G3,
+                            &gx, &gy, &gz);
+  *gradient = (float3)(32.0f * gx, 32.0f * gy, 32.0f * gz);
   return 32.0f * n;
 }
 
