@@ -89,8 +89,9 @@ TEST_CASE("two devices share a sequence; the faster renders more", "[sequence][c
 TEST_CASE("a device that fails leaves the job and the others finish it", "[sequence][cli]") {
   noisefarm::test::TempDir single, survived;
   REQUIRE(renderTwelve(single, {"--device", "0:0"}, {kTwoDevices}).exit_code == 0);
+  // Device 0:0 slowed, so that 0:1 certainly starts a third frame, however fast the kernels.
   const noisefarm::test::CliResult result =
-      renderTwelve(survived, {}, {kTwoDevices, "NOISEFARM_FAULT=0:1:fail-after=2"});
+      renderTwelve(survived, {}, {kTwoDevices, "NOISEFARM_FAULT=0:1:fail-after=2,0:0:slow=4"});
   REQUIRE(result.exit_code == 0);
   CHECK_THAT(result.err, Contains("device 0:1 failed") && Contains("CL_OUT_OF_RESOURCES"));
   CHECK(survived.files() == frameFiles());
