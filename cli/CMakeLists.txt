@@ -1,6 +1,7 @@
 # The `noisefarm` command-line tool.
 add_executable(noisefarm
   main.cpp
+  commands/bench.cpp
   commands/devices.cpp
   commands/farm.cpp
   commands/global_options.cpp

@@ -77,6 +77,7 @@ int run(int argc, char** argv) {
       addValidateCommand(app, global), addDevicesCommand(app, global),
       addSchemaCommand(app, global),   addPlotCommand(app, global),
       addPreviewCommand(app, global),  addFarmCommand(app, global),
+      addBenchCommand(app, global),
   };
 
   try {

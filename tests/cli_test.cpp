@@ -169,6 +169,40 @@ TEST_CASE("render writes the EXR sequence and its PNG, MP4 and GIF previews, not
   CHECK(probe.out == "48,32,3\n");
 }
 
+TEST_CASE("bench measures every device's patterns and every EXR compression", "[cli]") {
+  test::TempDir dir;
+  const test::CliResult result =
+      runCli({"bench", "--json", "--frames", "1", "--width", "64", "--height", "36"}, "",
+             dir.path(), {"TMPDIR=" + dir.path().string()});
+  INFO(result.err);
+  REQUIRE(result.exit_code == 0);
+  const nlohmann::json bench = nlohmann::json::parse(result.out);
+  CHECK(bench["width"] == 64);
+  const nlohmann::json devices = nlohmann::json::parse(runCli({"devices", "--json"}).out);
+  REQUIRE(bench["devices"].size() == devices.size());
+  for (const nlohmann::json& device : bench["devices"]) {
+    REQUIRE(device["patterns"].size() == 5);
+    for (const nlohmann::json& pattern : device["patterns"]) {
+      INFO(pattern.dump());
+      CHECK(pattern["msamples_per_second"].get<double>() > 0);
+      // The throughput is the frame's samples over its time.
+      CHECK(pattern["msamples_per_second"].get<double>() ==
+            Approx(64 * 36 / pattern["ms_per_frame"].get<double>() * 1e-3));
+    }
+  }
+  std::vector<std::string> compressions;
+  for (const nlohmann::json& exr : bench["exr"]) {
+    compressions.push_back(exr["compression"]);
+    CHECK(exr["mib"].get<double>() > 0);
+  }
+  CHECK(compressions == std::vector<std::string>{"none", "zip", "zips", "piz", "dwaa", "dwab"});
+  CHECK(dir.files().empty());  // its temporary EXR (under $TMPDIR) is gone
+
+  const test::CliResult bad = runCli({"bench", "--frames", "0"}, "", dir.path());
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("--frames"));
+}
+
 TEST_CASE("render chooses previews by --preview; without ffmpeg there are no videos",
           "[cli][render]") {
   test::TempDir dir;

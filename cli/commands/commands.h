@@ -42,5 +42,6 @@ Command addSchemaCommand(CLI::App& parent, const GlobalOptions& global);
 Command addPlotCommand(CLI::App& parent, const GlobalOptions& global);
 Command addPreviewCommand(CLI::App& parent, const GlobalOptions& global);
 Command addFarmCommand(CLI::App& parent, const GlobalOptions& global);
+Command addBenchCommand(CLI::App& parent, const GlobalOptions& global);
 
 }  // namespace noisefarm::cli
