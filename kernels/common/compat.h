@@ -8,7 +8,8 @@
 typedef int4 nf_int4;
 typedef float4 nf_float4;
 // Scalar floor for the hot paths: PoCL's library floor() is a branchy call, clang's builtin
-// one rounding instruction (value and perlin noise 13-20% faster; docs/performance.md).
+// one rounding instruction (value and perlin noise 13-20% faster; docs/performance.md). Measure
+// before using it elsewhere: in common/point.h it made 8-octave fBm 6x slower.
 #ifdef __clang__
 #define NF_FLOOR(x) __builtin_floorf(x)
 #else

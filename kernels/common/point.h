@@ -20,7 +20,7 @@ NF_INLINE float nf_scale_axis(int cell, float frac, uint whole, uint low, float 
   uint carried = (uint)(int)(product >> 32);
   float carried_frac = (float)(uint)(product & 0xffffffffL) * 0x1p-32f;
   float f = frac * scale + carried_frac + offset_frac;
-  float w = NF_FLOOR(f);
+  float w = floor(f);
   *out_cell = (int)((uint)cell * whole + carried + (uint)offset_cell + (uint)(int)w);
   return f - w;
 }
@@ -44,7 +44,7 @@ NF_INLINE float4 nf_scale_point(int4 cell, float4 frac, uint4 whole, uint4 low, 
 // One axis of the split point x + d for a displacement d small against 2^24 cells.
 NF_INLINE float nf_displace_axis(int cell, float frac, float d, int* out_cell) {
   float f = frac + d;
-  float w = NF_FLOOR(f);
+  float w = floor(f);
   *out_cell = (int)((uint)cell + (uint)(int)w);
   return f - w;
 }
