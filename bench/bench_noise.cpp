@@ -71,10 +71,11 @@ double libnoiseFrame(int octaves, double z, std::vector<float>& out) {
 
 // libnoise against noisefarm's perlin (fbm for several octaves) on `device`, frame for frame.
 void libnoisePeer(benchmark::State& state, const noisefarm::Device& device, int octaves) {
-  const std::string pattern = octaves == 1 ? std::string("type = \"perlin\"\n")
+  // 3D, as the other libraries' figures: a 4D velocity would make the pattern 4D.
+  const std::string pattern = octaves == 1 ? std::string("type = \"perlin\"\ndimensions = 3\n")
                                            : fmt::format(
-                                                 "type = \"fbm\"\noctaves = {}\n[pattern.noise]\n"
-                                                 "type = \"perlin\"\n",
+                                                 "type = \"fbm\"\ndimensions = 3\noctaves = {}\n"
+                                                 "[pattern.noise]\ntype = \"perlin\"\n",
                                                  octaves);
   noisefarm::FrameRenderer renderer(device, benchJob(pattern));
   renderer.render(0);

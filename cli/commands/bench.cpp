@@ -24,11 +24,12 @@ struct BenchPattern {
 
 // What users render most, and one fractal: FastNoise2's and libnoise's benchmarks measure these.
 constexpr BenchPattern kPatterns[] = {
-    {"perlin 3D", "type = \"perlin\"\n"},
-    {"simplex 3D", "type = \"simplex\"\n"},
-    {"value 3D", "type = \"value\"\n"},
-    {"worley f1 3D", "type = \"worley\"\n"},
-    {"fbm-8 perlin 3D", "type = \"fbm\"\noctaves = 8\n[pattern.noise]\ntype = \"perlin\"\n"},
+    {"perlin 3D", "type = \"perlin\"\ndimensions = 3\n"},
+    {"simplex 3D", "type = \"simplex\"\ndimensions = 3\n"},
+    {"value 3D", "type = \"value\"\ndimensions = 3\n"},
+    {"worley f1 3D", "type = \"worley\"\ndimensions = 3\n"},
+    {"fbm-8 perlin 3D",
+     "type = \"fbm\"\ndimensions = 3\noctaves = 8\n[pattern.noise]\ntype = \"perlin\"\n"},
 };
 
 struct BenchSettings {
