@@ -31,8 +31,9 @@ NF_INLINE int simplex_mul_split(int n, ulong multiplier, float* frac) {
   return -(int)whole - 1;
 }
 
-// One corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient; 2D and 3D pass their
-// vectors padded with zeros, which cost nothing once the compiler folds them.
+// One corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient; 2D passes its vectors
+// padded with zeros, which cost nothing once the compiler folds them (3D has its own, in
+// scalars, below).
 NF_INLINE float simplex_corner(float4 x, float4 g, float r2, float4* gradient) {
   float t = r2 - dot(x, x);
   if (t <= 0.0f) {
