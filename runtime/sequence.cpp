@@ -176,6 +176,8 @@ class Scheduler {
                                   devices_[i].info().id, stats_.devices[i].failure));
       }
     }
+    working_ = static_cast<std::size_t>(std::count_if(renderers_.begin(), renderers_.end(),
+                                                      [](const auto& r) { return r != nullptr; }));
     std::vector<std::thread> writers;
     writers.reserve(static_cast<std::size_t>(writerCount(options_)));
     for (int i = 0; i < writerCount(options_); ++i) writers.emplace_back([this] { writeFrames(); });
@@ -306,10 +308,11 @@ class Scheduler {
       queue_.giveBack(std::span(batch).subspan(handed));
       local.failure = error.what();
       std::lock_guard lock(mutex_);
+      --working_;
       if (options_.warn) {
-        options_.warn(
-            fmt::format("device {} failed and left the job; its frames go to the others: {}",
-                        device.info().id, local.failure));
+        options_.warn(fmt::format("device {} failed and left the job{}: {}", device.info().id,
+                                  working_ > 0 ? "; its frames go to the others" : "",
+                                  local.failure));
       }
     }
     std::lock_guard lock(mutex_);
@@ -350,7 +353,8 @@ class Scheduler {
   const SequenceOptions& options_;
   FrameQueue queue_;
   WriteQueue writes_;
-  std::mutex mutex_;  // stats_, seconds_per_frame_, spare_, error_ and the callbacks
+  std::mutex mutex_;  // stats_, seconds_per_frame_, spare_, error_, working_ and the callbacks
+  std::size_t working_ = 0;  // devices still rendering
   SequenceStats stats_;
   std::vector<double> seconds_per_frame_;
   std::vector<std::vector<Image>> spare_;  // per device: written frames' memory, to reuse

@@ -136,6 +136,17 @@ TEST_CASE("when every device fails the job stops with exit code 1, its frames va
       renderTwelve(dir, {}, {kTwoDevices, "NOISEFARM_FAULT=0:0:fail-after=1,0:1:fail-after=2"});
   CHECK(result.exit_code == 1);
   CHECK_THAT(result.err, Contains("every device failed") && Contains("9 frames not rendered"));
+  // The first to fail (either) hands its frames to the other; the last has no one to.
+  const auto count = [&](const std::string& text) {
+    std::size_t n = 0;
+    for (std::size_t at = result.err.find(text); at != std::string::npos;
+         at = result.err.find(text, at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  CHECK(count("failed and left the job; its frames go to the others: ") == 1);
+  CHECK(count("failed and left the job: ") == 1);
   std::size_t written = 0;
   for (const std::string& file : dir.files()) {
     if (!file.ends_with(".exr")) continue;
