@@ -175,14 +175,14 @@ TEST_CASE("render --output none renders and reads back but writes no frame", "[s
 }
 
 // Runs `noisefarm -v render` in the background from bash, its stderr in `log`, and sends it
-// `signals` (shell commands using $pid) once `ready` (a shell condition) holds.
+// `signals` (shell commands using $pid) once `ready` (a shell condition) holds, or after 30 s.
 noisefarm::test::CliResult renderSignalled(const noisefarm::test::TempDir& dir,
                                            const std::string& ready, const std::string& signals,
                                            std::vector<std::string> environment) {
   const std::string script = fmt::format(
       "\"$0\" -v render --frames 1-400 --set output.width=160 --set output.height=90 2>log &\n"
       "pid=$!\n"
-      "while ! ({}) && kill -0 $pid 2>/dev/null; do sleep 0.05; done\n"
+      "for i in $(seq 600); do ({}) || ! kill -0 $pid 2>/dev/null && break; sleep 0.05; done\n"
       "{}\n"
       "wait $pid; status=$?; cat log >&2; exit $status",
       ready, signals);
@@ -211,14 +211,15 @@ TEST_CASE("SIGTERM stops a render cleanly: exit 143, every file whole", "[sequen
 TEST_CASE("a second stop signal a second after the first ends the render at once",
           "[sequence][cli]") {
   noisefarm::test::TempDir dir;
-  // Both devices take minutes a frame: a clean stop would wait for them.
+  // Device 0:1 takes hours a frame, so a clean stop would wait for its first one. The first
+  // signal goes once 0:0 has written a frame and half a second more: 0:1 started its frame then.
   const noisefarm::test::CliResult result =
-      renderSignalled(dir, "grep -q 'device(s) opened' log && sleep 0.5",
+      renderSignalled(dir, "ls out/*.exr >/dev/null 2>&1 && sleep 0.5",
                       // Not gone 5 s after the second signal: killed, and the exit code says so.
                       "kill -INT $pid; sleep 1.5; kill -INT $pid\n"
                       "for i in $(seq 50); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done\n"
                       "kill -KILL $pid 2>/dev/null",
-                      {"NOISEFARM_FAULT=0:0:slow=1e7,0:1:slow=1e7"});
+                      {"NOISEFARM_FAULT=0:1:slow=1e7"});
   CHECK(result.exit_code == 130);
   CHECK_THAT(result.err, !Contains("stopped by SIGINT"));
 }
