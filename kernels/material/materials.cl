@@ -30,7 +30,7 @@ NF_INLINE float nf_material_clouds(float4 p, float t, float4 dt, float coverage,
   float v = (t - (1.0f - 2.0f * coverage)) / softness;
   bool inside = v > 0.0f && v < 1.0f;
   *gradient = inside ? dt / softness : (float4)(0.0f);
-  return clamp(v, 0.0f, 1.0f);
+  return NF_FMIN(NF_FMAX(v, 0.0f), 1.0f);  // clamp, as NF_FMAX in common/compat.h explains
 }
 
 // Fire's burning: the profile s (1 at the fire's heart, falling to 0 where it ends) carved by
@@ -41,7 +41,7 @@ NF_INLINE float nf_fire_burn(float s, float4 ds, float h, float4 dh, float t, fl
   float carve = strength * (0.25f + h);
   float v = s - carve * t;
   *gradient = v > 0.0f ? ds - carve * dt - strength * t * dh : (float4)(0.0f);
-  return fmax(v, 0.0f);
+  return NF_FMAX(v, 0.0f);
 }
 
 // Fire from a line or point base: s = 1 - rise(h) - side(x), h = (y - origin y) / height and x
