@@ -98,9 +98,6 @@ std::vector<std::string> rampChoices() {
   return names;
 }
 
-// The type of a child table that does not say.
-constexpr const char* kDefaultBasis = "perlin-improved";
-
 TableSpec outputTable() {
   return {"output",
           "where and how frames are written",

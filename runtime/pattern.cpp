@@ -386,7 +386,7 @@ std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type,
       return {{material.child, material.child_default, material.child_basis}};
     }
     case NodeKind::kFractal:
-      return {{"noise", default_basis.empty() ? "perlin-improved" : default_basis}};
+      return {{"noise", default_basis.empty() ? kDefaultBasis : default_basis}};
     case NodeKind::kWarp:
       return {{"source", "sine"}, {"displacement", "turbulence"}};
     case NodeKind::kModulate:

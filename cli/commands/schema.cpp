@@ -65,8 +65,8 @@ Command addSchemaCommand(CLI::App& parent, const GlobalOptions&) {
             }
             printTable(fmt::format("[pattern] keys of every fractal (type = {}): its basis noise "
                                    "is the child table [pattern.noise], any pointwise noise with "
-                                   "its keys (default perlin-improved)",
-                                   fractals),
+                                   "its keys (default {})",
+                                   fractals, kDefaultBasis),
                        fractalKeys(FractalInfo{}), *markdown);
             for (const FractalInfo& fractal : fractalRegistry()) {
               if (fractal.params.empty()) continue;

@@ -22,6 +22,16 @@ typedef float4 nf_float4;
 #define NF_FMAX(a, b) fmax(a, b)
 #define NF_FMIN(a, b) fmin(a, b)
 #endif
+// sin and cos on CPUs: PoCL's library sin keeps the kernel scalar, while clang's builtin widens
+// to one call of the C library's sinf per lane (as accurate: marble 3.5x faster). Not on GPUs,
+// where the builtin may lower to a fast hardware sine of lesser accuracy.
+#if defined(__clang__) && (defined(__x86_64__) || defined(__aarch64__))
+#define NF_SIN(x) __builtin_sinf(x)
+#define NF_COS(x) __builtin_cosf(x)
+#else
+#define NF_SIN(x) sin(x)
+#define NF_COS(x) cos(x)
+#endif
 #else
 #include <CL/cl_platform.h>
 #define NF_INLINE inline

@@ -6,20 +6,20 @@
 NF_INLINE float nf_material_marble(float4 p, float t, float4 dt, float bands, float strength,
                                    float4* gradient) {
   float a = 2.0f * M_PI_F * bands * p.y + strength * t;
-  *gradient = cos(a) * ((float4)(0.0f, 2.0f * M_PI_F * bands, 0.0f, 0.0f) + strength * dt);
-  return sin(a);
+  *gradient = NF_COS(a) * ((float4)(0.0f, 2.0f * M_PI_F * bands, 0.0f, 0.0f) + strength * dt);
+  return NF_SIN(a);
 }
 
 // Wood (the lecture's rotational sine [u cos v, u sin v, sin u]: rings about the trunk, the y
 // axis, with Brownian-motion grain): sin(2 pi rings r + grain t), r = sqrt(x^2 + z^2).
 NF_INLINE float nf_material_wood(float4 p, float t, float4 dt, float rings, float grain,
                                  float4* gradient) {
-  float r = length(p.xz);
+  float r = sqrt(p.x * p.x + p.z * p.z);  // not length(p.xz): vector code stays scalar on PoCL
   float inverse = 1.0f / fmax(r, 1e-20f);
   float a = 2.0f * M_PI_F * rings * r + grain * t;
   float4 dr = (float4)(p.x * inverse, 0.0f, p.z * inverse, 0.0f);
-  *gradient = cos(a) * (2.0f * M_PI_F * rings * dr + grain * dt);
-  return sin(a);
+  *gradient = NF_COS(a) * (2.0f * M_PI_F * rings * dr + grain * dt);
+  return NF_SIN(a);
 }
 
 // Clouds: the fractal above a threshold set by coverage, from clear to opaque over softness,

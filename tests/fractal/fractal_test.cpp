@@ -1,10 +1,12 @@
-// Fractal sums: one octave is the basis noise; turbulence against a double-precision sum of the
-// reference noise; auto octaves as defined; fractional octaves, hurst; exact octave coordinates
-// far from the origin; gradients against finite differences; errors named by their path.
+// Fractal sums: one octave is the basis noise, perlin the default basis; turbulence against a
+// double-precision sum of the reference noise; auto octaves as defined; fractional octaves,
+// hurst; exact octave coordinates far from the origin; gradients against finite differences;
+// errors named by their path.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "noisefarm/error.h"
@@ -41,14 +43,35 @@ TEST_CASE("a fractal of one octave is its basis noise", "[fractal]") {
   }
 }
 
+TEST_CASE("a fractal, material or warp without a basis of its own uses the hashed perlin",
+          "[fractal]") {
+  const std::vector<double> points = test::randomPoints(2000, 3, -50, 50);
+  // Each pattern without its basis named, and the same with the basis perlin given: equal.
+  const std::vector<std::pair<std::vector<std::string>, std::string>> patterns = {
+      {{"pattern.type=fbm"}, "pattern.noise.type=perlin"},
+      {{"pattern.type=marble"}, "pattern.turbulence.noise.type=perlin"},
+      {{"pattern.type=clouds"}, "pattern.fractal.noise.type=perlin"},
+      {{"pattern.type=warp"}, "pattern.displacement.noise.type=perlin"}};
+  for (const auto& [implicit, basis] : patterns) {
+    INFO(implicit.front());
+    std::vector<std::string> explicit_basis = implicit;
+    explicit_basis.push_back(basis);
+    const std::vector<float> values = sampleOf(implicit, points);
+    CHECK(values == sampleOf(explicit_basis, points));
+    explicit_basis.back() = basis.substr(0, basis.find('=') + 1) + "perlin-improved";
+    CHECK(values != sampleOf(explicit_basis, points));
+  }
+}
+
 TEST_CASE("turbulence is the sum of |noise(2^i x + o_i)| / 2^i of the reference noise",
           "[fractal]") {
   const std::uint32_t seed = 9;
   const std::array<int, 512> perm = reference::perlinPermutation(seed);
   const std::vector<double> points = test::randomPoints(3000, 3, -1000, 1000);
-  const std::vector<float> device = sampleOf(
-      {"pattern.type=turbulence", "pattern.octaves=5", "pattern.seed=" + std::to_string(seed)},
-      points);
+  const std::vector<float> device =
+      sampleOf({"pattern.type=turbulence", "pattern.octaves=5",
+                "pattern.seed=" + std::to_string(seed), "pattern.noise.type=perlin-improved"},
+               points);
   for (std::size_t p = 0; p < device.size(); ++p) {
     double sum = 0;
     for (int i = 0; i < 5; ++i) {

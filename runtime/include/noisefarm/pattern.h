@@ -112,6 +112,10 @@ struct PatternNode {
 std::vector<KeySpec> warpKeys();
 std::vector<KeySpec> modulateKeys();
 std::vector<KeySpec> imageKeys();
+// The basis of a fractal whose [.noise] table does not say: the hashed perlin, which PoCL
+// vectorises (perlin-improved, the table-exact one, gathers from its table per corner).
+inline constexpr const char* kDefaultBasis = "perlin";
+
 struct ChildSlot {
   std::string name;
   std::string default_type;
