@@ -1,15 +1,20 @@
-// A frame of the default job (looping fire) at 1920x1080, RGBA half ZIP, end to end, with the
-// split that decides where time goes: kernels, read-back, EXR encoding and writing; and how
-// frames/s scales with the sub-devices of one CPU sharing a sequence.
+// The default job (looping fire) at 1920x1080, RGBA half, 48 frames end to end through
+// renderSequence and writeExr, per EXR compression, writer count and OpenEXR thread count:
+// frames/s, where the time went (kernel, read-back, encode, write, device idle) and how close
+// the wall time comes to the limit the cores set; and how frames/s scales with the sub-devices
+// of one CPU sharing a sequence.
+#include <ImfThreading.h>
 #include <benchmark/benchmark.h>
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <unistd.h>
+#include <sys/resource.h>
 
+#include <atomic>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <map>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include "noisefarm/device.h"
@@ -20,58 +25,127 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+constexpr int kFrames = 48;
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+double seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; }
+
+// CPU time of every thread of the process so far (PoCL's included).
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
-// Writes `bytes` to `path` and syncs them, as AtomicFile's commit does: the disk's share.
-void writeBytes(const std::filesystem::path& path, const std::vector<char>& bytes) {
-  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0 || write(fd, bytes.data(), bytes.size()) != static_cast<ssize_t>(bytes.size()) ||
-      fsync(fd) != 0) {
-    throw std::runtime_error("cannot write " + path.string());
-  }
-  close(fd);
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-void defaultFire(benchmark::State& state, const noisefarm::Device& device) {
-  const noisefarm::Job job =
-      noisefarm::parseJob(noisefarm::defaultJobText(), "<bench>",
-                          std::vector<std::string>{"output.width=1920", "output.height=1080"});
-  noisefarm::FrameRenderer renderer(device, job);
-  renderer.render(1);  // PoCL compiles the kernel again at its first launch
-  const auto folder = std::filesystem::temp_directory_path();
-  const auto path = folder / "noisefarm-bench-fire.exr";
-  double kernel = 0, read = 0, encode_write = 0, total = 0;
-  std::int64_t frame = 2;
-  for (auto _ : state) {
-    const Clock::time_point start = Clock::now();
-    const noisefarm::Image image = renderer.render(frame);
-    const Clock::time_point rendered = Clock::now();
-    noisefarm::writeExr(path, image, job, frame);
-    encode_write += secondsSince(rendered);
-    kernel += renderer.lastTimings().kernel_seconds;
-    read += renderer.lastTimings().read_seconds;
-    state.SetIterationTime(secondsSince(start));
-    total += secondsSince(start);
-    ++frame;
+noisefarm::Job fireJob(const std::string& pattern, const std::string& compression) {
+  std::vector<std::string> overrides = {"output.width=1920", "output.height=1080",
+                                        "output.compression=" + compression};
+  if (pattern != "fire") {
+    overrides.push_back("pattern.type=" + pattern);
+    overrides.push_back("pattern.dimensions=3");  // moving in 3D, not the 4D its drift implies
   }
-  std::ifstream encoded(path, std::ios::binary);
-  const std::vector<char> bytes{std::istreambuf_iterator<char>(encoded), {}};
-  const Clock::time_point start = Clock::now();
-  writeBytes(folder / "noisefarm-bench-fire.raw", bytes);
-  const double disk = secondsSince(start);
-  const double n = static_cast<double>(state.iterations());
-  state.counters["kernel_ms"] = 1e3 * kernel / n;
-  state.counters["read_ms"] = 1e3 * read / n;
-  state.counters["encode_write_ms"] = 1e3 * encode_write / n;
-  state.counters["write_ms"] = 1e3 * disk;
-  state.counters["MiB"] = static_cast<double>(bytes.size()) / (1 << 20);
-  state.counters["frames_per_second"] = n / total;
+  return noisefarm::parseJob(
+      pattern == "fire" ? noisefarm::defaultJobText() : noisefarm::defaultJobWithoutPattern(),
+      "<bench>", overrides);
+}
+
+std::vector<std::int64_t> sequenceFrames() {
+  std::vector<std::int64_t> frames(kFrames);
+  for (int i = 0; i < kFrames; ++i) frames[static_cast<std::size_t>(i)] = i + 1;
+  return frames;
+}
+
+// What the cores must spend on a sequence, measured apart: the kernels' CPU time for all its
+// frames, written nowhere, and one thread's CPU time to encode and write one of its frames.
+// The wall time can come no closer than their sum over the cores.
+struct CoreWork {
+  double kernel_cpu = 0;
+  double encode_cpu_per_frame = 0;
+};
+
+CoreWork coreWork(const std::vector<noisefarm::Device>& devices, const std::string& pattern,
+                  const std::string& compression) {
+  static std::mutex mutex;
+  static std::map<std::string, double> kernel_cpu;  // per pattern: the same for every compression
+  std::lock_guard lock(mutex);
+  const noisefarm::Job job = fireJob(pattern, compression);
+  const std::vector<std::int64_t> frames = sequenceFrames();
+  if (!kernel_cpu.contains(pattern)) {
+    noisefarm::renderSequence(devices, job, std::vector<std::int64_t>{1, 2}, {});  // builds
+    const double start = processCpuSeconds();
+    noisefarm::renderSequence(devices, job, frames, {});
+    kernel_cpu[pattern] = processCpuSeconds() - start;
+  }
+  noisefarm::FrameRenderer renderer(devices.front(), job);
+  const noisefarm::Image image = renderer.render(kFrames / 2);
+  Imf::setGlobalThreadCount(0);
+  const auto path = std::filesystem::temp_directory_path() / "noisefarm-bench-encode.exr";
+  constexpr int kRepeats = 5;
+  const double start = threadCpuSeconds();
+  for (int i = 0; i < kRepeats; ++i) noisefarm::writeExr(path, image, job, kFrames / 2);
+  const double encode = (threadCpuSeconds() - start) / kRepeats;
   std::filesystem::remove(path);
-  std::filesystem::remove(folder / "noisefarm-bench-fire.raw");
+  return {kernel_cpu[pattern], encode};
+}
+
+// `pattern` (the default fire, or a noise of the default job's motion) at 1920x1080 for 48
+// frames, each written as EXR and then removed, with `writers` writer threads and OpenEXR's
+// global pool of `exr_threads` threads.
+void sequence(benchmark::State& state, const std::vector<noisefarm::Device>& devices,
+              const std::string& pattern, const std::string& compression, int writers,
+              int exr_threads) {
+  const CoreWork work = coreWork(devices, pattern, compression);
+  const noisefarm::Job job = fireJob(pattern, compression);
+  const std::vector<std::int64_t> frames = sequenceFrames();
+  const auto folder = std::filesystem::temp_directory_path() / "noisefarm-bench-sequence";
+  std::filesystem::create_directories(folder);
+  Imf::setGlobalThreadCount(exr_threads);
+  std::atomic<double> encode_cpu = 0, bytes = 0;
+  noisefarm::SequenceOptions options;
+  options.writers = writers;
+  options.write = [&](std::int64_t frame, const noisefarm::Image& image) {
+    const auto path = folder / fmt::format("frame.{:04}.exr", frame);
+    const double start = threadCpuSeconds();
+    noisefarm::writeExr(path, image, job, frame);
+    encode_cpu += threadCpuSeconds() - start;
+    bytes += static_cast<double>(std::filesystem::file_size(path));
+    std::filesystem::remove(path);
+  };
+  noisefarm::SequenceStats stats;
+  for (auto _ : state) {
+    stats = noisefarm::renderSequence(devices, job, frames, options);
+    state.SetIterationTime(stats.wall_seconds);
+  }
+  Imf::setGlobalThreadCount(0);
+  std::filesystem::remove_all(folder);
+  double kernel = 0, read = 0, idle = 0;
+  for (const noisefarm::DeviceStats& device : stats.devices) {
+    kernel += device.kernel_seconds;
+    read += device.read_seconds;
+    idle += device.idle_seconds;
+  }
+  const double n = static_cast<double>(kFrames) * static_cast<double>(state.iterations());
+  const double cores = std::thread::hardware_concurrency();
+  const double limit = (work.kernel_cpu + work.encode_cpu_per_frame * kFrames) / cores;
+  state.counters["frames_per_second"] = kFrames / stats.wall_seconds;
+  state.counters["kernel_ms"] = 1e3 * kernel / kFrames;
+  state.counters["read_ms"] = 1e3 * read / kFrames;
+  // The writer threads' own CPU time (OpenEXR's pool threads excluded) and the rest of their
+  // time, spent waiting for the disk or the pool.
+  state.counters["encode_ms"] = 1e3 * encode_cpu / n;
+  state.counters["write_ms"] =
+      1e3 * (stats.write_seconds - encode_cpu / state.iterations()) / kFrames;
+  state.counters["idle_ms"] = 1e3 * idle / kFrames;
+  state.counters["MiB"] = bytes / n / (1 << 20);
+  state.counters["kernel_cpu_ms"] = 1e3 * work.kernel_cpu / kFrames;
+  state.counters["encode_cpu_ms"] = 1e3 * work.encode_cpu_per_frame;
+  // Wall time over the cores' limit: the goal is <= 1.18.
+  state.counters["wall_over_limit"] = stats.wall_seconds / limit;
 }
 
 // The default fire at 480x270 over `devices`, frames shared by renderSequence, written
@@ -94,16 +168,45 @@ void shared(benchmark::State& state, const std::vector<noisefarm::Device>& devic
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  for (const noisefarm::Device& device : noisefarm::openDevices()) {
+  const std::vector<noisefarm::Device> devices = noisefarm::openDevices();
+  std::vector<std::string> compressions;
+  for (const noisefarm::TableSpec& table : noisefarm::jobSchema()) {
+    if (table.name == "output") compressions = table.find("compression")->choices;
+  }
+  // Each compression with the default writers and no OpenEXR threads, two writers, and one
+  // writer with OpenEXR's pool on every core; then the same three for a pattern (perlin) whose
+  // kernel is fast beside its encoding, where the choice matters most.
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  struct Run {
+    std::string pattern;
+    std::string compression;
+    int writers;
+    int exr_threads;
+  };
+  std::vector<Run> runs;
+  for (const std::string& compression : compressions) {
+    for (const auto& [writers, exr_threads] : {std::pair{1, 0}, {cores, 0}, {1, cores}}) {
+      runs.push_back({"fire", compression, writers, exr_threads});
+    }
+  }
+  for (const auto& [writers, exr_threads] : {std::pair{1, 0}, {cores, 0}, {1, cores}}) {
+    runs.push_back({"perlin", "zip", writers, exr_threads});
+  }
+  for (const Run& run : runs) {
     benchmark::RegisterBenchmark(
-        fmt::format("sequence/default-fire/1920x1080/device:{}", device.info().id).c_str(),
-        [device](benchmark::State& state) { defaultFire(state, device); })
+        fmt::format("sequence/{}/1920x1080/frames:{}/{}/writers:{}/exr-threads:{}", run.pattern,
+                    kFrames, run.compression, run.writers, run.exr_threads)
+            .c_str(),
+        [devices, run](benchmark::State& state) {
+          sequence(state, devices, run.pattern, run.compression, run.writers, run.exr_threads);
+        })
         ->UseManualTime()
+        ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
   }
   // One CPU as sub-devices of one compute unit each: one of them alone, then all of them.
   std::vector<noisefarm::Device> cpus;
-  for (const noisefarm::Device& device : noisefarm::openDevices()) {
+  for (const noisefarm::Device& device : devices) {
     if (device.info().type == "cpu") cpus.push_back(device);
   }
   if (!cpus.empty() && cpus.front().info().compute_units >= 2) {

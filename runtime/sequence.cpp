@@ -387,7 +387,10 @@ std::string statsJson(const SequenceStats& stats) {
 
 int writerCount(const SequenceOptions& options) {
   if (options.writers > 0) return options.writers;
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency() / 2));
+  // One file per thread, each encoded on one thread: on 2 cores, 48 frames of perlin written
+  // as ZIP 1.66x faster than one writer and 1.14x faster than one writer using OpenEXR's
+  // threads (docs/performance.md). At most 8: each holds frames in memory.
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
 }
 
 std::uint64_t sequenceHostBytes(const Job& job, const SequenceOptions& options,

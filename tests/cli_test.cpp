@@ -1,5 +1,8 @@
 // The `noisefarm` executable as users and scripts run it: help, devices, sample, validate and
 // render, exit codes, and that a rejected job creates no file.
+#include <ImfCompression.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <catch2/catch.hpp>
 
 #include <png.h>
@@ -405,6 +408,40 @@ TEST_CASE("the same job renders byte-identical files in two processes", "[cli][r
     CHECK(!first.empty());
     CHECK(first == test::readFile(b.path() / name));
   }
+}
+
+TEST_CASE(
+    "render --fast writes PIZ unless --set names a compression, and --writers changes no pixel",
+    "[cli][render]") {
+  const std::vector<std::string> environment = {"SOURCE_DATE_EPOCH=1700000000"};
+  test::TempDir fast;
+  writeText(fast.path() / "job.toml", kSmallJob);
+  REQUIRE(runCli({"render", "job.toml", "--fast"}, "", fast.path(), environment).exit_code == 0);
+  CHECK(Imf::InputFile((fast.path() / "frames/n.0002.exr").c_str()).header().compression() ==
+        Imf::PIZ_COMPRESSION);
+  CHECK_THAT(runCli({"validate", "--print", "--fast"}).out, Contains("compression = \"piz\""));
+  CHECK_THAT(runCli({"validate", "--print", "--fast", "--set", "output.compression=\"dwab\""}).out,
+             Contains("compression = \"dwab\""));
+
+  // Three writers and one write the same files (the job, output path included, is in each).
+  test::TempDir one, three;
+  for (const auto& [dir, count] : {std::pair{&one, "1"}, {&three, "3"}}) {
+    INFO("--writers " << count);
+    writeText(dir->path() / "job.toml", kSmallJob);
+    REQUIRE(runCli({"render", "job.toml", "--writers", count}, "", dir->path(), environment)
+                .exit_code == 0);
+  }
+  for (const char* name : {"frames/n.0001.exr", "frames/n.0002.exr", "frames/n.0003.exr"}) {
+    INFO(name);
+    const std::string first = test::readFile(one.path() / name);
+    CHECK(!first.empty());
+    CHECK(first == test::readFile(three.path() / name));
+  }
+  test::TempDir refused;
+  const test::CliResult zero = runCli({"render", "--writers", "0"}, "", refused.path());
+  CHECK(zero.exit_code == 2);
+  CHECK_THAT(zero.err, Contains("--writers"));
+  CHECK(refused.files().empty());
 }
 
 TEST_CASE("a kernel that does not build is reported with its file:line and options", "[cli]") {

@@ -28,6 +28,10 @@ void JobOptions::addTo(CLI::App& app) {
                  "previews to write beside the frames: a comma-separated list of png, mp4, gif "
                  "(MP4 and GIF of sequences, where ffmpeg is installed), or none; default: all")
       ->type_name("LIST");
+  app.add_flag("--fast", fast,
+               fmt::format("encode frames faster, into larger files: output.compression = \"{}\" "
+                           "(lossless) unless --set gives one",
+                           kFastCompression));
   app.add_option("--max-pixels", limits.max_pixels,
                  fmt::format("the most pixels a frame or input image may have (a guard against "
                              "typos; default {}, at most {})",
@@ -53,6 +57,7 @@ std::string JobOptions::frameSpec() const {
 std::vector<std::string> JobOptions::arguments(const Job& job) const {
   std::vector<std::string> args;
   if (!file.empty()) args.push_back(std::filesystem::absolute(file).lexically_normal().string());
+  if (fast) args.emplace_back("--fast");
   for (const std::string& set : overrides) args.insert(args.end(), {"--set", set});
   args.insert(args.end(), {"--frames", job.output.frames.spec()});
   if (!previews.empty()) args.insert(args.end(), {"--preview", previews});
@@ -63,7 +68,10 @@ std::vector<std::string> JobOptions::arguments(const Job& job) const {
 }
 
 Job JobOptions::load() const {
-  std::vector<std::string> all = overrides;
+  // The preset first, so that the job's own --set wins over it.
+  std::vector<std::string> all;
+  if (fast) all.push_back(fmt::format("output.compression=\"{}\"", kFastCompression));
+  all.insert(all.end(), overrides.begin(), overrides.end());
   if (const std::string spec = frameSpec(); !spec.empty()) {
     all.push_back("output.frames=\"" + spec + "\"");
   }

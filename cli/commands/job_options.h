@@ -12,6 +12,10 @@
 
 namespace noisefarm::cli {
 
+// What --fast writes frames with: lossless and 1.4-2.4x faster to encode than ZIP, the default,
+// for files as large (fire) to 3x larger (smooth noise); docs/performance.md has the figures.
+inline constexpr const char* kFastCompression = "piz";
+
 struct JobOptions {
   std::string file;  // empty: the built-in default job
   std::vector<std::string> overrides;
@@ -19,6 +23,7 @@ struct JobOptions {
   std::optional<std::int64_t> start, end, step;  // --start/--end/--step: another way to --frames
   std::string previews;                          // --preview: "png,mp4,gif" or "none"
   JobLimits limits;                              // --max-pixels
+  bool fast = false;  // --fast: output.compression = kFastCompression unless --set says otherwise
 
   void addTo(CLI::App& app);
   // Loads and validates the job, output location included; throws JobError.

@@ -140,6 +140,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
   auto resume = std::make_shared<bool>(false);
   auto alf_progress = std::make_shared<bool>(false);
   auto max_memory_mib = std::make_shared<std::uint64_t>(0);
+  auto writers = std::make_shared<int>(0);
   CLI::App* app = parent.add_subcommand("render", "Render a job's frames to OpenEXR");
   options->addTo(*app);
   app->add_flag("--csv", *csv,
@@ -170,6 +171,11 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
                   "job that needs more is refused before rendering")
       ->type_name("MIB")
       ->check(CLI::PositiveNumber);
+  app->add_option("--writers", *writers,
+                  "threads encoding and writing frames, each its own file (default: one per "
+                  "hardware thread, at most 8)")
+      ->type_name("N")
+      ->check(CLI::Range(1, 256).description(""));
   app->add_flag("--alf-progress", *alf_progress,
                 "also print ALF_PROGRESS NN% lines, for Tractor (and never a progress bar)");
   app->footer(
@@ -185,6 +191,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
       "  noisefarm render --set pattern.type=colored --set pattern.dimensions=1 \\\n"
       "      --set output.height=1 --set output.width=4096 --frames 1 --csv\n"
       "  noisefarm --device 0:0 render job.toml --set output.compression=dwaa\n"
+      "  noisefarm render job.toml --fast              # larger files, encoded faster\n"
       "  noisefarm render job.toml --output none --stats stats.json   # throughput only\n"
       "  noisefarm render job.toml --frames 1001-1240 --chunk 3/8 --resume   # a farm task\n"
       "\nLogs (stdout not a terminal): per frame \"Saved: '<path>'\" and \"Progress: NN%\" lines;\n"
@@ -193,7 +200,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
       "permissions), 130/143 interrupted by SIGINT/SIGTERM. See docs/farm.md.");
   return {
       app, [options, csv, output, stats_path, max_tile, chunk_text, resume, alf_progress,
-            max_memory_mib, &global] {
+            max_memory_mib, writers, &global] {
         const Job job = options->load();
         FrameSet frames = job.output.frames;
         if (!chunk_text->empty()) {
@@ -248,6 +255,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
         SequenceOptions sequence;
         sequence.render.values = *csv;
         sequence.render.max_tile_pixels = *max_tile;
+        sequence.writers = *writers;
         std::vector<Device> devices;
         if (!todo.empty()) {
           devices = global.openChosenDevices();

@@ -46,7 +46,7 @@ struct FrameDone {
 
 struct SequenceOptions {
   RenderOptions render;
-  int writers = 0;  // writer threads; 0: one per two hardware threads, at least one
+  int writers = 0;  // writer threads; 0: one per hardware thread, at most 8
   // Called on a writer thread for each frame, concurrently and in any order: encode and write
   // it. Its exceptions stop the sequence and are rethrown by renderSequence.
   std::function<void(std::int64_t frame, const Image& image)> write;
