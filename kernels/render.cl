@@ -34,6 +34,15 @@ NF_INLINE float nf_pixel_axis(int origin_cell, float origin_frac, float step_x, 
     frac = (float4)(fx_, fy_, fz_, fw_);                                           \
   } while (0)
 
+// A program holds one entry point when built with -D NF_ENTRY=NF_RENDER (or another below), all
+// of them without: each is a copy of the inlined pattern, and PoCL parses the whole program at
+// every build, from its cache too (the default fire's warm start-up; docs/performance.md).
+#define NF_RENDER 1
+#define NF_RENDER_GRADIENT 2
+#define NF_SAMPLE 3
+#define NF_SAMPLE_GRADIENT 4
+
+#if !defined(NF_ENTRY) || NF_ENTRY == NF_RENDER
 // Evaluates the pattern at the pixels of a band of a frame, its rows from `first_row` on, into
 // `values` (row pitch `pitch`). The global size is padded to the work-group size and the buffer
 // with it: a per-item bounds check costs PoCL its vectorisation.
@@ -47,7 +56,9 @@ __kernel void nf_render(__global float* values, int pitch, NF_DOMAIN_ARGS, int f
   nf_context context = {images, frame, fps};
   values[row * pitch + px] = nf_value(cell, frac, &unused, context);
 }
+#endif
 
+#if !defined(NF_ENTRY) || NF_ENTRY == NF_RENDER_GRADIENT
 // The same, and the pattern's noise-space gradient of every pixel into `gradients`.
 __kernel void nf_render_gradient(__global float* values, __global float4* gradients, int pitch,
                                  NF_DOMAIN_ARGS, int first_row, __global const float* images,
@@ -61,7 +72,9 @@ __kernel void nf_render_gradient(__global float* values, __global float4* gradie
   values[row * pitch + px] = nf_value(cell, frac, &gradient, context);
   gradients[row * pitch + px] = gradient;
 }
+#endif
 
+#if !defined(NF_ENTRY) || NF_ENTRY == NF_SAMPLE
 // Evaluates the pattern at points already split on the host into cells and fractions.
 __kernel void nf_sample(__global const int4* cells, __global const float4* fracs,
                         __global float* values, __global const float* images, float frame,
@@ -71,7 +84,9 @@ __kernel void nf_sample(__global const int4* cells, __global const float4* fracs
   nf_context context = {images, frame, fps};
   values[i] = nf_value(cells[i], fracs[i], &unused, context);
 }
+#endif
 
+#if !defined(NF_ENTRY) || NF_ENTRY == NF_SAMPLE_GRADIENT
 // The same, with the gradient of every point.
 __kernel void nf_sample_gradient(__global const int4* cells, __global const float4* fracs,
                                  __global float* values, __global float4* gradients,
@@ -82,3 +97,4 @@ __kernel void nf_sample_gradient(__global const int4* cells, __global const floa
   values[i] = nf_value(cells[i], fracs[i], &gradient, context);
   gradients[i] = gradient;
 }
+#endif

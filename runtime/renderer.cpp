@@ -37,9 +37,13 @@ std::string programSource(const PatternNode& root, double footprint, const Ramp*
   return detail::resolveIncludes(generatePatternSource(root, footprint, ramp), "<pattern>");
 }
 
+// `entry`: the one of render.cl's pointwise entry points the program is for (NF_RENDER,
+// NF_RENDER_GRADIENT, NF_SAMPLE or NF_SAMPLE_GRADIENT). Each holds its own inlined copy of the
+// pattern, and PoCL parses the whole program's bitcode at every build, its cache's included.
 cl::Program buildPattern(Device::Impl& device, const PatternNode& root, double footprint,
-                         const Ramp* ramp = nullptr) {
-  return device.program(programSource(root, footprint, ramp), kBuildOptions);
+                         const char* entry, const Ramp* ramp = nullptr) {
+  return device.program(programSource(root, footprint, ramp),
+                        fmt::format("{} -D NF_ENTRY={}", kBuildOptions, entry));
 }
 
 // The texels of the pattern's input images one after another, as its program reads them.
@@ -194,7 +198,9 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
   Device::Impl& d = r.device.impl();
   const PatternNode& root = job.pattern.root;
   const int width = job.output.width, height = job.output.height;
-  cl::Program program = buildPattern(d, root, job.pattern.footprint(job.output), &job.pattern.ramp);
+  cl::Program program =
+      buildPattern(d, root, job.pattern.footprint(job.output),
+                   job.output.derivatives ? "NF_RENDER_GRADIENT" : "NF_RENDER", &job.pattern.ramp);
   cl_util::checked(fmt::format("preparing to render on device {}", d.info.id), [&] {
     std::size_t local_x = 1, local_y = 1;
     if (!root.wholeImage()) {
@@ -445,7 +451,8 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
   const std::size_t count = coordinates.size() / dims;
   if (count == 0) return {};
   Device::Impl& d = device.impl();
-  cl::Program program = buildPattern(d, root, 0.0);
+  cl::Program program =
+      buildPattern(d, root, 0.0, gradients != nullptr ? "NF_SAMPLE_GRADIENT" : "NF_SAMPLE");
   constexpr std::size_t kLocal = 64;
   const std::size_t padded = detail::roundUp(count, kLocal);
   std::vector<cl_int4> cells(padded, cl_int4{});
