@@ -23,7 +23,7 @@ typedef float4 nf_float4;
 #define NF_FMIN(a, b) fmin(a, b)
 #endif
 // sin and cos on CPUs: PoCL's library sin keeps the kernel scalar, while clang's builtin widens
-// to one call of the C library's sinf per lane (as accurate: marble 3.5x faster). Not on GPUs,
+// to one call of the C library's sinf per lane (as accurate: marble 3.6-3.9x faster). Not on GPUs,
 // where the builtin may lower to a fast hardware sine of lesser accuracy.
 #if defined(__clang__) && (defined(__x86_64__) || defined(__aarch64__))
 #define NF_SIN(x) __builtin_sinf(x)
