@@ -10,17 +10,17 @@ typedef float4 nf_float4;
 // Scalar floor for the hot paths: PoCL's library floor() is a branchy call, clang's builtin
 // one rounding instruction (value and perlin noise 13-20% faster; docs/performance.md). Measure
 // before using it elsewhere: in common/point.h it made 8-octave fBm 6x slower.
-// fmax and fmin where a noise's value passes through them: a comparison of that value (fmax,
+// fmax and clamp where a noise's value passes through them: a comparison of that value (fmax,
 // clamp or a select) kept the whole kernel scalar (the fire material: 3x slower); clang's
 // builtins are IEEE maxNum/minNum as intrinsics, without a comparison, which PoCL widens.
 #ifdef __clang__
 #define NF_FLOOR(x) __builtin_floorf(x)
 #define NF_FMAX(a, b) __builtin_fmaxf(a, b)
-#define NF_FMIN(a, b) __builtin_fminf(a, b)
+#define NF_CLAMP(x, lo, hi) __builtin_fminf(__builtin_fmaxf(x, lo), hi)
 #else
 #define NF_FLOOR(x) floor(x)
 #define NF_FMAX(a, b) fmax(a, b)
-#define NF_FMIN(a, b) fmin(a, b)
+#define NF_CLAMP(x, lo, hi) clamp(x, lo, hi)
 #endif
 // sin and cos on CPUs: PoCL's library sin keeps the kernel scalar, while clang's builtin widens
 // to one call of the C library's sinf per lane (as accurate: marble 3.6-3.9x faster). Not on GPUs,

@@ -69,6 +69,6 @@ NF_INLINE void ridged_octave(nf_fractal* sum, float n, float4 dn, float amplitud
   sum->gradient += amplitude * signal_gradient;
   float next = signal * ridge_gain;
   bool inside = next > 0.0f && next < 1.0f;
-  sum->weight = NF_FMIN(NF_FMAX(next, 0.0f), 1.0f);  // clamp, as common/compat.h explains
+  sum->weight = NF_CLAMP(next, 0.0f, 1.0f);
   sum->weight_gradient = inside ? ridge_gain * signal_gradient : (float4)(0.0f);
 }

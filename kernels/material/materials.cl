@@ -30,7 +30,7 @@ NF_INLINE float nf_material_clouds(float4 p, float t, float4 dt, float coverage,
   float v = (t - (1.0f - 2.0f * coverage)) / softness;
   bool inside = v > 0.0f && v < 1.0f;
   *gradient = inside ? dt / softness : (float4)(0.0f);
-  return NF_FMIN(NF_FMAX(v, 0.0f), 1.0f);  // clamp, as NF_FMAX in common/compat.h explains
+  return NF_CLAMP(v, 0.0f, 1.0f);
 }
 
 // Fire's burning: the profile s (1 at the fire's heart, falling to 0 where it ends) carved by
