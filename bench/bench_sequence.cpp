@@ -42,7 +42,7 @@ double threadCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-noisefarm::Job fireJob(const std::string& pattern, const std::string& compression) {
+noisefarm::Job sequenceJob(const std::string& pattern, const std::string& compression) {
   std::vector<std::string> overrides = {"output.width=1920", "output.height=1080",
                                         "output.compression=" + compression};
   if (pattern != "fire") {
@@ -73,7 +73,7 @@ CoreWork coreWork(const std::vector<noisefarm::Device>& devices, const std::stri
   static std::mutex mutex;
   static std::map<std::string, double> kernel_cpu;  // per pattern: the same for every compression
   std::lock_guard lock(mutex);
-  const noisefarm::Job job = fireJob(pattern, compression);
+  const noisefarm::Job job = sequenceJob(pattern, compression);
   const std::vector<std::int64_t> frames = sequenceFrames();
   if (!kernel_cpu.contains(pattern)) {
     noisefarm::renderSequence(devices, job, std::vector<std::int64_t>{1, 2}, {});  // builds
@@ -100,7 +100,7 @@ void sequence(benchmark::State& state, const std::vector<noisefarm::Device>& dev
               const std::string& pattern, const std::string& compression, int writers,
               int exr_threads) {
   const CoreWork work = coreWork(devices, pattern, compression);
-  const noisefarm::Job job = fireJob(pattern, compression);
+  const noisefarm::Job job = sequenceJob(pattern, compression);
   const std::vector<std::int64_t> frames = sequenceFrames();
   const auto folder = std::filesystem::temp_directory_path() / "noisefarm-bench-sequence";
   std::filesystem::create_directories(folder);
