@@ -118,7 +118,7 @@ double tableUniform(std::uint32_t index, std::uint32_t draw, std::uint32_t seed)
 
 }  // namespace
 
-std::array<std::uint8_t, 512> permutationTable(std::uint32_t seed) {
+std::array<std::uint8_t, kPermutationTableSize> permutationTable(std::uint32_t seed) {
   std::array<std::uint8_t, 256> permutation = kPerlinPermutation;
   if (seed != 0) {
     const std::uint32_t seed_hash = nf_hash_u32(seed);
@@ -127,9 +127,11 @@ std::array<std::uint8_t, 512> permutationTable(std::uint32_t seed) {
       std::swap(permutation[i], permutation[j]);
     }
   }
-  std::array<std::uint8_t, 512> table{};
-  std::copy(permutation.begin(), permutation.end(), table.begin());
-  std::copy(permutation.begin(), permutation.end(), table.begin() + 256);
+  std::array<std::uint8_t, kPermutationTableSize> table{};
+  for (std::size_t i = 0; i < 512; ++i) {
+    table[i] = permutation[i % 256];
+    table[512 + i] = static_cast<std::uint8_t>(permutation[i % 256] % 12);
+  }
   return table;
 }
 
@@ -555,7 +557,7 @@ class SourceWriter {
     std::string call = fmt::format("{}{}(cell{}, frac{}, {}u", noise.function, dims, swizzle(dims),
                                    swizzle(dims), spec.seed);
     if (noise.uses_permutation) {
-      body_ += fmt::format("__constant uchar {}_perm[512] = {{{}}};\n", name,
+      body_ += fmt::format("__constant uchar {}_perm[{}] = {{{}}};\n", name, kPermutationTableSize,
                            fmt::join(permutationTable(spec.seed), ","));
       call += fmt::format(", {}_perm", name);
     }

@@ -31,35 +31,6 @@ NF_INLINE int simplex_mul_split(int n, ulong multiplier, float* frac) {
   return -(int)whole - 1;
 }
 
-// h % 12 for a permutation value h, as Gustavson's permMod12: looked up rather than computed
-// because the front end's SLP pass packs the corners' (and a fractal's octaves') `urem` into
-// one vector instruction, which keeps PoCL's loop vectoriser off the whole kernel.
-// clang-format off
-__constant uchar simplex_mod12[256] = {
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11,
-    0, 1, 2, 3};
-// clang-format on
-
 // One corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient; 2D passes its vectors
 // padded with zeros, which cost nothing once the compiler folds them (3D has its own, in
 // scalars, below).
@@ -91,9 +62,12 @@ NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* pe
   float2 x1 = x0 - convert_float2(i1) + G2;
   float2 x2 = x0 - 1.0f + 2.0f * G2;
   uint ii = (uint)ij.x & 255u, jj = (uint)ij.y & 255u;
-  uint g0 = simplex_mod12[perm[ii + perm[jj]]];
-  uint g1 = simplex_mod12[perm[ii + (uint)i1.x + perm[jj + (uint)i1.y]]];
-  uint g2 = simplex_mod12[perm[ii + 1u + perm[jj + 1u]]];
+  // perm[512 + i] is perm[i] % 12, Gustavson's permMod12: a table rather than a `urem`, which
+  // the front end's SLP pass packs across corners and octaves into one vector instruction that
+  // keeps PoCL's loop vectoriser off the whole kernel.
+  uint g0 = perm[512u + ii + perm[jj]];
+  uint g1 = perm[512u + ii + (uint)i1.x + perm[jj + (uint)i1.y]];
+  uint g2 = perm[512u + ii + 1u + perm[jj + 1u]];
   float4 d0, d1, d2;
   float n = simplex_corner((float4)(x0, 0.0f, 0.0f),
                            (float4)(nf_cube_edge_gradient(g0).xy, 0.0f, 0.0f), 0.5f, &d0) +
@@ -142,11 +116,11 @@ NF_INLINE float simplex3(int3 cell, float3 frac, uint seed, __constant uchar* pe
   int i1 = xy && xz, j1 = !xy && yz, k1 = !yz && (!xy || !xz);
   int i2 = xy || (yz && xz), j2 = !xy || yz, k2 = !yz || (!xy && !xz);
   uint ii = (uint)(cell.x + A + dx) & 255u, jj = (uint)(cell.y + A + dy) & 255u;
-  uint kk = (uint)(cell.z + A + dz) & 255u;
-  uint g0 = simplex_mod12[perm[ii + perm[jj + perm[kk]]]];
-  uint g1 = simplex_mod12[perm[ii + i1 + perm[jj + j1 + perm[kk + k1]]]];
-  uint g2 = simplex_mod12[perm[ii + i2 + perm[jj + j2 + perm[kk + k2]]]];
-  uint g3 = simplex_mod12[perm[ii + 1u + perm[jj + 1u + perm[kk + 1u]]]];
+  uint kk = (uint)(cell.z + A + dz) & 255u;  // perm[512 + i]: as in simplex2
+  uint g0 = perm[512u + ii + perm[jj + perm[kk]]];
+  uint g1 = perm[512u + ii + i1 + perm[jj + j1 + perm[kk + k1]]];
+  uint g2 = perm[512u + ii + i2 + perm[jj + j2 + perm[kk + k2]]];
+  uint g3 = perm[512u + ii + 1u + perm[jj + 1u + perm[kk + 1u]]];
   float gx = 0.0f, gy = 0.0f, gz = 0.0f;
   float n = simplex_corner3(g0, x0, y0, z0, &gx, &gy, &gz) +
             simplex_corner3(g1, x0 - (float)i1 + G3, y0 - (float)j1 + G3, z0 - (float)k1 + G3, &gx,

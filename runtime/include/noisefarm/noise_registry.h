@@ -37,7 +37,8 @@ struct NoiseInfo {
   // Where almost all values lie, when that is far inside `range` (noises that are sums of a
   // random number of terms): what shading maps onto black..white. Empty: `range`.
   std::function<Range(int dimensions, const std::map<std::string, Value>& params)> display_range;
-  // The function takes `__constant uchar* perm`: a 512-entry seeded permutation table.
+  // The function takes `__constant uchar* perm`: the seeded permutation, twice, then its values
+  // mod 12 (permutationTable in pattern.h).
   bool uses_permutation = false;
   // The function takes `__constant floatN* gradients`: 256 seeded unit vectors (N = dimensions).
   bool uses_gradients = false;

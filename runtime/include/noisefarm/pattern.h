@@ -166,9 +166,11 @@ NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t 
 std::string generatePatternSource(const PatternNode& root, double footprint,
                                   const Ramp* ramp = nullptr);
 
-// The 512-entry table used by noises with a permutation: Ken Perlin's published permutation,
-// repeated, for seed 0; a Fisher-Yates shuffle of it driven by nf_hash_u32 otherwise.
-std::array<std::uint8_t, 512> permutationTable(std::uint32_t seed);
+// The table noises with a permutation use: Ken Perlin's published permutation, repeated, for
+// seed 0 (a Fisher-Yates shuffle of it driven by nf_hash_u32 otherwise), then those 512 values
+// mod 12 (Gustavson's permMod12, simplex's gradient index).
+inline constexpr std::size_t kPermutationTableSize = 1024;
+std::array<std::uint8_t, kPermutationTableSize> permutationTable(std::uint32_t seed);
 
 // The 256 unit gradients of perlin-classic in `dimensions` (1 to 4), `dimensions` floats each,
 // uniformly distributed on the sphere (see docs/noise.md for the construction).
