@@ -15,6 +15,7 @@
 #include "noisefarm/device.h"
 #include "noisefarm/job.h"
 #include "noisefarm/noise_registry.h"
+#include "noisefarm/pattern.h"
 #include "noisefarm/renderer.h"
 
 namespace {
@@ -31,11 +32,12 @@ noisefarm::Job benchJob(const std::string& pattern) {
       "<bench>");
 }
 
-// Renders frames of the pattern whose [pattern] table is `pattern`.
+// Renders frames of the pattern whose [pattern] table is `pattern`, `lanes` pixels a work-item
+// (RenderOptions::lanes; 0: the device's choice).
 void renderFrames(benchmark::State& state, const noisefarm::Device& device,
-                  const std::string& pattern) {
+                  const std::string& pattern, int lanes = 0) {
   const noisefarm::Job job = benchJob(pattern);
-  noisefarm::FrameRenderer renderer(device, job);
+  noisefarm::FrameRenderer renderer(device, job, {.lanes = lanes});
   renderer.render(0);  // PoCL compiles the kernel again at its first launch
   std::int64_t frame = 1;
   for (auto _ : state) {
@@ -43,6 +45,26 @@ void renderFrames(benchmark::State& state, const noisefarm::Device& device,
     state.SetIterationTime(renderer.lastTimings().pattern_seconds);
   }
   state.SetItemsProcessed(state.iterations() * kWidth * kHeight);
+  state.counters["lanes"] = renderer.lanes();
+}
+
+// Registers the benchmark of `pattern` on `device` as `name`, and where the pattern renders
+// over several lanes on it, the same one pixel a work-item as `name`/lanes:1 beside it.
+void registerPattern(const std::string& name, const noisefarm::Device& device,
+                     const std::string& pattern) {
+  auto add = [&](const std::string& full_name, int lanes) {
+    benchmark::RegisterBenchmark(full_name.c_str(),
+                                 [device, pattern, lanes](benchmark::State& state) {
+                                   renderFrames(state, device, pattern, lanes);
+                                 })
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+  };
+  const std::string suffix = fmt::format("/device:{}", device.info().id);
+  add(name + suffix, 0);
+  if (noisefarm::patternLanes(benchJob(pattern).pattern.root, device.info().lanes) > 1) {
+    add(name + "/lanes:1" + suffix, 1);
+  }
 }
 
 // libnoise's Perlin module (Debian's libnoise-dev) with `octaves` octaves over the frame's
@@ -101,12 +123,8 @@ int main(int argc, char** argv) {
   for (const noisefarm::Device& device : noisefarm::openDevices()) {
     for (const noisefarm::NoiseInfo& noise : noisefarm::noiseRegistry()) {
       for (int dims : noise.dimensions) {
-        benchmark::RegisterBenchmark(
-            fmt::format("noise/{}/{}D/device:{}", noise.name, dims, device.info().id).c_str(),
-            [device, pattern = fmt::format("type = \"{}\"\ndimensions = {}\n", noise.name, dims)](
-                benchmark::State& state) { renderFrames(state, device, pattern); })
-            ->UseManualTime()
-            ->Unit(benchmark::kMillisecond);
+        registerPattern(fmt::format("noise/{}/{}D", noise.name, dims), device,
+                        fmt::format("type = \"{}\"\ndimensions = {}\n", noise.name, dims));
       }
     }
     // fbm and turbulence of every pointwise noise (3D, or its largest below): 1, 4 and 8
@@ -116,16 +134,12 @@ int main(int argc, char** argv) {
         if (noise.wholeImage()) continue;
         const int dims = noise.supports(3) ? 3 : noise.dimensions.back();
         for (const std::string octaves : {"1", "4", "8", "\"auto\""}) {
-          benchmark::RegisterBenchmark(
-              fmt::format("fractal/{}/{}/{}D/octaves:{}/device:{}", fractal, noise.name, dims,
-                          octaves == "\"auto\"" ? "auto" : octaves, device.info().id)
-                  .c_str(),
-              [device, pattern = fmt::format("type = \"{}\"\ndimensions = {}\noctaves = {}\n"
-                                             "[pattern.noise]\ntype = \"{}\"\n",
-                                             fractal, dims, octaves, noise.name)](
-                  benchmark::State& state) { renderFrames(state, device, pattern); })
-              ->UseManualTime()
-              ->Unit(benchmark::kMillisecond);
+          registerPattern(fmt::format("fractal/{}/{}/{}D/octaves:{}", fractal, noise.name, dims,
+                                      octaves == "\"auto\"" ? "auto" : octaves),
+                          device,
+                          fmt::format("type = \"{}\"\ndimensions = {}\noctaves = {}\n"
+                                      "[pattern.noise]\ntype = \"{}\"\n",
+                                      fractal, dims, octaves, noise.name));
         }
       }
     }

@@ -11,13 +11,16 @@
       float frac_w, float step_x_x, float step_x_y, float step_x_z, float step_x_w,         \
       float step_y_x, float step_y_y, float step_y_z, float step_y_w
 
+#include "common/lanes.h"
+
 // One axis of the split noise-space point of pixel (qx - 0.5, qy - 0.5): the centre is
-// origin + qx step_x + qy step_y.
-NF_INLINE float nf_pixel_axis(int origin_cell, float origin_frac, float step_x, float step_y,
-                              float qx, float qy, int* cell) {
-  float offset = origin_frac + qx * step_x + qy * step_y;
-  float whole = NF_FLOOR(offset);
-  *cell = origin_cell + (int)whole;
+// origin + qx step_x + qy step_y. Over lanes: a row's pixels side by side, qy in every lane as
+// well, so that qy step_y rounds as in scalars (fused into the sum, not before a splat).
+NF_INLINE nf_lf nf_pixel_axis(int origin_cell, float origin_frac, float step_x, float step_y,
+                              nf_lf qx, nf_lf qy, nf_li* cell) {
+  nf_lf offset = origin_frac + qx * step_x + qy * step_y;
+  nf_lf whole = NF_LANE_FLOOR(offset);
+  *cell = origin_cell + NF_LANE_INT(whole);
   return offset - whole;
 }
 
@@ -41,6 +44,25 @@ NF_INLINE float nf_pixel_axis(int origin_cell, float origin_frac, float step_x, 
 #define NF_RENDER_GRADIENT 2
 #define NF_SAMPLE 3
 #define NF_SAMPLE_GRADIENT 4
+
+#if NF_LANES > 1
+// The value pass over lanes (common/lanes.h): NF_LANES pixels of a row a work-item, so the
+// global size's first axis is the padded row's pixels / NF_LANES. The only entry point of
+// such a program.
+__kernel void nf_render(__global float* values, int pitch, NF_DOMAIN_ARGS, int first_row,
+                        __global const float* images, float frame, float fps) {
+  int px = (int)get_global_id(0) * NF_LANES, row = (int)get_global_id(1);
+  nf_lf qx = NF_LANE_FLOAT(px + NF_LANE_INDEX) + 0.5f;
+  nf_lf qy = (nf_lf)((float)(first_row + row) + 0.5f);
+  nf_lpoint p;
+  p.frac[0] = nf_pixel_axis(cell_x, frac_x, step_x_x, step_y_x, qx, qy, &p.cell[0]);
+  p.frac[1] = nf_pixel_axis(cell_y, frac_y, step_x_y, step_y_y, qx, qy, &p.cell[1]);
+  p.frac[2] = nf_pixel_axis(cell_z, frac_z, step_x_z, step_y_z, qx, qy, &p.cell[2]);
+  p.frac[3] = nf_pixel_axis(cell_w, frac_w, step_x_w, step_y_w, qx, qy, &p.cell[3]);
+  nf_context context = {images, frame, fps};
+  NF_LANE_STORE(nf_value_lanes(p, context), values + row * pitch + px);
+}
+#else
 
 #if !defined(NF_ENTRY) || NF_ENTRY == NF_RENDER
 // Evaluates the pattern at the pixels of a band of a frame, its rows from `first_row` on, into
@@ -98,3 +120,4 @@ __kernel void nf_sample_gradient(__global const int4* cells, __global const floa
   gradients[i] = gradient;
 }
 #endif
+#endif  // NF_LANES > 1

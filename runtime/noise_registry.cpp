@@ -145,6 +145,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           // 10^6 random points: 1D -1.000..1.000, 2D -0.991..0.982, 3D -0.979..0.988, 4D
           // -1.066..1.088.
           .range = improvedPerlinRange,
+          .lane_dimensions = {2, 3},
       },
       {
           .name = "perlin-classic",

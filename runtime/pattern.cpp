@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "common/hash.h"
 #include "noisefarm/error.h"
@@ -513,7 +514,8 @@ namespace {
 // first.
 class SourceWriter {
  public:
-  explicit SourceWriter(double footprint) : footprint_(footprint) {}
+  // lanes > 1: the lane forms of the nodes (hasLaneForm), NF_LANES pixels a call.
+  SourceWriter(double footprint, int lanes) : footprint_(footprint), lanes_(lanes) {}
 
   // Writes the node's function and returns its name.
   std::string node(const PatternNode& node) {
@@ -554,6 +556,7 @@ class SourceWriter {
     const int dims = spec.dimensions;
     std::string name = newFunctionName();
     include(noise.source);
+    if (lanes_ > 1) return laneNoise(spec, name);
     std::string call = fmt::format("{}{}(cell{}, frac{}, {}u", noise.function, dims, swizzle(dims),
                                    swizzle(dims), spec.seed);
     if (noise.uses_permutation) {
@@ -597,6 +600,34 @@ class SourceWriter {
         "}}\n",
         noise.name, dims, spec.seed, name, vectorType("float", dims), call, zeros[dims],
         floatLiteral(normal.scale), floatLiteral(normal.shift), floatLiteral(normal.scale));
+    return name;
+  }
+
+  // The noise's lane form: its value alone (lanes render values, never gradients).
+  std::string laneNoise(const NoiseSpec& spec, const std::string& name) {
+    const NoiseInfo& noise = *spec.noise;
+    const int dims = spec.dimensions;
+    std::vector<std::string> args;
+    for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.cell[{}]", a));
+    for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.frac[{}]", a));
+    args.push_back(fmt::format("{}u", spec.seed));
+    if (noise.tileable) {
+      for (int a = 0; a < dims; ++a) args.push_back(std::to_string(spec.period[a]));
+    }
+    for (const KeySpec& param : noise.params) {
+      args.push_back(clLiteral(param, spec.params.at(param.name)));
+    }
+    for (int a = 0; a < dims; ++a) args.push_back(fmt::format("&g[{}]", a));
+    const Affine normal = normalization(spec.normalize, noise.range(dims, spec.params));
+    body_ += fmt::format(
+        "// {} noise, {}D, seed {}, over lanes\n"
+        "NF_INLINE nf_lf {}(nf_lpoint p, nf_context ctx) {{\n"
+        "  nf_lf g[{}];\n"
+        "  nf_lf v = {}{}_lanes({});\n"
+        "  return (v + {}) * {};\n"
+        "}}\n",
+        noise.name, dims, spec.seed, name, dims, noise.function, dims, fmt::join(args, ", "),
+        floatLiteral(normal.shift), floatLiteral(normal.scale));
     return name;
   }
 
@@ -645,6 +676,33 @@ class SourceWriter {
         name, n, fmt::join(wholes, ", "), fmt::join(lows, ", "), fmt::join(scales, ", "),
         fmt::join(cells, ", "), fmt::join(fracs, ", "), fmt::join(weights, ", "));
     const Affine normal = normalization(spec.normalize, node.ownRange(footprint_));
+    if (lanes_ > 1) {
+      std::string scaled;
+      for (int a = 0; a < 4; ++a) {
+        scaled += fmt::format(
+            "    q.frac[{0}] = nf_scale_axis(p.cell[{0}], p.frac[{0}], {1}_whole[i], {1}_low[i],\n"
+            "                              {1}_scale[i], {1}_offset_cell[i].s{0},\n"
+            "                              {1}_offset_frac[i].s{0}, &q.cell[{0}]);\n",
+            a, name);
+      }
+      body_ += fmt::format(
+          "// {0}: {1} octaves of {2}, lacunarity {3}, gain {4}, over lanes\n"
+          "NF_INLINE nf_lf {5}(nf_lpoint p, nf_context ctx) {{\n"
+          "  nf_fractal sum = nf_fractal_begin();\n"
+          "  const nf_lf no_gradient[4] = {{(nf_lf)(0.0f), (nf_lf)(0.0f), (nf_lf)(0.0f),\n"
+          "                                (nf_lf)(0.0f)}};\n"
+          "#pragma unroll\n"
+          "  for (int i = 0; i < {1}; ++i) {{\n"
+          "    nf_lpoint q;\n"
+          "{6}"
+          "    {7}(&sum, {2}(q, ctx), no_gradient, {5}_amplitude[i]{8});\n"
+          "  }}\n"
+          "  return (sum.value + {9}) * {10};\n"
+          "}}\n",
+          node.path, n, child, spec.lacunarity, spec.gain, name, scaled, spec.fractal->accumulator,
+          params, floatLiteral(normal.shift), floatLiteral(normal.scale));
+      return name;
+    }
     body_ += fmt::format(
         "// {0}: {1} octaves of {2}, lacunarity {3}, gain {4}\n"
         "NF_INLINE float {5}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
@@ -657,9 +715,12 @@ class SourceWriter {
         "                              (float4)({5}_scale[i]), {5}_offset_cell[i],\n"
         "                              {5}_offset_frac[i], &c);\n"
         "    float n = {2}(c, f, &g, ctx);\n"
-        "    {6}(&sum, n, g * {5}_scale[i], {5}_amplitude[i]{7});\n"
+        "    const float s = {5}_scale[i];\n"
+        "    const float dn[4] = {{g.x * s, g.y * s, g.z * s, g.w * s}};\n"
+        "    {6}(&sum, n, dn, {5}_amplitude[i]{7});\n"
         "  }}\n"
-        "  *gradient = sum.gradient * {8};\n"
+        "  *gradient = (float4)(sum.gradient[0], sum.gradient[1], sum.gradient[2],\n"
+        "                       sum.gradient[3]) * {8};\n"
         "  return (sum.value + {9}) * {8};\n"
         "}}\n",
         node.path, n, child, spec.lacunarity, spec.gain, name, spec.fractal->accumulator, params,
@@ -972,6 +1033,7 @@ class SourceWriter {
   std::string newFunctionName() { return fmt::format("nf_node_{}", count_++); }
 
   double footprint_;
+  int lanes_;
   int count_ = 0;
   std::vector<const InputImage*> images_;  // as patternImages() packs them
   std::vector<std::string> includes_;
@@ -1041,12 +1103,34 @@ std::string shadeSource(const Ramp* ramp) {
 
 }  // namespace
 
-std::string generatePatternSource(const PatternNode& root, double footprint, const Ramp* ramp) {
-  std::string source = fmt::format(
-      "// Generated by noisefarm.\n"
+bool hasLaneForm(const PatternNode& node) {
+  switch (node.kind) {
+    case NodeKind::kNoise: {
+      const std::vector<int>& dims = node.noise.noise->lane_dimensions;
+      return std::find(dims.begin(), dims.end(), node.noise.dimensions) != dims.end();
+    }
+    case NodeKind::kFractal:
+      return hasLaneForm(node.children.front());
+    default:
+      return false;
+  }
+}
+
+int patternLanes(const PatternNode& root, int device_lanes) {
+  return hasLaneForm(root) ? device_lanes : 1;
+}
+
+std::string generatePatternSource(const PatternNode& root, double footprint, const Ramp* ramp,
+                                  int lanes) {
+  if (lanes > 1 && !hasLaneForm(root)) {
+    throw std::logic_error("generatePatternSource: pattern " + root.type() + " has no lane form");
+  }
+  std::string source = "// Generated by noisefarm.\n";
+  if (lanes > 1) source += fmt::format("#define NF_LANES {}\n", lanes);
+  source +=
       "#include \"common/compat.h\"\n"
-      "#include \"common/context.h\"\n");
-  SourceWriter writer(footprint);
+      "#include \"common/context.h\"\n";
+  SourceWriter writer(footprint, lanes);
   // Whole-image noises keep their raw values until the frame pass normalises them.
   Affine frame_normal;
   std::string root_function;
@@ -1064,13 +1148,18 @@ std::string generatePatternSource(const PatternNode& root, double footprint, con
       "#include \"frame.cl\"\n",
       floatLiteral(frame_normal.shift), floatLiteral(frame_normal.scale), shadeSource(ramp));
   if (root.wholeImage()) return source;
-  source += fmt::format(
-      "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
-      "  return {}(cell, frac, gradient, ctx);\n"
-      "}}\n"
-      "#include \"render.cl\"\n",
-      root_function);
-  return source;
+  source += lanes > 1 ? fmt::format(
+                            "NF_INLINE nf_lf nf_value_lanes(nf_lpoint p, nf_context ctx) {{\n"
+                            "  return {}(p, ctx);\n"
+                            "}}\n",
+                            root_function)
+                      : fmt::format(
+                            "NF_INLINE float nf_value(int4 cell, float4 frac, float4* gradient, "
+                            "nf_context ctx) {{\n"
+                            "  return {}(cell, frac, gradient, ctx);\n"
+                            "}}\n",
+                            root_function);
+  return source + "#include \"render.cl\"\n";
 }
 
 }  // namespace noisefarm

@@ -33,16 +33,18 @@ void splitCoordinate(double x, cl_int& cell, cl_float& frac) {
   cell = static_cast<cl_int>(static_cast<std::uint32_t>(static_cast<std::int64_t>(wrapped)));
 }
 
-std::string programSource(const PatternNode& root, double footprint, const Ramp* ramp) {
-  return detail::resolveIncludes(generatePatternSource(root, footprint, ramp), "<pattern>");
+std::string programSource(const PatternNode& root, double footprint, const Ramp* ramp,
+                          int lanes = 1) {
+  return detail::resolveIncludes(generatePatternSource(root, footprint, ramp, lanes), "<pattern>");
 }
 
 // `entry`: the one of render.cl's pointwise entry points the program is for (NF_RENDER,
 // NF_RENDER_GRADIENT, NF_SAMPLE or NF_SAMPLE_GRADIENT). Each holds its own inlined copy of the
 // pattern, and PoCL parses the whole program's bitcode at every build, its cache's included.
+// `lanes` > 1: the program over lanes, whose one entry point is nf_render.
 cl::Program buildPattern(Device::Impl& device, const PatternNode& root, double footprint,
-                         const char* entry, const Ramp* ramp = nullptr) {
-  return device.program(programSource(root, footprint, ramp),
+                         const char* entry, const Ramp* ramp = nullptr, int lanes = 1) {
+  return device.program(programSource(root, footprint, ramp, lanes),
                         fmt::format("{} -D NF_ENTRY={}", kBuildOptions, entry));
 }
 
@@ -187,7 +189,9 @@ struct FrameRenderer::Impl {
   // The device shares the host's memory: shading writes the frame's pixels into the host
   // block itself, and read-back is a map (no copy).
   bool shade_in_place = false;
-  cl::NDRange local;
+  cl::NDRange local;           // a work-group of the frame passes, one pixel an item
+  int lanes = 1;               // pixels an item of `evaluate` renders (patternLanes)
+  cl::NDRange evaluate_local;  // the same pixels as `local`, in items of `evaluate`
   std::chrono::steady_clock::time_point first_launch{};
   FrameTimings timings;
 };
@@ -198,18 +202,24 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
   Device::Impl& d = r.device.impl();
   const PatternNode& root = job.pattern.root;
   const int width = job.output.width, height = job.output.height;
-  cl::Program program =
-      buildPattern(d, root, job.pattern.footprint(job.output),
-                   job.output.derivatives ? "NF_RENDER_GRADIENT" : "NF_RENDER", &job.pattern.ramp);
+  if (!root.wholeImage() && !job.output.derivatives) {
+    r.lanes = patternLanes(root, options.lanes > 0 ? options.lanes : d.info.lanes);
+  }
+  cl::Program program = buildPattern(d, root, job.pattern.footprint(job.output),
+                                     job.output.derivatives ? "NF_RENDER_GRADIENT" : "NF_RENDER",
+                                     &job.pattern.ramp, r.lanes);
   cl_util::checked(fmt::format("preparing to render on device {}", d.info.id), [&] {
-    std::size_t local_x = 1, local_y = 1;
+    std::size_t local_x = 1, local_y = 1;  // pixels
     if (!root.wholeImage()) {
       r.evaluate = cl::Kernel(program, job.output.derivatives ? "nf_render_gradient" : "nf_render");
       // A fixed work-group shape, so PoCL compiles the kernel for one local size only.
       const std::size_t limit = r.evaluate.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
-      local_x = std::min<std::size_t>(32, limit);
-      local_y = std::max<std::size_t>(1, std::min<std::size_t>(4, limit / local_x));
+      const auto lanes = static_cast<std::size_t>(r.lanes);
+      const std::size_t items_x = std::max<std::size_t>(1, std::min(32 / lanes, limit));
+      local_x = items_x * lanes;
+      local_y = std::max<std::size_t>(1, std::min<std::size_t>(4, limit / items_x));
       r.local = cl::NDRange(local_x, local_y);
+      r.evaluate_local = cl::NDRange(items_x, local_y);
     }
     // Whole-image stages write tightly packed rows (what FFTs and scans want), and the frame
     // passes run on exactly the frame.
@@ -281,6 +291,8 @@ const Device& FrameRenderer::device() const { return impl_->device; }
 
 const FrameTimings& FrameRenderer::lastTimings() const { return impl_->timings; }
 
+int FrameRenderer::lanes() const { return impl_->lanes; }
+
 std::chrono::steady_clock::time_point FrameRenderer::firstLaunch() const {
   return impl_->first_launch;
 }
@@ -318,7 +330,10 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
     evaluate.setArg(arg++, static_cast<cl_float>(frame));
     evaluate.setArg(arg++, static_cast<cl_float>(job.output.fps));
     detail::injectFault(d.info.id, detail::FaultSite::kEnqueue);
-    d.queue.enqueueNDRangeKernel(evaluate, cl::NullRange, grid, local, nullptr, &started);
+    d.queue.enqueueNDRangeKernel(
+        evaluate, cl::NullRange,
+        cl::NDRange(static_cast<std::size_t>(pitch / lanes), static_cast<std::size_t>(band)),
+        evaluate_local, nullptr, &started);
   }
   if (first_launch == std::chrono::steady_clock::time_point{}) {
     first_launch = std::chrono::steady_clock::now();

@@ -93,8 +93,13 @@ TEST_CASE("devices lists the OpenCL devices, also as JSON", "[cli]") {
   REQUIRE(devices.is_array());
   REQUIRE(!devices.empty());
   for (const char* key : {"id", "platform", "name", "type", "compute_units", "global_memory_bytes",
-                          "max_allocation_bytes", "opencl_c_version"}) {
+                          "max_allocation_bytes", "opencl_c_version", "lanes"}) {
     CHECK(devices[0].contains(key));
+  }
+  for (const nlohmann::json& device : devices) {  // what the kernels are written for
+    const int lanes = device["lanes"];
+    CHECK((lanes == 1 || lanes == 2 || lanes == 4 || lanes == 8 || lanes == 16));
+    if (device["type"] == "gpu") CHECK(lanes == 1);
   }
   const test::CliResult unknown = runCli({"--device", "9:9", "devices"});
   CHECK(unknown.exit_code == 2);

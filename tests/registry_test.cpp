@@ -1,13 +1,18 @@
 // Properties every registered noise must have, in every dimension and for every choice of each
 // enumerated parameter: repeatable, seeded, bounded, finite far away, stationary, periodic when
-// asked, and with gradients that match central differences of its values.
+// asked, with gradients that match central differences of its values, and with the same pixels
+// over lanes as in scalars where it has a lane form.
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 
+#include "noisefarm/fractal_registry.h"
+#include "noisefarm/job.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/pattern.h"
+#include "noisefarm/renderer.h"
 #include "support/test_device.h"
 
 using namespace noisefarm;
@@ -64,6 +69,11 @@ TEST_CASE("the registry's entries are complete", "[registry]") {
     for (int dims : noise.dimensions) {
       const Range range = noise.range(dims, parseNoiseSpec(noise.name, dims, 0, {}).params);
       CHECK(range.min < range.max);
+    }
+    for (int dims : noise.lane_dimensions) CHECK(noise.supports(dims));
+    if (!noise.lane_dimensions.empty()) {  // a vector lane cannot index a table
+      CHECK(!noise.uses_permutation);
+      CHECK(!noise.uses_gradients);
     }
   }
   CHECK(findNoise("no-such-noise") == nullptr);
@@ -203,4 +213,61 @@ TEST_CASE("normalize maps the documented range onto [-1, 1]", "[registry]") {
       REQUIRE(std::fabs(mapped[i]) <= 1.0f);
     }
   }
+}
+
+TEST_CASE("patterns with a lane form render the same pixels at every lane width", "[registry]") {
+  // Each lane noise in each of its lane dimensions; tiled, and under every fractal (an odd
+  // lacunarity, far from the origin, where cells are negative), in the largest. 67 pixels a
+  // row: the last work-item's lanes run past the frame's edge into the padding.
+  std::vector<std::vector<std::string>> patterns;
+  for (const NoiseInfo& noise : noiseRegistry()) {
+    for (int dims : noise.lane_dimensions) {
+      const std::string type = fmt::format("\"{}\"", noise.name);
+      const std::string dimensions = fmt::format("pattern.dimensions={}", dims);
+      patterns.push_back({"pattern.type=" + type, dimensions});
+      if (dims != noise.lane_dimensions.back()) continue;
+      if (noise.tileable)
+        patterns.push_back({"pattern.type=" + type, dimensions, "pattern.period=[3, 2, 5]"});
+      for (const FractalInfo& fractal : fractalRegistry()) {
+        patterns.push_back({fmt::format("pattern.type=\"{}\"", fractal.name), dimensions,
+                            "pattern.noise.type=" + type, "pattern.octaves=5",
+                            "pattern.lacunarity=2.37",
+                            "pattern.offset=[-1234567.25, 89.5, -7.75]"});
+      }
+    }
+  }
+  REQUIRE(!patterns.empty());
+  for (const std::vector<std::string>& pattern : patterns) {
+    CAPTURE(pattern);
+    std::vector<std::string> overrides = {"output.width=67", "output.height=45"};
+    overrides.insert(overrides.end(), pattern.begin(), pattern.end());
+    const Job job = parseJob(test::baseJobText(), "<test>", overrides);
+    FrameRenderer scalar(test::testDevice(), job, {.values = true, .lanes = 1});
+    REQUIRE(scalar.lanes() == 1);
+    const Image expected = scalar.render(3);
+    for (int lanes : {2, 16}) {
+      CAPTURE(lanes);
+      FrameRenderer wide(test::testDevice(), job, {.values = true, .lanes = lanes});
+      REQUIRE(wide.lanes() == lanes);
+      const Image image = wide.render(3);
+      // The same expressions in the same order: the same bits, where a tolerance of a few
+      // rounding steps would hide one lane's point taken for another's no better.
+      int differing = 0;
+      for (int py = 0; py < image.height; ++py) {
+        for (int px = 0; px < image.width; ++px) {
+          differing += image.value(px, py) != expected.value(px, py);
+        }
+      }
+      CHECK(differing == 0);
+    }
+  }
+  // Without a lane form (simplex's table), or with derivatives, one pixel a work-item.
+  auto lanesOf = [](std::vector<std::string> overrides) {
+    overrides.insert(overrides.begin(), {"output.width=67", "output.height=45"});
+    return FrameRenderer(test::testDevice(), parseJob(test::baseJobText(), "<test>", overrides),
+                         {.lanes = 16})
+        .lanes();
+  };
+  CHECK(lanesOf({"pattern.type=\"simplex\""}) == 1);
+  CHECK(lanesOf({"pattern.type=\"perlin\"", "output.derivatives=true"}) == 1);
 }

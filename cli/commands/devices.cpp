@@ -37,7 +37,8 @@ Command addDevicesCommand(CLI::App& parent, const GlobalOptions& global) {
                                 {"compute_units", d.compute_units},
                                 {"global_memory_bytes", d.global_memory},
                                 {"max_allocation_bytes", d.max_allocation},
-                                {"max_work_group_size", d.max_work_group_size}});
+                                {"max_work_group_size", d.max_work_group_size},
+                                {"lanes", d.lanes}});
               }
               fmt::print("{}\n", list.dump(2));
               return 0;

@@ -13,7 +13,8 @@ typedef float4 nf_float4;
 // fmax and clamp where a noise's value passes through them: a comparison of that value (fmax,
 // clamp or a select) kept the whole kernel scalar (the fire material: 3x slower); clang's
 // builtins are IEEE maxNum/minNum as intrinsics, without a comparison, which PoCL widens.
-#ifdef __clang__
+// Programs over vector lanes (common/lanes.h) take OpenCL's own, which are vector functions.
+#if defined(__clang__) && (!defined(NF_LANES) || NF_LANES == 1)
 #define NF_FLOOR(x) __builtin_floorf(x)
 #define NF_FMAX(a, b) __builtin_fmaxf(a, b)
 #define NF_CLAMP(x, lo, hi) __builtin_fminf(__builtin_fmaxf(x, lo), hi)

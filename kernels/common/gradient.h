@@ -3,25 +3,31 @@
 #define NF_COMMON_GRADIENT_H
 
 #include "common/compat.h"
+#include "common/lanes.h"
 
 // Ken Perlin's 2002 gradients, the 12 edges of the cube (1, 1, 0) ... by h & 15, 12..15
 // repeating four of them: the vector his grad(h, x, y, z) takes the dot product with. Indices
-// 0..11 are also Gustavson's grad3 table, in the same order. Built from scalar selects: a
-// select between vectors would stop PoCL vectorising the kernel.
-NF_INLINE void nf_cube_edge_components(uint h, float* gx, float* gy, float* gz) {
+// 0..11 are also Gustavson's grad3 table, in the same order. Over lanes (common/lanes.h), from
+// per-component selects: in a scalar program, a select between vectors would stop PoCL
+// vectorising the kernel.
+NF_INLINE void nf_cube_edge_components(nf_lu h, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
   h &= 15u;
-  float su = (h & 1u) ? -1.0f : 1.0f, sv = (h & 2u) ? -1.0f : 1.0f;
-  bool v_is_x = h == 12u || h == 14u;
-  *gx = (h < 8u ? su : 0.0f) + (v_is_x ? sv : 0.0f);
-  *gy = (h >= 8u ? su : 0.0f) + (h < 4u ? sv : 0.0f);
-  *gz = (h >= 4u && !v_is_x) ? sv : 0.0f;
+  const nf_lf zero = (nf_lf)(0.0f);
+  nf_lf su = NF_LANE_SELECT((nf_lf)(1.0f), (nf_lf)(-1.0f), (h & 1u) != 0u);
+  nf_lf sv = NF_LANE_SELECT((nf_lf)(1.0f), (nf_lf)(-1.0f), (h & 2u) != 0u);
+  nf_li v_is_x = (h == 12u) | (h == 14u);
+  *gx = NF_LANE_SELECT(zero, su, h < 8u) + NF_LANE_SELECT(zero, sv, v_is_x);
+  *gy = NF_LANE_SELECT(zero, su, h >= 8u) + NF_LANE_SELECT(zero, sv, h < 4u);
+  *gz = NF_LANE_SELECT(zero, sv, (h >= 4u) & (v_is_x == 0));
 }
 
+#if NF_LANES == 1
 NF_INLINE float3 nf_cube_edge_gradient(uint h) {
   float gx, gy, gz;
   nf_cube_edge_components(h, &gx, &gy, &gz);
   return (float3)(gx, gy, gz);
 }
+#endif
 
 // The 32 edges of the tesseract, one zero component and three of +-1, in the order of
 // Gustavson's grad4 table: the zero is component h >> 3, bits 2, 1, 0 negate the other three.

@@ -4,6 +4,7 @@
 #define NF_COMMON_INTERP_H
 
 #include "common/compat.h"
+#include "common/lanes.h"
 
 // Fade curves s(t) on [0, 1], s(0) = 0, s(1) = 1, in the order of the registry's `interp`
 // choices (runtime/noise_registry.cpp): the generated code passes these numbers as literals.
@@ -12,9 +13,11 @@
 #define NF_FADE_HERMITE 2  // cubic Hermite H1(t) = 3t^2 - 2t^3 (smoothstep)
 #define NF_FADE_QUINTIC 3  // Perlin 2002: 6t^5 - 15t^4 + 10t^3
 
-NF_INLINE float nf_fade(int kind, float t, float* slope) {
+// Over lanes (common/lanes.h), for the lane-capable noises; `kind` is a literal, so all but one
+// branch fold away.
+NF_INLINE nf_lf nf_fade(int kind, nf_lf t, nf_lf* slope) {
   if (kind == NF_FADE_LINEAR) {
-    *slope = 1.0f;
+    *slope = (nf_lf)(1.0f);
     return t;
   }
   if (kind == NF_FADE_COSINE) {
@@ -29,6 +32,7 @@ NF_INLINE float nf_fade(int kind, float t, float* slope) {
   return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);
 }
 
+#if NF_LANES == 1
 NF_INLINE float2 nf_fade2(int kind, float2 t, float2* slope) {
   float sx, sy;
   float2 s = (float2)(nf_fade(kind, t.x, &sx), nf_fade(kind, t.y, &sy));
@@ -50,6 +54,7 @@ NF_INLINE float4 nf_fade4(int kind, float4 t, float4* slope) {
   *slope = (float4)(sx, sy, sz, sw);
   return s;
 }
+#endif  // NF_LANES == 1
 
 // The blend of the 2^N corner contributions n[c] of a cell, corner c lying on the far side of
 // axis a when bit a of c is set, with weights prod_a (bit ? s_a : 1 - s_a). Also its exact

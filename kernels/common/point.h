@@ -4,6 +4,14 @@
 #define NF_COMMON_POINT_H
 
 #include "common/compat.h"
+#include "common/lanes.h"
+
+// Scalar programs floor with OpenCL's floor() here: NF_FLOOR made 8-octave fBm 6x slower.
+#if NF_LANES == 1
+#define NF_SCALE_FLOOR(x) floor(x)
+#else
+#define NF_SCALE_FLOOR(x) NF_LANE_FLOOR(x)
+#endif
 
 // Each function below works axis by axis in scalars and builds its vectors from them only at
 // the end: vector arithmetic here (long4 products, float4 floors) stops PoCL vectorising every
@@ -13,18 +21,19 @@
 // whole + low / 2^32 (and as the float `scale` for the fraction), o as offset_cell +
 // offset_frac. cell * low is an exact 64-bit product whose high word is whole cells and low word
 // a fraction, so the result's cell is exact: integer cells wrap modulo 2^32 like the hashed
-// lattice itself.
-NF_INLINE float nf_scale_axis(int cell, float frac, uint whole, uint low, float scale,
-                              int offset_cell, float offset_frac, int* out_cell) {
-  long product = (long)cell * (long)low;
-  uint carried = (uint)(int)(product >> 32);
-  float carried_frac = (float)(uint)(product & 0xffffffffL) * 0x1p-32f;
-  float f = frac * scale + carried_frac + offset_frac;
-  float w = floor(f);
-  *out_cell = (int)((uint)cell * whole + carried + (uint)offset_cell + (uint)(int)w);
+// lattice itself. Over lanes (common/lanes.h).
+NF_INLINE nf_lf nf_scale_axis(nf_li cell, nf_lf frac, uint whole, uint low, float scale,
+                              int offset_cell, float offset_frac, nf_li* out_cell) {
+  nf_lu carried = nf_lane_mul_hi_signed(cell, low);
+  nf_lf carried_frac = NF_LANE_FLOAT(NF_LANE_AS_UINT(cell) * low) * 0x1p-32f;
+  nf_lf f = frac * scale + carried_frac + offset_frac;
+  nf_lf w = NF_SCALE_FLOOR(f);
+  *out_cell = NF_LANE_AS_INT(NF_LANE_AS_UINT(cell) * whole + carried + (uint)offset_cell +
+                             NF_LANE_AS_UINT(NF_LANE_INT(w)));
   return f - w;
 }
 
+#if NF_LANES == 1
 // The split point s x + o, per axis as nf_scale_axis.
 NF_INLINE float4 nf_scale_point(int4 cell, float4 frac, uint4 whole, uint4 low, float4 scale,
                                 int4 offset_cell, float4 offset_frac, int4* out_cell) {
@@ -73,5 +82,6 @@ NF_INLINE float4 nf_point_float(int4 cell, float4 frac) {
   return (float4)((float)cell.x + frac.x, (float)cell.y + frac.y, (float)cell.z + frac.z,
                   (float)cell.w + frac.w);
 }
+#endif  // NF_LANES == 1
 
 #endif  // NF_COMMON_POINT_H

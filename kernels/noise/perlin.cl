@@ -23,6 +23,80 @@
 #define NF_PERLIN_W 0x3F8A6FC7u
 #define NF_PERLIN_MIX 0x27D4EB2Du
 
+// 2D and 3D over lanes (common/lanes.h), axis by axis: in a scalar program PoCL vectorises the
+// work-item loop only when no vector-typed value is left, and its SLP pass would pack per-corner
+// float3 arithmetic into vectors (docs/performance.md, "What stops PoCL vectorising").
+
+// Corner gradient h >> 28 of the cube edges dotted with the offset (x, y, z) from the
+// corner, and the gradient itself.
+NF_INLINE nf_lf perlin_corner(nf_lu h, nf_lf x, nf_lf y, nf_lf z, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
+  nf_cube_edge_components(h >> 28, gx, gy, gz);
+  return *gx * x + *gy * y + *gz * z;
+}
+
+// a + s (b - a) for two (value, gradient) pairs, s the fade of the coordinate on `axis` (0, 1,
+// 2) with slope ds; the result's gradient into (a_x, a_y, a_z).
+NF_INLINE nf_lf perlin_lerp(nf_lf a, nf_lf b, nf_lf s, nf_lf ds, int axis, nf_lf* ax, nf_lf* ay,
+                            nf_lf* az, nf_lf bx, nf_lf by, nf_lf bz) {
+  const nf_lf zero = (nf_lf)(0.0f);
+  *ax += s * (bx - *ax) + (axis == 0 ? ds * (b - a) : zero);
+  *ay += s * (by - *ay) + (axis == 1 ? ds * (b - a) : zero);
+  *az += s * (bz - *az) + (axis == 2 ? ds * (b - a) : zero);
+  return a + s * (b - a);
+}
+
+// The square of corners (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1) at offset
+// z from the plane: hx*, hy* the axes' hash terms, hz the rest of the hash.
+NF_INLINE nf_lf perlin_square(nf_lu hx0, nf_lu hx1, nf_lu hy0, nf_lu hy1, nf_lu hz, nf_lf x,
+                              nf_lf y, nf_lf z, nf_lf sx, nf_lf dsx, nf_lf sy, nf_lf dsy, nf_lf* gx,
+                              nf_lf* gy, nf_lf* gz) {
+  nf_lf bx, by, bz, cx, cy, cz, dx, dy, dz;
+  nf_lf a = perlin_corner((hx0 ^ hy0 ^ hz) * NF_PERLIN_MIX, x, y, z, gx, gy, gz);
+  nf_lf b = perlin_corner((hx1 ^ hy0 ^ hz) * NF_PERLIN_MIX, x - 1.0f, y, z, &bx, &by, &bz);
+  nf_lf c = perlin_corner((hx0 ^ hy1 ^ hz) * NF_PERLIN_MIX, x, y - 1.0f, z, &cx, &cy, &cz);
+  nf_lf d = perlin_corner((hx1 ^ hy1 ^ hz) * NF_PERLIN_MIX, x - 1.0f, y - 1.0f, z, &dx, &dy, &dz);
+  nf_lf ab = perlin_lerp(a, b, sx, dsx, 0, gx, gy, gz, bx, by, bz);
+  nf_lf cd = perlin_lerp(c, d, sx, dsx, 0, &cx, &cy, &cz, dx, dy, dz);
+  return perlin_lerp(ab, cd, sy, dsy, 1, gx, gy, gz, cx, cy, cz);
+}
+
+// The hash term of lattice line `cell` of an axis (its multiplier `axis_key`).
+NF_INLINE nf_lu perlin_axis(nf_li cell, int period, uint axis_key) {
+  return NF_LANE_AS_UINT(nf_lane_wrap(cell, period)) * axis_key;
+}
+
+// The 2D noise, the 3D one on z = 0 (its four corners there).
+NF_INLINE nf_lf perlin2_lanes(nf_li cell_x, nf_li cell_y, nf_lf x, nf_lf y, uint seed, int period_x,
+                              int period_y, nf_lf* gx, nf_lf* gy) {
+  nf_lf dsx, dsy, gz;
+  nf_lf sx = nf_fade(NF_FADE_QUINTIC, x, &dsx), sy = nf_fade(NF_FADE_QUINTIC, y, &dsy);
+  return perlin_square(
+      perlin_axis(cell_x, period_x, NF_PERLIN_X), perlin_axis(cell_x + 1, period_x, NF_PERLIN_X),
+      perlin_axis(cell_y, period_y, NF_PERLIN_Y), perlin_axis(cell_y + 1, period_y, NF_PERLIN_Y),
+      (nf_lu)(nf_hash_u32(seed)), x, y, (nf_lf)(0.0f), sx, dsx, sy, dsy, gx, gy, &gz);
+}
+
+NF_INLINE nf_lf perlin3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, nf_lf y, nf_lf z,
+                              uint seed, int period_x, int period_y, int period_z, nf_lf* gx,
+                              nf_lf* gy, nf_lf* gz) {
+  const uint seed_hash = nf_hash_u32(seed);
+  nf_lu hx0 = perlin_axis(cell_x, period_x, NF_PERLIN_X);
+  nf_lu hx1 = perlin_axis(cell_x + 1, period_x, NF_PERLIN_X);
+  nf_lu hy0 = perlin_axis(cell_y, period_y, NF_PERLIN_Y);
+  nf_lu hy1 = perlin_axis(cell_y + 1, period_y, NF_PERLIN_Y);
+  nf_lu hz0 = perlin_axis(cell_z, period_z, NF_PERLIN_Z) ^ seed_hash;
+  nf_lu hz1 = perlin_axis(cell_z + 1, period_z, NF_PERLIN_Z) ^ seed_hash;
+  nf_lf dsx, dsy, dsz;
+  nf_lf sx = nf_fade(NF_FADE_QUINTIC, x, &dsx), sy = nf_fade(NF_FADE_QUINTIC, y, &dsy);
+  nf_lf sz = nf_fade(NF_FADE_QUINTIC, z, &dsz);
+  nf_lf fx, fy, fz;
+  nf_lf near = perlin_square(hx0, hx1, hy0, hy1, hz0, x, y, z, sx, dsx, sy, dsy, gx, gy, gz);
+  nf_lf far =
+      perlin_square(hx0, hx1, hy0, hy1, hz1, x, y, z - 1.0f, sx, dsx, sy, dsy, &fx, &fy, &fz);
+  return perlin_lerp(near, far, sz, dsz, 2, gx, gy, gz, fx, fy, fz);
+}
+
+#if NF_LANES == 1
 NF_INLINE float perlin1(int cell, float frac, uint seed, int period, float* gradient) {
   const uint seed_hash = nf_hash_u32(seed);
   float n[2], dn[2];
@@ -38,74 +112,17 @@ NF_INLINE float perlin1(int cell, float frac, uint seed, int period, float* grad
   return nf_blend1(n, dn, s, ds, gradient);
 }
 
-// 2D and 3D in scalars alone: PoCL vectorises the work-item loop only when no vector-typed
-// value is left, and its SLP pass packs the per-corner float3 arithmetic into vectors
-// (docs/performance.md, "What stops PoCL vectorising").
-
-// Corner gradient h >> 28 of the cube edges dotted with the offset (x, y, z) from the
-// corner, and the gradient itself.
-NF_INLINE float perlin_corner(uint h, float x, float y, float z, float* gx, float* gy, float* gz) {
-  nf_cube_edge_components(h >> 28, gx, gy, gz);
-  return *gx * x + *gy * y + *gz * z;
-}
-
-// a + s (b - a) for two (value, gradient) pairs, s the fade of the coordinate on `axis` (0, 1,
-// 2) with slope ds; the result's gradient into (a_x, a_y, a_z).
-NF_INLINE float perlin_lerp(float a, float b, float s, float ds, int axis, float* ax, float* ay,
-                            float* az, float bx, float by, float bz) {
-  *ax += s * (bx - *ax) + (axis == 0 ? ds * (b - a) : 0.0f);
-  *ay += s * (by - *ay) + (axis == 1 ? ds * (b - a) : 0.0f);
-  *az += s * (bz - *az) + (axis == 2 ? ds * (b - a) : 0.0f);
-  return a + s * (b - a);
-}
-
-// The square of corners (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1) at offset
-// z from the plane: hx*, hy* the axes' hash terms, hz the rest of the hash.
-NF_INLINE float perlin_square(uint hx0, uint hx1, uint hy0, uint hy1, uint hz, float x, float y,
-                              float z, float sx, float dsx, float sy, float dsy, float* gx,
-                              float* gy, float* gz) {
-  float bx, by, bz, cx, cy, cz, dx, dy, dz;
-  float a = perlin_corner((hx0 ^ hy0 ^ hz) * NF_PERLIN_MIX, x, y, z, gx, gy, gz);
-  float b = perlin_corner((hx1 ^ hy0 ^ hz) * NF_PERLIN_MIX, x - 1.0f, y, z, &bx, &by, &bz);
-  float c = perlin_corner((hx0 ^ hy1 ^ hz) * NF_PERLIN_MIX, x, y - 1.0f, z, &cx, &cy, &cz);
-  float d = perlin_corner((hx1 ^ hy1 ^ hz) * NF_PERLIN_MIX, x - 1.0f, y - 1.0f, z, &dx, &dy, &dz);
-  float ab = perlin_lerp(a, b, sx, dsx, 0, gx, gy, gz, bx, by, bz);
-  float cd = perlin_lerp(c, d, sx, dsx, 0, &cx, &cy, &cz, dx, dy, dz);
-  return perlin_lerp(ab, cd, sy, dsy, 1, gx, gy, gz, cx, cy, cz);
-}
-
 NF_INLINE float perlin2(int2 cell, float2 frac, uint seed, int2 period, float2* gradient) {
-  const uint seed_hash = nf_hash_u32(seed);
-  uint hx0 = (uint)nf_wrap(cell.x, period.x) * NF_PERLIN_X;
-  uint hx1 = (uint)nf_wrap(cell.x + 1, period.x) * NF_PERLIN_X;
-  uint hy0 = (uint)nf_wrap(cell.y, period.y) * NF_PERLIN_Y;
-  uint hy1 = (uint)nf_wrap(cell.y + 1, period.y) * NF_PERLIN_Y;
-  float dsx, dsy;
-  float sx = nf_fade(NF_FADE_QUINTIC, frac.x, &dsx), sy = nf_fade(NF_FADE_QUINTIC, frac.y, &dsy);
-  float gx, gy, gz;
-  float value = perlin_square(hx0, hx1, hy0, hy1, seed_hash, frac.x, frac.y, 0.0f, sx, dsx, sy, dsy,
-                              &gx, &gy, &gz);
+  float gx, gy;
+  float value = perlin2_lanes(cell.x, cell.y, frac.x, frac.y, seed, period.x, period.y, &gx, &gy);
   *gradient = (float2)(gx, gy);
   return value;
 }
 
 NF_INLINE float perlin3(int3 cell, float3 frac, uint seed, int3 period, float3* gradient) {
-  const uint seed_hash = nf_hash_u32(seed);
-  uint hx0 = (uint)nf_wrap(cell.x, period.x) * NF_PERLIN_X;
-  uint hx1 = (uint)nf_wrap(cell.x + 1, period.x) * NF_PERLIN_X;
-  uint hy0 = (uint)nf_wrap(cell.y, period.y) * NF_PERLIN_Y;
-  uint hy1 = (uint)nf_wrap(cell.y + 1, period.y) * NF_PERLIN_Y;
-  uint hz0 = ((uint)nf_wrap(cell.z, period.z) * NF_PERLIN_Z) ^ seed_hash;
-  uint hz1 = ((uint)nf_wrap(cell.z + 1, period.z) * NF_PERLIN_Z) ^ seed_hash;
-  float dsx, dsy, dsz;
-  float sx = nf_fade(NF_FADE_QUINTIC, frac.x, &dsx), sy = nf_fade(NF_FADE_QUINTIC, frac.y, &dsy);
-  float sz = nf_fade(NF_FADE_QUINTIC, frac.z, &dsz);
-  float gx, gy, gz, fx, fy, fz;
-  float near = perlin_square(hx0, hx1, hy0, hy1, hz0, frac.x, frac.y, frac.z, sx, dsx, sy, dsy, &gx,
-                             &gy, &gz);
-  float far = perlin_square(hx0, hx1, hy0, hy1, hz1, frac.x, frac.y, frac.z - 1.0f, sx, dsx, sy,
-                            dsy, &fx, &fy, &fz);
-  float value = perlin_lerp(near, far, sz, dsz, 2, &gx, &gy, &gz, fx, fy, fz);
+  float gx, gy, gz;
+  float value = perlin3_lanes(cell.x, cell.y, cell.z, frac.x, frac.y, frac.z, seed, period.x,
+                              period.y, period.z, &gx, &gy, &gz);
   *gradient = (float3)(gx, gy, gz);
   return value;
 }
@@ -127,3 +144,4 @@ NF_INLINE float perlin4(int4 cell, float4 frac, uint seed, int4 period, float4* 
   float4 s = nf_fade4(NF_FADE_QUINTIC, frac, &ds);
   return nf_blend4(n, dn, s, ds, gradient);
 }
+#endif  // NF_LANES == 1

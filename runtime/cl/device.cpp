@@ -28,6 +28,13 @@ void lowerFromEnvironment(std::uint64_t& bytes, const char* variable) {
   }
 }
 
+// The largest of the widths the kernels are written for (1, 2, 4, 8, 16) not above `preferred`.
+int laneCount(cl_uint preferred) {
+  int lanes = 1;
+  while (lanes < 16 && static_cast<cl_uint>(lanes) * 2 <= preferred) lanes *= 2;
+  return lanes;
+}
+
 struct Found {
   DeviceInfo info;
   cl::Device device;
@@ -70,6 +77,9 @@ std::vector<Found> discover() {
       lowerFromEnvironment(info.global_memory, "NOISEFARM_DEVICE_MEMORY_MIB");
       info.max_work_group_size = device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
       info.host_unified_memory = device.getInfo<CL_DEVICE_HOST_UNIFIED_MEMORY>() == CL_TRUE;
+      if (device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) {
+        info.lanes = laneCount(device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>());
+      }
       // Some drivers pad names with spaces or NULs.
       for (std::string* text : {&info.platform, &info.name, &info.vendor, &info.driver_version,
                                 &info.opencl_c_version}) {

@@ -22,6 +22,10 @@ struct DeviceInfo {
   std::uint64_t max_allocation = 0;  // bytes
   std::size_t max_work_group_size = 0;
   bool host_unified_memory = false;  // the device's memory is the host's (CPUs, integrated GPUs)
+  // Pixels a work-item renders where the pattern allows (kernels/common/lanes.h): a CPU's
+  // preferred float vector width (16 with AVX-512 under PoCL), 1 on GPUs, whose work-items are
+  // already lanes of their hardware's vectors.
+  int lanes = 1;
 };
 
 // Every device of every OpenCL platform, in platform then device order. An empty list when no

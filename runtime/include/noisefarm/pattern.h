@@ -163,8 +163,15 @@ NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t 
 // texels of patternImages(root) one after another. A whole-image
 // noise's kernel file brings its own. `footprint`: noise-space units a pixel spans (0: none);
 // `ramp`: what nf_shade colours with (none: grey).
+// `lanes` > 1: the program of the renderer's value pass, NF_LANES = lanes pixels a work-item
+// (kernels/common/lanes.h); only for patterns whose patternLanes is that.
 std::string generatePatternSource(const PatternNode& root, double footprint,
-                                  const Ramp* ramp = nullptr);
+                                  const Ramp* ramp = nullptr, int lanes = 1);
+
+// The pixels a work-item of the value pass evaluates on a device that takes `device_lanes` of
+// them (DeviceInfo::lanes): those when every node of the pattern has a lane form (noises in
+// their lane_dimensions, fractals of them), else 1.
+int patternLanes(const PatternNode& root, int device_lanes);
 
 // The table noises with a permutation use: Ken Perlin's published permutation, repeated, for
 // seed 0 (a Fisher-Yates shuffle of it driven by nf_hash_u32 otherwise), then those 512 values

@@ -28,6 +28,9 @@ struct RenderOptions {
   // requires). The result is identical; whole-image noises that need the whole frame at once
   // ignore it.
   std::size_t max_tile_pixels = 0;
+  // Pixels a work-item renders where the pattern allows (1, 2, 4, 8 or 16; 0: the device's
+  // DeviceInfo::lanes). The result is the same up to float rounding.
+  int lanes = 0;
 };
 
 class FrameRenderer {
@@ -53,6 +56,7 @@ class FrameRenderer {
 
   const Device& device() const;
   const FrameTimings& lastTimings() const;
+  int lanes() const;  // pixels a work-item of the value pass renders (RenderOptions::lanes)
   // When the first kernel of this renderer was enqueued (for start-up measurements).
   std::chrono::steady_clock::time_point firstLaunch() const;
 

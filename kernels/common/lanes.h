@@ -1,0 +1,89 @@
+// Lane types: the code of a lane-capable noise is written once over nf_lf/nf_li/nf_lu, which a
+// program built with -D NF_LANES=W (W = 2, 4, 8 or 16) makes W-wide vectors, one pixel a lane,
+// and any other program plain scalars. PoCL's implicit vectorisation packs at most 8 work-items
+// into a vector; explicit 16-lane vectors use all of AVX-512 (docs/performance.md, "Explicit
+// lanes"). GPUs get W = 1: one pixel a work-item is what they want.
+//
+// The few places where scalar and vector OpenCL C differ are macros here: a comparison is 1 or 0
+// on scalars and -1 or 0 on vectors, so conditions go through select() with a comparison, never
+// through ?: or ~.
+#ifndef NF_COMMON_LANES_H
+#define NF_COMMON_LANES_H
+
+#include "common/compat.h"
+
+#ifndef NF_LANES
+#define NF_LANES 1
+#endif
+
+#if NF_LANES == 1
+typedef float nf_lf;
+typedef int nf_li;
+typedef uint nf_lu;
+#define NF_LANE_FLOAT(x) ((float)(x))
+#define NF_LANE_INT(x) ((int)(x))
+#define NF_LANE_AS_UINT(x) ((uint)(x))
+#define NF_LANE_AS_INT(x) ((int)(x))
+#define NF_LANE_FLOOR(x) NF_FLOOR(x)
+#else
+#define NF_LANE_CAT_(a, b) a##b
+#define NF_LANE_CAT(a, b) NF_LANE_CAT_(a, b)
+typedef NF_LANE_CAT(float, NF_LANES) nf_lf;
+typedef NF_LANE_CAT(int, NF_LANES) nf_li;
+typedef NF_LANE_CAT(uint, NF_LANES) nf_lu;
+#define NF_LANE_FLOAT(x) NF_LANE_CAT(convert_float, NF_LANES)(x)
+#define NF_LANE_INT(x) NF_LANE_CAT(convert_int, NF_LANES)(x)
+#define NF_LANE_AS_UINT(x) NF_LANE_CAT(as_uint, NF_LANES)(x)
+#define NF_LANE_AS_INT(x) NF_LANE_CAT(as_int, NF_LANES)(x)
+// PoCL's vector floor() is a call a lane; clang's elementwise builtin one rounding instruction.
+#ifdef __clang__
+#define NF_LANE_FLOOR(x) __builtin_elementwise_floor(x)
+#else
+#define NF_LANE_FLOOR(x) floor(x)
+#endif
+#endif
+
+// Lane i's index i, and storing lanes to W consecutive floats.
+#if NF_LANES == 1
+#define NF_LANE_INDEX 0
+#define NF_LANE_STORE(v, p) (*(p) = (v))
+#else
+#if NF_LANES == 2
+#define NF_LANE_INDEX ((int2)(0, 1))
+#elif NF_LANES == 4
+#define NF_LANE_INDEX ((int4)(0, 1, 2, 3))
+#elif NF_LANES == 8
+#define NF_LANE_INDEX ((int8)(0, 1, 2, 3, 4, 5, 6, 7))
+#elif NF_LANES == 16
+#define NF_LANE_INDEX ((int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
+#else
+#error "NF_LANES must be 1, 2, 4, 8 or 16"
+#endif
+#define NF_LANE_STORE(v, p) NF_LANE_CAT(vstore, NF_LANES)(v, 0, p)
+#endif
+
+// A split point over lanes: the lattice cell and the fraction within it, axis by axis.
+typedef struct {
+  nf_li cell[4];
+  nf_lf frac[4];
+} nf_lpoint;
+
+// b where the comparison `mask` holds, else a (OpenCL's select, named for the reader).
+#define NF_LANE_SELECT(a, b, mask) select(a, b, mask)
+
+// a * b as a 64-bit product of a signed and an unsigned 32-bit lane: its high word (as
+// two's-complement bits) and its low word. mul_hi keeps it in 32-bit lanes, where a long
+// product would halve the vectors.
+NF_INLINE nf_lu nf_lane_mul_hi_signed(nf_li a, nf_lu b) {
+  return mul_hi(NF_LANE_AS_UINT(a), b) - NF_LANE_SELECT((nf_lu)(0u), b, a < 0);
+}
+
+// c modulo period, in [0, period); a period of 0 leaves c as it is (common/lattice.h's nf_wrap
+// over lanes: the period is the same in every lane, and usually a literal 0).
+NF_INLINE nf_li nf_lane_wrap(nf_li c, int period) {
+  if (period <= 0) return c;
+  nf_li m = c % period;
+  return NF_LANE_SELECT(m, m + period, m < 0);
+}
+
+#endif  // NF_COMMON_LANES_H
