@@ -6,7 +6,8 @@ project(noisefarm VERSION 0.1.0 LANGUAGES CXX
 option(NOISEFARM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(NOISEFARM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(NOISEFARM_WERROR "Treat compiler warnings as errors" OFF)
-option(NOISEFARM_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+option(NOISEFARM_BUILD_FUZZERS "Build the libFuzzer targets (clang; the asan preset)" OFF)
+option(NOISEFARM_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,7 +17,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
-# The fuzz preset turns it off: clang 14 through Debian 12's ccache fails on this code
+# The asan preset turns it off: clang 14 through Debian 12's ccache fails on this code
 # (garbled preprocessor input), which plain clang compiles.
 option(NOISEFARM_CCACHE "Compile through ccache where it is installed" ON)
 find_program(CCACHE_PROGRAM ccache)
@@ -44,13 +45,29 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_file(NOISEFARM_CLHPP CL/opencl.hpp REQUIRED)
+if(NOISEFARM_BUILD_PYTHON)
+  # Debian's Python, whose packages (NumPy, pytest) setup.sh installs, rather than whichever
+  # python3 comes first on PATH (a pyenv or virtualenv one has none of them).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 REQUIRED CONFIG)
+endif()
 # VkFFT (Debian libvkfft-dev) is one header and ships no CMake config.
 find_path(NOISEFARM_VKFFT_INCLUDE_DIR vkFFT.h REQUIRED)
 
+include(GNUInstallDirs)
 include(cmake/EmbedKernels.cmake)
+# Installed programs find libnoisefarm beside them, wherever the prefix is.
+set(CMAKE_INSTALL_RPATH $ORIGIN/../${CMAKE_INSTALL_LIBDIR})
 
 add_subdirectory(runtime)
 add_subdirectory(cli)
+if(NOISEFARM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(cmake/Install.cmake)
 
 if(NOISEFARM_BUILD_TESTS)
   enable_testing()

@@ -78,7 +78,8 @@ int run(int argc, char** argv) {
       addValidateCommand(app, global), addDevicesCommand(app, global),
       addSchemaCommand(app, global),   addPlotCommand(app, global),
       addPreviewCommand(app, global),  addFarmCommand(app, global),
-      addBenchCommand(app, global),
+      addBenchCommand(app, global),    addCompletionCommand(app, global),
+      addManpageCommand(app, global),
   };
 
   try {

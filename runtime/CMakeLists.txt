@@ -1,7 +1,9 @@
 # libnoisefarm: device discovery, program generation and caching, jobs, rendering and output.
+# A shared library whose public headers need only the C++ standard library: OpenCL, OpenEXR and
+# the rest stay private to it (cmake/Install.cmake installs and exports it).
 configure_file(include/noisefarm/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/noisefarm/version.h)
 
-add_library(noisefarm_runtime
+add_library(noisefarm_runtime SHARED
   cl/device.cpp
   cl/fault_injection.cpp
   error.cpp
@@ -31,12 +33,18 @@ add_library(noisefarm_runtime
   sequence.cpp
   schema.cpp)
 add_library(noisefarm::runtime ALIAS noisefarm_runtime)
-set_target_properties(noisefarm_runtime PROPERTIES OUTPUT_NAME noisefarm)
+# 0.x: the ABI changes with every minor version, so the soname carries both.
+set_target_properties(noisefarm_runtime PROPERTIES
+  OUTPUT_NAME noisefarm EXPORT_NAME noisefarm
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 noisefarm_embed_kernels(noisefarm_runtime)
 
 target_include_directories(noisefarm_runtime
-  PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE . ${NOISEFARM_KERNEL_DIR})
+target_compile_features(noisefarm_runtime PUBLIC cxx_std_20)
 target_compile_definitions(noisefarm_runtime PRIVATE CL_TARGET_OPENCL_VERSION=120)
 # VkFFT's OpenCL backend, for fft/real_fft.cpp (the only file that includes vkFFT.h).
 add_library(noisefarm_vkfft INTERFACE)

@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# Runs each libFuzzer target (built by `cmake --preset fuzz && cmake --build --preset fuzz`)
+# Runs each libFuzzer target (built by `cmake --preset asan && cmake --build --preset asan`)
 # for SECONDS (default 60): first over the inputs that once failed (tests/fuzz/regressions/),
 # then fuzzing from the seeds. Any
 # crash, leak, timeout or sanitizer report fails; the input that caused it is kept in
-# build/fuzz/findings/ (copy it into tests/fuzz/regressions/ with the fix).
+# build/asan/findings/ (copy it into tests/fuzz/regressions/ with the fix).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
-bin=build/fuzz/bin
-findings=build/fuzz/findings
+bin=build/asan/bin
+findings=build/asan/findings
 mkdir -p "$findings"
 
 run() {

@@ -12,6 +12,7 @@ packages=(
   libopenexr-dev openexr openimageio-tools ffmpeg
   catch2 libbenchmark-dev libnoise-dev
   libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev libvkfft-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-openimageio
 )
 if [ "${1:-}" = "--ci" ]; then
   packages+=(slurm-wlm slurm-client munge clang libclang-rt-14-dev clang-tidy cppcheck)

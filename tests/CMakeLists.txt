@@ -45,7 +45,7 @@ target_compile_definitions(noisefarm_tests PRIVATE
   NOISEFARM_EXECUTABLE="$<TARGET_FILE:noisefarm>"
   NOISEFARM_GOLDEN_DIR="${NOISEFARM_GOLDEN_DIR}"
   NOISEFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(noisefarm_tests PRIVATE noisefarm::runtime noisefarm_warnings Catch2::Catch2
+target_link_libraries(noisefarm_tests PRIVATE noisefarm::runtime noisefarm_warnings Catch2::Catch2 fmt::fmt
                       OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json)
 add_dependencies(noisefarm_tests noisefarm)
 catch_discover_tests(noisefarm_tests)
@@ -63,6 +63,31 @@ add_test(NAME "a full disk stops a render with exit code 3, frames whole, and --
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/storage_test.sh $<TARGET_FILE:noisefarm>)
 set_tests_properties("a full disk stops a render with exit code 3, frames whole, and --resume completes it"
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS faults)
+
+# The installed package: a program outside the tree builds against it (find_package and
+# pkg-config), and CPack's .deb installs into a fresh root and runs. A sanitized tree's consumer
+# is built with the tree's own flags; its package is not made (a .deb comes from a plain build).
+add_test(NAME "an installed noisefarm serves find_package, pkg-config and its own tool"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
+set_tests_properties("an installed noisefarm serves find_package, pkg-config and its own tool"
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS install)
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME "the .deb depends on Debian's packages, recommends PoCL, and runs from a fresh root"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties("the .deb depends on Debian's packages, recommends PoCL, and runs from a fresh root"
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS install)
+endif()
+
+# The Python module, through Debian's pytest (python3 -m pytest tests/python).
+if(NOISEFARM_BUILD_PYTHON)
+  add_test(NAME "python: the noisefarm module samples, renders and fails as the CLI does"
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties("python: the noisefarm module samples, renders and fails as the CLI does"
+                       PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NOISEFARM_EXECUTABLE=$<TARGET_FILE:noisefarm>")
+endif()
 
 # The copies under golden/ must stay identical to the shared golden data, where it is present.
 set(shared_golden ${PROJECT_SOURCE_DIR}/../shared/golden/public)

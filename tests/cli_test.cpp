@@ -553,3 +553,73 @@ TEST_CASE("sample --job evaluates a job's whole pattern tree", "[cli][sample]") 
       runCli({"sample", "--job", "noise.toml", "--noise", "white"}, points, dir.path()).exit_code ==
       2);
 }
+
+TEST_CASE("completion bash completes subcommands, options, noise names and job keys", "[cli]") {
+  test::TempDir dir;
+  const test::CliResult script = runCli({"completion", "bash"});
+  REQUIRE(script.exit_code == 0);
+  writeText(dir.path() / "noisefarm.bash", script.out);
+  // Each line: the words typed, the last one being completed; prints the completions.
+  writeText(dir.path() / "complete.sh",
+            "source \"$1\"\n"
+            "while read -r -a words; do\n"
+            "  COMP_WORDS=(\"${words[@]}\"); COMP_CWORD=$(( ${#words[@]} - 1 )); COMPREPLY=()\n"
+            "  _noisefarm; echo \"${COMPREPLY[*]}\"\n"
+            "done\n");
+  const test::CliResult completed = test::runProgram(
+      "bash", {(dir.path() / "complete.sh").string(), (dir.path() / "noisefarm.bash").string()},
+      "noisefarm ren\n"
+      "noisefarm sample --noise perlin-c\n"
+      "noisefarm render --set pattern.octa\n"
+      "noisefarm render --set output.compression=pi\n"
+      "noisefarm render --fa\n"
+      "noisefarm farm slurm --chu\n"
+      "noisefarm --devi\n");
+  REQUIRE(completed.exit_code == 0);
+  CHECK(completed.out ==
+        "render\n"
+        "perlin-classic\n"
+        "pattern.octaves= pattern.octaves=auto\n"
+        "output.compression=piz\n"
+        "--fast\n"
+        "--chunks\n"
+        "--device --devices\n");
+  CHECK(runCli({"completion", "zsh"}).exit_code == 2);
+}
+
+TEST_CASE("manpage documents every subcommand and every option --help lists", "[cli]") {
+  const test::CliResult man = runCli({"manpage"});
+  REQUIRE(man.exit_code == 0);
+  CHECK(man.out.starts_with(".\\\" noisefarm(1)"));
+  CHECK_THAT(man.out, Contains(".TH NOISEFARM 1"));
+  // roff writes a '-' as "\-".
+  auto roff = [](std::string text) {
+    for (std::size_t at = text.find('-'); at != std::string::npos; at = text.find('-', at + 2)) {
+      text.replace(at, 1, "\\-");
+    }
+    return text;
+  };
+  const std::string help = runCli({"--help"}).out;
+  std::istringstream lines(help.substr(help.find("Subcommands:")));
+  std::string line;
+  std::getline(lines, line);
+  int subcommands = 0;
+  while (std::getline(lines, line) && line.starts_with("  ")) {
+    const std::string name = line.substr(2, line.find(' ', 2) - 2);
+    CAPTURE(name);
+    CHECK_THAT(man.out, Contains(".SS \"noisefarm " + name + "\""));
+    ++subcommands;
+    // Every long option of the subcommand's own --help.
+    std::istringstream options(runCli({name, "--help"}).out);
+    std::string option_line;
+    while (std::getline(options, option_line)) {
+      const std::size_t at = option_line.find("--");
+      if (!option_line.starts_with("  -") || at == std::string::npos) continue;
+      const std::string option = option_line.substr(at, option_line.find_first_of(" ,", at) - at);
+      if (option == "--help") continue;
+      CAPTURE(option);
+      CHECK_THAT(man.out, Contains(roff(option)));
+    }
+  }
+  CHECK(subcommands >= 10);
+}

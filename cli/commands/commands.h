@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "noisefarm/device.h"
+#include "noisefarm/schema.h"
 
 namespace noisefarm::cli {
 
@@ -34,6 +35,15 @@ struct Command {
   std::function<int()> run;  // returns the exit code
 };
 
+// What `noisefarm schema` lists, section by section: a table's keys, or those of one pattern type
+// (`table` "pattern" for all of them), for the completion script too.
+struct SchemaSection {
+  std::string table;
+  std::string title;
+  std::vector<KeySpec> keys;
+};
+std::vector<SchemaSection> schemaSections();
+
 Command addDevicesCommand(CLI::App& parent, const GlobalOptions& global);
 Command addSampleCommand(CLI::App& parent, const GlobalOptions& global);
 Command addRenderCommand(CLI::App& parent, const GlobalOptions& global);
@@ -43,5 +53,7 @@ Command addPlotCommand(CLI::App& parent, const GlobalOptions& global);
 Command addPreviewCommand(CLI::App& parent, const GlobalOptions& global);
 Command addFarmCommand(CLI::App& parent, const GlobalOptions& global);
 Command addBenchCommand(CLI::App& parent, const GlobalOptions& global);
+Command addCompletionCommand(CLI::App& parent, const GlobalOptions& global);
+Command addManpageCommand(CLI::App& parent, const GlobalOptions& global);
 
 }  // namespace noisefarm::cli

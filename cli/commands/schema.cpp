@@ -45,49 +45,60 @@ void printTable(const std::string& title, const std::vector<KeySpec>& keys, bool
 
 }  // namespace
 
+std::vector<SchemaSection> schemaSections() {
+  std::vector<SchemaSection> sections;
+  for (const TableSpec& table : jobSchema()) {
+    sections.push_back(
+        {table.name, fmt::format("[{}]: {}", table.name, table.summary), table.keys});
+  }
+  for (const NoiseInfo& noise : noiseRegistry()) {
+    if (noise.params.empty()) continue;
+    sections.push_back(
+        {"pattern", fmt::format("[pattern] keys of type = \"{}\"", noise.name), noise.params});
+  }
+  // Fractals share their keys but for a few of their own.
+  std::string fractals;
+  for (const FractalInfo& fractal : fractalRegistry()) {
+    fractals += (fractals.empty() ? "" : " | ") + fractal.name;
+  }
+  sections.push_back({"pattern",
+                      fmt::format("[pattern] keys of every fractal (type = {}): its basis noise "
+                                  "is the child table [pattern.noise], any pointwise noise with "
+                                  "its keys (default {})",
+                                  fractals, kDefaultBasis),
+                      fractalKeys(FractalInfo{})});
+  for (const FractalInfo& fractal : fractalRegistry()) {
+    if (fractal.params.empty()) continue;
+    sections.push_back(
+        {"pattern", fmt::format("[pattern] keys of type = \"{}\"", fractal.name), fractal.params});
+  }
+  sections.push_back({"pattern",
+                      "[pattern] keys of type = \"warp\": child tables [pattern.source] "
+                      "(default sine) and [pattern.displacement] (default turbulence)",
+                      warpKeys()});
+  sections.push_back({"pattern",
+                      "[pattern] keys of type = \"modulate\": child table [pattern.turbulence] "
+                      "(default turbulence)",
+                      modulateKeys()});
+  sections.push_back(
+      {"pattern", "[pattern] keys of type = \"image\": an input image", imageKeys()});
+  for (const MaterialInfo& material : materialRegistry()) {
+    sections.push_back({"pattern",
+                        fmt::format("[pattern] keys of type = \"{}\": child table "
+                                    "[pattern.{}] (default {})",
+                                    material.name, material.child, material.child_default),
+                        material.params});
+  }
+  return sections;
+}
+
 Command addSchemaCommand(CLI::App& parent, const GlobalOptions&) {
   auto markdown = std::make_shared<bool>(false);
   CLI::App* app = parent.add_subcommand("schema", "List every job key, its default and its values");
   app->add_flag("--markdown", *markdown, "print Markdown tables (as in docs/jobs.md)");
   return {app, [markdown] {
-            for (const TableSpec& table : jobSchema()) {
-              printTable(fmt::format("[{}]: {}", table.name, table.summary), table.keys, *markdown);
-            }
-            for (const NoiseInfo& noise : noiseRegistry()) {
-              if (noise.params.empty()) continue;
-              printTable(fmt::format("[pattern] keys of type = \"{}\"", noise.name), noise.params,
-                         *markdown);
-            }
-            // Fractals share their keys but for a few of their own.
-            std::string fractals;
-            for (const FractalInfo& fractal : fractalRegistry()) {
-              fractals += (fractals.empty() ? "" : " | ") + fractal.name;
-            }
-            printTable(fmt::format("[pattern] keys of every fractal (type = {}): its basis noise "
-                                   "is the child table [pattern.noise], any pointwise noise with "
-                                   "its keys (default {})",
-                                   fractals, kDefaultBasis),
-                       fractalKeys(FractalInfo{}), *markdown);
-            for (const FractalInfo& fractal : fractalRegistry()) {
-              if (fractal.params.empty()) continue;
-              printTable(fmt::format("[pattern] keys of type = \"{}\"", fractal.name),
-                         fractal.params, *markdown);
-            }
-            printTable(
-                "[pattern] keys of type = \"warp\": child tables [pattern.source] "
-                "(default sine) and [pattern.displacement] (default turbulence)",
-                warpKeys(), *markdown);
-            printTable(
-                "[pattern] keys of type = \"modulate\": child table [pattern.turbulence] "
-                "(default turbulence)",
-                modulateKeys(), *markdown);
-            printTable("[pattern] keys of type = \"image\": an input image", imageKeys(),
-                       *markdown);
-            for (const MaterialInfo& material : materialRegistry()) {
-              printTable(fmt::format("[pattern] keys of type = \"{}\": child table "
-                                     "[pattern.{}] (default {})",
-                                     material.name, material.child, material.child_default),
-                         material.params, *markdown);
+            for (const SchemaSection& section : schemaSections()) {
+              printTable(section.title, section.keys, *markdown);
             }
             return 0;
           }};

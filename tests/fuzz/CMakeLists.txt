@@ -1,4 +1,4 @@
-# libFuzzer targets (clang: the `fuzz` preset). .ci/run runs each for a bounded time, seeded
+# libFuzzer targets (clang: the `asan` preset, beside the sanitized suite). .ci/run runs each for a bounded time, seeded
 # from examples/ (jobs) and points/; inputs that once crashed stay in regressions/ and run first.
 foreach(target IN ITEMS fuzz_job fuzz_points)
   add_executable(${target} ${target}.cpp)
