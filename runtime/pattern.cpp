@@ -608,6 +608,7 @@ class SourceWriter {
     const NoiseInfo& noise = *spec.noise;
     const int dims = spec.dimensions;
     std::vector<std::string> args;
+    args.reserve(3 * static_cast<std::size_t>(dims) + 1 + noise.params.size());
     for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.cell[{}]", a));
     for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.frac[{}]", a));
     args.push_back(fmt::format("{}u", spec.seed));

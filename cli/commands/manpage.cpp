@@ -69,8 +69,10 @@ std::string manPage(const CLI::App& root) {
   std::string summary = root.get_description();
   summary.erase(0, summary.find(": ") == std::string::npos ? 0 : summary.find(": ") + 2);
   std::ostringstream out;
-  out << ".\\\" noisefarm(1), made by `noisefarm manpage` from the program's own --help.\n"
-      << ".TH NOISEFARM 1 \"\" \"noisefarm " << kVersion << "\" \"User Commands\"\n"
+  out << R"(.\" noisefarm(1), made by `noisefarm manpage` from the program's own --help.)"
+      << "\n"
+      << R"(.TH NOISEFARM 1 "" "noisefarm )" << kVersion << R"(" "User Commands")"
+      << "\n"
       << ".SH NAME\nnoisefarm \\- " << roff(summary) << "\n"
       << ".SH SYNOPSIS\n.B noisefarm\n[\\fIGLOBAL OPTIONS\\fR] \\fICOMMAND\\fR [\\fIOPTIONS\\fR]\n"
       << ".SH GLOBAL OPTIONS\n";
