@@ -21,6 +21,17 @@ NF_INLINE void nf_cube_edge_components(nf_lu h, nf_lf* gx, nf_lf* gy, nf_lf* gz)
   *gz = NF_LANE_SELECT(zero, sv, (h >= 4u) & (v_is_x == 0));
 }
 
+// The same gradient's dot product with (x, y, z), as his grad() forms it: the two axes its
+// non-zero components lie on, each signed by one bit (h < 8: x, else y; h < 4: y, 12 and 14:
+// x, else z). The same bits as nf_cube_edge_components' dot product (the third term is a
+// zero), for a third of the instructions where the gradient itself is not wanted.
+NF_INLINE nf_lf nf_cube_edge_dot(nf_lu h, nf_lf x, nf_lf y, nf_lf z) {
+  h &= 15u;
+  nf_lf u = NF_LANE_SELECT(y, x, h < 8u);
+  nf_lf v = NF_LANE_SELECT(NF_LANE_SELECT(z, x, (h == 12u) | (h == 14u)), y, h < 4u);
+  return NF_LANE_SELECT(u, -u, (h & 1u) != 0u) + NF_LANE_SELECT(v, -v, (h & 2u) != 0u);
+}
+
 #if NF_LANES == 1
 NF_INLINE float3 nf_cube_edge_gradient(uint h) {
   float gx, gy, gz;

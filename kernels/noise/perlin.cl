@@ -28,10 +28,10 @@
 // float3 arithmetic into vectors (docs/performance.md, "What stops PoCL vectorising").
 
 // Corner gradient h >> 28 of the cube edges dotted with the offset (x, y, z) from the
-// corner, and the gradient itself.
+// corner, and the gradient itself (which a program rendering values alone drops).
 NF_INLINE nf_lf perlin_corner(nf_lu h, nf_lf x, nf_lf y, nf_lf z, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
   nf_cube_edge_components(h >> 28, gx, gy, gz);
-  return *gx * x + *gy * y + *gz * z;
+  return nf_cube_edge_dot(h >> 28, x, y, z);
 }
 
 // a + s (b - a) for two (value, gradient) pairs, s the fade of the coordinate on `axis` (0, 1,

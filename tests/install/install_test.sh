@@ -21,8 +21,10 @@ libdir=$(dirname "$(find "$prefix" -name 'libnoisefarm.so' | head -n 1)")
   fail "libnoisefarm.so, its pkg-config file or its CMake package is missing: $(cd "$prefix" && find . -type f)"
 
 # The installed tool runs from the prefix alone (its rpath), not from the build tree.
-ldd "$prefix/bin/noisefarm" | grep -q "$prefix/.*libnoisefarm" ||
-  fail "the installed noisefarm does not load the installed library: $(ldd "$prefix/bin/noisefarm")"
+# (ldd's output whole first: grep -q would close the pipe under it, and pipefail fail the test.)
+libraries=$(ldd "$prefix/bin/noisefarm")
+grep -q "$prefix/.*libnoisefarm" <<< "$libraries" ||
+  fail "the installed noisefarm does not load the installed library: $libraries"
 expected="$(echo '0.25,0.5,0.75
 1.5,2.5,3.5' | "$prefix/bin/noisefarm" sample --noise perlin --seed 7 | tr '\n' ' ')"
 

@@ -36,7 +36,8 @@ grep -q './usr/share/bash-completion/completions/noisefarm' <<< "$contents" ||
 dpkg-deb -x "$deb" "$work/root"
 "$work/root/usr/bin/noisefarm" devices > "$work/devices.txt" 2>&1 ||
   fail "noisefarm devices from the package: $(cat "$work/devices.txt")"
-ldd "$work/root/usr/bin/noisefarm" | grep -q "$work/root/usr/.*libnoisefarm" ||
+libraries=$(ldd "$work/root/usr/bin/noisefarm")
+grep -q "$work/root/usr/.*libnoisefarm" <<< "$libraries" ||
   fail "the packaged noisefarm does not load the packaged library"
 cat "$work/devices.txt"
 # The Python module, where the tree built it: importable from the package's files alone.
