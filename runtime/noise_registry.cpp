@@ -124,6 +124,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                 const float bound = cubicInterp(params) ? std::pow(1.25f, float(dims)) : 1.0f;
                 return Range{-bound, bound};
               },
+          .lane_dimensions = {2, 3},
           .params = {interpKey()},
       },
       {

@@ -216,8 +216,9 @@ TEST_CASE("normalize maps the documented range onto [-1, 1]", "[registry]") {
 }
 
 TEST_CASE("patterns with a lane form render the same pixels at every lane width", "[registry]") {
-  // Each lane noise in each of its lane dimensions; tiled, and under every fractal (an odd
-  // lacunarity, far from the origin, where cells are negative), in the largest. 67 pixels a
+  // Each lane noise in each of its lane dimensions; with each choice of its enumerated
+  // parameters, tiled, and under every fractal (an odd lacunarity, far from the origin, where
+  // cells are negative), in the largest. 67 pixels a
   // row: the last work-item's lanes run past the frame's edge into the padding.
   std::vector<std::vector<std::string>> patterns;
   for (const NoiseInfo& noise : noiseRegistry()) {
@@ -226,6 +227,13 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
       const std::string dimensions = fmt::format("pattern.dimensions={}", dims);
       patterns.push_back({"pattern.type=" + type, dimensions});
       if (dims != noise.lane_dimensions.back()) continue;
+      for (const KeySpec& param : noise.params) {  // every choice of its enumerated parameters
+        for (const std::string& choice : param.choices) {
+          if (Value(choice) == param.default_value) continue;
+          patterns.push_back({"pattern.type=" + type, dimensions,
+                              fmt::format("pattern.{}=\"{}\"", param.name, choice)});
+        }
+      }
       if (noise.tileable)
         patterns.push_back({"pattern.type=" + type, dimensions, "pattern.period=[3, 2, 5]"});
       for (const FractalInfo& fractal : fractalRegistry()) {

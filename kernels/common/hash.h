@@ -8,16 +8,31 @@
 // Chris Wellons' "lowbias32" (hash-prospector, 2020): a 32-bit bijection whose output bits each
 // flip with probability 0.5 +- 0.0025 when one input bit flips. Plain C, so the host uses it too
 // (seeded permutation tables).
+#define NF_LOWBIAS32(x) \
+  x ^= x >> 16;         \
+  x *= 0x7feb352du;     \
+  x ^= x >> 15;         \
+  x *= 0x846ca68bu;     \
+  x ^= x >> 16
+
 NF_INLINE unsigned int nf_hash_u32(unsigned int x) {
-  x ^= x >> 16;
-  x *= 0x7feb352du;
-  x ^= x >> 15;
-  x *= 0x846ca68bu;
-  x ^= x >> 16;
+  NF_LOWBIAS32(x);
   return x;
 }
 
 #ifdef __OPENCL_C_VERSION__
+#include "common/lanes.h"
+
+// nf_hash_u32 over lanes (common/lanes.h), for the lane-capable noises.
+NF_INLINE nf_lu nf_lane_hash_u32(nf_lu x) {
+  NF_LOWBIAS32(x);
+  return x;
+}
+
+// nf_hash_to_signed (below) over lanes.
+NF_INLINE nf_lf nf_lane_hash_to_signed(nf_lu h) {
+  return NF_LANE_FLOAT(h >> 8) * (2.0f / 16777215.0f) - 1.0f;
+}
 // Coordinates are chained from the last axis to the first, the seed innermost; with a literal
 // seed the compiler folds the innermost hash away.
 NF_INLINE uint nf_hash1(int x, uint seed) { return nf_hash_u32((uint)x + nf_hash_u32(seed)); }

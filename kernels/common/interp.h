@@ -32,6 +32,18 @@ NF_INLINE nf_lf nf_fade(int kind, nf_lf t, nf_lf* slope) {
   return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);
 }
 
+// a + s (b - a) for two (value, gradient) pairs over lanes, s the fade of the coordinate on
+// `axis` (0, 1, 2, a literal) with slope ds; the result's gradient into (a_x, a_y, a_z). Nested,
+// it blends the corners of a cell axis by axis (perlin, value).
+NF_INLINE nf_lf nf_lerp_gradient(nf_lf a, nf_lf b, nf_lf s, nf_lf ds, int axis, nf_lf* ax,
+                                 nf_lf* ay, nf_lf* az, nf_lf bx, nf_lf by, nf_lf bz) {
+  const nf_lf zero = (nf_lf)(0.0f);
+  *ax += s * (bx - *ax) + (axis == 0 ? ds * (b - a) : zero);
+  *ay += s * (by - *ay) + (axis == 1 ? ds * (b - a) : zero);
+  *az += s * (bz - *az) + (axis == 2 ? ds * (b - a) : zero);
+  return a + s * (b - a);
+}
+
 #if NF_LANES == 1
 NF_INLINE float2 nf_fade2(int kind, float2 t, float2* slope) {
   float sx, sy;

@@ -34,17 +34,6 @@ NF_INLINE nf_lf perlin_corner(nf_lu h, nf_lf x, nf_lf y, nf_lf z, nf_lf* gx, nf_
   return nf_cube_edge_dot(h >> 28, x, y, z);
 }
 
-// a + s (b - a) for two (value, gradient) pairs, s the fade of the coordinate on `axis` (0, 1,
-// 2) with slope ds; the result's gradient into (a_x, a_y, a_z).
-NF_INLINE nf_lf perlin_lerp(nf_lf a, nf_lf b, nf_lf s, nf_lf ds, int axis, nf_lf* ax, nf_lf* ay,
-                            nf_lf* az, nf_lf bx, nf_lf by, nf_lf bz) {
-  const nf_lf zero = (nf_lf)(0.0f);
-  *ax += s * (bx - *ax) + (axis == 0 ? ds * (b - a) : zero);
-  *ay += s * (by - *ay) + (axis == 1 ? ds * (b - a) : zero);
-  *az += s * (bz - *az) + (axis == 2 ? ds * (b - a) : zero);
-  return a + s * (b - a);
-}
-
 // The square of corners (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1) at offset
 // z from the plane: hx*, hy* the axes' hash terms, hz the rest of the hash.
 NF_INLINE nf_lf perlin_square(nf_lu hx0, nf_lu hx1, nf_lu hy0, nf_lu hy1, nf_lu hz, nf_lf x,
@@ -55,9 +44,9 @@ NF_INLINE nf_lf perlin_square(nf_lu hx0, nf_lu hx1, nf_lu hy0, nf_lu hy1, nf_lu 
   nf_lf b = perlin_corner((hx1 ^ hy0 ^ hz) * NF_PERLIN_MIX, x - 1.0f, y, z, &bx, &by, &bz);
   nf_lf c = perlin_corner((hx0 ^ hy1 ^ hz) * NF_PERLIN_MIX, x, y - 1.0f, z, &cx, &cy, &cz);
   nf_lf d = perlin_corner((hx1 ^ hy1 ^ hz) * NF_PERLIN_MIX, x - 1.0f, y - 1.0f, z, &dx, &dy, &dz);
-  nf_lf ab = perlin_lerp(a, b, sx, dsx, 0, gx, gy, gz, bx, by, bz);
-  nf_lf cd = perlin_lerp(c, d, sx, dsx, 0, &cx, &cy, &cz, dx, dy, dz);
-  return perlin_lerp(ab, cd, sy, dsy, 1, gx, gy, gz, cx, cy, cz);
+  nf_lf ab = nf_lerp_gradient(a, b, sx, dsx, 0, gx, gy, gz, bx, by, bz);
+  nf_lf cd = nf_lerp_gradient(c, d, sx, dsx, 0, &cx, &cy, &cz, dx, dy, dz);
+  return nf_lerp_gradient(ab, cd, sy, dsy, 1, gx, gy, gz, cx, cy, cz);
 }
 
 // The hash term of lattice line `cell` of an axis (its multiplier `axis_key`).
@@ -93,7 +82,7 @@ NF_INLINE nf_lf perlin3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x,
   nf_lf near = perlin_square(hx0, hx1, hy0, hy1, hz0, x, y, z, sx, dsx, sy, dsy, gx, gy, gz);
   nf_lf far =
       perlin_square(hx0, hx1, hy0, hy1, hz1, x, y, z - 1.0f, sx, dsx, sy, dsy, &fx, &fy, &fz);
-  return perlin_lerp(near, far, sz, dsz, 2, gx, gy, gz, fx, fy, fz);
+  return nf_lerp_gradient(near, far, sz, dsz, 2, gx, gy, gz, fx, fy, fz);
 }
 
 #if NF_LANES == 1

@@ -16,7 +16,7 @@
 #define VALUE_COMPOSED 5
 
 // The weights of the values at lattice offsets -1, 0, 1, 2 and their derivatives.
-NF_INLINE void value_cubic_weights(int interp, float t, float* w, float* dw) {
+NF_INLINE void value_cubic_weights(int interp, nf_lf t, nf_lf* w, nf_lf* dw) {
   if (interp == VALUE_CATMULL_ROM) {
     w[0] = 0.5f * t * (-1.0f + t * (2.0f - t));
     w[1] = 0.5f * (2.0f + t * t * (-5.0f + 3.0f * t));
@@ -29,11 +29,11 @@ NF_INLINE void value_cubic_weights(int interp, float t, float* w, float* dw) {
     return;
   }
   // Lagrange weights of q0 (nodes -1, 0, 1) and q1 (nodes 0, 1, 2), blended by 1 - t and t.
-  float l0 = 0.5f * t * (t - 1.0f), l1 = 1.0f - t * t, l2 = 0.5f * t * (t + 1.0f);
-  float m1 = 0.5f * (t - 1.0f) * (t - 2.0f), m2 = -t * (t - 2.0f), m3 = 0.5f * t * (t - 1.0f);
-  float dl0 = t - 0.5f, dl1 = -2.0f * t, dl2 = t + 0.5f;
-  float dm1 = t - 1.5f, dm2 = 2.0f - 2.0f * t, dm3 = t - 0.5f;
-  float u = 1.0f - t;
+  nf_lf l0 = 0.5f * t * (t - 1.0f), l1 = 1.0f - t * t, l2 = 0.5f * t * (t + 1.0f);
+  nf_lf m1 = 0.5f * (t - 1.0f) * (t - 2.0f), m2 = -t * (t - 2.0f), m3 = 0.5f * t * (t - 1.0f);
+  nf_lf dl0 = t - 0.5f, dl1 = -2.0f * t, dl2 = t + 0.5f;
+  nf_lf dm1 = t - 1.5f, dm2 = 2.0f - 2.0f * t, dm3 = t - 0.5f;
+  nf_lf u = 1.0f - t;
   w[0] = u * l0;
   w[1] = u * l1 + t * m1;
   w[2] = u * l2 + t * m2;
@@ -44,6 +44,117 @@ NF_INLINE void value_cubic_weights(int interp, float t, float* w, float* dw) {
   dw[3] = m3 + t * dm3;
 }
 
+// 2D and 3D over lanes (common/lanes.h). A corner's value is H(x + H(y [+ H(z)] + H(seed))), as
+// nf_hashN chains the axes; the corners share their inner hashes.
+NF_INLINE nf_lf value2_lanes(nf_li cell_x, nf_li cell_y, nf_lf x, nf_lf y, uint seed, int period_x,
+                             int period_y, int interp, nf_lf* gx, nf_lf* gy) {
+  const uint seed_hash = nf_hash_u32(seed);
+  if (interp >= VALUE_CATMULL_ROM) {
+    nf_lf wx[4], wy[4], dwx[4], dwy[4], v = (nf_lf)(0.0f);
+    *gx = *gy = (nf_lf)(0.0f);
+    value_cubic_weights(interp, x, wx, dwx);
+    value_cubic_weights(interp, y, wy, dwy);
+#pragma unroll
+    for (int j = 0; j < 4; ++j) {
+      nf_lu hy =
+          nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + (j - 1), period_y)) + seed_hash);
+#pragma unroll
+      for (int i = 0; i < 4; ++i) {
+        nf_lf value = nf_lane_hash_to_signed(
+            nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_x + (i - 1), period_x)) + hy));
+        v += wx[i] * wy[j] * value;
+        *gx += dwx[i] * wy[j] * value;
+        *gy += wx[i] * dwy[j] * value;
+      }
+    }
+    return v;
+  }
+  nf_lu hx0 = NF_LANE_AS_UINT(nf_lane_wrap(cell_x, period_x));
+  nf_lu hx1 = NF_LANE_AS_UINT(nf_lane_wrap(cell_x + 1, period_x));
+  nf_lu hy0 = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y, period_y)) + seed_hash);
+  nf_lu hy1 = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + 1, period_y)) + seed_hash);
+  nf_lf dsx, dsy;
+  nf_lf sx = nf_fade(interp, x, &dsx), sy = nf_fade(interp, y, &dsy);
+  const nf_lf zero = (nf_lf)(0.0f);
+  nf_lf gz = zero, bx = zero, by = zero, bz = zero, cx = zero, cy = zero, cz = zero;
+  *gx = *gy = zero;
+  nf_lf a = nf_lane_hash_to_signed(nf_lane_hash_u32(hx0 + hy0));
+  nf_lf b = nf_lane_hash_to_signed(nf_lane_hash_u32(hx1 + hy0));
+  nf_lf c = nf_lane_hash_to_signed(nf_lane_hash_u32(hx0 + hy1));
+  nf_lf d = nf_lane_hash_to_signed(nf_lane_hash_u32(hx1 + hy1));
+  nf_lf ab = nf_lerp_gradient(a, b, sx, dsx, 0, gx, gy, &gz, bx, by, bz);
+  nf_lf cd = nf_lerp_gradient(c, d, sx, dsx, 0, &cx, &cy, &cz, bx, by, bz);
+  return nf_lerp_gradient(ab, cd, sy, dsy, 1, gx, gy, &gz, cx, cy, cz);
+}
+
+NF_INLINE nf_lf value3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, nf_lf y, nf_lf z,
+                             uint seed, int period_x, int period_y, int period_z, int interp,
+                             nf_lf* gx, nf_lf* gy, nf_lf* gz) {
+  const uint seed_hash = nf_hash_u32(seed);
+  const nf_lf zero = (nf_lf)(0.0f);
+  *gx = *gy = *gz = zero;
+  if (interp >= VALUE_CATMULL_ROM) {
+    nf_lf wx[4], wy[4], wz[4], dwx[4], dwy[4], dwz[4], v = zero;
+    value_cubic_weights(interp, x, wx, dwx);
+    value_cubic_weights(interp, y, wy, dwy);
+    value_cubic_weights(interp, z, wz, dwz);
+    for (int k = 0; k < 4; ++k) {
+      nf_lu hz =
+          nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_z + (k - 1), period_z)) + seed_hash);
+      for (int j = 0; j < 4; ++j) {
+        nf_lu hy = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + (j - 1), period_y)) + hz);
+#pragma unroll
+        for (int i = 0; i < 4; ++i) {
+          nf_lf value = nf_lane_hash_to_signed(
+              nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_x + (i - 1), period_x)) + hy));
+          v += wx[i] * wy[j] * wz[k] * value;
+          *gx += dwx[i] * wy[j] * wz[k] * value;
+          *gy += wx[i] * dwy[j] * wz[k] * value;
+          *gz += wx[i] * wy[j] * dwz[k] * value;
+        }
+      }
+    }
+    return v;
+  }
+  nf_lu hx[2], hyz[2][2];
+  nf_lf s[3], ds[3];
+  s[0] = nf_fade(interp, x, &ds[0]);
+  s[1] = nf_fade(interp, y, &ds[1]);
+  s[2] = nf_fade(interp, z, &ds[2]);
+#pragma unroll
+  for (int c = 0; c < 2; ++c) {
+    hx[c] = NF_LANE_AS_UINT(nf_lane_wrap(cell_x + c, period_x));
+    nf_lu hz = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_z + c, period_z)) + seed_hash);
+#pragma unroll
+    for (int b = 0; b < 2; ++b) {
+      hyz[c][b] = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + b, period_y)) + hz);
+    }
+  }
+  // Corners blended along x, then y, then z; each face's gradient in g*[k][j].
+  nf_lf face[2], fx[2], fy[2], fz[2];
+#pragma unroll
+  for (int k = 0; k < 2; ++k) {
+    nf_lf edge[2], ex[2], ey[2], ez[2];
+#pragma unroll
+    for (int j = 0; j < 2; ++j) {
+      nf_lf n0 = nf_lane_hash_to_signed(nf_lane_hash_u32(hx[0] + hyz[k][j]));
+      nf_lf n1 = nf_lane_hash_to_signed(nf_lane_hash_u32(hx[1] + hyz[k][j]));
+      ex[j] = ey[j] = ez[j] = zero;
+      edge[j] = nf_lerp_gradient(n0, n1, s[0], ds[0], 0, &ex[j], &ey[j], &ez[j], zero, zero, zero);
+    }
+    face[k] = nf_lerp_gradient(edge[0], edge[1], s[1], ds[1], 1, &ex[0], &ey[0], &ez[0], ex[1],
+                               ey[1], ez[1]);
+    fx[k] = ex[0];
+    fy[k] = ey[0];
+    fz[k] = ez[0];
+  }
+  *gx = fx[0];
+  *gy = fy[0];
+  *gz = fz[0];
+  return nf_lerp_gradient(face[0], face[1], s[2], ds[2], 2, gx, gy, gz, fx[1], fy[1], fz[1]);
+}
+
+#if NF_LANES == 1
 NF_INLINE float value1(int cell, float frac, uint seed, int period, int interp, float* gradient) {
   if (interp >= VALUE_CATMULL_ROM) {
     float w[4], dw[4], v = 0.0f, g = 0.0f;
@@ -67,70 +178,20 @@ NF_INLINE float value1(int cell, float frac, uint seed, int period, int interp, 
 
 NF_INLINE float value2(int2 cell, float2 frac, uint seed, int2 period, int interp,
                        float2* gradient) {
-  if (interp >= VALUE_CATMULL_ROM) {
-    float wx[4], wy[4], dwx[4], dwy[4], v = 0.0f;
-    float2 g = (float2)(0.0f);
-    value_cubic_weights(interp, frac.x, wx, dwx);
-    value_cubic_weights(interp, frac.y, wy, dwy);
-#pragma unroll
-    for (int j = 0; j < 4; ++j) {
-#pragma unroll
-      for (int i = 0; i < 4; ++i) {
-        int2 corner = (int2)(nf_wrap(cell.x + i - 1, period.x), nf_wrap(cell.y + j - 1, period.y));
-        float value = nf_hash_to_signed(nf_hash2(corner, seed));
-        v += wx[i] * wy[j] * value;
-        g += (float2)(dwx[i] * wy[j], wx[i] * dwy[j]) * value;
-      }
-    }
-    *gradient = g;
-    return v;
-  }
-  float n[4];
-  float2 dn[4];
-#pragma unroll
-  for (int c = 0; c < 4; ++c) {
-    n[c] = nf_hash_to_signed(nf_hash2(nf_corner2(cell, c, period), seed));
-    dn[c] = (float2)(0.0f);
-  }
-  float2 ds;
-  float2 s = nf_fade2(interp, frac, &ds);
-  return nf_blend2(n, dn, s, ds, gradient);
+  float gx, gy;
+  float v =
+      value2_lanes(cell.x, cell.y, frac.x, frac.y, seed, period.x, period.y, interp, &gx, &gy);
+  *gradient = (float2)(gx, gy);
+  return v;
 }
 
 NF_INLINE float value3(int3 cell, float3 frac, uint seed, int3 period, int interp,
                        float3* gradient) {
-  if (interp >= VALUE_CATMULL_ROM) {
-    float wx[4], wy[4], wz[4], dwx[4], dwy[4], dwz[4], v = 0.0f;
-    float3 g = (float3)(0.0f);
-    value_cubic_weights(interp, frac.x, wx, dwx);
-    value_cubic_weights(interp, frac.y, wy, dwy);
-    value_cubic_weights(interp, frac.z, wz, dwz);
-    for (int k = 0; k < 4; ++k) {
-      for (int j = 0; j < 4; ++j) {
-#pragma unroll
-        for (int i = 0; i < 4; ++i) {
-          int3 corner = (int3)(nf_wrap(cell.x + i - 1, period.x), nf_wrap(cell.y + j - 1, period.y),
-                               nf_wrap(cell.z + k - 1, period.z));
-          float value = nf_hash_to_signed(nf_hash3(corner, seed));
-          v += wx[i] * wy[j] * wz[k] * value;
-          g += (float3)(dwx[i] * wy[j] * wz[k], wx[i] * dwy[j] * wz[k], wx[i] * wy[j] * dwz[k]) *
-               value;
-        }
-      }
-    }
-    *gradient = g;
-    return v;
-  }
-  float n[8];
-  float3 dn[8];
-#pragma unroll
-  for (int c = 0; c < 8; ++c) {
-    n[c] = nf_hash_to_signed(nf_hash3(nf_corner3(cell, c, period), seed));
-    dn[c] = (float3)(0.0f);
-  }
-  float3 ds;
-  float3 s = nf_fade3(interp, frac, &ds);
-  return nf_blend3(n, dn, s, ds, gradient);
+  float gx, gy, gz;
+  float v = value3_lanes(cell.x, cell.y, cell.z, frac.x, frac.y, frac.z, seed, period.x, period.y,
+                         period.z, interp, &gx, &gy, &gz);
+  *gradient = (float3)(gx, gy, gz);
+  return v;
 }
 
 NF_INLINE float value4(int4 cell, float4 frac, uint seed, int4 period, int interp,
@@ -174,3 +235,4 @@ NF_INLINE float value4(int4 cell, float4 frac, uint seed, int4 period, int inter
   float4 s = nf_fade4(interp, frac, &ds);
   return nf_blend4(n, dn, s, ds, gradient);
 }
+#endif  // NF_LANES == 1
