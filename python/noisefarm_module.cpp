@@ -91,23 +91,6 @@ Job makeJob(const py::object& job, const std::vector<std::string>& overrides) {
   return loadJob(path, overrides);
 }
 
-py::dict deviceDict(const DeviceInfo& d) {
-  py::dict out;
-  out["id"] = d.id;
-  out["platform"] = d.platform;
-  out["name"] = d.name;
-  out["type"] = d.type;
-  out["vendor"] = d.vendor;
-  out["driver_version"] = d.driver_version;
-  out["opencl_c_version"] = d.opencl_c_version;
-  out["compute_units"] = d.compute_units;
-  out["global_memory_bytes"] = d.global_memory;
-  out["max_allocation_bytes"] = d.max_allocation;
-  out["max_work_group_size"] = d.max_work_group_size;
-  out["lanes"] = d.lanes;
-  return out;
-}
-
 py::object sample(const std::string& name,
                   const py::array_t<double, py::array::c_style | py::array::forcecast>& points,
                   std::uint32_t seed, bool derivatives, const std::optional<std::string>& device,
@@ -241,11 +224,7 @@ PYBIND11_MODULE(noisefarm, m) {
   });
   m.def(
       "devices",
-      [] {
-        py::list list;
-        for (const DeviceInfo& info : listDevices()) list.append(deviceDict(info));
-        return list;
-      },
+      [] { return py::module_::import("json").attr("loads")(devicesJson(listDevices())); },
       "The OpenCL devices, as `noisefarm devices --json` lists them.");
   m.def("sample", &sample, py::arg("name"), py::arg("points"), py::kw_only(), py::arg("seed") = 0,
         py::arg("derivatives") = false, py::arg("device") = py::none(),

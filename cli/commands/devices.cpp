@@ -1,8 +1,6 @@
 // `noisefarm devices`: every OpenCL device with its stable id, as a table or as JSON.
 #include <fmt/format.h>
 
-#include <nlohmann/json.hpp>
-
 #include "commands/commands.h"
 #include "noisefarm/device.h"
 
@@ -25,22 +23,7 @@ Command addDevicesCommand(CLI::App& parent, const GlobalOptions& global) {
               devices = std::move(selected);
             }
             if (*json) {
-              nlohmann::json list = nlohmann::json::array();
-              for (const DeviceInfo& d : devices) {
-                list.push_back({{"id", d.id},
-                                {"platform", d.platform},
-                                {"name", d.name},
-                                {"type", d.type},
-                                {"vendor", d.vendor},
-                                {"driver_version", d.driver_version},
-                                {"opencl_c_version", d.opencl_c_version},
-                                {"compute_units", d.compute_units},
-                                {"global_memory_bytes", d.global_memory},
-                                {"max_allocation_bytes", d.max_allocation},
-                                {"max_work_group_size", d.max_work_group_size},
-                                {"lanes", d.lanes}});
-              }
-              fmt::print("{}\n", list.dump(2));
+              fmt::print("{}\n", devicesJson(devices));
               return 0;
             }
             if (devices.empty()) {

@@ -1,6 +1,8 @@
 // Device discovery over every OpenCL platform, device selection, and the per-device program cache.
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
 
 #include <algorithm>
@@ -105,6 +107,25 @@ std::shared_ptr<Device::Impl> open(Found found) {
 }  // namespace
 
 const DeviceInfo& Device::info() const { return impl_->info; }
+
+std::string devicesJson(std::span<const DeviceInfo> devices) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const DeviceInfo& d : devices) {
+    list.push_back({{"id", d.id},
+                    {"platform", d.platform},
+                    {"name", d.name},
+                    {"type", d.type},
+                    {"vendor", d.vendor},
+                    {"driver_version", d.driver_version},
+                    {"opencl_c_version", d.opencl_c_version},
+                    {"compute_units", d.compute_units},
+                    {"global_memory_bytes", d.global_memory},
+                    {"max_allocation_bytes", d.max_allocation},
+                    {"max_work_group_size", d.max_work_group_size},
+                    {"lanes", d.lanes}});
+  }
+  return list.dump(2);
+}
 
 std::vector<DeviceInfo> listDevices() {
   return cl_util::checked("listing OpenCL devices", [] {

@@ -32,6 +32,10 @@ struct DeviceInfo {
 // platform is installed.
 std::vector<DeviceInfo> listDevices();
 
+// The devices as a JSON array of objects, one key a field ("global_memory_bytes", ...): what
+// `noisefarm devices --json` prints and the Python module's devices() returns.
+std::string devicesJson(std::span<const DeviceInfo> devices);
+
 // One opened device: its context, an in-order queue and the programs built for it. Cheap to
 // copy; copies share the device.
 class Device {
