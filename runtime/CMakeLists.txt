@@ -51,6 +51,14 @@ add_library(noisefarm_vkfft INTERFACE)
 target_include_directories(noisefarm_vkfft SYSTEM INTERFACE ${NOISEFARM_VKFFT_INCLUDE_DIR})
 target_compile_definitions(noisefarm_vkfft INTERFACE VKFFT_BACKEND=3 CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(noisefarm_vkfft INTERFACE OpenCL::OpenCL)
+# Debian's VkFFT 1.2 sets its OpenCL backend's maxComputeWorkGroupCount to UINT64_MAX and
+# converts pow(2, log2(that)) = 2^64 back to uint64_t (dispatchEnhanced), undefined behaviour
+# that x86 turns into 0 and clang's UndefinedBehaviorSanitizer reports at every transform. That
+# one check is off for the file that includes it; every other check stays.
+if(CMAKE_CXX_FLAGS MATCHES "fsanitize=[^ ]*undefined")
+  set_source_files_properties(fft/real_fft.cpp PROPERTIES COMPILE_OPTIONS
+                              -fno-sanitize=float-cast-overflow)
+endif()
 
 target_link_libraries(noisefarm_runtime
   PRIVATE noisefarm_strict_warnings noisefarm_vkfft fmt::fmt OpenCL::OpenCL OpenEXR::OpenEXR
