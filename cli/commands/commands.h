@@ -44,6 +44,12 @@ struct SchemaSection {
 };
 std::vector<SchemaSection> schemaSections();
 
+// The subcommands of `app` a user can type (CLI11 also keeps unnamed option groups there), for
+// the man page and the completion script.
+inline std::vector<const CLI::App*> namedSubcommands(const CLI::App& app) {
+  return app.get_subcommands([](const CLI::App* sub) { return !sub->get_name().empty(); });
+}
+
 Command addDevicesCommand(CLI::App& parent, const GlobalOptions& global);
 Command addSampleCommand(CLI::App& parent, const GlobalOptions& global);
 Command addRenderCommand(CLI::App& parent, const GlobalOptions& global);

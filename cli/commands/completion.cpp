@@ -28,11 +28,10 @@ std::vector<std::string> optionWords(const CLI::App& app) {
 // words, depth first.
 void collectCommands(const CLI::App& app, const std::string& path,
                      std::vector<std::pair<std::string, std::vector<std::string>>>& out) {
-  const auto named = [](const CLI::App* sub) { return !sub->get_name().empty(); };
   std::vector<std::string> words = optionWords(app);
-  for (const CLI::App* sub : app.get_subcommands(named)) words.push_back(sub->get_name());
+  for (const CLI::App* sub : namedSubcommands(app)) words.push_back(sub->get_name());
   out.emplace_back(path, words);
-  for (const CLI::App* sub : app.get_subcommands(named)) {
+  for (const CLI::App* sub : namedSubcommands(app)) {
     collectCommands(*sub, path.empty() ? sub->get_name() : path + " " + sub->get_name(), out);
   }
 }

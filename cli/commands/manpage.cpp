@@ -58,8 +58,7 @@ void writeCommand(std::ostream& out, const CLI::App& app, const std::string& pat
   writeOptions(out, app);
   const std::string footer = app.get_footer();
   if (!footer.empty()) out << ".PP\n.nf\n" << roff(footer) << "\n.fi\n";
-  for (const CLI::App* sub :
-       app.get_subcommands([](const CLI::App* a) { return !a->get_name().empty(); })) {
+  for (const CLI::App* sub : namedSubcommands(app)) {
     writeCommand(out, *sub, path + " " + sub->get_name());
   }
 }
@@ -78,8 +77,7 @@ std::string manPage(const CLI::App& root) {
       << ".SH GLOBAL OPTIONS\n";
   writeOptions(out, root);
   out << ".SH COMMANDS\n";
-  for (const CLI::App* sub :
-       root.get_subcommands([](const CLI::App* a) { return !a->get_name().empty(); })) {
+  for (const CLI::App* sub : namedSubcommands(root)) {
     writeCommand(out, *sub, sub->get_name());
   }
   out << ".SH NOTES\n.nf\n"
