@@ -1,7 +1,9 @@
 # The `noisefarm` command-line tool.
 add_executable(noisefarm
   main.cpp
+  commands/analyze.cpp
   commands/bench.cpp
+  commands/canvas.cpp
   commands/completion.cpp
   commands/devices.cpp
   commands/farm.cpp

@@ -4,6 +4,7 @@
 configure_file(include/noisefarm/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/noisefarm/version.h)
 
 add_library(noisefarm_runtime SHARED
+  analysis/field_analyzer.cpp
   cl/device.cpp
   cl/fault_injection.cpp
   error.cpp

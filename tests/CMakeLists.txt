@@ -7,6 +7,7 @@ set(NOISEFARM_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden CACHE PATH "Golden r
 
 add_executable(noisefarm_tests
   main.cpp
+  analysis_test.cpp
   isotropy_test.cpp
   cli_test.cpp
   exr_test.cpp

@@ -623,3 +623,84 @@ TEST_CASE("manpage documents every subcommand and every option --help lists", "[
   }
   CHECK(subcommands >= 10);
 }
+
+TEST_CASE("analyze measures a job's frames or EXR files, as a table, JSON or Markdown, and draws",
+          "[cli][analyze]") {
+  test::TempDir dir;
+  writeText(dir.path() / "job.toml", kSmallJob);
+  const test::CliResult json =
+      runCli({"analyze", "job.toml", "--json", "-o", "a.png"}, "", dir.path());
+  INFO(json.err);
+  REQUIRE(json.exit_code == 0);
+  const nlohmann::json a = nlohmann::json::parse(json.out);
+  CHECK(a["width"] == 48);
+  CHECK(a["height"] == 32);
+  CHECK(a["frames"] == nlohmann::json::array({1, 2}));  // the first two of 1-3
+  CHECK(a["samples"] == 2 * 48 * 32);
+  CHECK(a["temporal_correlation"]["pairs"].size() == 1);
+  CHECK(a["seam"].is_null());  // no period
+  CHECK(a["range"]["min"] >= a["documented_range"]["min"]);
+  CHECK(a["range"]["max"] <= a["documented_range"]["max"]);
+  CHECK(a["spectrum"]["slope"].is_number());
+  CHECK(a["histogram"]["counts"].size() == 64);
+  const Png figure = readPng(dir.path() / "a.png");
+  CHECK(figure.width == 848);
+  CHECK(figure.height == 648);
+
+  const test::CliResult table = runCli({"analyze", "job.toml", "--frames", "1-3", "--bins", "8",
+                                        "--fit", "0.05,0.5", "--figure", "none"},
+                                       "", dir.path());
+  CHECK(table.exit_code == 0);
+  CHECK_THAT(table.out, Contains("48x32, 3 frames"));
+  CHECK_THAT(table.out, Contains("over 0.05 .. 0.5"));
+  CHECK_THAT(table.out, Contains("over 2 pairs of frames"));
+  const test::CliResult markdown =
+      runCli({"analyze", "--noise", "white", "--set", "output.width=64", "--set",
+              "output.height=64", "--set", "pattern.period=[16, 16, 16]", "--set",
+              "pattern.frequency=16", "--markdown", "--figure", "none"},
+             "", dir.path());
+  CHECK(markdown.exit_code == 0);
+  CHECK_THAT(markdown.out, Contains("| range | mean |"));
+  CHECK_THAT(markdown.out, !Contains("| — | — |"));  // seams measured: it has a period
+
+  // EXR frames, read as a sequence.
+  REQUIRE(runCli({"render", "job.toml", "--preview", "none"}, "", dir.path()).exit_code == 0);
+  const test::CliResult files = runCli({"analyze", "frames/n.0001.exr", "frames/n.0002.exr",
+                                        "--channel", "r", "--json", "-o", "none"},
+                                       "", dir.path());
+  INFO(files.err);
+  REQUIRE(files.exit_code == 0);
+  const nlohmann::json f = nlohmann::json::parse(files.out);
+  CHECK(f["frames"].size() == 2);
+  CHECK(f["seam"].is_object());  // nothing known of a file: measured
+}
+
+TEST_CASE("analyze refuses bad arguments with exit code 2 before any work, and writes nothing",
+          "[cli][analyze]") {
+  test::TempDir dir;
+  writeText(dir.path() / "job.toml", kSmallJob);
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"job.toml", "--fit", "0.3,0.2"}, "--fit"},
+      {{"job.toml", "--fit", "0.25,0.26"}, "--fit"},  // no two bins of a 48x32 frame
+      {{"--noise", "no-such-noise"}, "pattern.type"},
+      {{"job.toml", "--set", "pattern.octaves=x"}, "pattern"},
+      {{"job.toml", "frame.exr"}, "frame.exr"},
+      {{"frame.exr", "--set", "output.width=8"}, "--set"},
+      {{"job.toml", "--bins", "0"}, "--bins"},
+      {{"job.toml", "--channel", "q"}, "--channel"},
+      {{"job.toml", "--figure", "no/such/folder/a.png"}, "--figure"},
+      {{"job.toml", "--set", "output.width=1", "--set", "output.height=1"}, "2 pixels"},
+  };
+  for (const auto& [args, named] : cases) {
+    std::vector<std::string> command = {"analyze"};
+    std::string shown;
+    for (const std::string& arg : args) shown += arg + " ";
+    if (shown.find("--figure") == std::string::npos) command.insert(command.end(), {"-o", "fig.png"});
+    command.insert(command.end(), args.begin(), args.end());
+    const test::CliResult result = runCli(command, "", dir.path());
+    INFO(shown << "\n" << result.err);
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains(named));
+    CHECK(dir.files() == std::vector<std::string>{"job.toml"});
+  }
+}

@@ -52,6 +52,7 @@ inline std::vector<const CLI::App*> namedSubcommands(const CLI::App& app) {
 
 Command addDevicesCommand(CLI::App& parent, const GlobalOptions& global);
 Command addSampleCommand(CLI::App& parent, const GlobalOptions& global);
+Command addAnalyzeCommand(CLI::App& parent, const GlobalOptions& global);
 Command addRenderCommand(CLI::App& parent, const GlobalOptions& global);
 Command addValidateCommand(CLI::App& parent, const GlobalOptions& global);
 Command addSchemaCommand(CLI::App& parent, const GlobalOptions& global);

@@ -67,7 +67,7 @@ std::vector<std::string> JobOptions::arguments(const Job& job) const {
   return args;
 }
 
-Job JobOptions::load() const {
+Job JobOptions::load(bool for_writing) const {
   // The preset first, so that the job's own --set wins over it.
   std::vector<std::string> all;
   if (fast) all.push_back(fmt::format("output.compression=\"{}\"", kFastCompression));
@@ -95,7 +95,7 @@ Job JobOptions::load() const {
   }
   if (!file.empty()) {
     Job job = loadJob(file, all, limits);
-    checkOutputLocation(job);
+    if (for_writing) checkOutputLocation(job);
     return job;
   }
   // Another pattern type than the default's fire starts from a pattern of its own.
@@ -104,7 +104,7 @@ Job JobOptions::load() const {
   });
   Job job = parseJob(own_type ? defaultJobWithoutPattern() : defaultJobText(), "<built-in default>",
                      all, {}, limits);
-  checkOutputLocation(job);
+  if (for_writing) checkOutputLocation(job);
   return job;
 }
 

@@ -26,8 +26,9 @@ struct JobOptions {
   bool fast = false;  // --fast: output.compression = kFastCompression unless --set says otherwise
 
   void addTo(CLI::App& app);
-  // Loads and validates the job, output location included; throws JobError.
-  Job load() const;
+  // Loads and validates the job, and its output location unless it is loaded only to be
+  // measured (`for_writing` false); throws JobError.
+  Job load(bool for_writing = true) const;
   // The frame spec the options give, or empty for the job's own; throws JobError.
   std::string frameSpec() const;
   // These options as arguments of another noisefarm command (the job file's path absolute,

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "commands/canvas.h"
 #include "commands/commands.h"
 #include "noisefarm/error.h"
-#include "noisefarm/image.h"
 #include "noisefarm/output.h"
 
 namespace noisefarm::cli {
@@ -43,15 +43,8 @@ Signal readSignal(const std::string& path) {
 }
 
 // Linear-light colours of successive signals.
-constexpr std::array<std::array<float, 3>, 4> kColours = {
+constexpr std::array<Colour, 4> kColours = {
     {{0.02f, 0.12f, 0.5f}, {0.6f, 0.05f, 0.02f}, {0.02f, 0.3f, 0.05f}, {0.4f, 0.2f, 0.0f}}};
-
-void put(Image& image, int x, int y, const std::array<float, 3>& colour) {
-  if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
-  float* p = image.rgba.data() + (static_cast<std::size_t>(y) * image.pitch + x) * 4;
-  std::copy(colour.begin(), colour.end(), p);
-  p[3] = 1.0f;
-}
 
 }  // namespace
 
@@ -75,51 +68,37 @@ Command addPlotCommand(CLI::App& parent, const GlobalOptions&) {
       "  noisefarm render examples/turbulence-1d-strong.toml --csv\n"
       "  noisefarm plot out/turbulence-1d/turbulence-1d.0001.csv \\\n"
       "      out/turbulence-1d-strong/turbulence-1d-strong.0001.csv -o turbulence-1d.png");
-  return {
-      app, [options] {
-        std::vector<Signal> signals;
-        for (const std::string& input : options->inputs) signals.push_back(readSignal(input));
-        double x0 = signals[0].front().first, x1 = x0, v0 = signals[0].front().second, v1 = v0;
-        for (const Signal& signal : signals) {
-          for (const auto& [x, v] : signal) {
-            x0 = std::min(x0, x);
-            x1 = std::max(x1, x);
-            v0 = std::min(v0, v);
-            v1 = std::max(v1, v);
-          }
-        }
-        const double margin = 0.05 * std::max(v1 - v0, 1e-9);
-        v0 -= margin;
-        v1 += margin;
-        Image image;
-        image.width = image.pitch = options->width;
-        image.height = options->height;
-        image.rgba.assign(static_cast<std::size_t>(image.width) * image.height * 4, 1.0f);
-        auto column = [&](double x) { return (x - x0) / (x1 - x0) * (image.width - 1); };
-        auto row = [&](double v) { return (v1 - v) / (v1 - v0) * (image.height - 1); };
-        if (v0 < 0 && v1 > 0) {  // the zero line
-          for (int x = 0; x < image.width; ++x) {
-            put(image, x, static_cast<int>(std::lround(row(0))), {0.6f, 0.6f, 0.6f});
-          }
-        }
-        for (std::size_t s = 0; s < signals.size(); ++s) {
-          const auto& colour = kColours[s % kColours.size()];
-          for (std::size_t i = 1; i < signals[s].size(); ++i) {
-            // Each segment in enough steps to leave no gaps.
-            const double ax = column(signals[s][i - 1].first), ay = row(signals[s][i - 1].second);
-            const double bx = column(signals[s][i].first), by = row(signals[s][i].second);
-            const int steps =
-                static_cast<int>(std::ceil(std::max(std::fabs(bx - ax), std::fabs(by - ay)))) + 1;
-            for (int k = 0; k <= steps; ++k) {
-              const double t = static_cast<double>(k) / steps;
-              put(image, static_cast<int>(std::lround(ax + t * (bx - ax))),
-                  static_cast<int>(std::lround(ay + t * (by - ay))), colour);
+  return {app, [options] {
+            std::vector<Signal> signals;
+            for (const std::string& input : options->inputs) signals.push_back(readSignal(input));
+            double x0 = signals[0].front().first, x1 = x0, v0 = signals[0].front().second, v1 = v0;
+            for (const Signal& signal : signals) {
+              for (const auto& [x, v] : signal) {
+                x0 = std::min(x0, x);
+                x1 = std::max(x1, x);
+                v0 = std::min(v0, v);
+                v1 = std::max(v1, v);
+              }
             }
-          }
-        }
-        writePng(options->output, image);
-        return 0;
-      }};
+            const double margin = 0.05 * std::max(v1 - v0, 1e-9);
+            v0 -= margin;
+            v1 += margin;
+            Canvas canvas(options->width, options->height);
+            auto column = [&](double x) { return (x - x0) / (x1 - x0) * (canvas.width() - 1); };
+            auto row = [&](double v) { return (v1 - v) / (v1 - v0) * (canvas.height() - 1); };
+            if (v0 < 0 && v1 > 0) {  // the zero line
+              canvas.line(0, row(0), canvas.width() - 1, row(0), {0.6f, 0.6f, 0.6f});
+            }
+            for (std::size_t s = 0; s < signals.size(); ++s) {
+              const Colour& colour = kColours[s % kColours.size()];
+              for (std::size_t i = 1; i < signals[s].size(); ++i) {
+                canvas.line(column(signals[s][i - 1].first), row(signals[s][i - 1].second),
+                            column(signals[s][i].first), row(signals[s][i].second), colour);
+              }
+            }
+            writePng(options->output, canvas.image());
+            return 0;
+          }};
 }
 
 }  // namespace noisefarm::cli
