@@ -78,6 +78,13 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties("the .deb depends on Debian's packages, recommends PoCL, and runs from a fresh root"
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS install)
+  # Every figure docs/noise.md quotes from `noisefarm analyze` is what it measures now (a plain
+  # build's job: the numbers do not depend on the sanitizers).
+  add_test(NAME "docs/noise.md's measured rows are what noisefarm analyze measures now"
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/docs/update_analysis.py --check
+                   $<TARGET_FILE:noisefarm>)
+  set_tests_properties("docs/noise.md's measured rows are what noisefarm analyze measures now"
+                       PROPERTIES TIMEOUT 300 LABELS docs)
 endif()
 
 # The Python module, through Debian's pytest (python3 -m pytest tests/python).

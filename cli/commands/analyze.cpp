@@ -569,7 +569,7 @@ Command addAnalyzeCommand(CLI::App& parent, const GlobalOptions& global) {
   app->add_option("--bins", options->bins, "histogram bins")->check(CLI::Range(1, 4096));
   app->add_option("--fit", options->fit,
                   "the frequencies (cycles per pixel, 0 < LO < HI <= 0.5) to fit the spectrum's "
-                  "slope and measure anisotropy over; default: from the spectrum's peak to 0.25")
+                  "slope over; default: from the spectrum's peak to 0.25")
       ->type_name("LO,HI")
       ->delimiter(',')
       ->expected(2);

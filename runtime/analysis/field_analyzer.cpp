@@ -182,23 +182,31 @@ struct FieldAnalyzer::Impl {
     return spectrum;
   }
 
-  // Weighted by power, as the eye weighs it: the artefacts of a lattice far out in the
-  // spectrum's tail count for as little as they show.
-  double anisotropy(const std::vector<double>& d, std::array<double, 2> range) const {
+  // Over the rings whose mean density is within kAnisotropyDecades of the peak's (where the
+  // power is that shows), each coefficient's density over its ring's mean, so that every ring
+  // counts alike: weighted by power, the handful of coefficients of the lowest rings would
+  // decide alone, and one frame's ratio would scatter by tens of percent.
+  double anisotropy(const std::vector<double>& d, const RadialSpectrum& radial) const {
+    constexpr double kAnisotropyDecades = 2;
+    const double peak = *std::max_element(radial.density.begin(), radial.density.end());
+    const double floor = peak * std::pow(10.0, -kAnisotropyDecades);
     double axis = 0, diagonal = 0, axis_weight = 0, diagonal_weight = 0;
     const int half = width / 2 + 1;
+    const double step = 1.0 / std::min(width, height);
     for (int ky = 0; ky < height; ++ky) {
       const double fy = ky <= height / 2 ? static_cast<double>(ky) / height
                                          : static_cast<double>(ky - height) / height;
       for (int kx = 0; kx < half; ++kx) {
         const double fx = static_cast<double>(kx) / width;
-        const double f = std::hypot(fx, fy);
-        if (f < range[0] || f > range[1]) continue;
+        const auto ring = static_cast<std::size_t>(std::lround(std::hypot(fx, fy) / step));
+        if (ring < 1 || ring > radial.density.size()) continue;
+        const double ring_density = radial.density[ring - 1];
+        if (!(ring_density > 0) || ring_density < floor) continue;
         // The angle folded into [0, 45] degrees: 0 on an axis, 45 on a diagonal.
         double angle = std::atan2(std::fabs(fy), fx) * 180.0 / std::numbers::pi;
         if (angle > 45.0) angle = 90.0 - angle;
         const double weight = kx == 0 || 2 * kx == width ? 1.0 : 2.0;
-        const double s = d[static_cast<std::size_t>(ky) * half + kx];
+        const double s = d[static_cast<std::size_t>(ky) * half + kx] / ring_density;
         if (angle < 15.0) {
           axis += weight * s;
           axis_weight += weight;
@@ -338,7 +346,7 @@ Analysis FieldAnalyzer::finish() {
   a.spectrum = impl.radialSpectrum(density);
   if (!impl.options.rows_independent) {
     a.density_2d = density;
-    if (const double ratio = impl.anisotropy(density, a.spectrum.fit_range); std::isfinite(ratio)) {
+    if (const double ratio = impl.anisotropy(density, a.spectrum); std::isfinite(ratio)) {
       a.anisotropy = ratio;
     }
   }

@@ -17,9 +17,9 @@ namespace noisefarm {
 
 struct AnalysisOptions {
   int histogram_bins = 64;
-  // The frequencies, in cycles per pixel, the slope is fitted over and the anisotropy measured
-  // in. Empty: from the spectrum's peak to 0.25 (a quarter of the way to Nyquist's 0.5, above
-  // which a frame's own sampling shows), or over every frequency when that leaves fewer than 4.
+  // The frequencies, in cycles per pixel, the slope is fitted over. Empty: from the spectrum's peak
+  // to 0.25 (a quarter of the way to Nyquist's 0.5, above which a frame's own sampling shows), or
+  // over every frequency when that leaves fewer than 4.
   std::optional<std::array<double, 2>> fit;
   // Each row is a signal of its own (1D noise): 1D spectra, averaged over the rows, and no
   // anisotropy or vertical seam.
@@ -56,11 +56,13 @@ struct Analysis {
   // The mean 2D density over the frames, (width / 2 + 1) x height, row-major, ky in DFT order
   // (empty for independent rows): for drawing.
   std::vector<double> density_2d;
-  // Mean S within 15 degrees of the axes over that within 15 degrees of the diagonals, for
-  // frequencies in the fit range: 1 for an isotropic field, above 1 for one with structure
-  // along the axes. A statistic of the frames: where the power lies in the few coefficients of
-  // the lowest frequencies, one 256x256 frame's ratio scatters by tens of percent (more or
-  // larger frames narrow it). Absent for independent rows.
+  // Mean S within 15 degrees of the axes over that within 15 degrees of the diagonals, each
+  // coefficient's S relative to the radial mean at its frequency, over the frequencies whose
+  // radial mean is within 2 decades of the peak's (the power that shows): 1 for an isotropic
+  // field, above 1 for one with structure along the axes. A statistic of the cells drawn:
+  // for Perlin noise it scatters from seed to seed by about 0.2 in a frame of 32 x 32 lattice
+  // cells, 0.1 in one of 64 x 64.
+  // Absent for independent rows.
   std::optional<double> anisotropy;
   // How a frame meets itself when tiled: the RMS difference across the wrap (last column to
   // first; last row to first) over the RMS difference of neighbouring pixels inside it. About 1
