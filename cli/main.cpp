@@ -27,6 +27,8 @@ std::string footer() {
       "  noisefarm devices --json                         list OpenCL devices for scripts\n"
       "  noisefarm farm slurm job.toml --chunks 8 --submit   render on a Slurm cluster\n"
       "  noisefarm bench                                  this machine's noise and EXR throughput\n"
+      "  noisefarm analyze --noise simplex                spectrum, histogram, seams: "
+      "analysis.png\n"
       "\nExit codes: 0 success, 1 render failure (retryable), 2 bad arguments or job (not\n"
       "retryable), 3 output I/O failure (disk full, permissions), 130/143 SIGINT/SIGTERM.\n"
       "Errors are printed as `ERROR: ...` on stderr.\n"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Fills the measured blocks of docs/noise.md from `noisefarm analyze`.
+"""Fills the measured blocks of docs/noise.md and docs/patterns.md from `noisefarm analyze`.
 
 A block is
 
@@ -9,7 +9,7 @@ A block is
 
 and ARGUMENTS are those of `noisefarm analyze`, after the defaults below. With --check the
 figures go to a temporary folder and the script only compares: exit 1, with a diff, when the
-numbers in the document are not what noisefarm measures now (a CTest test runs that).
+numbers in a document are not what noisefarm measures now (a CTest test runs that).
 
 Usage: docs/update_analysis.py [--check] [path/to/noisefarm]   (default: build/release/bin/noisefarm)
 """
@@ -22,7 +22,7 @@ import sys
 import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-DOCUMENT = ROOT / "docs" / "noise.md"
+DOCUMENTS = [ROOT / "docs" / "noise.md", ROOT / "docs" / "patterns.md"]
 FIGURES = ROOT / "docs" / "images" / "analysis"
 # Every block's frames: small enough for the check to be quick, large enough for the spectrum.
 DEFAULTS = ["--set", "output.width=256", "--set", "output.height=256"]
@@ -31,7 +31,7 @@ BLOCK = re.compile(r"(<!-- analyze ([\w.-]+): (.*?) -->\n)(.*?)(<!-- /analyze --
 
 def measure(noisefarm, name, arguments, figures):
     figure = figures / f"{name}.png"
-    command = [noisefarm, "--quiet", "analyze", *DEFAULTS, *shlex.split(arguments),
+    command = [noisefarm, "--quiet", "analyze", *shlex.split(arguments), *DEFAULTS,
                "--markdown", "--figure", str(figure)]
     result = subprocess.run(command, capture_output=True, text=True, cwd=ROOT)
     if result.returncode != 0:
@@ -44,23 +44,26 @@ def main():
     check = "--check" in arguments
     arguments = [a for a in arguments if a != "--check"]
     noisefarm = arguments[0] if arguments else str(ROOT / "build/release/bin/noisefarm")
-    text = DOCUMENT.read_text()
+    stale = 0
     with tempfile.TemporaryDirectory() as temporary:
         figures = pathlib.Path(temporary) if check else FIGURES
         figures.mkdir(parents=True, exist_ok=True)
-        updated = BLOCK.sub(
-            lambda m: m.group(1) + measure(noisefarm, m.group(2), m.group(3), figures) +
-            m.group(5), text)
-    if not check:
-        DOCUMENT.write_text(updated)
-        return 0
-    if updated != text:
-        sys.stdout.writelines(difflib.unified_diff(
-            text.splitlines(True), updated.splitlines(True), "docs/noise.md", "measured now"))
-        print("docs/noise.md is not what noisefarm analyze measures: run docs/update_analysis.py")
-        return 1
-    print(f"{len(BLOCK.findall(text))} measured blocks of docs/noise.md are current")
-    return 0
+        for document in DOCUMENTS:
+            text = document.read_text()
+            updated = BLOCK.sub(
+                lambda m: m.group(1) + measure(noisefarm, m.group(2), m.group(3), figures) +
+                m.group(5), text)
+            name = document.relative_to(ROOT)
+            if not check:
+                document.write_text(updated)
+            elif updated != text:
+                sys.stdout.writelines(difflib.unified_diff(
+                    text.splitlines(True), updated.splitlines(True), str(name), "measured now"))
+                print(f"{name} is not what noisefarm analyze measures: run docs/update_analysis.py")
+                stale += 1
+            else:
+                print(f"{len(BLOCK.findall(text))} measured blocks of {name} are current")
+    return 1 if stale else 0
 
 
 if __name__ == "__main__":

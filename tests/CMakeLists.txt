@@ -49,7 +49,12 @@ target_compile_definitions(noisefarm_tests PRIVATE
 target_link_libraries(noisefarm_tests PRIVATE noisefarm::runtime noisefarm_warnings Catch2::Catch2 fmt::fmt
                       OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json)
 add_dependencies(noisefarm_tests noisefarm)
-catch_discover_tests(noisefarm_tests)
+# [sweep] marks the sweeps of the whole registry (every noise, dimension and parameter through
+# its kernels): their work is OpenCL, which the sanitizers cannot see, so the sanitized run
+# leaves them out (label `sweep`, CMakePresets.json) and spends its time on the host's code.
+catch_discover_tests(noisefarm_tests TEST_SPEC "~[sweep]")
+catch_discover_tests(noisefarm_tests TEST_SPEC "[sweep]" TEST_LIST noisefarm_sweep_tests
+                     PROPERTIES LABELS sweep)
 
 # A real single-node Slurm cluster renders a job's chunks (skipped, saying why, where Slurm
 # cannot run: scripts/setup.sh --ci installs it).

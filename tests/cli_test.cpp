@@ -248,9 +248,11 @@ TEST_CASE("render chooses previews by --preview; without ffmpeg there are no vid
 TEST_CASE("render --frames and --set override the job", "[cli][render]") {
   test::TempDir dir;
   writeText(dir.path() / "job.toml", kSmallJob);
-  const test::CliResult result = runCli({"--quiet", "render", "job.toml", "--frames", "7", "--set",
-                                         "preview.png=false", "--set", "output.path=single.exr"},
-                                        "", dir.path());
+  // The job file after a --set is the job, not a second value of --set.
+  const test::CliResult result =
+      runCli({"--quiet", "render", "--frames", "7", "--set", "preview.png=false", "--set",
+              "output.path=single.exr", "job.toml"},
+             "", dir.path());
   INFO(result.err);
   REQUIRE(result.exit_code == 0);
   CHECK(result.out.empty());
@@ -695,7 +697,8 @@ TEST_CASE("analyze refuses bad arguments with exit code 2 before any work, and w
     std::vector<std::string> command = {"analyze"};
     std::string shown;
     for (const std::string& arg : args) shown += arg + " ";
-    if (shown.find("--figure") == std::string::npos) command.insert(command.end(), {"-o", "fig.png"});
+    if (shown.find("--figure") == std::string::npos)
+      command.insert(command.end(), {"-o", "fig.png"});
     command.insert(command.end(), args.begin(), args.end());
     const test::CliResult result = runCli(command, "", dir.path());
     INFO(shown << "\n" << result.err);

@@ -79,7 +79,7 @@ TEST_CASE("the registry's entries are complete", "[registry]") {
   CHECK(findNoise("no-such-noise") == nullptr);
 }
 
-TEST_CASE("every noise is repeatable, seeded, bounded and finite", "[registry]") {
+TEST_CASE("every noise is repeatable, seeded, bounded and finite", "[sweep][registry]") {
   for (const Case& c : everyCase()) {
     INFO(c.name());
     const Range range = c.range();
@@ -116,7 +116,7 @@ TEST_CASE("every noise is repeatable, seeded, bounded and finite", "[registry]")
 }
 
 TEST_CASE("over 1e6 random points up to |x| = 1e6, every noise is finite and in its range",
-          "[registry]") {
+          "[sweep][registry]") {
   for (const NoiseInfo& noise : noiseRegistry()) {
     if (noise.wholeImage()) continue;
     for (int dims : noise.dimensions) {
@@ -134,7 +134,7 @@ TEST_CASE("over 1e6 random points up to |x| = 1e6, every noise is finite and in 
 }
 
 TEST_CASE("every noise is stationary: the same mean and variance everywhere, 0 when symmetric",
-          "[registry]") {
+          "[sweep][registry]") {
   for (const Case& c : everyCase()) {
     INFO(c.name());
     // Regions of 40000 lattice cells: enough independent cells for a mean within 0.01.
@@ -161,7 +161,7 @@ TEST_CASE("every noise is stationary: the same mean and variance everywhere, 0 w
   }
 }
 
-TEST_CASE("tileable noises repeat with their period", "[registry][period]") {
+TEST_CASE("tileable noises repeat with their period", "[sweep][registry][period]") {
   const std::vector<int> period = {5, 7, 3, 4};
   for (const Case& c : everyCase()) {
     if (!c.noise->tileable) continue;
@@ -182,7 +182,7 @@ TEST_CASE("tileable noises repeat with their period", "[registry][period]") {
   }
 }
 
-TEST_CASE("analytic gradients match central differences away from cell faces", "[registry]") {
+TEST_CASE("analytic gradients match central differences away from cell faces", "[sweep][registry]") {
   // Points stay more than kStep from every lattice cell face. Noises whose cells are not the
   // lattice's (simplex) check their gradients in their own tests.
   constexpr double kStep = 1e-3;
@@ -197,7 +197,7 @@ TEST_CASE("analytic gradients match central differences away from cell faces", "
   }
 }
 
-TEST_CASE("normalize maps the documented range onto [-1, 1]", "[registry]") {
+TEST_CASE("normalize maps the documented range onto [-1, 1]", "[sweep][registry]") {
   for (const Case& c : everyCase()) {
     INFO(c.name());
     Case normalized = c;
@@ -215,7 +215,7 @@ TEST_CASE("normalize maps the documented range onto [-1, 1]", "[registry]") {
   }
 }
 
-TEST_CASE("patterns with a lane form render the same pixels at every lane width", "[registry]") {
+TEST_CASE("patterns with a lane form render the same pixels at every lane width", "[sweep][registry]") {
   // Each lane noise in each of its lane dimensions; with each choice of its enumerated
   // parameters, tiled, and under every fractal (an odd lacunarity, far from the origin, where
   // cells are negative), in the largest. 67 pixels a

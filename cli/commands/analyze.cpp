@@ -543,8 +543,7 @@ Command addAnalyzeCommand(CLI::App& parent, const GlobalOptions& global) {
   auto options = std::make_shared<AnalyzeOptions>();
   CLI::App* app = parent.add_subcommand(
       "analyze",
-      "Measure a pattern or EXR frames: range, mean, variance, histogram, power spectrum and its "
-      "slope, anisotropy, tiling seams, frame-to-frame coherence; draw them into a PNG");
+      "Measure a pattern or EXR frames: statistics, spectrum, anisotropy, seams; draw them");
   app->add_option("input", options->inputs,
                   "a job file (TOML), or EXR frames taken as a sequence in order; default: the "
                   "built-in default job")
@@ -553,8 +552,7 @@ Command addAnalyzeCommand(CLI::App& parent, const GlobalOptions& global) {
                   "analyse this pattern type with the default job's settings (= --set "
                   "pattern.type=NAME)")
       ->type_name("NAME");
-  app->add_option("--set", options->job.overrides, "override a job key, repeatable")
-      ->type_name("KEY=VALUE");
+  addSetOption(*app, options->job.overrides);
   app->add_option("--frames", options->job.frames,
                   "the job's frames to analyse together (default: its first two, or the one)")
       ->type_name("SPEC");
@@ -566,7 +564,9 @@ Command addAnalyzeCommand(CLI::App& parent, const GlobalOptions& global) {
                   "of EXR frames: y (luminance, Rec. 709), r, g, b or a; a job's pattern values "
                   "are analysed directly")
       ->check(CLI::IsMember({"y", "r", "g", "b", "a"}));
-  app->add_option("--bins", options->bins, "histogram bins")->check(CLI::Range(1, 4096));
+  app->add_option("--bins", options->bins, "histogram bins, 1 to 4096 (default 64)")
+      ->type_name("N")
+      ->check(CLI::Range(1, 4096).description(""));
   app->add_option("--fit", options->fit,
                   "the frequencies (cycles per pixel, 0 < LO < HI <= 0.5) to fit the spectrum's "
                   "slope over; default: from the spectrum's peak to 0.25")

@@ -12,10 +12,19 @@
 
 namespace noisefarm::cli {
 
+CLI::Option* addSetOption(CLI::App& app, std::vector<std::string>& overrides,
+                          const std::string& description) {
+  return app.add_option("--set", overrides, description)
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 void JobOptions::addTo(CLI::App& app) {
   app.add_option("job", file, "job file (TOML); default: the built-in default job")
       ->type_name("JOB.toml");
-  app.add_option("--set", overrides, "override a job key, repeatable")->type_name("KEY=VALUE");
+  addSetOption(app, overrides);
   app.add_option("--frames", frames,
                  "frames to render: N, A-B, A-BxS or A-B:S (every S-th), and comma lists of "
                  "those, e.g. 1-48, 1001-1100x2, 1,5,10-20")

@@ -16,6 +16,11 @@ namespace noisefarm::cli {
 // for files as large (fire) to 3x larger (smooth noise); docs/performance.md has the figures.
 inline constexpr const char* kFastCompression = "piz";
 
+// `--set KEY=VALUE`, repeatable, one value each time, so that a positional argument after it
+// (`render --set a=1 job.toml`) stays a positional argument.
+CLI::Option* addSetOption(CLI::App& app, std::vector<std::string>& overrides,
+                          const std::string& description = "override a job key, repeatable");
+
 struct JobOptions {
   std::string file;  // empty: the built-in default job
   std::vector<std::string> overrides;

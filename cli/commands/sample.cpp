@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "commands/commands.h"
+#include "commands/job_options.h"
 #include "commands/point_reader.h"
 #include "noisefarm/device.h"
 #include "noisefarm/error.h"
@@ -41,8 +42,7 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
           ->type_name("FILE")
           ->excludes(noise);
   noise->excludes(job_file);
-  app->add_option("--set", options->overrides, "with --job: override a job key, repeatable")
-      ->type_name("TABLE.KEY=VALUE")
+  addSetOption(*app, options->overrides, "with --job: override a job key, repeatable")
       ->needs(job_file);
   app->add_option("--seed", options->seed, "seed (0 is each noise's reference variant)")
       ->default_val(0)

@@ -124,7 +124,7 @@ struct FieldAnalyzer::Impl {
     }
   }
 
-  // The density of each half-spectrum bin, summed over a frame's rows in 1D and averaged over
+  // The density of each half-spectrum bin (in 1D, of each row's own spectrum), averaged over
   // the frames: |X|^2 / (N sum w^2) sums to the variance over the N coefficients of a
   // transform (Parseval), and a coefficient spans 1 / N (cycles/pixel)^2 (cycles/pixel in 1D).
   std::vector<double> density() const {

@@ -9,7 +9,7 @@
 
 using namespace noisefarm;
 
-TEST_CASE("worley matches a brute-force search for every output and metric", "[worley]") {
+TEST_CASE("worley matches a brute-force search for every output and metric", "[sweep][worley]") {
   const int dims = GENERATE(2, 3);
   const std::string output = GENERATE("f1", "f2", "f2-f1", "cell-id", "edge", "smooth-f1");
   const std::string metric =
