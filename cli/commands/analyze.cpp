@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <optional>
@@ -379,7 +380,7 @@ void drawDensity(Canvas& canvas, Panel panel, const Analysis& a, const std::vect
 void drawSpectrum(Canvas& canvas, Panel panel, const Analysis& a) {
   canvas.fill(panel.x, panel.y, panel.x + kPanelWidth, panel.y + kPanelHeight, kPanel);
   const RadialSpectrum& s = a.spectrum;
-  double d0 = INFINITY, d1 = -INFINITY;
+  double d0 = std::numeric_limits<double>::infinity(), d1 = -d0;
   for (double d : s.density) {
     if (d > 0) {
       d0 = std::min(d0, std::log10(d));
