@@ -52,9 +52,10 @@ add_dependencies(noisefarm_tests noisefarm)
 # [sweep] marks the sweeps of the whole registry (every noise, dimension and parameter through
 # its kernels): their work is OpenCL, which the sanitizers cannot see, so the sanitized run
 # leaves them out (label `sweep`, CMakePresets.json) and spends its time on the host's code.
-catch_discover_tests(noisefarm_tests TEST_SPEC "~[sweep]")
+# The sweeps are the longest tests: listed first, they start first.
 catch_discover_tests(noisefarm_tests TEST_SPEC "[sweep]" TEST_LIST noisefarm_sweep_tests
                      PROPERTIES LABELS sweep)
+catch_discover_tests(noisefarm_tests TEST_SPEC "~[sweep]")
 
 # A real single-node Slurm cluster renders a job's chunks (skipped, saying why, where Slurm
 # cannot run: scripts/setup.sh --ci installs it).
