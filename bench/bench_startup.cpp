@@ -1,7 +1,9 @@
-// Start-up: from launching `noisefarm render` to its first kernel, with PoCL's kernel cache
-// empty (cold: the program is compiled) and filled by an earlier run (warm). Each iteration is
-// a fresh process, as a farm task is; the time is what `noisefarm -v` reports for the first
-// kernel's launch, counted from main (the process's whole life is a counter beside it).
+// Start-up: from launching `noisefarm render` to its first kernel, with PoCL's kernel cache and
+// noisefarm's program cache empty (cold: the program is compiled), both filled by an earlier
+// run (warm), and PoCL's alone (warm, driver cache only: noisefarm's off, as before it had
+// one). Each iteration is a fresh process, as a farm task is; the time is what `noisefarm -v`
+// reports for the first kernel's launch, counted from main (the process's whole life is a
+// counter beside it).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -19,12 +21,13 @@ struct Launch {
   double process_ms;
 };
 
-// Runs the default job's first frame, small, written nowhere, with PoCL's cache in `cache`.
-Launch launch(const std::filesystem::path& cache) {
+// Runs the default job's first frame, small, written nowhere, with the caches under `cache`
+// (noisefarm's only when `own_cache`).
+Launch launch(const std::filesystem::path& cache, bool own_cache) {
   const std::string command = fmt::format(
-      "POCL_CACHE_DIR='{}' '{}' -v render --frames 1 --set output.width=256 "
-      "--set output.height=144 --output none --preview none 2>&1",
-      cache.string(), NOISEFARM_EXECUTABLE);
+      "POCL_CACHE_DIR='{}/pocl' NOISEFARM_CACHE_DIR='{}' '{}' -v render --frames 1 "
+      "--set output.width=256 --set output.height=144 --output none --preview none 2>&1",
+      cache.string(), own_cache ? (cache / "noisefarm").string() : "off", NOISEFARM_EXECUTABLE);
   const auto start = std::chrono::steady_clock::now();
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("cannot run " + command);
@@ -42,16 +45,16 @@ Launch launch(const std::filesystem::path& cache) {
   return {std::stod(match[1].str()), process_ms};
 }
 
-void startup(benchmark::State& state, bool warm) {
+void startup(benchmark::State& state, bool warm, bool own_cache) {
   const auto root = std::filesystem::temp_directory_path() / "noisefarm-bench-startup";
   const auto warm_cache = root / "warm";
   std::filesystem::create_directories(warm_cache);
-  if (warm) launch(warm_cache);  // fills the cache
+  if (warm) launch(warm_cache, own_cache);  // fills the caches
   double process_ms = 0;
   int cold = 0;
   for (auto _ : state) {
     const std::filesystem::path cache = warm ? warm_cache : root / fmt::format("cold-{}", cold++);
-    const Launch result = launch(cache);
+    const Launch result = launch(cache, own_cache);
     state.SetIterationTime(result.first_kernel_ms / 1e3);
     process_ms += result.process_ms;
     if (!warm) std::filesystem::remove_all(cache);
@@ -64,11 +67,17 @@ void startup(benchmark::State& state, bool warm) {
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  for (const bool warm : {false, true}) {
-    benchmark::RegisterBenchmark(warm ? "startup/first-kernel/warm" : "startup/first-kernel/cold",
-                                 [warm](benchmark::State& state) { startup(state, warm); })
+  struct Case {
+    const char* name;
+    bool warm, own_cache;
+  };
+  for (const Case c : {Case{"startup/first-kernel/cold", false, true},
+                       Case{"startup/first-kernel/warm", true, true},
+                       Case{"startup/first-kernel/warm-driver-cache-only", true, false}}) {
+    benchmark::RegisterBenchmark(
+        c.name, [c](benchmark::State& state) { startup(state, c.warm, c.own_cache); })
         ->UseManualTime()
-        ->Iterations(warm ? 10 : 3)
+        ->Iterations(c.warm ? 10 : 3)
         ->Unit(benchmark::kMillisecond);
   }
   benchmark::RunSpecifiedBenchmarks();

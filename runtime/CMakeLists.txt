@@ -7,6 +7,7 @@ add_library(noisefarm_runtime SHARED
   analysis/field_analyzer.cpp
   cl/device.cpp
   cl/fault_injection.cpp
+  cl/program_cache.cpp
   error.cpp
   fft/real_fft.cpp
   fractal_registry.cpp

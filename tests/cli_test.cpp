@@ -7,6 +7,7 @@
 
 #include <png.h>
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -706,4 +707,59 @@ TEST_CASE("analyze refuses bad arguments with exit code 2 before any work, and w
     CHECK_THAT(result.err, Contains(named));
     CHECK(dir.files() == std::vector<std::string>{"job.toml"});
   }
+}
+
+TEST_CASE("built programs are kept in noisefarm's cache; damaged entries are built again",
+          "[cli][cache]") {
+  test::TempDir dir;
+  writeText(dir.path() / "job.toml", kSmallJob);
+  const std::string cache = (dir.path() / "cache").string();
+  // The same job and date each time, so that equal pixels are equal files.
+  auto render = [&](std::vector<std::string> environment) {
+    environment.emplace_back("SOURCE_DATE_EPOCH=0");
+    const test::CliResult result =
+        runCli({"--quiet", "render", "job.toml", "--frames", "1", "--preview", "none"}, "",
+               dir.path(), environment);
+    INFO(result.err);
+    REQUIRE(result.exit_code == 0);
+    return test::readFile(dir.path() / "frames/n.0001.exr");
+  };
+  auto entries = [&] {
+    std::vector<std::filesystem::path> files;
+    if (std::filesystem::exists(cache + "/programs")) {
+      for (const auto& entry : std::filesystem::directory_iterator(cache + "/programs")) {
+        files.push_back(entry.path());
+      }
+    }
+    return files;
+  };
+  const std::string uncached = render({"NOISEFARM_CACHE_DIR=off"});
+  CHECK(entries().empty());
+  CHECK(render({"NOISEFARM_CACHE_DIR=" + cache}) == uncached);
+  REQUIRE(entries().size() == 1);
+  const std::filesystem::path entry = entries().front();
+  const std::string stored = test::readFile(entry);
+  CHECK(stored.rfind("noisefarm-program 1\n", 0) == 0);
+  // Served from the cache: the same pixels, the entry untouched.
+  CHECK(render({"NOISEFARM_CACHE_DIR=" + cache}) == uncached);
+  CHECK(test::readFile(entry) == stored);
+  // Truncated, or one payload byte changed: caught by the entry's size and hash, built again.
+  for (const std::string& damaged :
+       {stored.substr(0, stored.size() / 2), stored.substr(0, stored.size() - 1) + "x"}) {
+    writeText(entry, damaged);
+    CHECK(render({"NOISEFARM_CACHE_DIR=" + cache}) == uncached);
+    CHECK(test::readFile(entry) == stored);
+  }
+  // Beyond its size, the least recently used entries go: an old 8 MiB one, not the new one.
+  std::filesystem::remove(entry);
+  const std::filesystem::path old = cache + "/programs/0000000000000000.bin";
+  writeText(old, std::string(8 << 20, 'x'));
+  std::filesystem::last_write_time(
+      old, std::filesystem::file_time_type::clock::now() - std::chrono::hours(24));
+  render({"NOISEFARM_CACHE_DIR=" + cache, "NOISEFARM_CACHE_MIB=4"});
+  CHECK_FALSE(std::filesystem::exists(old));
+  CHECK(test::readFile(entry) == stored);
+  // Without NOISEFARM_CACHE_DIR: under $XDG_CACHE_HOME.
+  render({"XDG_CACHE_HOME=" + (dir.path() / "xdg").string()});
+  CHECK(std::filesystem::exists(dir.path() / "xdg/noisefarm/programs" / entry.filename()));
 }

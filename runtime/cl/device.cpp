@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 
 #include "cl/device_impl.h"
 #include "cl/fault_injection.h"
+#include "cl/program_cache.h"
 #include "hash.h"
 #include "noisefarm/error.h"
 
@@ -249,24 +251,44 @@ cl::Program Device::Impl::program(const std::string& source, const std::string& 
   const std::uint64_t key = detail::fnv1a64(options, detail::fnv1a64(source));
   std::lock_guard lock(programs_mutex_);
   if (auto it = programs_.find(key); it != programs_.end()) return it->second;
-  cl::Program built =
-      cl_util::checked(fmt::format("building the OpenCL program for device {}", info.id), [&] {
-        cl::Program program(context, source);
-        try {
-          if (detail::faultFor(info.id).fail_at == detail::FaultSite::kBuild) {
-            throw BuildError(fmt::format("{} ({})", info.id, info.name), options,
-                             "error: the device rejects the program (injected: NOISEFARM_FAULT)");
-          }
-          program.build(std::vector<cl::Device>{device}, options.c_str());
-        } catch (const cl::BuildError& error) {
-          std::string log;
-          for (const auto& [_, text] : error.getBuildLog()) log += text;
-          throw BuildError(fmt::format("{} ({})", info.id, info.name), options, log);
-        }
-        return program;
-      });
-  programs_.emplace(key, built);
-  return built;
+  // On disk the key also names the device and its driver, whose binaries only they read.
+  const std::uint64_t disk_key =
+      detail::fnv1a64(fmt::format("{}\n{}\n{}\n{}", info.platform, info.name, info.driver_version,
+                                  info.opencl_c_version),
+                      key);
+  const std::string context_text =
+      fmt::format("building the OpenCL program for device {}", info.id);
+  auto build = [&](cl::Program program) {
+    try {
+      if (detail::faultFor(info.id).fail_at == detail::FaultSite::kBuild) {
+        throw BuildError(fmt::format("{} ({})", info.id, info.name), options,
+                         "error: the device rejects the program (injected: NOISEFARM_FAULT)");
+      }
+      program.build(std::vector<cl::Device>{device}, options.c_str());
+    } catch (const cl::BuildError& error) {
+      std::string log;
+      for (const auto& [_, text] : error.getBuildLog()) log += text;
+      throw BuildError(fmt::format("{} ({})", info.id, info.name), options, log);
+    }
+    return program;
+  };
+  std::optional<cl::Program> built;
+  if (std::optional<std::vector<unsigned char>> binary = detail::loadProgramBinary(disk_key)) {
+    try {
+      built = build(cl::Program(context, {device}, cl::Program::Binaries{std::move(*binary)}));
+    } catch (const cl::Error&) {
+      // A binary this driver no longer takes: built from the source below, and replaced.
+    } catch (const BuildError&) {
+    }
+  }
+  if (!built) {
+    built = cl_util::checked(context_text, [&] { return build(cl::Program(context, source)); });
+    const std::vector<std::vector<unsigned char>> binaries =
+        cl_util::checked(context_text, [&] { return built->getInfo<CL_PROGRAM_BINARIES>(); });
+    if (!binaries.empty()) detail::storeProgramBinary(disk_key, binaries.front());
+  }
+  programs_.emplace(key, *built);
+  return *built;
 }
 
 }  // namespace noisefarm

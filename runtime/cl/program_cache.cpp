@@ -1,0 +1,129 @@
+// The program cache's files: "noisefarm-program 1\n", the payload's FNV-1a 64 and size, then the
+// payload, so that damage is caught here rather than by a driver handed garbage.
+#include "cl/program_cache.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string_view>
+
+#include "hash.h"
+#include "noisefarm/error.h"
+#include "output/atomic_file.h"
+
+namespace noisefarm::detail {
+namespace {
+
+constexpr std::string_view kMagic = "noisefarm-program 1\n";
+// Beyond this (or $NOISEFARM_CACHE_MIB), storing an entry removes the least recently used ones
+// (PoCL's own cache grows to about this size over the test suite's 800 programs).
+constexpr std::uintmax_t kDefaultCacheMib = 256;
+
+std::uintmax_t cacheBytes() {
+  if (const char* mib = std::getenv("NOISEFARM_CACHE_MIB"); mib != nullptr && *mib != '\0') {
+    return std::strtoull(mib, nullptr, 10) << 20;
+  }
+  return kDefaultCacheMib << 20;
+}
+
+struct Header {
+  std::uint64_t hash = 0;
+  std::uint64_t size = 0;
+};
+
+std::uint64_t payloadHash(const std::vector<unsigned char>& payload) {
+  return fnv1a64(std::string_view(reinterpret_cast<const char*>(payload.data()), payload.size()));
+}
+
+std::filesystem::path fileFor(const std::filesystem::path& folder, std::uint64_t key) {
+  return folder / fmt::format("{:016x}.bin", key);
+}
+
+// Removes the least recently used entries while the folder holds more than cacheBytes().
+void pruneProgramCache(const std::filesystem::path& folder) {
+  struct Entry {
+    std::filesystem::file_time_type used;
+    std::uintmax_t bytes;
+    std::filesystem::path path;
+  };
+  std::vector<Entry> entries;
+  std::uintmax_t total = 0;
+  std::error_code error;
+  for (const auto& item : std::filesystem::directory_iterator(folder, error)) {
+    if (item.path().extension() != ".bin") continue;  // temporary files are their writers'
+    const std::uintmax_t bytes = item.file_size(error);
+    if (error) continue;
+    entries.push_back({item.last_write_time(error), bytes, item.path()});
+    total += bytes;
+  }
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& a, const Entry& b) { return a.used < b.used; });
+  const std::uintmax_t limit = cacheBytes();
+  for (const Entry& entry : entries) {
+    if (total <= limit) break;
+    if (std::filesystem::remove(entry.path, error)) total -= entry.bytes;
+  }
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> programCacheFolder() {
+  if (const char* dir = std::getenv("NOISEFARM_CACHE_DIR"); dir != nullptr && *dir != '\0') {
+    if (std::string_view(dir) == "off") return std::nullopt;
+    return std::filesystem::path(dir) / "programs";
+  }
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg == '/') {
+    return std::filesystem::path(xdg) / "noisefarm" / "programs";
+  }
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home == '/') {
+    return std::filesystem::path(home) / ".cache" / "noisefarm" / "programs";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::vector<unsigned char>> loadProgramBinary(std::uint64_t key) {
+  const std::optional<std::filesystem::path> folder = programCacheFolder();
+  if (!folder) return std::nullopt;
+  std::ifstream in(fileFor(*folder, key), std::ios::binary);
+  std::string magic(kMagic.size(), '\0');
+  Header header;
+  if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kMagic ||
+      !in.read(reinterpret_cast<char*>(&header), sizeof header) || header.size > (1ull << 30)) {
+    return std::nullopt;
+  }
+  std::vector<unsigned char> payload(header.size);
+  if (!in.read(reinterpret_cast<char*>(payload.data()),
+               static_cast<std::streamsize>(header.size)) ||
+      in.peek() != std::char_traits<char>::eof() || payloadHash(payload) != header.hash) {
+    return std::nullopt;
+  }
+  // Its time is when it was last used, for the pruning in storeProgramBinary.
+  std::error_code ignored;
+  std::filesystem::last_write_time(fileFor(*folder, key),
+                                   std::filesystem::file_time_type::clock::now(), ignored);
+  return payload;
+}
+
+void storeProgramBinary(std::uint64_t key, const std::vector<unsigned char>& binary) {
+  const std::optional<std::filesystem::path> folder = programCacheFolder();
+  if (!folder || binary.empty()) return;
+  try {
+    std::error_code error;
+    std::filesystem::create_directories(*folder, error);
+    AtomicFile file(fileFor(*folder, key));
+    const Header header{payloadHash(binary), binary.size()};
+    file.write(kMagic.data(), kMagic.size());
+    file.write(&header, sizeof header);
+    file.write(binary.data(), binary.size());
+    file.commit();
+  } catch (const IoError&) {
+    return;  // not cached: the next process builds from the source again
+  }
+  pruneProgramCache(*folder);
+}
+
+}  // namespace noisefarm::detail
