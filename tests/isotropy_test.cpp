@@ -36,7 +36,8 @@ double anisotropy(const std::string& name, const std::map<std::string, std::stri
 
 }  // namespace
 
-TEST_CASE("radially filtered and simplex noise are more isotropic than value noise", "[sweep][isotropy]") {
+TEST_CASE("radially filtered and simplex noise are more isotropic than value noise",
+          "[sweep][isotropy]") {
   std::map<std::string, double> ratio;
   for (const NoiseInfo& noise : noiseRegistry()) {
     if (noise.name == "white" || !noise.supports(2) || noise.wholeImage()) continue;

@@ -182,7 +182,8 @@ TEST_CASE("tileable noises repeat with their period", "[sweep][registry][period]
   }
 }
 
-TEST_CASE("analytic gradients match central differences away from cell faces", "[sweep][registry]") {
+TEST_CASE("analytic gradients match central differences away from cell faces",
+          "[sweep][registry]") {
   // Points stay more than kStep from every lattice cell face. Noises whose cells are not the
   // lattice's (simplex) check their gradients in their own tests.
   constexpr double kStep = 1e-3;
@@ -215,7 +216,8 @@ TEST_CASE("normalize maps the documented range onto [-1, 1]", "[sweep][registry]
   }
 }
 
-TEST_CASE("patterns with a lane form render the same pixels at every lane width", "[sweep][registry]") {
+TEST_CASE("patterns with a lane form render the same pixels at every lane width",
+          "[sweep][registry]") {
   // Each lane noise in each of its lane dimensions; with each choice of its enumerated
   // parameters, tiled, and under every fractal (an odd lacunarity, far from the origin, where
   // cells are negative), in the largest. 67 pixels a
