@@ -7,9 +7,10 @@ A block is
     (what this script writes: the figure docs/images/analysis/NAME.png and its numbers)
     <!-- /analyze -->
 
-and ARGUMENTS are those of `noisefarm analyze`, after the defaults below. With --check the
-figures go to a temporary folder and the script only compares: exit 1, with a diff, when the
-numbers in a document are not what noisefarm measures now (a CTest test runs that).
+and ARGUMENTS are those of `noisefarm analyze`, given before the defaults below (which set the
+size, so every block measures 256x256 frames). With --check the figures go to a temporary
+folder and the script only compares: exit 1, with a diff, when the numbers in a document are
+not what noisefarm measures now (a CTest test runs that).
 
 Usage: docs/update_analysis.py [--check] [path/to/noisefarm]   (default: build/release/bin/noisefarm)
 """

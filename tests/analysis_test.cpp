@@ -246,6 +246,16 @@ TEST_CASE("analysis: temporal correlation of consecutive frames", "[analysis]") 
   CHECK(analyse({a}, n, n).temporal_correlation.empty());
 }
 
+TEST_CASE("analysis: the bins a fit range holds, 1 / side apart up to Nyquist", "[analysis]") {
+  // 2D: side = min(width, height); bins k / 32 for k = 8 (0.25) only.
+  CHECK(spectrumBinsWithin(48, 32, false, {0.25, 0.26}) == 1);
+  CHECK(spectrumBinsWithin(48, 32, false, {1.0 / 32, 0.5}) == 16);
+  // Independent rows: the width, however few the rows.
+  CHECK(spectrumBinsWithin(2048, 16, true, {16.0 / 2048, 0.25}) == 497);
+  CHECK(spectrumBinsWithin(1024, 16, true, {0.001, 0.003}) == 2);
+  CHECK(spectrumBinsWithin(64, 64, false, {0.6, 0.7}) == 0);
+}
+
 TEST_CASE("analysis: frames too narrow or given nothing are refused", "[analysis]") {
   CHECK_THROWS_AS(FieldAnalyzer(test::testDevice(), 1, 8), Error);
   FieldAnalyzer analyzer(test::testDevice(), 8, 8);

@@ -664,7 +664,15 @@ TEST_CASE("analyze measures a job's frames or EXR files, as a table, JSON or Mar
              "", dir.path());
   CHECK(markdown.exit_code == 0);
   CHECK_THAT(markdown.out, Contains("| range | mean |"));
-  CHECK_THAT(markdown.out, !Contains("| — | — |"));  // seams measured: it has a period
+  // The row's seams column (the 7th) holds numbers: the pattern has a period.
+  const std::string row =
+      markdown.out.substr(markdown.out.rfind("\n|", markdown.out.size() - 2) + 1);
+  std::vector<std::string> columns;
+  std::stringstream cells(row);
+  for (std::string cell; std::getline(cells, cell, '|');) columns.push_back(cell);
+  REQUIRE(columns.size() >= 9);  // "" then 8 columns
+  CHECK_THAT(columns[7], Contains(","));
+  CHECK_THAT(columns[7], !Contains("—"));
 
   // EXR frames, read as a sequence.
   REQUIRE(runCli({"render", "job.toml", "--preview", "none"}, "", dir.path()).exit_code == 0);

@@ -42,6 +42,7 @@ struct Subject {
   std::optional<Job> job;
   std::vector<std::int64_t> frames;  // of the job
   std::vector<std::string> files;    // EXR frames, in order
+  Image first_file;                  // the first of them, read to learn the size
   int width = 0, height = 0;
   bool rows_independent = false;
   bool tileable = true;             // whether a seam measure means anything
@@ -82,10 +83,10 @@ Subject subjectOf(AnalyzeOptions& options) {
                         : fmt::format("{} .. {} ({} files)", options.inputs.front(),
                                       options.inputs.back(), options.inputs.size());
     // The size from the first file; the others must match it (checked as they are read).
-    const Image first = readExr(options.inputs.front(), options.job.limits.max_pixels);
-    subject.width = first.width;
-    subject.height = first.height;
-    subject.rows_independent = first.height == 1;
+    subject.first_file = readExr(options.inputs.front(), options.job.limits.max_pixels);
+    subject.width = subject.first_file.width;
+    subject.height = subject.first_file.height;
+    subject.rows_independent = subject.height == 1;
     return subject;
   }
   if (options.inputs.size() > 1) {
@@ -287,8 +288,10 @@ float grey(double t) {  // t in [0, 1] shown evenly spaced in 8-bit sRGB
 
 // The values of the first frame, min..max as black..white, fitted into the panel (box
 // filtered where it shrinks).
-void drawFrame(Canvas& canvas, Panel panel, const std::vector<float>& frame, int width, int height,
-               double lo, double hi) {
+void drawFrame(Canvas& canvas, Panel panel, const Analysis& a) {
+  const std::vector<float>& frame = a.first_frame;
+  const int width = a.width, height = a.height;
+  const double lo = a.min, hi = a.max;
   const double scale = std::min(static_cast<double>(kPanelWidth) / width,
                                 static_cast<double>(kPanelHeight) / height);
   const int w = std::max(1, static_cast<int>(width * scale)),
@@ -340,7 +343,8 @@ void drawHistogram(Canvas& canvas, Panel panel, const Analysis& a) {
 
 // The 2D density on a log scale over 6 decades below its largest, zero frequency at the
 // centre; for independent rows, the first row drawn as a signal instead.
-void drawDensity(Canvas& canvas, Panel panel, const Analysis& a, const std::vector<float>& frame) {
+void drawDensity(Canvas& canvas, Panel panel, const Analysis& a) {
+  const std::vector<float>& frame = a.first_frame;
   canvas.fill(panel.x, panel.y, panel.x + kPanelWidth, panel.y + kPanelHeight, kPanel);
   if (a.density_2d.empty()) {
     auto row = [&](double v) {
@@ -422,7 +426,7 @@ void drawSpectrum(Canvas& canvas, Panel panel, const Analysis& a) {
 
 // Top left the first frame, top right the histogram (the mean in red), bottom left the 2D power
 // spectrum, bottom right the radial spectrum with its fit.
-void writeFigure(const std::string& path, const Analysis& a, const std::vector<float>& first) {
+void writeFigure(const std::string& path, const Analysis& a) {
   Canvas canvas(3 * kGap + 2 * kPanelWidth, 3 * kGap + 2 * kPanelHeight);
   const Panel top_left{kGap, kGap}, top_right{2 * kGap + kPanelWidth, kGap};
   const Panel bottom_left{kGap, 2 * kGap + kPanelHeight};
@@ -431,11 +435,11 @@ void writeFigure(const std::string& path, const Analysis& a, const std::vector<f
     canvas.clip(panel.x, panel.y, panel.x + kPanelWidth, panel.y + kPanelHeight);
   };
   within(top_left);
-  drawFrame(canvas, top_left, first, a.width, a.height, a.min, a.max);
+  drawFrame(canvas, top_left, a);
   within(top_right);
   drawHistogram(canvas, top_right, a);
   within(bottom_left);
-  drawDensity(canvas, bottom_left, a, first);
+  drawDensity(canvas, bottom_left, a);
   within(bottom_right);
   drawSpectrum(canvas, bottom_right, a);
   writePng(path, canvas.image());
@@ -474,14 +478,12 @@ int analyze(AnalyzeOptions& o, const GlobalOptions& global) {
                                "keeps ({}): give fewer frames or smaller ones",
                                frame_count, subject.width, subject.height, kMaxAnalysedValues));
   }
-  if (fit && std::floor(fit->at(1) * std::min(subject.width, subject.height)) -
-                     std::ceil(fit->at(0) * std::min(subject.width, subject.height)) <
-                 1) {
+  if (fit &&
+      spectrumBinsWithin(subject.width, subject.height, subject.rows_independent, *fit) < 2) {
     throw JobError("", "--fit",
-                   fmt::format("{},{} holds fewer than 2 of a {}x{} frame's frequency "
-                               "bins (1 / {} apart): widen it",
-                               fit->at(0), fit->at(1), subject.width, subject.height,
-                               std::min(subject.width, subject.height)));
+                   fmt::format("{},{} holds fewer than 2 of a {}x{} frame's frequency bins: "
+                               "widen it",
+                               fit->at(0), fit->at(1), subject.width, subject.height));
   }
 
   const std::vector<Device> devices = global.openChosenDevices();
@@ -490,15 +492,6 @@ int analyze(AnalyzeOptions& o, const GlobalOptions& global) {
   analysis_options.fit = fit;
   analysis_options.rows_independent = subject.rows_independent;
   FieldAnalyzer analyzer(devices.front(), subject.width, subject.height, analysis_options);
-  std::vector<float> first;
-  auto keepFirst = [&](std::span<const float> values, int pitch) {
-    if (!first.empty()) return;
-    first.resize(static_cast<std::size_t>(subject.width) * subject.height);
-    for (int y = 0; y < subject.height; ++y) {
-      std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(y) * pitch, subject.width,
-                  first.begin() + static_cast<std::ptrdiff_t>(y) * subject.width);
-    }
-  };
   if (subject.job) {
     RenderOptions render_options;
     render_options.values = true;
@@ -508,11 +501,13 @@ int analyze(AnalyzeOptions& o, const GlobalOptions& global) {
       const Image image = renderer.render(frame);
       const std::span<const float> values(image.values.data(), image.values.size());
       analyzer.add(values, image.pitch);
-      keepFirst(values, image.pitch);
     }
   } else {
-    for (const std::string& file : subject.files) {
-      const Image image = readExr(file, o.job.limits.max_pixels);
+    for (std::size_t i = 0; i < subject.files.size(); ++i) {
+      const std::string& file = subject.files[i];
+      Image read;
+      const Image& image =
+          i == 0 ? subject.first_file : (read = readExr(file, o.job.limits.max_pixels));
       if (image.width != subject.width || image.height != subject.height) {
         throw JobError("", file,
                        fmt::format("is {}x{}, the first frame {}x{}: a sequence's "
@@ -521,7 +516,6 @@ int analyze(AnalyzeOptions& o, const GlobalOptions& global) {
       }
       const std::vector<float> values = channelOf(image, o.channel);
       analyzer.add(values, subject.width);
-      keepFirst(values, subject.width);
     }
   }
   const Analysis analysis = analyzer.finish();
@@ -533,7 +527,7 @@ int analyze(AnalyzeOptions& o, const GlobalOptions& global) {
     printTable(subject, analysis);
   }
   if (o.figure != "none") {
-    writeFigure(o.figure, analysis, first);
+    writeFigure(o.figure, analysis);
     if (o.format == "table" && !global.quiet) fmt::print("  {:<14}{}\n", "figure", o.figure);
   }
   return 0;

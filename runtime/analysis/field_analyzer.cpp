@@ -50,6 +50,11 @@ std::array<double, 2> logLogFit(const RadialSpectrum& spectrum, std::array<doubl
   return {slope, (sy - slope * sx) / count};
 }
 
+// The radial bins are 1 / side apart, side / 2 of them up to Nyquist's 0.5.
+int radialSide(int width, int height, bool rows_independent) {
+  return rows_independent ? width : std::min(width, height);
+}
+
 int binsWithin(const RadialSpectrum& spectrum, std::array<double, 2> range) {
   int count = 0;
   for (std::size_t b = 0; b < spectrum.frequency.size(); ++b) {
@@ -60,6 +65,13 @@ int binsWithin(const RadialSpectrum& spectrum, std::array<double, 2> range) {
 }
 
 }  // namespace
+
+int spectrumBinsWithin(int width, int height, bool rows_independent, std::array<double, 2> range) {
+  const int side = radialSide(width, height, rows_independent);
+  const int bins = side / 2;  // the last bin, k = side / 2, at Nyquist's frequency or below it
+  const int last = std::min(static_cast<int>(std::floor(range[1] * side)), bins);
+  return std::max(0, last - static_cast<int>(std::ceil(range[0] * side)) + 1);
+}
 
 struct FieldAnalyzer::Impl {
   Device device;
@@ -133,41 +145,54 @@ struct FieldAnalyzer::Impl {
     return d;
   }
 
-  RadialSpectrum radialSpectrum(const std::vector<double>& d) const {
-    const int side = options.rows_independent ? width : std::min(width, height);
-    const double step = 1.0 / side;
-    const int bins = side / 2;
-    RadialSpectrum spectrum;
-    std::vector<double> weights(bins + 1, 0.0);
-    spectrum.density.assign(bins + 1, 0.0);
+  // Calls visit(density, f, angle, weight) for every coefficient of the half spectrum in `d`
+  // but the mean: f its radial frequency in cycles per pixel, angle its direction folded into
+  // [0, 45] degrees (0 on an axis, 45 on a diagonal), weight how many coefficients of the full
+  // spectrum it stands for (its mirror image too, but for the columns that are their own mirror:
+  // kx = 0, and kx = width / 2 for an even width). Independent rows: each row's spectrum along x.
+  template <class Visit>
+  void forEachCoefficient(const std::vector<double>& d, Visit&& visit) const {
     const int half = width / 2 + 1;
-    const int rows = options.rows_independent ? 1 : height;
-    for (int ky = 0; ky < rows; ++ky) {
-      const double fy = ky <= height / 2 ? static_cast<double>(ky) / height
-                                         : static_cast<double>(ky - height) / height;
+    for (int ky = 0; ky < height; ++ky) {
+      const double fy = options.rows_independent ? 0.0
+                        : ky <= height / 2       ? static_cast<double>(ky) / height
+                                                 : static_cast<double>(ky - height) / height;
       for (int kx = 0; kx < half; ++kx) {
-        const double f = std::hypot(static_cast<double>(kx) / width, fy);
-        const auto b = static_cast<int>(std::lround(f / step));
-        if (b < 1 || b > bins) continue;
-        // The half spectrum stands for its mirror image too, but for the columns that are
-        // their own mirror (kx = 0, and kx = width / 2 for an even width).
+        const double fx = static_cast<double>(kx) / width, f = std::hypot(fx, fy);
+        if (f == 0) continue;
+        double angle = std::atan2(std::fabs(fy), fx) * 180.0 / std::numbers::pi;
+        if (angle > 45.0) angle = 90.0 - angle;
         const double weight = kx == 0 || 2 * kx == width ? 1.0 : 2.0;
-        double s = 0;
-        for (int row = 0; row < (options.rows_independent ? height : 1); ++row) {
-          s += d[static_cast<std::size_t>(options.rows_independent ? row : ky) * half + kx];
-        }
-        spectrum.density[b] += weight * s;
-        weights[b] += weight;
+        visit(d[static_cast<std::size_t>(ky) * half + kx], f, angle, weight);
       }
     }
-    // In 1D the rows' densities were summed above: their mean is what each bin shows.
-    const double per_bin = options.rows_independent ? height : 1;
-    for (int b = 0; b <= bins; ++b) {
-      spectrum.frequency.push_back(b * step);
-      spectrum.density[b] = weights[b] > 0 ? spectrum.density[b] / (weights[b] * per_bin) : 0.0;
+  }
+
+  int side() const { return radialSide(width, height, options.rows_independent); }
+
+  // The radial bin of frequency f: 1 .. side() / 2, or 0 for none (the mean, and beyond
+  // Nyquist's radius).
+  std::size_t ringOf(double f) const {
+    const auto ring = static_cast<std::size_t>(std::lround(f / (1.0 / side())));
+    return ring <= static_cast<std::size_t>(side() / 2) ? ring : 0;
+  }
+
+  RadialSpectrum radialSpectrum(const std::vector<double>& d) const {
+    const double step = 1.0 / side();
+    const auto bins = static_cast<std::size_t>(side() / 2);
+    RadialSpectrum spectrum;
+    spectrum.density.assign(bins, 0.0);
+    std::vector<double> weights(bins, 0.0);
+    forEachCoefficient(d, [&](double density, double f, double, double weight) {
+      if (const std::size_t ring = ringOf(f); ring > 0) {
+        spectrum.density[ring - 1] += weight * density;
+        weights[ring - 1] += weight;
+      }
+    });
+    for (std::size_t b = 0; b < bins; ++b) {
+      spectrum.frequency.push_back(static_cast<double>(b + 1) * step);
+      if (weights[b] > 0) spectrum.density[b] /= weights[b];
     }
-    spectrum.frequency.erase(spectrum.frequency.begin());  // the mean, removed
-    spectrum.density.erase(spectrum.density.begin());
     const auto peak = std::max_element(spectrum.density.begin(), spectrum.density.end());
     spectrum.peak_frequency = spectrum.frequency[peak - spectrum.density.begin()];
     if (options.fit) {
@@ -191,31 +216,19 @@ struct FieldAnalyzer::Impl {
     const double peak = *std::max_element(radial.density.begin(), radial.density.end());
     const double floor = peak * std::pow(10.0, -kAnisotropyDecades);
     double axis = 0, diagonal = 0, axis_weight = 0, diagonal_weight = 0;
-    const int half = width / 2 + 1;
-    const double step = 1.0 / std::min(width, height);
-    for (int ky = 0; ky < height; ++ky) {
-      const double fy = ky <= height / 2 ? static_cast<double>(ky) / height
-                                         : static_cast<double>(ky - height) / height;
-      for (int kx = 0; kx < half; ++kx) {
-        const double fx = static_cast<double>(kx) / width;
-        const auto ring = static_cast<std::size_t>(std::lround(std::hypot(fx, fy) / step));
-        if (ring < 1 || ring > radial.density.size()) continue;
-        const double ring_density = radial.density[ring - 1];
-        if (!(ring_density > 0) || ring_density < floor) continue;
-        // The angle folded into [0, 45] degrees: 0 on an axis, 45 on a diagonal.
-        double angle = std::atan2(std::fabs(fy), fx) * 180.0 / std::numbers::pi;
-        if (angle > 45.0) angle = 90.0 - angle;
-        const double weight = kx == 0 || 2 * kx == width ? 1.0 : 2.0;
-        const double s = d[static_cast<std::size_t>(ky) * half + kx] / ring_density;
-        if (angle < 15.0) {
-          axis += weight * s;
-          axis_weight += weight;
-        } else if (angle > 30.0) {
-          diagonal += weight * s;
-          diagonal_weight += weight;
-        }
+    forEachCoefficient(d, [&](double density, double f, double angle, double weight) {
+      const std::size_t ring = ringOf(f);
+      if (ring == 0) return;
+      const double ring_density = radial.density[ring - 1];
+      if (!(ring_density > 0) || ring_density < floor) return;
+      if (angle < 15.0) {
+        axis += weight * density / ring_density;
+        axis_weight += weight;
+      } else if (angle > 30.0) {
+        diagonal += weight * density / ring_density;
+        diagonal_weight += weight;
       }
-    }
+    });
     if (axis_weight == 0 || diagonal_weight == 0 || !(diagonal > 0)) return kNaN;
     return (axis / axis_weight) / (diagonal / diagonal_weight);
   }
@@ -355,6 +368,7 @@ Analysis FieldAnalyzer::finish() {
   for (std::size_t f = 1; f < impl.frames.size(); ++f) {
     a.temporal_correlation.push_back(Impl::correlation(impl.frames[f - 1], impl.frames[f]));
   }
+  a.first_frame = impl.frames.front();
   return a;
 }
 

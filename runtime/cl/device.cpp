@@ -277,7 +277,8 @@ cl::Program Device::Impl::program(const std::string& source, const std::string& 
     try {
       built = build(cl::Program(context, {device}, cl::Program::Binaries{std::move(*binary)}));
     } catch (const cl::Error&) {
-      // A binary this driver no longer takes: built from the source below, and replaced.
+      // A binary this driver no longer takes, or no longer builds (BuildError, below): built
+      // from the source instead, and replaced.
     } catch (const BuildError&) {
     }
   }

@@ -6,9 +6,8 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string_view>
 
 #include "hash.h"
@@ -69,8 +68,6 @@ void pruneProgramCache(const std::filesystem::path& folder) {
   }
 }
 
-}  // namespace
-
 std::optional<std::filesystem::path> programCacheFolder() {
   if (const char* dir = std::getenv("NOISEFARM_CACHE_DIR"); dir != nullptr && *dir != '\0') {
     if (std::string_view(dir) == "off") return std::nullopt;
@@ -84,6 +81,8 @@ std::optional<std::filesystem::path> programCacheFolder() {
   }
   return std::nullopt;
 }
+
+}  // namespace
 
 std::optional<std::vector<unsigned char>> loadProgramBinary(std::uint64_t key) {
   const std::optional<std::filesystem::path> folder = programCacheFolder();

@@ -1,19 +1,16 @@
 // noisefarm's own cache of built programs on disk: the binary a device's driver returns for a
 // program, so that a later process hands the driver that binary instead of the source and skips
 // its front end (PoCL preprocesses and parses the whole source just to find its own cache
-// entry: a third of a warm start; docs/performance.md).
+// entry: a third of a warm start; docs/performance.md). The folder: $NOISEFARM_CACHE_DIR, else
+// $XDG_CACHE_HOME/noisefarm, else ~/.cache/noisefarm; none when NOISEFARM_CACHE_DIR is "off"
+// or no home is known.
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
 #include <optional>
 #include <vector>
 
 namespace noisefarm::detail {
-
-// The folder: $NOISEFARM_CACHE_DIR, else $XDG_CACHE_HOME/noisefarm, else ~/.cache/noisefarm;
-// none when NOISEFARM_CACHE_DIR is "off" or no home is known.
-std::optional<std::filesystem::path> programCacheFolder();
 
 // The binary stored under `key` (which names the source, options, device and driver), if a
 // whole one is there: a file that is truncated or not what was stored reads as none.

@@ -37,9 +37,9 @@ struct Histogram {
 // Fourier transform, so that the jump between opposite edges of a frame that does not tile does
 // not leak power along the axes.
 struct RadialSpectrum {
-  std::vector<double> frequency;      // bin centres, cycles per pixel: k / min(width, height)
-  std::vector<double> density;        // S at each (0 where a bin holds no coefficient)
-  double peak_frequency = 0;          // where S is largest
+  std::vector<double> frequency;  // bin centres, cycles per pixel: k / side (spectrumBinsWithin)
+  std::vector<double> density;    // S at each (0 where a bin holds no coefficient)
+  double peak_frequency = 0;      // where S is largest
   std::array<double, 2> fit_range{};  // the frequencies fitted over
   double slope = 0;      // of log S against log f over fit_range: -alpha for 1/f^alpha noise
   double intercept = 0;  // log S at f = 1 cycle per pixel, of the same fit
@@ -53,6 +53,8 @@ struct Analysis {
   double min = 0, max = 0, mean = 0, variance = 0;
   Histogram histogram;
   RadialSpectrum spectrum;
+  // The first frame's values, width x height, rows top to bottom (for drawing).
+  std::vector<float> first_frame;
   // The mean 2D density over the frames, (width / 2 + 1) x height, row-major, ky in DFT order
   // (empty for independent rows): for drawing.
   std::vector<double> density_2d;
@@ -72,6 +74,11 @@ struct Analysis {
   // Pearson's correlation of each pair of consecutive frames' values.
   std::vector<double> temporal_correlation;
 };
+
+// How many of the spectrum's radial bins lie in `range` (cycles per pixel; what a fit has to
+// work with): bins k / side for k = 1 .. side / 2, side = min(width, height), or the width for
+// independent rows.
+int spectrumBinsWithin(int width, int height, bool rows_independent, std::array<double, 2> range);
 
 // Takes frames one by one and measures them together. Keeps every frame's values (the
 // histogram's bins span the values of all of them); transforms them on `device`.
