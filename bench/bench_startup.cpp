@@ -1,6 +1,6 @@
 // Start-up: from launching `noisefarm render` to its first kernel, with PoCL's kernel cache and
-// noisefarm's program cache empty (cold: the program is compiled), both filled by an earlier
-// run (warm), and PoCL's alone (warm, driver cache only: noisefarm's off, as before it had
+// noisefarm's program cache empty (cold: the program is compiled), both filled by earlier runs
+// (warm), and PoCL's alone (warm, driver cache only: noisefarm's off, as before it had
 // one). Each iteration is a fresh process, as a farm task is; the time is what `noisefarm -v`
 // reports for the first kernel's launch, counted from main (the process's whole life is a
 // counter beside it).
@@ -49,7 +49,9 @@ void startup(benchmark::State& state, bool warm, bool own_cache) {
   const auto root = std::filesystem::temp_directory_path() / "noisefarm-bench-startup";
   const auto warm_cache = root / "warm";
   std::filesystem::create_directories(warm_cache);
-  if (warm) launch(warm_cache, own_cache);  // fills the caches
+  if (warm) {  // fills the caches: noisefarm's stores a program built a second time
+    for (int fill = 0; fill < 2; ++fill) launch(warm_cache, own_cache);
+  }
   double process_ms = 0;
   int cold = 0;
   for (auto _ : state) {

@@ -732,20 +732,25 @@ TEST_CASE("built programs are kept in noisefarm's cache; damaged entries are bui
     REQUIRE(result.exit_code == 0);
     return test::readFile(dir.path() / "frames/n.0001.exr");
   };
-  auto entries = [&] {
+  auto entries = [&](const std::string& extension) {
     std::vector<std::filesystem::path> files;
     if (std::filesystem::exists(cache + "/programs")) {
       for (const auto& entry : std::filesystem::directory_iterator(cache + "/programs")) {
-        files.push_back(entry.path());
+        if (entry.path().extension() == extension) files.push_back(entry.path());
       }
     }
     return files;
   };
   const std::string uncached = render({"NOISEFARM_CACHE_DIR=off"});
-  CHECK(entries().empty());
+  CHECK_FALSE(std::filesystem::exists(cache));
+  // Built once: only marked. Built again: stored, the mark gone.
   CHECK(render({"NOISEFARM_CACHE_DIR=" + cache}) == uncached);
-  REQUIRE(entries().size() == 1);
-  const std::filesystem::path entry = entries().front();
+  CHECK(entries(".bin").empty());
+  CHECK(entries(".built").size() == 1);
+  CHECK(render({"NOISEFARM_CACHE_DIR=" + cache}) == uncached);
+  CHECK(entries(".built").empty());
+  REQUIRE(entries(".bin").size() == 1);
+  const std::filesystem::path entry = entries(".bin").front();
   const std::string stored = test::readFile(entry);
   CHECK(stored.rfind("noisefarm-program 1\n", 0) == 0);
   // Served from the cache: the same pixels, the entry untouched.
@@ -764,10 +769,13 @@ TEST_CASE("built programs are kept in noisefarm's cache; damaged entries are bui
   writeText(old, std::string(8 << 20, 'x'));
   std::filesystem::last_write_time(
       old, std::filesystem::file_time_type::clock::now() - std::chrono::hours(24));
-  render({"NOISEFARM_CACHE_DIR=" + cache, "NOISEFARM_CACHE_MIB=4"});
+  for (int build = 0; build < 2; ++build) {
+    render({"NOISEFARM_CACHE_DIR=" + cache, "NOISEFARM_CACHE_MIB=4"});
+  }
   CHECK_FALSE(std::filesystem::exists(old));
   CHECK(test::readFile(entry) == stored);
   // Without NOISEFARM_CACHE_DIR: under $XDG_CACHE_HOME.
   render({"XDG_CACHE_HOME=" + (dir.path() / "xdg").string()});
-  CHECK(std::filesystem::exists(dir.path() / "xdg/noisefarm/programs" / entry.filename()));
+  std::filesystem::path mark = dir.path() / "xdg/noisefarm/programs" / entry.filename();
+  CHECK(std::filesystem::exists(mark.replace_extension(".built")));
 }

@@ -1,5 +1,6 @@
-// The program cache's files: "noisefarm-program 1\n", the payload's FNV-1a 64 and size, then the
-// payload, so that damage is caught here rather than by a driver handed garbage.
+// The program cache's files: KEY.bin holds "noisefarm-program 1\n", the payload's FNV-1a 64 and
+// size, then the payload, so that damage is caught here rather than by a driver handed garbage;
+// an empty KEY.built marks a program built from source once.
 #include "cl/program_cache.h"
 
 #include <fmt/format.h>
@@ -42,6 +43,14 @@ std::filesystem::path fileFor(const std::filesystem::path& folder, std::uint64_t
   return folder / fmt::format("{:016x}.bin", key);
 }
 
+std::filesystem::path markFor(const std::filesystem::path& folder, std::uint64_t key) {
+  return folder / fmt::format("{:016x}.built", key);
+}
+
+// A mark, empty, still takes a block of the disk; counted so, the marks of programs never built
+// again are pruned with the entries.
+constexpr std::uintmax_t kMarkBytes = 4096;
+
 // Removes the least recently used entries while the folder holds more than cacheBytes().
 void pruneProgramCache(const std::filesystem::path& folder) {
   struct Entry {
@@ -53,8 +62,9 @@ void pruneProgramCache(const std::filesystem::path& folder) {
   std::uintmax_t total = 0;
   std::error_code error;
   for (const auto& item : std::filesystem::directory_iterator(folder, error)) {
-    if (item.path().extension() != ".bin") continue;  // temporary files are their writers'
-    const std::uintmax_t bytes = item.file_size(error);
+    const bool mark = item.path().extension() == ".built";
+    if (!mark && item.path().extension() != ".bin") continue;  // temporary files: their writers'
+    const std::uintmax_t bytes = mark ? kMarkBytes : item.file_size(error);
     if (error) continue;
     entries.push_back({item.last_write_time(error), bytes, item.path()});
     total += bytes;
@@ -107,6 +117,21 @@ std::optional<std::vector<unsigned char>> loadProgramBinary(std::uint64_t key) {
   return payload;
 }
 
+bool programBuiltBefore(std::uint64_t key) {
+  const std::optional<std::filesystem::path> folder = programCacheFolder();
+  if (!folder) return false;
+  std::error_code error;
+  // An entry there, yet built from source: damaged or refused by the driver, so stored again.
+  if (std::filesystem::exists(markFor(*folder, key), error) ||
+      std::filesystem::exists(fileFor(*folder, key), error)) {
+    return true;
+  }
+  std::filesystem::create_directories(*folder, error);
+  // A mark that cannot be written leaves the program uncached: that only costs time.
+  std::ofstream(markFor(*folder, key), std::ios::binary);
+  return false;
+}
+
 void storeProgramBinary(std::uint64_t key, const std::vector<unsigned char>& binary) {
   const std::optional<std::filesystem::path> folder = programCacheFolder();
   if (!folder || binary.empty()) return;
@@ -122,6 +147,8 @@ void storeProgramBinary(std::uint64_t key, const std::vector<unsigned char>& bin
   } catch (const IoError&) {
     return;  // not cached: the next process builds from the source again
   }
+  std::error_code ignored;
+  std::filesystem::remove(markFor(*folder, key), ignored);
   pruneProgramCache(*folder);
 }
 

@@ -4,6 +4,12 @@
 // entry: a third of a warm start; docs/performance.md). The folder: $NOISEFARM_CACHE_DIR, else
 // $XDG_CACHE_HOME/noisefarm, else ~/.cache/noisefarm; none when NOISEFARM_CACHE_DIR is "off"
 // or no home is known.
+//
+// A binary is stored only for a program built from source a second time (the first build leaves
+// a mark), and only when its device closes: asking PoCL for a binary compiles every kernel once
+// more, for any work-group size (3.4 s of the default fire's 7 s cold start), a cost worth paying
+// for a job that is rendered again, not for each tweak of a job's keys; by the time the device
+// closes, the binary also carries the kernels compiled for the sizes they ran at.
 #pragma once
 
 #include <cstdint>
@@ -16,9 +22,13 @@ namespace noisefarm::detail {
 // whole one is there: a file that is truncated or not what was stored reads as none.
 std::optional<std::vector<unsigned char>> loadProgramBinary(std::uint64_t key);
 
+// Whether the program under `key` was built from source before: true the second time on (until
+// its binary is stored), false the first, which leaves the mark that makes it true next time.
+bool programBuiltBefore(std::uint64_t key);
+
 // Stores `binary` under `key`, written whole or not at all (temporary file, renamed), then
-// removes the least recently used entries beyond 256 MiB ($NOISEFARM_CACHE_MIB). A cache that
-// cannot be written (read-only home, full disk) is skipped: it only ever saves time.
+// removes its mark and the least recently used entries beyond 256 MiB ($NOISEFARM_CACHE_MIB).
+// A cache that cannot be written (read-only home, full disk) is skipped: it only saves time.
 void storeProgramBinary(std::uint64_t key, const std::vector<unsigned char>& binary);
 
 }  // namespace noisefarm::detail
