@@ -247,18 +247,6 @@ cl::Buffer Device::Impl::buffer(cl_mem_flags flags, std::size_t bytes, const std
   return made;
 }
 
-Device::Impl::~Impl() {
-  for (const auto& [disk_key, program] : programs_to_store_) {
-    try {
-      const std::vector<std::vector<unsigned char>> binaries =
-          program.getInfo<CL_PROGRAM_BINARIES>();
-      if (!binaries.empty()) detail::storeProgramBinary(disk_key, binaries.front());
-    } catch (const cl::Error&) {
-      // A device failed mid-job may give no binary: the next process builds from source.
-    }
-  }
-}
-
 cl::Program Device::Impl::program(const std::string& source, const std::string& options) {
   const std::uint64_t key = detail::fnv1a64(options, detail::fnv1a64(source));
   std::lock_guard lock(programs_mutex_);
@@ -296,7 +284,11 @@ cl::Program Device::Impl::program(const std::string& source, const std::string& 
   }
   if (!built) {
     built = cl_util::checked(context_text, [&] { return build(cl::Program(context, source)); });
-    if (detail::programBuiltBefore(disk_key)) programs_to_store_.emplace_back(disk_key, *built);
+    if (detail::programBuiltBefore(disk_key)) {
+      const std::vector<std::vector<unsigned char>> binaries =
+          cl_util::checked(context_text, [&] { return built->getInfo<CL_PROGRAM_BINARIES>(); });
+      if (!binaries.empty()) detail::storeProgramBinary(disk_key, binaries.front());
+    }
   }
   programs_.emplace(key, *built);
   return *built;

@@ -7,8 +7,6 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <utility>
-#include <vector>
 
 #include "cl/cl.h"
 #include "noisefarm/device.h"
@@ -16,12 +14,6 @@
 namespace noisefarm {
 
 struct Device::Impl {
-  Impl() = default;
-  Impl(const Impl&) = delete;
-  Impl& operator=(const Impl&) = delete;
-  // Stores the programs that earned it in noisefarm's cache (cl/program_cache.h says why now).
-  ~Impl();
-
   DeviceInfo info;
   cl::Device device;
   cl::Context context;
@@ -45,8 +37,6 @@ struct Device::Impl {
  private:
   std::mutex programs_mutex_;
   std::map<std::uint64_t, cl::Program> programs_;
-  // Built from source, to be stored when the device closes, by their keys on disk.
-  std::vector<std::pair<std::uint64_t, cl::Program>> programs_to_store_;
   // Shared with the buffers' destructor callbacks, which may run after the device is closed.
   std::shared_ptr<std::atomic<std::uint64_t>> buffer_bytes_ =
       std::make_shared<std::atomic<std::uint64_t>>(0);

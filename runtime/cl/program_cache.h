@@ -6,10 +6,10 @@
 // or no home is known.
 //
 // A binary is stored only for a program built from source a second time (the first build leaves
-// a mark), and only when its device closes: asking PoCL for a binary compiles every kernel once
-// more, for any work-group size (3.4 s of the default fire's 7 s cold start), a cost worth paying
-// for a job that is rendered again, not for each tweak of a job's keys; by the time the device
-// closes, the binary also carries the kernels compiled for the sizes they ran at.
+// a mark): asking PoCL for a binary compiles every kernel once more, for any work-group size
+// (3.4 s of the default fire's 7 s cold start), a cost worth paying once for a job that is
+// rendered again, not for each tweak of a job's keys. (Not at exit instead: devices held until
+// static destruction would ask a driver already torn down.)
 #pragma once
 
 #include <cstdint>
