@@ -121,10 +121,16 @@ void libnoisePeer(benchmark::State& state, const noisefarm::Device& device, int 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   for (const noisefarm::Device& device : noisefarm::openDevices()) {
+    // Seed 1, as the default job's: simplex at seed 0 is Gustavson's reference, through his
+    // table (a gather a lane and corner), measured beside it as seed:0.
     for (const noisefarm::NoiseInfo& noise : noisefarm::noiseRegistry()) {
       for (int dims : noise.dimensions) {
-        registerPattern(fmt::format("noise/{}/{}D", noise.name, dims), device,
-                        fmt::format("type = \"{}\"\ndimensions = {}\n", noise.name, dims));
+        for (int seed : {1, 0}) {
+          if (seed == 0 && !(noise.uses_permutation && !noise.lane_dimensions.empty())) continue;
+          registerPattern(
+              fmt::format("noise/{}/{}D{}", noise.name, dims, seed == 0 ? "/seed:0" : ""), device,
+              fmt::format("type = \"{}\"\ndimensions = {}\nseed = {}\n", noise.name, dims, seed));
+        }
       }
     }
     // fbm and turbulence of every pointwise noise (3D, or its largest below): 1, 4 and 8
@@ -138,7 +144,7 @@ int main(int argc, char** argv) {
                                       octaves == "\"auto\"" ? "auto" : octaves),
                           device,
                           fmt::format("type = \"{}\"\ndimensions = {}\noctaves = {}\n"
-                                      "[pattern.noise]\ntype = \"{}\"\n",
+                                      "[pattern.noise]\ntype = \"{}\"\nseed = 1\n",
                                       fractal, dims, octaves, noise.name));
         }
       }

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # A sequence of 1920x1080 frames of 8-octave simplex fBm written as EXR, two ways: GEGL (what an
 # image-processing user reaches for) scripted one process per frame, as such a user would, and
-# one `noisefarm render` with its defaults (RGBA half, ZIP), then with GEGL's output format (one
-# float channel, ZIP). Prints each one's seconds and noisefarm's speed-up.
+# one `noisefarm render` with its defaults (RGBA half, ZIP; seed 0, Gustavson's simplex table),
+# then at seed 1 (simplex's hashed gradients), then with GEGL's output format (one float channel,
+# ZIP). Prints each one's seconds and noisefarm's speed-up.
 # Usage: bench/compare_gegl.sh [path/to/noisefarm] [frames]   (default build/release/bin/noisefarm,
 # 240 frames; needs Debian's gegl). Figures: docs/performance.md, "Against GEGL".
 set -euo pipefail
@@ -40,16 +41,21 @@ noisefarm_frames() {  # noisefarm_frames NAME [--set ...]
     --set pattern.dimensions=3 "$@"
 }
 
-"$noisefarm" --quiet render --frames 1 --output none --preview none \
-  --set pattern.type=fbm --set pattern.octaves=8 --set pattern.noise.type=simplex \
-  --set pattern.dimensions=3  # PoCL compiles the kernel once; its cache serves the runs below
+for seed in 0 1; do  # PoCL compiles each kernel once; its cache serves the runs below
+  "$noisefarm" --quiet render --frames 1 --output none --preview none \
+    --set pattern.type=fbm --set pattern.octaves=8 --set pattern.noise.type=simplex \
+    --set pattern.dimensions=3 --set pattern.noise.seed=$seed
+done
 gegl_seconds=$(seconds_of gegl_frames)
 default_seconds=$(seconds_of noisefarm_frames default)
+hashed_seconds=$(seconds_of noisefarm_frames hashed --set pattern.noise.seed=1)
 y_seconds=$(seconds_of noisefarm_frames y --set output.channels=y --set output.pixel=float)
 printf '%d frames 1920x1080, 8-octave simplex fBm, EXR\n' "$frames"
 printf '  gegl, a process a frame (Y float ZIP)  %8.1f s\n' "$gegl_seconds"
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { print a / b }'; }
 printf '  noisefarm, defaults (RGBA half ZIP)    %8.1f s   %5.1fx faster\n' "$default_seconds" \
   "$(ratio "$gegl_seconds" "$default_seconds")"
+printf '  noisefarm, seed 1 (hashed simplex)     %8.1f s   %5.1fx faster\n' "$hashed_seconds" \
+  "$(ratio "$gegl_seconds" "$hashed_seconds")"
 printf '  noisefarm, Y float ZIP                 %8.1f s   %5.1fx faster\n' "$y_seconds" \
   "$(ratio "$gegl_seconds" "$y_seconds")"

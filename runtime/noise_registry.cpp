@@ -212,6 +212,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           .dimensions = {2, 3},
           .range = worleyRange,
           .lattice_cells = false,  // its value has creases along Voronoi borders
+          .lane_dimensions = {2, 3},
           .params = {{.name = "output",
                       .type = ValueType::kString,
                       .default_value = std::string("f1"),
@@ -332,6 +333,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           .uses_permutation = true,
           .tileable = false,
           .lattice_cells = false,
+          .lane_dimensions = {3},
       },
       {
           .name = "colored",

@@ -559,11 +559,7 @@ class SourceWriter {
     if (lanes_ > 1) return laneNoise(spec, name);
     std::string call = fmt::format("{}{}(cell{}, frac{}, {}u", noise.function, dims, swizzle(dims),
                                    swizzle(dims), spec.seed);
-    if (noise.uses_permutation) {
-      body_ += fmt::format("__constant uchar {}_perm[{}] = {{{}}};\n", name, kPermutationTableSize,
-                           fmt::join(permutationTable(spec.seed), ","));
-      call += fmt::format(", {}_perm", name);
-    }
+    if (noise.uses_permutation) call += ", " + permutation(spec, name);
     if (noise.uses_gradients) {
       std::vector<std::string> vectors;
       const std::vector<float> table = gradientTable(dims, spec.seed);
@@ -603,6 +599,13 @@ class SourceWriter {
     return name;
   }
 
+  // The name of the noise's seeded permutation table, defined here.
+  std::string permutation(const NoiseSpec& spec, const std::string& name) {
+    body_ += fmt::format("__constant uchar {}_perm[{}] = {{{}}};\n", name, kPermutationTableSize,
+                         fmt::join(permutationTable(spec.seed), ","));
+    return name + "_perm";
+  }
+
   // The noise's lane form: its value alone (lanes render values, never gradients).
   std::string laneNoise(const NoiseSpec& spec, const std::string& name) {
     const NoiseInfo& noise = *spec.noise;
@@ -612,6 +615,7 @@ class SourceWriter {
     for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.cell[{}]", a));
     for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.frac[{}]", a));
     args.push_back(fmt::format("{}u", spec.seed));
+    if (noise.uses_permutation) args.push_back(permutation(spec, name));
     if (noise.tileable) {
       for (int a = 0; a < dims; ++a) args.push_back(std::to_string(spec.period[a]));
     }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "noisefarm/fractal_registry.h"
 #include "noisefarm/job.h"
@@ -71,10 +72,8 @@ TEST_CASE("the registry's entries are complete", "[registry]") {
       CHECK(range.min < range.max);
     }
     for (int dims : noise.lane_dimensions) CHECK(noise.supports(dims));
-    if (!noise.lane_dimensions.empty()) {  // a vector lane cannot index a table
-      CHECK(!noise.uses_permutation);
-      CHECK(!noise.uses_gradients);
-    }
+    // Lanes gather bytes of a permutation table (NF_LANE_GATHER), never vectors of a gradient one.
+    if (!noise.lane_dimensions.empty()) CHECK(!noise.uses_gradients);
   }
   CHECK(findNoise("no-such-noise") == nullptr);
 }
@@ -238,6 +237,8 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
       }
       if (noise.tileable)
         patterns.push_back({"pattern.type=" + type, dimensions, "pattern.period=[3, 2, 5]"});
+      if (noise.uses_permutation)  // seed 0's reference table as well as the other seeds' hash
+        patterns.push_back({"pattern.type=" + type, dimensions, "pattern.seed=0"});
       for (const FractalInfo& fractal : fractalRegistry()) {
         patterns.push_back({fmt::format("pattern.type=\"{}\"", fractal.name), dimensions,
                             "pattern.noise.type=" + type, "pattern.octaves=5",
@@ -261,23 +262,29 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
       REQUIRE(wide.lanes() == lanes);
       const Image image = wide.render(3);
       // The same expressions in the same order: the same bits, where a tolerance of a few
-      // rounding steps would hide one lane's point taken for another's no better.
+      // rounding steps would hide one lane's point taken for another's no better. But through
+      // exp and log (worley's smooth-f1), PoCL's 16-lane ones are its vector math library's,
+      // which round the last bits differently from its scalar ones: 4 rounding steps there.
+      const bool vector_math = std::find(pattern.begin(), pattern.end(),
+                                         "pattern.output=\"smooth-f1\"") != pattern.end();
+      const float tolerance = vector_math ? 4 * std::numeric_limits<float>::epsilon() : 0.0f;
       int differing = 0;
       for (int py = 0; py < image.height; ++py) {
         for (int px = 0; px < image.width; ++px) {
-          differing += image.value(px, py) != expected.value(px, py);
+          const float value = image.value(px, py), scalar_value = expected.value(px, py);
+          differing += !(std::fabs(value - scalar_value) <= tolerance * std::fabs(scalar_value));
         }
       }
       CHECK(differing == 0);
     }
   }
-  // Without a lane form (simplex's table), or with derivatives, one pixel a work-item.
+  // Without a lane form (simplex in 2D), or with derivatives, one pixel a work-item.
   auto lanesOf = [](std::vector<std::string> overrides) {
     overrides.insert(overrides.begin(), {"output.width=67", "output.height=45"});
     return FrameRenderer(test::testDevice(), parseJob(test::baseJobText(), "<test>", overrides),
                          {.lanes = 16})
         .lanes();
   };
-  CHECK(lanesOf({"pattern.type=\"simplex\""}) == 1);
+  CHECK(lanesOf({"pattern.type=\"simplex\"", "pattern.dimensions=2"}) == 1);
   CHECK(lanesOf({"pattern.type=\"perlin\"", "output.derivatives=true"}) == 1);
 }

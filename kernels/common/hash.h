@@ -33,6 +33,19 @@ NF_INLINE nf_lu nf_lane_hash_u32(nf_lu x) {
 NF_INLINE nf_lf nf_lane_hash_to_signed(nf_lu h) {
   return NF_LANE_FLOAT(h >> 8) * (2.0f / 16777215.0f) - 1.0f;
 }
+
+// The corner hash of `perlin` and of `simplex` at seeds other than 0 (no chain of lowbias32s:
+// a multiply a corner and axis, which vectorises):
+//   h = ((X * 0x1DDE90C9) ^ (Y * 0x43C42E4D) ^ (Z * 0x668B6E2F) ^ (W * 0x3F8A6FC7) ^ H(seed))
+//       * 0x27D4EB2D   (mod 2^32, coordinates as two's-complement uint, H = nf_hash_u32)
+// with the axes a dimension lacks left out; its top bits pick a gradient. The axis terms are
+// each computed once and shared between the corners of a cell.
+#define NF_CORNER_X 0x1DDE90C9u
+#define NF_CORNER_Y 0x43C42E4Du
+#define NF_CORNER_Z 0x668B6E2Fu
+#define NF_CORNER_W 0x3F8A6FC7u
+#define NF_CORNER_MIX 0x27D4EB2Du
+
 // Coordinates are chained from the last axis to the first, the seed innermost; with a literal
 // seed the compiler folds the innermost hash away.
 NF_INLINE uint nf_hash1(int x, uint seed) { return nf_hash_u32((uint)x + nf_hash_u32(seed)); }

@@ -62,6 +62,37 @@ typedef NF_LANE_CAT(uint, NF_LANES) nf_lu;
 #define NF_LANE_STORE(v, p) NF_LANE_CAT(vstore, NF_LANES)(v, 0, p)
 #endif
 
+// Whether the comparison `mask` holds in any lane (a uniform branch), and a mask holding in all.
+#if NF_LANES == 1
+#define NF_LANE_ANY(mask) ((mask) != 0)
+#define NF_LANE_TRUE 1
+#else
+#define NF_LANE_ANY(mask) any(mask)
+#define NF_LANE_TRUE (-1)
+#endif
+
+// table[index] a lane, as uint: OpenCL C has no gather, so W scalar loads, which cost about as
+// much as the rest of a corner's arithmetic. For the reference-exact tables alone (simplex at
+// seed 0); the fast noises hash instead. `index` is evaluated once a lane: pass a variable.
+#if NF_LANES == 1
+#define NF_LANE_GATHER(table, index) ((uint)(table)[index])
+#elif NF_LANES == 2
+#define NF_LANE_GATHER(table, i) ((uint2)((table)[(i).s0], (table)[(i).s1]))
+#elif NF_LANES == 4
+#define NF_LANE_GATHER(table, i) \
+  ((uint4)((table)[(i).s0], (table)[(i).s1], (table)[(i).s2], (table)[(i).s3]))
+#elif NF_LANES == 8
+#define NF_LANE_GATHER(table, i)                                                                \
+  ((uint8)((table)[(i).s0], (table)[(i).s1], (table)[(i).s2], (table)[(i).s3], (table)[(i).s4], \
+           (table)[(i).s5], (table)[(i).s6], (table)[(i).s7]))
+#else
+#define NF_LANE_GATHER(table, i)                                                                 \
+  ((uint16)((table)[(i).s0], (table)[(i).s1], (table)[(i).s2], (table)[(i).s3], (table)[(i).s4], \
+            (table)[(i).s5], (table)[(i).s6], (table)[(i).s7], (table)[(i).s8], (table)[(i).s9], \
+            (table)[(i).sa], (table)[(i).sb], (table)[(i).sc], (table)[(i).sd], (table)[(i).se], \
+            (table)[(i).sf]))
+#endif
+
 // A split point over lanes: the lattice cell and the fraction within it, axis by axis.
 typedef struct {
   nf_li cell[4];

@@ -2,26 +2,17 @@
 // fade, his gradient sets) with an integer hash of (corner, seed) in place of his permutation
 // table, with its analytic gradient.
 //
-// Corner (X, Y, Z, W) of the lattice picks its gradient by the top bits of
-//   h = ((X * 0x1DDE90C9) ^ (Y * 0x43C42E4D) ^ (Z * 0x668B6E2F) ^ (W * 0x3F8A6FC7) ^ H(seed))
-//       * 0x27D4EB2D   (mod 2^32, coordinates as two's-complement uint, H = nf_hash_u32)
-// with the axes a dimension lacks left out. 3D: the 12 cube-edge gradients by h >> 28, as his
-// grad() (12..15 repeat four of them). 2D is the 3D noise on z = 0 (its four corners there).
-// 4D: the 32 tesseract edges by h >> 27. 1D: +-(1 + ((h >> 28) & 7)) / 4, negative when bit 31
-// is set.
-// Unlike perlin-improved: no table lookups, which PoCL cannot vectorise (a gather per corner and
-// axis), and no period of 256 cells (the hash repeats after 2^32); the values are not his.
-// Range: that of perlin-improved (the same gradients and fade).
+// Corner (X, Y, Z, W) of the lattice picks its gradient by the top bits of its corner hash h
+// (common/hash.h: ((X * 0x1DDE90C9) ^ (Y * 0x43C42E4D) ^ ... ^ H(seed)) * 0x27D4EB2D). 3D: the 12
+// cube-edge gradients by h >> 28, as his grad() (12..15 repeat four of them). 2D is the 3D noise on
+// z = 0 (its four corners there). 4D: the 32 tesseract edges by h >> 27. 1D: +-(1 + ((h >> 28) &
+// 7)) / 4, negative when bit 31 is set. Unlike perlin-improved: no table lookups, which PoCL cannot
+// vectorise (a gather per corner and axis), and no period of 256 cells (the hash repeats after
+// 2^32); the values are not his. Range: that of perlin-improved (the same gradients and fade).
 #include "common/gradient.h"
 #include "common/hash.h"
 #include "common/interp.h"
 #include "common/lattice.h"
-
-#define NF_PERLIN_X 0x1DDE90C9u
-#define NF_PERLIN_Y 0x43C42E4Du
-#define NF_PERLIN_Z 0x668B6E2Fu
-#define NF_PERLIN_W 0x3F8A6FC7u
-#define NF_PERLIN_MIX 0x27D4EB2Du
 
 // 2D and 3D over lanes (common/lanes.h), axis by axis: in a scalar program PoCL vectorises the
 // work-item loop only when no vector-typed value is left, and its SLP pass would pack per-corner
@@ -40,10 +31,10 @@ NF_INLINE nf_lf perlin_square(nf_lu hx0, nf_lu hx1, nf_lu hy0, nf_lu hy1, nf_lu 
                               nf_lf y, nf_lf z, nf_lf sx, nf_lf dsx, nf_lf sy, nf_lf dsy, nf_lf* gx,
                               nf_lf* gy, nf_lf* gz) {
   nf_lf bx, by, bz, cx, cy, cz, dx, dy, dz;
-  nf_lf a = perlin_corner((hx0 ^ hy0 ^ hz) * NF_PERLIN_MIX, x, y, z, gx, gy, gz);
-  nf_lf b = perlin_corner((hx1 ^ hy0 ^ hz) * NF_PERLIN_MIX, x - 1.0f, y, z, &bx, &by, &bz);
-  nf_lf c = perlin_corner((hx0 ^ hy1 ^ hz) * NF_PERLIN_MIX, x, y - 1.0f, z, &cx, &cy, &cz);
-  nf_lf d = perlin_corner((hx1 ^ hy1 ^ hz) * NF_PERLIN_MIX, x - 1.0f, y - 1.0f, z, &dx, &dy, &dz);
+  nf_lf a = perlin_corner((hx0 ^ hy0 ^ hz) * NF_CORNER_MIX, x, y, z, gx, gy, gz);
+  nf_lf b = perlin_corner((hx1 ^ hy0 ^ hz) * NF_CORNER_MIX, x - 1.0f, y, z, &bx, &by, &bz);
+  nf_lf c = perlin_corner((hx0 ^ hy1 ^ hz) * NF_CORNER_MIX, x, y - 1.0f, z, &cx, &cy, &cz);
+  nf_lf d = perlin_corner((hx1 ^ hy1 ^ hz) * NF_CORNER_MIX, x - 1.0f, y - 1.0f, z, &dx, &dy, &dz);
   nf_lf ab = nf_lerp_gradient(a, b, sx, dsx, 0, gx, gy, gz, bx, by, bz);
   nf_lf cd = nf_lerp_gradient(c, d, sx, dsx, 0, &cx, &cy, &cz, dx, dy, dz);
   return nf_lerp_gradient(ab, cd, sy, dsy, 1, gx, gy, gz, cx, cy, cz);
@@ -60,8 +51,8 @@ NF_INLINE nf_lf perlin2_lanes(nf_li cell_x, nf_li cell_y, nf_lf x, nf_lf y, uint
   nf_lf dsx, dsy, gz;
   nf_lf sx = nf_fade(NF_FADE_QUINTIC, x, &dsx), sy = nf_fade(NF_FADE_QUINTIC, y, &dsy);
   return perlin_square(
-      perlin_axis(cell_x, period_x, NF_PERLIN_X), perlin_axis(cell_x + 1, period_x, NF_PERLIN_X),
-      perlin_axis(cell_y, period_y, NF_PERLIN_Y), perlin_axis(cell_y + 1, period_y, NF_PERLIN_Y),
+      perlin_axis(cell_x, period_x, NF_CORNER_X), perlin_axis(cell_x + 1, period_x, NF_CORNER_X),
+      perlin_axis(cell_y, period_y, NF_CORNER_Y), perlin_axis(cell_y + 1, period_y, NF_CORNER_Y),
       (nf_lu)(nf_hash_u32(seed)), x, y, (nf_lf)(0.0f), sx, dsx, sy, dsy, gx, gy, &gz);
 }
 
@@ -69,12 +60,12 @@ NF_INLINE nf_lf perlin3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x,
                               uint seed, int period_x, int period_y, int period_z, nf_lf* gx,
                               nf_lf* gy, nf_lf* gz) {
   const uint seed_hash = nf_hash_u32(seed);
-  nf_lu hx0 = perlin_axis(cell_x, period_x, NF_PERLIN_X);
-  nf_lu hx1 = perlin_axis(cell_x + 1, period_x, NF_PERLIN_X);
-  nf_lu hy0 = perlin_axis(cell_y, period_y, NF_PERLIN_Y);
-  nf_lu hy1 = perlin_axis(cell_y + 1, period_y, NF_PERLIN_Y);
-  nf_lu hz0 = perlin_axis(cell_z, period_z, NF_PERLIN_Z) ^ seed_hash;
-  nf_lu hz1 = perlin_axis(cell_z + 1, period_z, NF_PERLIN_Z) ^ seed_hash;
+  nf_lu hx0 = perlin_axis(cell_x, period_x, NF_CORNER_X);
+  nf_lu hx1 = perlin_axis(cell_x + 1, period_x, NF_CORNER_X);
+  nf_lu hy0 = perlin_axis(cell_y, period_y, NF_CORNER_Y);
+  nf_lu hy1 = perlin_axis(cell_y + 1, period_y, NF_CORNER_Y);
+  nf_lu hz0 = perlin_axis(cell_z, period_z, NF_CORNER_Z) ^ seed_hash;
+  nf_lu hz1 = perlin_axis(cell_z + 1, period_z, NF_CORNER_Z) ^ seed_hash;
   nf_lf dsx, dsy, dsz;
   nf_lf sx = nf_fade(NF_FADE_QUINTIC, x, &dsx), sy = nf_fade(NF_FADE_QUINTIC, y, &dsy);
   nf_lf sz = nf_fade(NF_FADE_QUINTIC, z, &dsz);
@@ -91,7 +82,7 @@ NF_INLINE float perlin1(int cell, float frac, uint seed, int period, float* grad
   float n[2], dn[2];
 #pragma unroll
   for (int c = 0; c < 2; ++c) {
-    uint h = (((uint)nf_wrap(cell + c, period) * NF_PERLIN_X) ^ seed_hash) * NF_PERLIN_MIX;
+    uint h = (((uint)nf_wrap(cell + c, period) * NF_CORNER_X) ^ seed_hash) * NF_CORNER_MIX;
     float g = (float)(1u + ((h >> 28) & 7u)) * ((h >> 31) ? -0.25f : 0.25f);
     dn[c] = g;
     n[c] = g * (frac - (float)c);
@@ -123,9 +114,9 @@ NF_INLINE float perlin4(int4 cell, float4 frac, uint seed, int4 period, float4* 
 #pragma unroll
   for (int c = 0; c < 16; ++c) {
     uint4 k = as_uint4(nf_corner4(cell, c, period));
-    uint h = ((k.x * NF_PERLIN_X) ^ (k.y * NF_PERLIN_Y) ^ (k.z * NF_PERLIN_Z) ^
-              (k.w * NF_PERLIN_W) ^ seed_hash) *
-             NF_PERLIN_MIX;
+    uint h = ((k.x * NF_CORNER_X) ^ (k.y * NF_CORNER_Y) ^ (k.z * NF_CORNER_Z) ^
+              (k.w * NF_CORNER_W) ^ seed_hash) *
+             NF_CORNER_MIX;
     dn[c] = nf_tesseract_edge_gradient(h >> 27);
     n[c] = dot(dn[c], nf_offset4(frac, c));
   }

@@ -4,15 +4,114 @@
 // Skew to the simplex lattice, find the simplex by ranking the fractions, and sum over its
 // corners (1 + N of them) the radial falloff (r2 - |x_k|^2)^4 times the dot product with a
 // gradient: r2 = 0.5 and scale 70 in 2D (grad3's xy parts), r2 = 0.6 and scale 32 in 3D
-// (grad3), r2 = 0.6 and scale 27 in 4D (grad4). Gradients are picked through the permutation
-// table (Perlin's at seed 0, reproducing Gustavson's values; shuffled for other seeds).
+// (grad3), r2 = 0.6 and scale 27 in 4D (grad4). Seed 0 picks gradients through Perlin's
+// permutation table, reproducing Gustavson's values; other seeds by the top bits of the corner
+// hash h of common/hash.h, no table: grad3[((h >> 4) * 12) >> 28] (2D, 3D), grad4[h >> 27]
+// (4D).
 // Range: 2D about [-1, 1], 3D and 4D within [-1, 1]; 0 at simplex vertices. Not tileable: the
 // skewed lattice does not line up with the axes.
 //
 // Precision: the skew F * sum(x) and unskew G * sum(i) of large coordinates are split into
-// integer and fraction in 64-bit fixed point, so x0 keeps full float precision at any distance.
+// integer and fraction exactly (3D: sum / 3 and sum / 6 by integer division; 2D and 4D in
+// 64-bit fixed point), so x0 keeps full float precision at any distance.
 #include "common/gradient.h"
+#include "common/hash.h"
+#include "common/lanes.h"
 
+// 3D over lanes (common/lanes.h); the scalar simplex3 is its wrapper.
+
+// n / d as floor and fraction in [0, 1), d a literal: the skew and unskew of 3D (F3 = 1/3,
+// G3 = 1/6) are exact divisions, so no fixed point is needed.
+NF_INLINE nf_li simplex_divide(nf_li n, int d, nf_lf* frac) {
+  nf_li q = n / d, r = n - q * d;
+  nf_li below = r < 0;
+  *frac = NF_LANE_FLOAT(NF_LANE_SELECT(r, r + d, below)) * (1.0f / (float)d);
+  return NF_LANE_SELECT(q, q - 1, below);
+}
+
+// grad3[floor(12 (h >> 4) / 2^28)] of a corner hash h: its top bits, evenly over the 12 edges,
+// in 32-bit integers (mul_hi keeps PoCL from vectorising a scalar program).
+NF_INLINE nf_lu simplex_grad3_index(nf_lu h) { return ((h >> 4) * 12u) >> 28; }
+
+// The gradient index of corner (i, j, k) of the skewed lattice, in grad3 order: Perlin's table
+// at seed 0 (perm[512 + i] is perm[i] % 12, Gustavson's permMod12), else the corner hash.
+NF_INLINE nf_lu simplex_gradient3(nf_li i, nf_li j, nf_li k, uint seed, uint seed_hash,
+                                  __constant uchar* perm) {
+  if (seed == 0u) {
+    nf_lu index = NF_LANE_AS_UINT(k) & 255u;
+    index = (NF_LANE_AS_UINT(j) & 255u) + NF_LANE_GATHER(perm, index);
+    index = 512u + (NF_LANE_AS_UINT(i) & 255u) + NF_LANE_GATHER(perm, index);
+    return NF_LANE_GATHER(perm, index);
+  }
+  nf_lu h = (NF_LANE_AS_UINT(i) * NF_CORNER_X) ^ (NF_LANE_AS_UINT(j) * NF_CORNER_Y) ^
+            (NF_LANE_AS_UINT(k) * NF_CORNER_Z) ^ seed_hash;
+  return simplex_grad3_index(h * NF_CORNER_MIX);
+}
+
+// One corner's contribution (0.6 - |x|^2)^4 (g . x), g grad3[index], at offset (x, y, z); its
+// gradient is added to (dx, dy, dz). Past the radius, t is 0, where both vanish, instead of a
+// branch.
+NF_INLINE nf_lf simplex_corner3(nf_lu index, nf_lf x, nf_lf y, nf_lf z, nf_lf* dx, nf_lf* dy,
+                                nf_lf* dz) {
+  nf_lf gx, gy, gz;
+  nf_cube_edge_components(index, &gx, &gy, &gz);
+  nf_lf t = 0.6f - (x * x + y * y + z * z);
+  t = NF_LANE_SELECT((nf_lf)(0.0f), t, t > 0.0f);
+  nf_lf t2 = t * t, dot = nf_cube_edge_dot(index, x, y, z);
+  nf_lf slope = t2 * t, radial = 8.0f * dot;
+  *dx += slope * (t * gx - radial * x);
+  *dy += slope * (t * gy - radial * y);
+  *dz += slope * (t * gz - radial * z);
+  return t2 * t2 * dot;
+}
+
+NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, nf_lf y, nf_lf z,
+                               uint seed, __constant uchar* perm, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
+  const float G3 = 1.0f / 6.0f;
+  nf_li sum = cell_x + cell_y + cell_z;
+  nf_lf a, b;
+  nf_li A = simplex_divide(sum, 3, &a);
+  nf_lf skew = (1.0f / 3.0f) * (x + y + z);
+  nf_li dx = NF_LANE_INT(NF_LANE_FLOOR(x + a + skew));
+  nf_li dy = NF_LANE_INT(NF_LANE_FLOOR(y + a + skew));
+  nf_li dz = NF_LANE_INT(NF_LANE_FLOOR(z + a + skew));
+  nf_li B = simplex_divide(sum + 3 * A + dx + dy + dz, 6, &b);
+  nf_lf x0 = NF_LANE_FLOAT(B - A - dx) + x + b, y0 = NF_LANE_FLOAT(B - A - dy) + y + b;
+  nf_lf z0 = NF_LANE_FLOAT(B - A - dz) + z + b;
+
+  // Gustavson's ranking of x0, y0, z0 picks the second and third corners; his branches, as
+  // masks (common/lanes.h: a comparison is -1 in a vector lane, 1 in a scalar).
+  nf_li xy = x0 >= y0, yz = y0 >= z0, xz = x0 >= z0;
+  nf_li yx = xy == 0, zy = yz == 0, zx = xz == 0;
+  const nf_li zero = (nf_li)(0), one = (nf_li)(1);
+  nf_li i1 = NF_LANE_SELECT(zero, one, xy & xz), j1 = NF_LANE_SELECT(zero, one, yx & yz);
+  nf_li k1 = NF_LANE_SELECT(zero, one, zy & (yx | zx));
+  nf_li i2 = NF_LANE_SELECT(zero, one, xy | (yz & xz)), j2 = NF_LANE_SELECT(zero, one, yx | yz);
+  nf_li k2 = NF_LANE_SELECT(zero, one, zy | (yx & zx));
+  nf_li i = cell_x + A + dx, j = cell_y + A + dy, k = cell_z + A + dz;
+  const uint seed_hash = nf_hash_u32(seed);
+  nf_lu g0 = simplex_gradient3(i, j, k, seed, seed_hash, perm);
+  nf_lu g1 = simplex_gradient3(i + i1, j + j1, k + k1, seed, seed_hash, perm);
+  nf_lu g2 = simplex_gradient3(i + i2, j + j2, k + k2, seed, seed_hash, perm);
+  nf_lu g3 = simplex_gradient3(i + 1, j + 1, k + 1, seed, seed_hash, perm);
+  *gx = (nf_lf)(0.0f);
+  *gy = (nf_lf)(0.0f);
+  *gz = (nf_lf)(0.0f);
+  nf_lf n =
+      simplex_corner3(g0, x0, y0, z0, gx, gy, gz) +
+      simplex_corner3(g1, x0 - NF_LANE_FLOAT(i1) + G3, y0 - NF_LANE_FLOAT(j1) + G3,
+                      z0 - NF_LANE_FLOAT(k1) + G3, gx, gy, gz) +
+      simplex_corner3(g2, x0 - NF_LANE_FLOAT(i2) + 2.0f * G3, y0 - NF_LANE_FLOAT(j2) + 2.0f * G3,
+                      z0 - NF_LANE_FLOAT(k2) + 2.0f * G3, gx, gy, gz) +
+      simplex_corner3(g3, x0 - 1.0f + 3.0f * G3, y0 - 1.0f + 3.0f * G3, z0 - 1.0f + 3.0f * G3, gx,
+                      gy, gz);
+  *gx *= 32.0f;
+  *gy *= 32.0f;
+  *gz *= 32.0f;
+  return 32.0f * n;
+}
+
+#if NF_LANES == 1
 // n * c, with c = multiplier / 2^64 in (0, 1), as floor plus fraction in [0, 1): exact but for
 // the fraction's rounding to float.
 NF_INLINE int simplex_mul_split(int n, ulong multiplier, float* frac) {
@@ -45,9 +144,17 @@ NF_INLINE float simplex_corner(float4 x, float4 g, float r2, float4* gradient) {
   return t2 * t2 * gx;
 }
 
+// simplex_gradient3's 2D twin. perm[512 + i] is perm[i] % 12: a table rather than a `urem`,
+// which the front end's SLP pass packs across corners and octaves into one vector instruction
+// that keeps PoCL's loop vectoriser off the whole kernel.
+NF_INLINE uint simplex_gradient2(int2 corner, uint seed, __constant uchar* perm) {
+  if (seed == 0u) return perm[512u + ((uint)corner.x & 255u) + perm[(uint)corner.y & 255u]];
+  uint h = ((uint)corner.x * NF_CORNER_X) ^ ((uint)corner.y * NF_CORNER_Y) ^ nf_hash_u32(seed);
+  return simplex_grad3_index(h * NF_CORNER_MIX);
+}
+
 NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* perm,
                          float2* gradient) {
-  (void)seed;  // the seed selects `perm`
   const float F2 = 0.366025403784f, G2 = 0.211324865405f;
   int sum = cell.x + cell.y;
   float a, b;
@@ -61,13 +168,9 @@ NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* pe
   int2 i1 = x0.x > x0.y ? (int2)(1, 0) : (int2)(0, 1);
   float2 x1 = x0 - convert_float2(i1) + G2;
   float2 x2 = x0 - 1.0f + 2.0f * G2;
-  uint ii = (uint)ij.x & 255u, jj = (uint)ij.y & 255u;
-  // perm[512 + i] is perm[i] % 12, Gustavson's permMod12: a table rather than a `urem`, which
-  // the front end's SLP pass packs across corners and octaves into one vector instruction that
-  // keeps PoCL's loop vectoriser off the whole kernel.
-  uint g0 = perm[512u + ii + perm[jj]];
-  uint g1 = perm[512u + ii + (uint)i1.x + perm[jj + (uint)i1.y]];
-  uint g2 = perm[512u + ii + 1u + perm[jj + 1u]];
+  uint g0 = simplex_gradient2(ij, seed, perm);
+  uint g1 = simplex_gradient2(ij + i1, seed, perm);
+  uint g2 = simplex_gradient2(ij + 1, seed, perm);
   float4 d0, d1, d2;
   float n = simplex_corner((float4)(x0, 0.0f, 0.0f),
                            (float4)(nf_cube_edge_gradient(g0).xy, 0.0f, 0.0f), 0.5f, &d0) +
@@ -79,63 +182,29 @@ NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* pe
   return 70.0f * n;
 }
 
-// One corner of a 3D simplex, the cube edge gradient of hash h at offset (x, y, z): as
-// simplex_corner, in scalars, which PoCL vectorises (a vector-typed value would stop it); the
-// corner's gradient is added to (dx, dy, dz). Past the radius, t is clamped to 0, where both
-// vanish, instead of branching.
-NF_INLINE float simplex_corner3(uint h, float x, float y, float z, float* dx, float* dy,
-                                float* dz) {
-  float gx, gy, gz;
-  nf_cube_edge_components(h, &gx, &gy, &gz);
-  float t = fmax(0.6f - (x * x + y * y + z * z), 0.0f);
-  float t2 = t * t, dot = gx * x + gy * y + gz * z;
-  float slope = t2 * t, radial = 8.0f * dot;
-  *dx += slope * (t * gx - radial * x);
-  *dy += slope * (t * gy - radial * y);
-  *dz += slope * (t * gz - radial * z);
-  return t2 * t2 * dot;
-}
-
 NF_INLINE float simplex3(int3 cell, float3 frac, uint seed, __constant uchar* perm,
                          float3* gradient) {
-  (void)seed;
-  const float F3 = 1.0f / 3.0f, G3 = 1.0f / 6.0f;
-  int sum = cell.x + cell.y + cell.z;
-  float a, b;
-  int A = simplex_mul_split(sum, 0x5555555555555555ul, &a);
-  float skew = F3 * (frac.x + frac.y + frac.z);
-  int dx = (int)NF_FLOOR(frac.x + a + skew), dy = (int)NF_FLOOR(frac.y + a + skew);
-  int dz = (int)NF_FLOOR(frac.z + a + skew);
-  int B = simplex_mul_split(sum + 3 * A + dx + dy + dz, 0x2aaaaaaaaaaaaaabul, &b);
-  float x0 = (float)(B - A - dx) + frac.x + b, y0 = (float)(B - A - dy) + frac.y + b;
-  float z0 = (float)(B - A - dz) + frac.z + b;
+  float gx, gy, gz;
+  float value =
+      simplex3_lanes(cell.x, cell.y, cell.z, frac.x, frac.y, frac.z, seed, perm, &gx, &gy, &gz);
+  *gradient = (float3)(gx, gy, gz);
+  return value;
+}
 
-  // Gustavson's ranking of x0, y0, z0 picks the second and third corners; his branches,
-  // as selects.
-  bool xy = x0 >= y0, yz = y0 >= z0, xz = x0 >= z0;
-  int i1 = xy && xz, j1 = !xy && yz, k1 = !yz && (!xy || !xz);
-  int i2 = xy || (yz && xz), j2 = !xy || yz, k2 = !yz || (!xy && !xz);
-  uint ii = (uint)(cell.x + A + dx) & 255u, jj = (uint)(cell.y + A + dy) & 255u;
-  uint kk = (uint)(cell.z + A + dz) & 255u;  // perm[512 + i]: as in simplex2
-  uint g0 = perm[512u + ii + perm[jj + perm[kk]]];
-  uint g1 = perm[512u + ii + i1 + perm[jj + j1 + perm[kk + k1]]];
-  uint g2 = perm[512u + ii + i2 + perm[jj + j2 + perm[kk + k2]]];
-  uint g3 = perm[512u + ii + 1u + perm[jj + 1u + perm[kk + 1u]]];
-  float gx = 0.0f, gy = 0.0f, gz = 0.0f;
-  float n = simplex_corner3(g0, x0, y0, z0, &gx, &gy, &gz) +
-            simplex_corner3(g1, x0 - (float)i1 + G3, y0 - (float)j1 + G3, z0 - (float)k1 + G3, &gx,
-                            &gy, &gz) +
-            simplex_corner3(g2, x0 - (float)i2 + 2.0f * G3, y0 - (float)j2 + 2.0f * G3,
-                            z0 - (float)k2 + 2.0f * G3, &gx, &gy, &gz) +
-            simplex_corner3(g3, x0 - 1.0f + 3.0f * G3, y0 - 1.0f + 3.0f * G3, z0 - 1.0f + 3.0f * G3,
-                            &gx, &gy, &gz);
-  *gradient = (float3)(32.0f * gx, 32.0f * gy, 32.0f * gz);
-  return 32.0f * n;
+// simplex_gradient3's 4D twin, in grad4 order.
+NF_INLINE uint simplex_gradient4(int4 corner, uint seed, __constant uchar* perm) {
+  if (seed == 0u) {
+    uint4 k = as_uint4(corner) & 255u;
+    return perm[k.x + perm[k.y + perm[k.z + perm[k.w]]]] % 32u;
+  }
+  uint4 k = as_uint4(corner);
+  uint h = (k.x * NF_CORNER_X) ^ (k.y * NF_CORNER_Y) ^ (k.z * NF_CORNER_Z) ^ (k.w * NF_CORNER_W) ^
+           nf_hash_u32(seed);
+  return (h * NF_CORNER_MIX) >> 27;
 }
 
 NF_INLINE float simplex4(int4 cell, float4 frac, uint seed, __constant uchar* perm,
                          float4* gradient) {
-  (void)seed;
   const float F4 = 0.309016994375f, G4 = 0.138196601125f;
   int sum = cell.x + cell.y + cell.z + cell.w;
   float a, b;
@@ -179,14 +248,11 @@ NF_INLINE float simplex4(int4 cell, float4 frac, uint seed, __constant uchar* pe
   float4 x2 = x0 - convert_float4(i2) + 2.0f * G4;
   float4 x3 = x0 - convert_float4(i3) + 3.0f * G4;
   float4 x4 = x0 - 1.0f + 4.0f * G4;
-  uint4 k = convert_uint4(ijkl) & 255u;
-  uint4 k1 = k + convert_uint4(i1), k2 = k + convert_uint4(i2), k3 = k + convert_uint4(i3);
-  uint4 k4 = k + 1u;
-  uint g0 = perm[k.x + perm[k.y + perm[k.z + perm[k.w]]]] % 32u;
-  uint g1 = perm[k1.x + perm[k1.y + perm[k1.z + perm[k1.w]]]] % 32u;
-  uint g2 = perm[k2.x + perm[k2.y + perm[k2.z + perm[k2.w]]]] % 32u;
-  uint g3 = perm[k3.x + perm[k3.y + perm[k3.z + perm[k3.w]]]] % 32u;
-  uint g4 = perm[k4.x + perm[k4.y + perm[k4.z + perm[k4.w]]]] % 32u;
+  uint g0 = simplex_gradient4(ijkl, seed, perm);
+  uint g1 = simplex_gradient4(ijkl + i1, seed, perm);
+  uint g2 = simplex_gradient4(ijkl + i2, seed, perm);
+  uint g3 = simplex_gradient4(ijkl + i3, seed, perm);
+  uint g4 = simplex_gradient4(ijkl + 1, seed, perm);
   float4 d0, d1, d2, d3, d4;
   float n = simplex_corner(x0, nf_tesseract_edge_gradient(g0), 0.6f, &d0) +
             simplex_corner(x1, nf_tesseract_edge_gradient(g1), 0.6f, &d1) +
@@ -196,3 +262,4 @@ NF_INLINE float simplex4(int4 cell, float4 frac, uint seed, __constant uchar* pe
   *gradient = 27.0f * (d0 + d1 + d2 + d3 + d4);
   return 27.0f * n;
 }
+#endif  // NF_LANES == 1

@@ -10,9 +10,15 @@
 // euclidean-squared, manhattan, chebyshev, minkowski with exponent p.
 // Exact at any jitter: cells are visited ring by ring around the point's cell, and a ring is
 // skipped once its nearest possible distance (ring - 1, as every metric is at least the
-// Chebyshev distance) exceeds the second-nearest distance found. Tileable (cells wrap; feature
+// Chebyshev distance) exceeds the largest distance the output needs (f1 for f1, cell-id and the
+// euclidean edge; f2 for the others; f1 + 20 s for smooth-f1). Tileable (cells wrap; feature
 // positions do not, so the pattern stays continuous).
+//
+// Over lanes (common/lanes.h), the scalar worley2/worley3 its wrappers: the rings' loops are the
+// same in every lane, a ring is visited while any lane needs it, and a lane that needs it no
+// more takes nothing from it, so that every lane's value is its scalar's.
 #include "common/hash.h"
+#include "common/lanes.h"
 #include "common/lattice.h"
 
 #define WORLEY_F1 0
@@ -28,153 +34,229 @@
 #define WORLEY_CHEBYSHEV 3
 #define WORLEY_MINKOWSKI 4
 
-// A distance between two points that differ by d, and its gradient with respect to the point.
-NF_INLINE float worley_distance3(float3 d, int metric, float p, float3* gradient) {
-  float3 a = fabs(d), s = sign(d);
+// A distance between two points that differ by (dx, dy, dz), and its gradient with respect to
+// the point.
+NF_INLINE nf_lf worley_distance(nf_lf dx, nf_lf dy, nf_lf dz, int metric, float p, nf_lf* gx,
+                                nf_lf* gy, nf_lf* gz) {
+  const nf_lf zero = (nf_lf)(0.0f);
+  nf_lf ax = fabs(dx), ay = fabs(dy), az = fabs(dz);
+  nf_lf sx = sign(dx), sy = sign(dy), sz = sign(dz);
   if (metric == WORLEY_EUCLIDEAN_SQUARED) {
-    *gradient = 2.0f * d;
-    return dot(d, d);
+    *gx = 2.0f * dx;
+    *gy = 2.0f * dy;
+    *gz = 2.0f * dz;
+    return dx * dx + dy * dy + dz * dz;
   }
   if (metric == WORLEY_MANHATTAN) {
-    *gradient = s;
-    return a.x + a.y + a.z;
+    *gx = sx;
+    *gy = sy;
+    *gz = sz;
+    return ax + ay + az;
   }
   if (metric == WORLEY_CHEBYSHEV) {
-    float m = fmax(a.x, fmax(a.y, a.z));
-    *gradient = a.x == m   ? (float3)(s.x, 0.0f, 0.0f)
-                : a.y == m ? (float3)(0.0f, s.y, 0.0f)
-                           : (float3)(0.0f, 0.0f, s.z);
+    nf_lf m = NF_FMAX(ax, NF_FMAX(ay, az));
+    nf_li on_x = ax == m, on_y = (on_x == 0) & (ay == m);
+    *gx = NF_LANE_SELECT(zero, sx, on_x);
+    *gy = NF_LANE_SELECT(zero, sy, on_y);
+    *gz = NF_LANE_SELECT(zero, sz, (on_x == 0) & (on_y == 0));
     return m;
   }
   if (metric == WORLEY_MINKOWSKI) {
-    float3 ap = pow(a, (float3)(p));
-    float sum = ap.x + ap.y + ap.z;
-    if (sum <= 0.0f) {
-      *gradient = (float3)(0.0f);
-      return 0.0f;
-    }
-    float r = pow(sum, 1.0f / p);
+    nf_lf px = pow(ax, (nf_lf)(p)), py = pow(ay, (nf_lf)(p)), pz = pow(az, (nf_lf)(p));
+    nf_lf sum = px + py + pz;
+    nf_li empty = sum <= 0.0f;
+    nf_lf r = pow(sum, (nf_lf)(1.0f / p));
     // d/dx (sum)^(1/p) = (sum)^(1/p - 1) |x|^(p - 1) sign(x)
-    *gradient = r / sum * ap / fmax(a, (float3)(1e-30f)) * s;
-    return r;
+    const nf_lf tiny = (nf_lf)(1e-30f);
+    *gx = NF_LANE_SELECT(r / sum * px / NF_FMAX(ax, tiny) * sx, zero, empty);
+    *gy = NF_LANE_SELECT(r / sum * py / NF_FMAX(ay, tiny) * sy, zero, empty);
+    *gz = NF_LANE_SELECT(r / sum * pz / NF_FMAX(az, tiny) * sz, zero, empty);
+    return NF_LANE_SELECT(r, zero, empty);
   }
-  float r = length(d);
-  *gradient = r > 0.0f ? d / r : (float3)(0.0f);
+  nf_lf r = sqrt(dx * dx + dy * dy + dz * dz);
+  nf_li positive = r > 0.0f;
+  *gx = NF_LANE_SELECT(zero, dx / r, positive);
+  *gy = NF_LANE_SELECT(zero, dy / r, positive);
+  *gz = NF_LANE_SELECT(zero, dz / r, positive);
   return r;
 }
 
-// The feature point of the cell at `offset` from the point's cell, relative to the point's
-// cell corner, and the cell's hash. In the plane (2D noise) its z is the cell's middle, as is
-// the point's.
-NF_INLINE float3 worley_feature(int3 cell, int3 offset, int3 period, uint seed, float jitter,
-                                int planar, uint* hash) {
-  uint h = nf_hash3(nf_wrap3(cell + offset, period), seed);
-  *hash = h;
-  uint last;
-  float3 u = nf_hash_to_unit3(h, &last);
-  if (planar) u.z = 0.5f;
-  return convert_float3(offset) + 0.5f + jitter * (u - 0.5f);
+// The hash of the row of cells (j, k) from the point's cell, wrapped: the feature hash of cell
+// (X, Y, Z) is H(X + H(Y + H(Z + H(seed)))) (common/hash.h's nf_hash3), so a row shares all but
+// its last step.
+NF_INLINE nf_lu worley_row_hash(nf_li cell_y, nf_li cell_z, int j, int k, int period_y,
+                                int period_z, uint seed_hash) {
+  nf_lu hz = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_z + k, period_z)) + seed_hash);
+  return nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + j, period_y)) + hz);
+}
+
+// The feature point of the cell at (i, j, k) from the point's cell, relative to the point's cell
+// corner, and the cell's hash: at its centre + jitter (u - 0.5), u from the hash, H of it and
+// H of that. In the plane (2D noise) its z is the cell's middle, as is the point's.
+NF_INLINE nf_lu worley_feature(nf_lu row_hash, nf_li cell_x, int i, int j, int k, int period_x,
+                               float jitter, int planar, nf_lf* x, nf_lf* y, nf_lf* z) {
+  nf_lu h = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_x + i, period_x)) + row_hash);
+  nf_lu h2 = nf_lane_hash_u32(h);
+  nf_lf uz = planar ? (nf_lf)(0.5f) : NF_LANE_FLOAT(nf_lane_hash_u32(h2) >> 8) * 0x1p-24f;
+  *x = (float)i + 0.5f + jitter * (NF_LANE_FLOAT(h >> 8) * 0x1p-24f - 0.5f);
+  *y = (float)j + 0.5f + jitter * (NF_LANE_FLOAT(h2 >> 8) * 0x1p-24f - 0.5f);
+  *z = (float)k + 0.5f + jitter * (uz - 0.5f);
+  return h;
 }
 
 // The 3D noise, or with `planar` the 2D one computed on the lattice plane z = 0.
-NF_INLINE float worley(int3 cell, float3 frac, uint seed, int3 period, int output, int metric,
-                       float exponent, float jitter, float smoothness, int planar,
-                       float3* gradient) {
-  float f1 = INFINITY, f2 = INFINITY, smooth = 0.0f;
-  float3 g1 = (float3)(0.0f), g2 = (float3)(0.0f), x1 = (float3)(0.0f), x2 = (float3)(0.0f);
-  float3 smooth_gradient = (float3)(0.0f);
-  uint h1 = 0u;
+NF_INLINE nf_lf worley_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf fx, nf_lf fy, nf_lf fz,
+                             uint seed, int period_x, int period_y, int period_z, int output,
+                             int metric, float exponent, float jitter, float smoothness, int planar,
+                             nf_lf* gx, nf_lf* gy, nf_lf* gz) {
+  const nf_lf zero = (nf_lf)(0.0f);
+  const uint seed_hash = nf_hash_u32(seed);
+  nf_lf f1 = (nf_lf)(INFINITY), f2 = f1, smooth = zero;
+  nf_lf g1x = zero, g1y = zero, g1z = zero, g2x = zero, g2y = zero, g2z = zero;
+  nf_lf near_x = zero, near_y = zero, near_z = zero, sgx = zero, sgy = zero, sgz = zero;
+  nf_lu h1 = (nf_lu)(0u);
+  const int needs_f2 = output == WORLEY_F2 || output == WORLEY_F2_MINUS_F1 ||
+                       (output == WORLEY_EDGE && metric != WORLEY_EUCLIDEAN);
+  nf_li active = (nf_li)(NF_LANE_TRUE);
   // Rings 0..4 reach every feature that can be nearest or second nearest at jitter 1 for every
   // metric (the farthest: manhattan f2 <= 4 in 3D, and ring 4 lies at least 3 away).
   for (int ring = 0; ring <= 4; ++ring) {
-    float bound = (float)(ring - 1);
-    if (metric == WORLEY_EUCLIDEAN_SQUARED) bound *= bound;
-    if (ring > 1 && bound > f2 && (output != WORLEY_SMOOTH_F1 || bound > f1 + 20.0f * smoothness))
-      break;
+    if (ring > 1) {
+      float bound = (float)(ring - 1);
+      if (metric == WORLEY_EUCLIDEAN_SQUARED) bound *= bound;
+      nf_lf needed = output == WORLEY_SMOOTH_F1 ? f1 + 20.0f * smoothness : needs_f2 ? f2 : f1;
+      active &= (bound > needed) == 0;
+      if (!NF_LANE_ANY(active)) break;
+    }
     int depth = planar ? 0 : ring;
     for (int k = -depth; k <= depth; ++k) {
       for (int j = -ring; j <= ring; ++j) {
+        nf_lu row_hash = worley_row_hash(cell_y, cell_z, j, k, period_y, period_z, seed_hash);
         for (int i = -ring; i <= ring; ++i) {
           if (max(abs(i), max(abs(j), abs(k))) != ring) continue;
-          uint h;
-          float3 x = worley_feature(cell, (int3)(i, j, k), period, seed, jitter, planar, &h);
-          float3 g;
-          float d = worley_distance3(frac - x, metric, exponent, &g);
+          nf_lf x, y, z, dgx, dgy, dgz;
+          nf_lu h = worley_feature(row_hash, cell_x, i, j, k, period_x, jitter, planar, &x, &y, &z);
+          nf_lf d = worley_distance(fx - x, fy - y, fz - z, metric, exponent, &dgx, &dgy, &dgz);
           if (output == WORLEY_SMOOTH_F1) {
-            float w = exp(-d / smoothness);
+            nf_lf w = NF_LANE_SELECT(zero, exp(-d / smoothness), active);
             smooth += w;
-            smooth_gradient += w * g;
+            sgx += w * dgx;
+            sgy += w * dgy;
+            sgz += w * dgz;
           }
-          if (d < f1) {
-            f2 = f1, g2 = g1, x2 = x1;
-            f1 = d, g1 = g, x1 = x, h1 = h;
-          } else if (d < f2) {
-            f2 = d, g2 = g, x2 = x;
-          }
+          nf_li nearest = active & (d < f1);
+          nf_li second = active & (nearest == 0) & (d < f2);
+          f2 = NF_LANE_SELECT(NF_LANE_SELECT(f2, d, second), f1, nearest);
+          g2x = NF_LANE_SELECT(NF_LANE_SELECT(g2x, dgx, second), g1x, nearest);
+          g2y = NF_LANE_SELECT(NF_LANE_SELECT(g2y, dgy, second), g1y, nearest);
+          g2z = NF_LANE_SELECT(NF_LANE_SELECT(g2z, dgz, second), g1z, nearest);
+          f1 = NF_LANE_SELECT(f1, d, nearest);
+          g1x = NF_LANE_SELECT(g1x, dgx, nearest);
+          g1y = NF_LANE_SELECT(g1y, dgy, nearest);
+          g1z = NF_LANE_SELECT(g1z, dgz, nearest);
+          near_x = NF_LANE_SELECT(near_x, x, nearest);
+          near_y = NF_LANE_SELECT(near_y, y, nearest);
+          near_z = NF_LANE_SELECT(near_z, z, nearest);
+          h1 = NF_LANE_SELECT(h1, h, nearest);
         }
       }
     }
   }
   if (output == WORLEY_F1) {
-    *gradient = g1;
+    *gx = g1x;
+    *gy = g1y;
+    *gz = g1z;
     return f1;
   }
   if (output == WORLEY_F2) {
-    *gradient = g2;
+    *gx = g2x;
+    *gy = g2y;
+    *gz = g2z;
     return f2;
   }
   if (output == WORLEY_F2_MINUS_F1) {
-    *gradient = g2 - g1;
+    *gx = g2x - g1x;
+    *gy = g2y - g1y;
+    *gz = g2z - g1z;
     return f2 - f1;
   }
   if (output == WORLEY_CELL_ID) {
-    *gradient = (float3)(0.0f);
-    return nf_hash_to_signed(nf_hash_u32(h1 ^ 0x9e3779b9u));
+    *gx = *gy = *gz = zero;
+    return nf_lane_hash_to_signed(nf_lane_hash_u32(h1 ^ 0x9e3779b9u));
   }
   if (output == WORLEY_SMOOTH_F1) {
-    *gradient = smooth_gradient / smooth;
+    *gx = sgx / smooth;
+    *gy = sgy / smooth;
+    *gz = sgz / smooth;
     return -smoothness * log(smooth);
   }
   // edge
   if (metric != WORLEY_EUCLIDEAN) {
-    *gradient = 0.5f * (g2 - g1);
+    *gx = 0.5f * (g2x - g1x);
+    *gy = 0.5f * (g2y - g1y);
+    *gz = 0.5f * (g2z - g1z);
     return 0.5f * (f2 - f1);
   }
-  float edge = INFINITY;
-  float3 edge_gradient = (float3)(0.0f);
+  nf_lf edge = (nf_lf)(INFINITY);
+  *gx = *gy = *gz = zero;
   // The nearest border is a bisector of the nearest feature and one within 2 f1 + 2 of it.
   for (int k = planar ? 0 : -2; k <= (planar ? 0 : 2); ++k) {
     for (int j = -2; j <= 2; ++j) {
+      nf_lu row_hash = worley_row_hash(cell_y, cell_z, j, k, period_y, period_z, seed_hash);
       for (int i = -2; i <= 2; ++i) {
-        uint h;
-        float3 x = worley_feature(cell, (int3)(i, j, k), period, seed, jitter, planar, &h);
-        float3 ab = x - x1;
-        float length2 = dot(ab, ab);
-        if (length2 < 1e-12f) continue;  // the nearest feature itself
-        float3 n = ab * rsqrt(length2);
-        float distance = dot(0.5f * (x1 + x) - frac, n);
-        if (distance < edge) {
-          edge = distance;
-          edge_gradient = -n;
-        }
+        nf_lf x, y, z;
+        worley_feature(row_hash, cell_x, i, j, k, period_x, jitter, planar, &x, &y, &z);
+        nf_lf abx = x - near_x, aby = y - near_y, abz = z - near_z;
+        nf_lf length2 = abx * abx + aby * aby + abz * abz;
+        nf_lf inverse = rsqrt(length2);
+        nf_lf nx = abx * inverse, ny = aby * inverse, nz = abz * inverse;
+        nf_lf distance = (0.5f * (near_x + x) - fx) * nx + (0.5f * (near_y + y) - fy) * ny +
+                         (0.5f * (near_z + z) - fz) * nz;
+        // length2 ~ 0: the nearest feature itself
+        nf_li nearer = (length2 >= 1e-12f) & (distance < edge);
+        edge = NF_LANE_SELECT(edge, distance, nearer);
+        *gx = NF_LANE_SELECT(*gx, -nx, nearer);
+        *gy = NF_LANE_SELECT(*gy, -ny, nearer);
+        *gz = NF_LANE_SELECT(*gz, -nz, nearer);
       }
     }
   }
-  *gradient = edge_gradient;
   return edge;
 }
 
+NF_INLINE nf_lf worley2_lanes(nf_li cell_x, nf_li cell_y, nf_lf x, nf_lf y, uint seed, int period_x,
+                              int period_y, int output, int metric, float exponent, float jitter,
+                              float smoothness, nf_lf* gx, nf_lf* gy) {
+  nf_lf gz;
+  return worley_lanes(cell_x, cell_y, (nf_li)(0), x, y, (nf_lf)(0.5f), seed, period_x, period_y, 0,
+                      output, metric, exponent, jitter, smoothness, 1, gx, gy, &gz);
+}
+
+NF_INLINE nf_lf worley3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, nf_lf y, nf_lf z,
+                              uint seed, int period_x, int period_y, int period_z, int output,
+                              int metric, float exponent, float jitter, float smoothness, nf_lf* gx,
+                              nf_lf* gy, nf_lf* gz) {
+  return worley_lanes(cell_x, cell_y, cell_z, x, y, z, seed, period_x, period_y, period_z, output,
+                      metric, exponent, jitter, smoothness, 0, gx, gy, gz);
+}
+
+#if NF_LANES == 1
 NF_INLINE float worley2(int2 cell, float2 frac, uint seed, int2 period, int output, int metric,
                         float exponent, float jitter, float smoothness, float2* gradient) {
-  float3 g;
-  float value = worley((int3)(cell, 0), (float3)(frac, 0.5f), seed, (int3)(period, 0), output,
-                       metric, exponent, jitter, smoothness, 1, &g);
-  *gradient = g.xy;
+  float gx, gy;
+  float value = worley2_lanes(cell.x, cell.y, frac.x, frac.y, seed, period.x, period.y, output,
+                              metric, exponent, jitter, smoothness, &gx, &gy);
+  *gradient = (float2)(gx, gy);
   return value;
 }
 
 NF_INLINE float worley3(int3 cell, float3 frac, uint seed, int3 period, int output, int metric,
                         float exponent, float jitter, float smoothness, float3* gradient) {
-  return worley(cell, frac, seed, period, output, metric, exponent, jitter, smoothness, 0,
-                gradient);
+  float gx, gy, gz;
+  float value =
+      worley3_lanes(cell.x, cell.y, cell.z, frac.x, frac.y, frac.z, seed, period.x, period.y,
+                    period.z, output, metric, exponent, jitter, smoothness, &gx, &gy, &gz);
+  *gradient = (float3)(gx, gy, gz);
+  return value;
 }
+#endif  // NF_LANES == 1

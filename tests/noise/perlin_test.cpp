@@ -15,16 +15,6 @@ using namespace noisefarm;
 
 namespace {
 
-// The corner hash: coordinates times one odd constant per axis, xor-ed with each other and
-// with lowbias32(seed), then times a last odd constant, all mod 2^32.
-std::uint32_t cornerHash(const std::int64_t* corner, int dims, std::uint32_t seed) {
-  static constexpr std::array<std::uint32_t, 4> kAxis = {0x1DDE90C9u, 0x43C42E4Du, 0x668B6E2Fu,
-                                                         0x3F8A6FC7u};
-  std::uint32_t h = reference::lowbias32(seed);
-  for (int a = 0; a < dims; ++a) h ^= static_cast<std::uint32_t>(corner[a]) * kAxis[a];
-  return h * 0x27D4EB2Du;
-}
-
 // Perlin's 2002 gradients: 1D +-(1 + k) / 4 for k in 0..7; 3D the 12 cube edges by h & 15
 // (12..15 repeating (1,1,0), (-1,1,0), (0,-1,1), (0,-1,-1)); 4D the 32 tesseract edges, zero
 // on axis h >> 3, bits 2, 1, 0 negating the other three in order.
@@ -69,7 +59,8 @@ double perlinReference(const double* p, int dims, std::uint32_t seed) {
       corner[a] = cell[a] + bit;
       weight *= bit ? quintic(frac[a]) : 1 - quintic(frac[a]);
     }
-    const std::array<double, 4> g = gradientOf(cornerHash(corner.data(), dims, seed), dims);
+    const std::array<double, 4> g =
+        gradientOf(reference::cornerHash(corner.data(), dims, seed), dims);
     for (int a = 0; a < dims; ++a) dot += g[a] * (frac[a] - ((c >> a) & 1));
     sum += weight * dot;
   }

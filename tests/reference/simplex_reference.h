@@ -1,5 +1,6 @@
 // Independent double-precision reference of simplex noise, following Gustavson's
-// SimplexNoise.java (2012-03-09), with noisefarm's seeded permutation for seed != 0.
+// SimplexNoise.java (2012-03-09) at seed 0; other seeds pick gradients by noisefarm's corner
+// hash h: grad3[floor(12 floor(h / 16) / 2^28)] in 2D and 3D, grad4[floor(h / 2^27)] in 4D.
 #pragma once
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "reference/hash_reference.h"
 #include "reference/perlin_improved_reference.h"
 
 namespace noisefarm::reference {
@@ -31,7 +33,7 @@ inline std::array<double, 4> grad4(int g) {
 // offsets (ties: the later coordinate ranks higher), sum (r2 - |x_k|^2)^4 g_k . x_k over the
 // N + 1 corners, scale 70 / 32 / 27 with r2 = 0.5 / 0.6 / 0.6.
 inline double simplexNoise(const double* p, int dims, std::uint32_t seed) {
-  const std::array<int, 512> perm = perlinPermutation(seed);
+  const std::array<int, 512> perm = perlinPermutation(0);  // for seed 0 alone
   const double F = (std::sqrt(dims + 1.0) - 1.0) / dims;
   const double G = (1.0 - 1.0 / std::sqrt(dims + 1.0)) / dims;
   double sum = 0;
@@ -67,8 +69,15 @@ inline double simplexNoise(const double* p, int dims, std::uint32_t seed) {
       x[a] = x0[a] - offset[a] + k * G;
       d2 += x[a] * x[a];
     }
+    std::array<std::int64_t, 4> corner{};
+    for (int a = 0; a < dims; ++a) corner[a] = cell[a] + offset[a];
     int h = 0;
-    for (int a = dims - 1; a >= 0; --a) h = perm[((cell[a] & 255) + offset[a]) + h];
+    if (seed == 0) {
+      for (int a = dims - 1; a >= 0; --a) h = perm[((cell[a] & 255) + offset[a]) + h];
+    } else {
+      const std::uint32_t hashed = cornerHash(corner.data(), dims, seed);
+      h = static_cast<int>(dims == 4 ? hashed >> 27 : (hashed >> 4) * 12 / (1u << 28));
+    }
     const double falloff = r2 - d2;
     if (falloff <= 0) continue;
     double dot = 0;
