@@ -128,7 +128,7 @@ bool programBuiltBefore(std::uint64_t key) {
   }
   std::filesystem::create_directories(*folder, error);
   // A mark that cannot be written leaves the program uncached: that only costs time.
-  std::ofstream(markFor(*folder, key), std::ios::binary);
+  std::ofstream mark(markFor(*folder, key), std::ios::binary);
   return false;
 }
 
