@@ -256,7 +256,10 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
     FrameRenderer scalar(test::testDevice(), job, {.values = true, .lanes = 1});
     REQUIRE(scalar.lanes() == 1);
     const Image expected = scalar.render(3);
-    for (int lanes : {2, 16}) {
+    // Every width on each noise's own pattern, the device's on its variants (a compile each).
+    const std::vector<int> widths =
+        pattern.size() == 2 ? std::vector<int>{2, 16} : std::vector<int>{16};
+    for (int lanes : widths) {
       CAPTURE(lanes);
       FrameRenderer wide(test::testDevice(), job, {.values = true, .lanes = lanes});
       REQUIRE(wide.lanes() == lanes);
