@@ -71,11 +71,12 @@ typedef NF_LANE_CAT(uint, NF_LANES) nf_lu;
 #define NF_LANE_TRUE (-1)
 #endif
 
-// table[index] a lane, as uint: OpenCL C has no gather, so W scalar loads, which cost about as
-// much as the rest of a corner's arithmetic. For the reference-exact tables alone (simplex at
-// seed 0); the fast noises hash instead. `index` is evaluated once a lane: pass a variable.
+// table[i] a lane, as uint: OpenCL C has no gather, so W scalar loads, which cost more than the
+// rest of the noise (simplex 3D: 211 against 500 Msamples/s hashed). For the reference-exact
+// tables alone (simplex at seed 0); the fast noises hash instead. `i` is evaluated once a lane:
+// pass a variable.
 #if NF_LANES == 1
-#define NF_LANE_GATHER(table, index) ((uint)(table)[index])
+#define NF_LANE_GATHER(table, i) ((uint)(table)[i])
 #elif NF_LANES == 2
 #define NF_LANE_GATHER(table, i) ((uint2)((table)[(i).s0], (table)[(i).s1]))
 #elif NF_LANES == 4

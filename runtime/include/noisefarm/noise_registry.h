@@ -51,8 +51,8 @@ struct NoiseInfo {
   // Dimensions N whose kernel also has <function><N>_lanes, written over lanes
   // (kernels/common/lanes.h): the cell and fraction axis by axis, the seed, the permutation
   // when it uses one, the period's axes when tileable, the parameters, then the gradient's axes
-  // (nf_lf*). Patterns made of lane
-  // forms render several pixels a work-item on CPUs (patternLanes in pattern.h).
+  // (nf_lf*). Patterns made of lane forms render several pixels a work-item on CPUs
+  // (patternLanes in pattern.h).
   std::vector<int> lane_dimensions;
   std::vector<KeySpec> params;  // noise-specific parameters, appended to the call in order
   // Checks what the keys' own ranges cannot (a kernel's shape): throws JobError naming
