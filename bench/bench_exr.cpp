@@ -5,16 +5,21 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "noisefarm/job.h"
 #include "noisefarm/output.h"
 
 namespace {
 
-void writeFrame(benchmark::State& state, const std::string& compression, const std::string& pixel) {
+void writeFrame(benchmark::State& state, const std::string& compression, const std::string& pixel,
+                int zip_level) {
   const noisefarm::Job job = noisefarm::parseJob(
       "[pattern]\ntype = \"white\"\n", "<bench>",
-      std::vector<std::string>{"output.compression=" + compression, "output.pixel=" + pixel});
+      std::vector<std::string>{"output.compression=" + compression, "output.pixel=" + pixel,
+                               "output.zip_level=" + std::to_string(zip_level)});
   noisefarm::Image image{1920, 1080, 1920, noisefarm::HostFloats(1920 * 1080 * 4)};
   // Smooth content, as noise frames are: compressors behave very differently on random data.
   for (int y = 0; y < 1080; ++y) {
@@ -39,11 +44,15 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   for (const char* pixel : {"half", "float"}) {
     for (const char* compression : {"none", "zip", "zips", "piz", "dwaa", "dwab"}) {
-      benchmark::RegisterBenchmark(
-          fmt::format("exr/{}/{}", compression, pixel).c_str(),
-          [=](benchmark::State& state) { writeFrame(state, compression, pixel); })
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
+      // zip and zips also at zlib's fastest level beside OpenEXR's 4 (output.zip_level).
+      const bool deflates = std::string_view(compression).starts_with("zip");
+      for (int zip_level : deflates ? std::vector<int>{4, 1} : std::vector<int>{4}) {
+        benchmark::RegisterBenchmark(
+            fmt::format("exr/{}{}/{}", compression, zip_level == 4 ? "" : ":1", pixel).c_str(),
+            [=](benchmark::State& state) { writeFrame(state, compression, pixel, zip_level); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+      }
     }
   }
   benchmark::RunSpecifiedBenchmarks();

@@ -145,6 +145,13 @@ TableSpec outputTable() {
                .default_value = std::string("zip"),
                .summary = "EXR compression (dwaa and dwab are lossy)",
                .choices = {"none", "zip", "zips", "piz", "dwaa", "dwab"}},
+              {.name = "zip_level",
+               .type = ValueType::kInteger,
+               .default_value = std::int64_t{4},
+               .summary = "zlib's level for zip, zips and dwa's lossless part: 1 encodes 1.4x "
+                          "as fast as 4 (OpenEXR's) into 29% larger files",
+               .min = 1,
+               .max = 9},
               {.name = "derivatives",
                .type = ValueType::kBoolean,
                .default_value = false,
@@ -922,6 +929,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   job.output.pixel = pixelType(std::get<std::string>(out.at("pixel")));
   job.output.channels = channels(std::get<std::string>(out.at("channels")));
   job.output.compression = compression(std::get<std::string>(out.at("compression")));
+  job.output.zip_level = static_cast<int>(std::get<std::int64_t>(out.at("zip_level")));
   job.output.derivatives = std::get<bool>(out.at("derivatives"));
   if (job.output.pixels() > limits.max_pixels) {
     throw JobError(

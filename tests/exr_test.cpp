@@ -10,6 +10,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
 #include "support/cli_runner.h"
@@ -105,6 +110,33 @@ TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
       if (channels == "rgba") REQUIRE(planes["A"][i] == stored(p[3]));
     }
   }
+}
+
+TEST_CASE("output.zip_level trades file size for time, never pixels", "[exr]") {
+  test::TempDir dir;
+  const Image image = testImage(256, 128, 256);
+  auto written = [&](int level) {
+    const Job job = parseJob("[pattern]\ntype = \"white\"\n", "<test>",
+                             std::vector<std::string>{"output.zip_level=" + std::to_string(level)});
+    CHECK(job.output.zip_level == level);
+    const auto path = dir.path() / ("level" + std::to_string(level) + ".exr");
+    writeExr(path, image, job, 1);
+    Imf::InputFile file(path.c_str());
+    std::vector<float> values(static_cast<std::size_t>(image.width) * image.height * 4);
+    Imf::FrameBuffer frame_buffer;
+    const char* names[] = {"R", "G", "B", "A"};
+    for (std::size_t c = 0; c < 4; ++c) {
+      frame_buffer.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(&values[c]),
+                                               4 * sizeof(float), 4 * sizeof(float) * image.width));
+    }
+    file.setFrameBuffer(frame_buffer);
+    file.readPixels(0, image.height - 1);
+    return std::make_pair(values, std::filesystem::file_size(path));
+  };
+  const auto [fast, fast_bytes] = written(1);
+  const auto [small, small_bytes] = written(9);
+  CHECK(fast == small);
+  CHECK(small_bytes < fast_bytes);
 }
 
 TEST_CASE("exrheader reads what noisefarm writes", "[exr]") {

@@ -131,6 +131,7 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Job& 
   try {
     Imf::Header header(image.width, image.height);
     header.compression() = exrCompression(job.output.compression);
+    header.zipCompressionLevel() = job.output.zip_level;
     Imf::addFramesPerSecond(header, Imf::guessExactFps(job.output.fps));
     Imf::addCapDate(header, captureDate());
     if (const char* user = std::getenv("USER"); user != nullptr) Imf::addOwner(header, user);

@@ -43,6 +43,7 @@ struct OutputSettings {
   PixelType pixel = PixelType::kHalf;
   Channels channels = Channels::kRgba;
   Compression compression = Compression::kZip;
+  int zip_level = 4;         // zlib's, 1..9, where the compression deflates
   bool derivatives = false;  // also write the noise-space gradient as channels dx, dy, ...
 
   std::int64_t pixels() const { return std::int64_t{width} * height; }
