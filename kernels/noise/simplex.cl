@@ -30,7 +30,7 @@ NF_INLINE nf_li simplex_divide(nf_li n, int d, nf_lf* frac) {
 }
 
 // grad3[floor(12 (h >> 4) / 2^28)] of a corner hash h: its top bits, evenly over the 12 edges,
-// in 32-bit integers (mul_hi keeps PoCL from vectorising a scalar program).
+// in 32-bit integer arithmetic.
 NF_INLINE nf_lu simplex_grad3_index(nf_lu h) { return ((h >> 4) * 12u) >> 28; }
 
 // The gradient index of corner (i, j, k) of the skewed lattice, in grad3 order: Perlin's table
@@ -131,8 +131,8 @@ NF_INLINE int simplex_mul_split(int n, ulong multiplier, float* frac) {
 }
 
 // One corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient; 2D passes its vectors
-// padded with zeros, which cost nothing once the compiler folds them (3D has its own, in
-// scalars, below).
+// padded with zeros, which cost nothing once the compiler folds them (3D has its own, over
+// lanes, above).
 NF_INLINE float simplex_corner(float4 x, float4 g, float r2, float4* gradient) {
   float t = r2 - dot(x, x);
   if (t <= 0.0f) {
