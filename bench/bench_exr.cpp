@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
       const bool deflates = std::string_view(compression).starts_with("zip");
       for (int zip_level : deflates ? std::vector<int>{4, 1} : std::vector<int>{4}) {
         benchmark::RegisterBenchmark(
-            fmt::format("exr/{}{}/{}", compression, zip_level == 4 ? "" : ":1", pixel).c_str(),
+            fmt::format("exr/{}{}/{}", compression,
+                        zip_level == 4 ? "" : fmt::format(":{}", zip_level), pixel)
+                .c_str(),
             [=](benchmark::State& state) { writeFrame(state, compression, pixel, zip_level); })
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();

@@ -125,8 +125,8 @@ int main(int argc, char** argv) {
     // table (a gather a lane and corner), measured beside it as seed:0.
     for (const noisefarm::NoiseInfo& noise : noisefarm::noiseRegistry()) {
       for (int dims : noise.dimensions) {
-        for (int seed : {1, 0}) {
-          if (seed == 0 && !(noise.uses_permutation && !noise.lane_dimensions.empty())) continue;
+        const bool gathers_at_seed_0 = noise.uses_permutation && !noise.lane_dimensions.empty();
+        for (int seed : gathers_at_seed_0 ? std::vector<int>{1, 0} : std::vector<int>{1}) {
           registerPattern(
               fmt::format("noise/{}/{}D{}", noise.name, dims, seed == 0 ? "/seed:0" : ""), device,
               fmt::format("type = \"{}\"\ndimensions = {}\nseed = {}\n", noise.name, dims, seed));

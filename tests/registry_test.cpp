@@ -219,36 +219,44 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
           "[sweep][registry]") {
   // Each lane noise in each of its lane dimensions; with each choice of its enumerated
   // parameters, tiled, and under every fractal (an odd lacunarity, far from the origin, where
-  // cells are negative), in the largest. 67 pixels a
-  // row: the last work-item's lanes run past the frame's edge into the padding.
-  std::vector<std::vector<std::string>> patterns;
+  // cells are negative), in the largest. 67 pixels a row: the last work-item's lanes run past
+  // the frame's edge into the padding.
+  // Every width on each noise's own pattern; the device's alone on its variants (a compile each).
+  struct Case {
+    std::vector<std::string> pattern;
+    std::vector<int> widths;
+  };
+  const std::vector<int> every_width = {2, 16}, device_width = {16};
+  std::vector<Case> cases;
   for (const NoiseInfo& noise : noiseRegistry()) {
     for (int dims : noise.lane_dimensions) {
       const std::string type = fmt::format("\"{}\"", noise.name);
       const std::string dimensions = fmt::format("pattern.dimensions={}", dims);
-      patterns.push_back({"pattern.type=" + type, dimensions});
+      cases.push_back({{"pattern.type=" + type, dimensions}, every_width});
       if (dims != noise.lane_dimensions.back()) continue;
       for (const KeySpec& param : noise.params) {  // every choice of its enumerated parameters
         for (const std::string& choice : param.choices) {
           if (Value(choice) == param.default_value) continue;
-          patterns.push_back({"pattern.type=" + type, dimensions,
-                              fmt::format("pattern.{}=\"{}\"", param.name, choice)});
+          cases.push_back({{"pattern.type=" + type, dimensions,
+                            fmt::format("pattern.{}=\"{}\"", param.name, choice)},
+                           device_width});
         }
       }
       if (noise.tileable)
-        patterns.push_back({"pattern.type=" + type, dimensions, "pattern.period=[3, 2, 5]"});
+        cases.push_back(
+            {{"pattern.type=" + type, dimensions, "pattern.period=[3, 2, 5]"}, device_width});
       if (noise.uses_permutation)  // seed 0's reference table as well as the other seeds' hash
-        patterns.push_back({"pattern.type=" + type, dimensions, "pattern.seed=0"});
+        cases.push_back({{"pattern.type=" + type, dimensions, "pattern.seed=0"}, device_width});
       for (const FractalInfo& fractal : fractalRegistry()) {
-        patterns.push_back({fmt::format("pattern.type=\"{}\"", fractal.name), dimensions,
-                            "pattern.noise.type=" + type, "pattern.octaves=5",
-                            "pattern.lacunarity=2.37",
-                            "pattern.offset=[-1234567.25, 89.5, -7.75]"});
+        cases.push_back({{fmt::format("pattern.type=\"{}\"", fractal.name), dimensions,
+                          "pattern.noise.type=" + type, "pattern.octaves=5",
+                          "pattern.lacunarity=2.37", "pattern.offset=[-1234567.25, 89.5, -7.75]"},
+                         device_width});
       }
     }
   }
-  REQUIRE(!patterns.empty());
-  for (const std::vector<std::string>& pattern : patterns) {
+  REQUIRE(!cases.empty());
+  for (const auto& [pattern, widths] : cases) {
     CAPTURE(pattern);
     std::vector<std::string> overrides = {"output.width=67", "output.height=45"};
     overrides.insert(overrides.end(), pattern.begin(), pattern.end());
@@ -256,9 +264,6 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
     FrameRenderer scalar(test::testDevice(), job, {.values = true, .lanes = 1});
     REQUIRE(scalar.lanes() == 1);
     const Image expected = scalar.render(3);
-    // Every width on each noise's own pattern, the device's on its variants (a compile each).
-    const std::vector<int> widths =
-        pattern.size() == 2 ? std::vector<int>{2, 16} : std::vector<int>{16};
     for (int lanes : widths) {
       CAPTURE(lanes);
       FrameRenderer wide(test::testDevice(), job, {.values = true, .lanes = lanes});

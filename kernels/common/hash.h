@@ -46,6 +46,13 @@ NF_INLINE nf_lf nf_lane_hash_to_signed(nf_lu h) {
 #define NF_CORNER_W 0x3F8A6FC7u
 #define NF_CORNER_MIX 0x27D4EB2Du
 
+// The corner hash of 4D corner k, given H(seed).
+NF_INLINE uint nf_corner_hash4(uint4 k, uint seed_hash) {
+  return ((k.x * NF_CORNER_X) ^ (k.y * NF_CORNER_Y) ^ (k.z * NF_CORNER_Z) ^ (k.w * NF_CORNER_W) ^
+          seed_hash) *
+         NF_CORNER_MIX;
+}
+
 // Coordinates are chained from the last axis to the first, the seed innermost; with a literal
 // seed the compiler folds the innermost hash away.
 NF_INLINE uint nf_hash1(int x, uint seed) { return nf_hash_u32((uint)x + nf_hash_u32(seed)); }

@@ -2,13 +2,13 @@
 // fade, his gradient sets) with an integer hash of (corner, seed) in place of his permutation
 // table, with its analytic gradient.
 //
-// Corner (X, Y, Z, W) of the lattice picks its gradient by the top bits of its corner hash h
-// (common/hash.h: ((X * 0x1DDE90C9) ^ (Y * 0x43C42E4D) ^ ... ^ H(seed)) * 0x27D4EB2D). 3D: the 12
-// cube-edge gradients by h >> 28, as his grad() (12..15 repeat four of them). 2D is the 3D noise on
-// z = 0 (its four corners there). 4D: the 32 tesseract edges by h >> 27. 1D: +-(1 + ((h >> 28) &
-// 7)) / 4, negative when bit 31 is set. Unlike perlin-improved: no table lookups, which PoCL cannot
-// vectorise (a gather per corner and axis), and no period of 256 cells (the hash repeats after
-// 2^32); the values are not his. Range: that of perlin-improved (the same gradients and fade).
+// Each lattice corner picks its gradient by the top bits of its corner hash h (common/hash.h):
+// 3D the 12 cube-edge gradients by h >> 28, as his grad() (12..15 repeat four of them); 2D the
+// 3D noise on z = 0 (its four corners there); 4D the 32 tesseract edges by h >> 27; 1D
+// +-(1 + ((h >> 28) & 7)) / 4, negative when bit 31 is set.
+// Unlike perlin-improved: no table lookups, which PoCL cannot vectorise (a gather per corner and
+// axis), and no period of 256 cells (the hash repeats after 2^32); the values are not his.
+// Range: that of perlin-improved (the same gradients and fade).
 #include "common/gradient.h"
 #include "common/hash.h"
 #include "common/interp.h"
@@ -113,10 +113,7 @@ NF_INLINE float perlin4(int4 cell, float4 frac, uint seed, int4 period, float4* 
   float4 dn[16];
 #pragma unroll
   for (int c = 0; c < 16; ++c) {
-    uint4 k = as_uint4(nf_corner4(cell, c, period));
-    uint h = ((k.x * NF_CORNER_X) ^ (k.y * NF_CORNER_Y) ^ (k.z * NF_CORNER_Z) ^
-              (k.w * NF_CORNER_W) ^ seed_hash) *
-             NF_CORNER_MIX;
+    uint h = nf_corner_hash4(as_uint4(nf_corner4(cell, c, period)), seed_hash);
     dn[c] = nf_tesseract_edge_gradient(h >> 27);
     n[c] = dot(dn[c], nf_offset4(frac, c));
   }

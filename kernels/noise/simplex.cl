@@ -197,10 +197,7 @@ NF_INLINE uint simplex_gradient4(int4 corner, uint seed, __constant uchar* perm)
     uint4 k = as_uint4(corner) & 255u;
     return perm[k.x + perm[k.y + perm[k.z + perm[k.w]]]] % 32u;
   }
-  uint4 k = as_uint4(corner);
-  uint h = (k.x * NF_CORNER_X) ^ (k.y * NF_CORNER_Y) ^ (k.z * NF_CORNER_Z) ^ (k.w * NF_CORNER_W) ^
-           nf_hash_u32(seed);
-  return (h * NF_CORNER_MIX) >> 27;
+  return nf_corner_hash4(as_uint4(corner), nf_hash_u32(seed)) >> 27;
 }
 
 NF_INLINE float simplex4(int4 cell, float4 frac, uint seed, __constant uchar* perm,
