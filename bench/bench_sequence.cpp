@@ -173,9 +173,10 @@ int main(int argc, char** argv) {
   for (const noisefarm::TableSpec& table : noisefarm::jobSchema()) {
     if (table.name == "output") compressions = table.find("compression")->choices;
   }
-  // Each compression with the default writers and no OpenEXR threads, two writers, and one
-  // writer with OpenEXR's pool on every core; then the same three for a pattern (perlin) whose
-  // kernel is fast beside its encoding, where the choice matters most.
+  // Each compression with the default writers and no OpenEXR threads, two writers, and, where
+  // OpenEXR's general interface encodes it (PIZ, DWA: noisefarm deflates none/ZIP/ZIPS itself,
+  // a chunk at a time), one writer with OpenEXR's pool on every core; then the same for a
+  // pattern (perlin) whose kernel is fast beside its encoding, where the choice matters most.
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
   struct Run {
     std::string pattern;
@@ -184,14 +185,15 @@ int main(int argc, char** argv) {
     int exr_threads;
   };
   std::vector<Run> runs;
-  for (const std::string& compression : compressions) {
-    for (const auto& [writers, exr_threads] : {std::pair{1, 0}, {cores, 0}, {1, cores}}) {
-      runs.push_back({"fire", compression, writers, exr_threads});
+  auto arrangements = [&](const std::string& pattern, const std::string& compression) {
+    runs.push_back({pattern, compression, 1, 0});
+    runs.push_back({pattern, compression, cores, 0});
+    if (compression == "piz" || compression.starts_with("dwa")) {
+      runs.push_back({pattern, compression, 1, cores});
     }
-  }
-  for (const auto& [writers, exr_threads] : {std::pair{1, 0}, {cores, 0}, {1, cores}}) {
-    runs.push_back({"perlin", "zip", writers, exr_threads});
-  }
+  };
+  for (const std::string& compression : compressions) arrangements("fire", compression);
+  arrangements("perlin", "zip");
   for (const Run& run : runs) {
     benchmark::RegisterBenchmark(
         fmt::format("sequence/{}/1920x1080/frames:{}/{}/writers:{}/exr-threads:{}", run.pattern,

@@ -64,4 +64,5 @@ endif()
 
 target_link_libraries(noisefarm_runtime
   PRIVATE noisefarm_strict_warnings noisefarm_vkfft fmt::fmt OpenCL::OpenCL OpenEXR::OpenEXR
-          toml11::toml11 PNG::PNG Threads::Threads nlohmann_json::nlohmann_json)
+          OpenEXR::OpenEXRCore PkgConfig::libdeflate toml11::toml11 PNG::PNG Threads::Threads
+          nlohmann_json::nlohmann_json)

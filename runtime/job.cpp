@@ -148,8 +148,8 @@ TableSpec outputTable() {
               {.name = "zip_level",
                .type = ValueType::kInteger,
                .default_value = std::int64_t{4},
-               .summary = "zlib's level for zip, zips and dwa's lossless part: 1 encodes 1.4x "
-                          "as fast as 4 (OpenEXR's) into 29% larger files",
+               .summary = "deflate's level for zip, zips and dwa's lossless part: 1 encodes "
+                          "1.4x as fast as 4 (OpenEXR's) into 14% larger files",
                .min = 1,
                .max = 9},
               {.name = "derivatives",

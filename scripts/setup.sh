@@ -9,7 +9,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config ccache
   pocl-opencl-icd ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers clinfo
-  libopenexr-dev openexr openimageio-tools ffmpeg
+  libopenexr-dev libdeflate-dev openexr openimageio-tools ffmpeg
   catch2 libbenchmark-dev libnoise-dev
   libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev libvkfft-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-openimageio

@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -23,11 +24,22 @@ using namespace noisefarm;
 
 namespace {
 
-Image testImage(int width, int height, int pitch) {
+// Smooth rows, then from row `noisy_from` on values no compressor shrinks (from 16: ZIP's
+// second chunk, which it then stores as it is).
+Image testImage(int width, int height, int pitch, int noisy_from = 16) {
   Image image{width, height, pitch, HostFloats(static_cast<std::size_t>(pitch) * height * 4)};
+  std::uint32_t state = 1;
+  auto noisy = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / (1 << 24) * 2000.0f - 1000.0f;
+  };
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < pitch; ++x) {
       float* p = image.rgba.data() + (static_cast<std::size_t>(y) * pitch + x) * 4;
+      if (y >= noisy_from) {
+        for (int c = 0; c < 4; ++c) p[c] = noisy();
+        continue;
+      }
       p[0] = 0.01f * x;
       p[1] = 0.02f * y;
       p[2] = 1.5f + 0.001f * (x + y);  // HDR values survive
@@ -48,11 +60,19 @@ Job jobWith(const std::string& pixel, const std::string& channels, const std::st
 TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
   const std::string pixel = GENERATE("half", "float");
   const std::string channels = GENERATE("y", "rgb", "rgba");
-  const std::string compression = GENERATE("none", "zip", "zips", "piz");
-  INFO(pixel << " " << channels << " " << compression);
+  const std::string compression = GENERATE("none", "zip", "zips", "piz", "dwaa");
+  const bool gradients = GENERATE(false, true);
+  INFO(pixel << " " << channels << " " << compression << (gradients ? " gradients" : ""));
   test::TempDir dir;
-  const Image image = testImage(37, 23, 40);
+  Image image = testImage(37, 23, 40);
+  if (gradients) {
+    image.gradients.resize(image.rgba.size());
+    for (std::size_t i = 0; i < image.gradients.size(); ++i) {
+      image.gradients.data()[i] = 0.5f * static_cast<float>(i % 97) - 3.0f;
+    }
+  }
   const Job job = jobWith(pixel, channels, compression);
+  const int axes = gradients ? job.pattern.root.dimensions() : 0;
   const auto path = dir.path() / "frame.0003.exr";
   writeExr(path, image, job, 3);
   CHECK(dir.files() == std::vector<std::string>{"frame.0003.exr"});  // no temporary left
@@ -72,10 +92,12 @@ TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
   CHECK_THAT(header.typedAttribute<Imf::StringAttribute>("software").value(),
              Catch::Matchers::StartsWith("noisefarm "));
 
-  const std::vector<std::string> names = channels == "y" ? std::vector<std::string>{"Y"}
-                                         : channels == "rgb"
-                                             ? std::vector<std::string>{"B", "G", "R"}
-                                             : std::vector<std::string>{"A", "B", "G", "R"};
+  std::vector<std::string> names = channels == "y" ? std::vector<std::string>{"Y"}
+                                   : channels == "rgb"
+                                       ? std::vector<std::string>{"B", "G", "R"}
+                                       : std::vector<std::string>{"A", "B", "G", "R"};
+  const char* gradient_names[] = {"dx", "dy", "dz", "dw"};
+  for (int axis = 0; axis < axes; ++axis) names.emplace_back(gradient_names[axis]);
   std::vector<std::string> found;
   const Imf::PixelType type = pixel == "half" ? Imf::HALF : Imf::FLOAT;
   for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
@@ -95,11 +117,16 @@ TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
   }
   file.setFrameBuffer(frame_buffer);
   file.readPixels(0, image.height - 1);
+  // DWAA is lossy: only its layout is checked.
+  if (compression == "dwaa") return;
   auto stored = [&](float value) { return pixel == "half" ? float(half(value)) : value; };
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const float* p = image.pixel(x, y);
       const std::size_t i = static_cast<std::size_t>(y) * image.width + x;
+      for (int axis = 0; axis < axes; ++axis) {
+        REQUIRE(planes[gradient_names[axis]][i] == stored(image.gradient(x, y)[axis]));
+      }
       if (channels == "y") {
         REQUIRE(planes["Y"][i] == stored(0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]));
         continue;
@@ -114,7 +141,7 @@ TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
 
 TEST_CASE("output.zip_level trades file size for time, never pixels", "[exr]") {
   test::TempDir dir;
-  const Image image = testImage(256, 128, 256);
+  const Image image = testImage(256, 128, 256, 128);
   auto written = [&](int level) {
     const Job job = parseJob("[pattern]\ntype = \"white\"\n", "<test>",
                              std::vector<std::string>{"output.zip_level=" + std::to_string(level)});

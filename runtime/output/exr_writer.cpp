@@ -1,5 +1,8 @@
-// OpenEXR output through the general interface (Header + ChannelList + FrameBuffer), streamed
-// into an AtomicFile, and frames read back (for the video previews).
+// OpenEXR output and frames read back (for the video previews). Uncompressed, ZIP and ZIPS
+// frames are written through OpenEXRCore with chunks deflated by libdeflate (1.8x zlib's speed
+// at OpenEXR's default level, for files no larger: docs/performance.md, "EXR encoding through
+// libdeflate"); PIZ and DWA through OpenEXR's general interface, whose compressors they are.
+// Either way into an AtomicFile.
 #include <ImfArray.h>
 #include <ImfChannelList.h>
 #include <ImfCompression.h>
@@ -13,11 +16,28 @@
 #include <ImfRgbaFile.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
-#include <half.h>
-
 #include <fmt/format.h>
+#include <half.h>
+#include <libdeflate.h>
+#include <openexr.h>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
+#include <algorithm>
+#include <bit>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <type_traits>
+#include <utility>
 
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
@@ -26,36 +46,6 @@
 
 namespace noisefarm {
 namespace {
-
-class AtomicStream final : public Imf::OStream {
- public:
-  explicit AtomicStream(detail::AtomicFile& file)
-      : Imf::OStream(file.finalPath().c_str()), file_(file) {}
-  void write(const char c[], int n) override { file_.write(c, static_cast<std::size_t>(n)); }
-  std::uint64_t tellp() override { return file_.position(); }
-  void seekp(std::uint64_t position) override { file_.seek(position); }
-
- private:
-  detail::AtomicFile& file_;
-};
-
-Imf::Compression exrCompression(Compression compression) {
-  switch (compression) {
-    case Compression::kNone:
-      return Imf::NO_COMPRESSION;
-    case Compression::kZip:
-      return Imf::ZIP_COMPRESSION;
-    case Compression::kZips:
-      return Imf::ZIPS_COMPRESSION;
-    case Compression::kPiz:
-      return Imf::PIZ_COMPRESSION;
-    case Compression::kDwaa:
-      return Imf::DWAA_COMPRESSION;
-    case Compression::kDwab:
-      return Imf::DWAB_COMPRESSION;
-  }
-  return Imf::ZIP_COMPRESSION;
-}
 
 // "YYYY:MM:DD HH:MM:SS" local time, as capDate requires; SOURCE_DATE_EPOCH, when set, fixes it
 // so that rendering the same job twice can give byte-identical files.
@@ -71,6 +61,23 @@ std::string captureDate() {
   return text;
 }
 
+// What a frame's header says besides its pixels' layout, whichever library writes it.
+struct FrameAttributes {
+  Imf::Rational fps;
+  std::vector<std::pair<std::string, std::string>> strings;
+  std::int64_t frame = 0;
+
+  FrameAttributes(const Job& job, std::int64_t frame_number)
+      : fps(Imf::guessExactFps(job.output.fps)), frame(frame_number) {
+    strings.emplace_back("capDate", captureDate());
+    if (const char* user = std::getenv("USER"); user != nullptr)
+      strings.emplace_back("owner", user);
+    strings.emplace_back("software", fmt::format("noisefarm {}", kVersion));
+    strings.emplace_back(kJobAttribute, job.canonical);
+    strings.emplace_back(kJobHashAttribute, job.hash);
+  }
+};
+
 // The file's channels: the colour channels the job asks for (luminance with Rec. 709 weights),
 // then, when the image carries gradients, dx, dy, ... for each noise axis.
 std::vector<std::string> channelNames(Channels channels, int gradient_axes) {
@@ -83,40 +90,98 @@ std::vector<std::string> channelNames(Channels channels, int gradient_axes) {
   return names;
 }
 
-// The channels interleaved in the file's pixel type: OpenEXR's OutputFile converts no pixel
-// types, so half output is converted here.
-template <class T>
-std::vector<T> interleave(const Image& image, Channels channels, int gradient_axes) {
-  const int colours = channels == Channels::kY ? 1 : channels == Channels::kRgb ? 3 : 4;
-  std::vector<T> data(static_cast<std::size_t>(image.width) * image.height *
-                      (colours + gradient_axes));
-  T* out = data.data();
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      const float* p = image.pixel(x, y);
-      if (channels == Channels::kY) {
-        *out++ = T(0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]);
-      } else {
-        for (int c = 0; c < colours; ++c) *out++ = T(p[c]);
-      }
-      for (int axis = 0; axis < gradient_axes; ++axis) *out++ = T(image.gradient(x, y)[axis]);
-    }
+// Floats to halves, rounded to nearest even as half(float) rounds them: by the F16C
+// instructions where the CPU has them (10x the bit arithmetic that Imath's half(float) compiles
+// to for baseline x86-64, the cost of a fifth of a ZIP frame's encoding otherwise). The check
+// asks for AVX2, which implies F16C, since GCC and Clang both know that name and check that the
+// OS saves AVX state.
+#if defined(__x86_64__)
+__attribute__((target("f16c"))) void toHalfF16c(const float* in, half* out, std::size_t count) {
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    const __m128i halves = _mm256_cvtps_ph(_mm256_loadu_ps(in + i), _MM_FROUND_TO_NEAREST_INT);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), halves);
   }
-  return data;
+  for (; i < count; ++i) out[i] = half(in[i]);
+}
+#endif
+
+void toHalf(const float* in, half* out, std::size_t count) {
+#if defined(__x86_64__)
+  static const bool f16c = __builtin_cpu_supports("avx2");
+  if (f16c) return toHalfF16c(in, out, count);
+#endif
+  for (std::size_t i = 0; i < count; ++i) out[i] = half(in[i]);
 }
 
+// Row `y` of channel `channel` (an index into channelNames) in the file's pixel type `T`;
+// `floats` holds a row for half output.
 template <class T>
-void writeChannels(detail::AtomicFile& file, Imf::Header header, const Image& image,
-                   Channels channels, int gradient_axes, Imf::PixelType type) {
-  const std::vector<std::string> names = channelNames(channels, gradient_axes);
-  std::vector<T> data = interleave<T>(image, channels, gradient_axes);
-  const std::size_t x_stride = sizeof(T) * names.size();
-  const std::size_t y_stride = x_stride * image.width;
+void channelRow(const Image& image, Channels channels, int channel, int y, T* out,
+                std::vector<float>& floats) {
+  float* row = nullptr;
+  if constexpr (std::is_same_v<T, half>) {
+    floats.resize(static_cast<std::size_t>(image.width));
+    row = floats.data();
+  } else {
+    row = out;
+  }
+  const int colours = channels == Channels::kY ? 1 : channels == Channels::kRgb ? 3 : 4;
+  if (channel >= colours) {
+    for (int x = 0; x < image.width; ++x) row[x] = image.gradient(x, y)[channel - colours];
+  } else if (channels == Channels::kY) {
+    for (int x = 0; x < image.width; ++x) {
+      const float* p = image.pixel(x, y);
+      row[x] = 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+    }
+  } else {
+    for (int x = 0; x < image.width; ++x) row[x] = image.pixel(x, y)[channel];
+  }
+  if constexpr (std::is_same_v<T, half>) toHalf(row, out, floats.size());
+}
+
+// ---- PIZ and DWA: OpenEXR's general interface ----
+
+class AtomicStream final : public Imf::OStream {
+ public:
+  explicit AtomicStream(detail::AtomicFile& file)
+      : Imf::OStream(file.finalPath().c_str()), file_(file) {}
+  void write(const char c[], int n) override { file_.write(c, static_cast<std::size_t>(n)); }
+  std::uint64_t tellp() override { return file_.position(); }
+  void seekp(std::uint64_t position) override { file_.seek(position); }
+
+ private:
+  detail::AtomicFile& file_;
+};
+
+// OpenEXR's OutputFile converts no pixel types: the planes are converted here.
+template <class T>
+void writeWithImf(detail::AtomicFile& file, const FrameAttributes& attributes, const Image& image,
+                  const Job& job, int gradient_axes, Imf::Compression compression) {
+  constexpr Imf::PixelType type = std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT;
+  Imf::Header header(image.width, image.height);
+  header.compression() = compression;
+  header.zipCompressionLevel() = job.output.zip_level;  // DWA deflates its lossless part
+  Imf::addFramesPerSecond(header, attributes.fps);
+  for (const auto& [name, value] : attributes.strings) {
+    header.insert(name, Imf::StringAttribute(value));
+  }
+  header.insert(kFrameAttribute, Imf::IntAttribute(static_cast<int>(attributes.frame)));
+
+  const std::vector<std::string> names = channelNames(job.output.channels, gradient_axes);
+  const auto plane = static_cast<std::size_t>(image.width) * image.height;
+  std::vector<T> data(plane * names.size());
+  std::vector<float> floats;
   Imf::FrameBuffer frame_buffer;
   for (std::size_t c = 0; c < names.size(); ++c) {
+    T* origin = data.data() + c * plane;
+    for (int y = 0; y < image.height; ++y) {
+      channelRow(image, job.output.channels, static_cast<int>(c), y,
+                 origin + static_cast<std::size_t>(y) * image.width, floats);
+    }
     header.channels().insert(names[c], Imf::Channel(type));
-    frame_buffer.insert(
-        names[c], Imf::Slice(type, reinterpret_cast<char*>(data.data() + c), x_stride, y_stride));
+    frame_buffer.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(origin), sizeof(T),
+                                             sizeof(T) * image.width));
   }
   AtomicStream stream(file);
   Imf::OutputFile output(stream, header);
@@ -124,30 +189,231 @@ void writeChannels(detail::AtomicFile& file, Imf::Header header, const Image& im
   output.writePixels(image.height);
 }
 
+// ---- Uncompressed, ZIP and ZIPS: OpenEXRCore, chunks packed and deflated here ----
+
+// An OpenEXRCore write context on an AtomicFile. OpenEXRCore is C: errors come back as codes
+// with their message given to the context's handler, and the file's exceptions must not unwind
+// through it, so they wait here until the call returns.
+class CoreFile {
+ public:
+  explicit CoreFile(detail::AtomicFile& file) : file_(file) {
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.user_data = this;
+    init.write_fn = &CoreFile::write;
+    init.error_handler_fn = &CoreFile::error;
+    check(exr_start_write(&context_, file.finalPath().c_str(), EXR_WRITE_FILE_DIRECTLY, &init),
+          "starting the file");
+  }
+  ~CoreFile() {
+    if (context_ != nullptr) exr_finish(&context_);
+  }
+  CoreFile(const CoreFile&) = delete;
+  CoreFile& operator=(const CoreFile&) = delete;
+
+  exr_context_t context() const { return context_; }
+
+  // Writes the offset table and closes the context. Throws IoError.
+  void finish() { check(exr_finish(&context_), "finishing the file"); }
+
+  // Throws the file's own error, or one saying what failed with OpenEXRCore's message.
+  void check(exr_result_t result, std::string_view what) {
+    if (result == EXR_ERR_SUCCESS) return;
+    if (stream_error_) std::rethrow_exception(std::exchange(stream_error_, nullptr));
+    throw IoError(file_.finalPath().string(),
+                  fmt::format("OpenEXR failed {}: {}", what,
+                              message_.empty() ? exr_get_default_error_message(result) : message_));
+  }
+
+ private:
+  static std::int64_t write(exr_const_context_t, void* self, const void* buffer, std::uint64_t size,
+                            std::uint64_t offset, exr_stream_error_func_ptr_t) {
+    auto& core = *static_cast<CoreFile*>(self);
+    try {
+      if (core.file_.position() != offset) core.file_.seek(offset);
+      core.file_.write(buffer, size);
+      return static_cast<std::int64_t>(size);
+    } catch (...) {
+      core.stream_error_ = std::current_exception();
+      return -1;
+    }
+  }
+  static void error(exr_const_context_t context, exr_result_t, const char* message) {
+    void* self = nullptr;  // none yet when the context itself could not be made
+    if (exr_get_user_data(context, &self) == EXR_ERR_SUCCESS && self != nullptr) {
+      static_cast<CoreFile*>(self)->message_ = message;
+    }
+  }
+
+  detail::AtomicFile& file_;
+  exr_context_t context_ = nullptr;
+  std::exception_ptr stream_error_;
+  std::string message_;
+};
+
+// OpenEXR's ZIP chunk: the bytes split into the even-indexed then the odd-indexed ones, each
+// replaced by its difference from the one before plus 128, deflated as a zlib stream. A chunk
+// that would not shrink is stored as it is: readers tell the two apart by its size.
+class ZipChunkEncoder {
+ public:
+  explicit ZipChunkEncoder(int level)
+      : compressor_(libdeflate_alloc_compressor(level), &libdeflate_free_compressor) {
+    if (compressor_ == nullptr) throw std::bad_alloc();
+  }
+
+  std::span<const std::uint8_t> encode(std::span<const std::uint8_t> packed) {
+    const std::size_t size = packed.size();
+    if (size == 0) return packed;
+    predicted_.resize(size);
+    // In one pass from the packed bytes, no iteration depending on another: -O3 vectorises it.
+    const std::uint8_t* in = packed.data();
+    std::uint8_t* out = predicted_.data();
+    const std::size_t evens = (size + 1) / 2;
+    out[0] = in[0];
+    for (std::size_t i = 1; i < evens; ++i) {
+      out[i] = static_cast<std::uint8_t>(in[2 * i] - in[2 * i - 2] + 128);
+    }
+    if (size > 1) out[evens] = static_cast<std::uint8_t>(in[1] - in[2 * evens - 2] + 128);
+    for (std::size_t i = 1; i < size / 2; ++i) {
+      out[evens + i] = static_cast<std::uint8_t>(in[2 * i + 1] - in[2 * i - 1] + 128);
+    }
+    compressed_.resize(libdeflate_zlib_compress_bound(compressor_.get(), size));
+    const std::size_t compressed = libdeflate_zlib_compress(
+        compressor_.get(), predicted_.data(), size, compressed_.data(), compressed_.size());
+    if (compressed == 0 || compressed >= size) return packed;
+    return {compressed_.data(), compressed};
+  }
+
+ private:
+  std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor_;
+  std::vector<std::uint8_t> predicted_;
+  std::vector<std::uint8_t> compressed_;
+};
+
+template <class T>
+void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, const Image& image,
+                   const Job& job, int gradient_axes, exr_compression_t compression) {
+  constexpr exr_pixel_type_t type = std::is_same_v<T, half> ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT;
+  // A chunk holds its lines' channels one after another, each little-endian, as OpenEXR stores
+  // them on disk; these are this machine's own bytes.
+  static_assert(std::endian::native == std::endian::little);
+  CoreFile core(file);
+  exr_context_t context = core.context();
+  int part = 0;
+  core.check(exr_add_part(context, nullptr, EXR_STORAGE_SCANLINE, &part), "adding the image");
+  // Attributes go in sorted by name, as OpenEXR's C++ library writes them. Fragile readers
+  // depend on it: ffmpeg 5.1 reads at most 255 bytes of an attribute it does not know, so after
+  // the job's text it finds its place again only among the short attributes that follow.
+  const std::vector<std::string> names = channelNames(job.output.channels, gradient_axes);
+  exr_attr_box2i_t window{};
+  window.max.x = image.width - 1;
+  window.max.y = image.height - 1;
+  const exr_attr_rational_t fps{attributes.fps.n, attributes.fps.d};
+  const exr_attr_v2f_t window_center{};
+  std::vector<std::pair<std::string, std::function<exr_result_t()>>> setters = {
+      {"channels",
+       [&] {
+         exr_result_t result = EXR_ERR_SUCCESS;
+         for (const std::string& name : names) {
+           if (result == EXR_ERR_SUCCESS) {
+             result = exr_add_channel(context, part, name.c_str(), type,
+                                      EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1);
+           }
+         }
+         return result;
+       }},
+      {"compression", [&] { return exr_set_compression(context, part, compression); }},
+      {"dataWindow", [&] { return exr_set_data_window(context, part, &window); }},
+      {"displayWindow", [&] { return exr_set_display_window(context, part, &window); }},
+      {"framesPerSecond",
+       [&] { return exr_attr_set_rational(context, part, "framesPerSecond", &fps); }},
+      {"lineOrder", [&] { return exr_set_lineorder(context, part, EXR_LINEORDER_INCREASING_Y); }},
+      {"pixelAspectRatio", [&] { return exr_set_pixel_aspect_ratio(context, part, 1.0f); }},
+      {"screenWindowCenter",
+       [&] { return exr_set_screen_window_center(context, part, &window_center); }},
+      {"screenWindowWidth", [&] { return exr_set_screen_window_width(context, part, 1.0f); }},
+      {kFrameAttribute,
+       [&] {
+         return exr_attr_set_int(context, part, kFrameAttribute,
+                                 static_cast<int>(attributes.frame));
+       }},
+  };
+  for (const auto& attribute : attributes.strings) {
+    setters.emplace_back(attribute.first, [&] {
+      return exr_attr_set_string(context, part, attribute.first.c_str(), attribute.second.c_str());
+    });
+  }
+  std::sort(setters.begin(), setters.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [name, set] : setters) {
+    core.check(set(), fmt::format("setting '{}'", name));
+  }
+  core.check(exr_write_header(context), "writing the header");
+
+  // The file lists its channels sorted by name, and a chunk's lines hold them in that order.
+  const exr_attr_chlist_t* listed = nullptr;
+  core.check(exr_get_channels(context, part, &listed), "listing the channels");
+  std::vector<int> order;
+  for (int i = 0; i < listed->num_channels; ++i) {
+    const auto found = std::find(names.begin(), names.end(), listed->entries[i].name.str);
+    order.push_back(static_cast<int>(found - names.begin()));
+  }
+  std::int32_t lines_per_chunk = 1;
+  core.check(exr_get_scanlines_per_chunk(context, part, &lines_per_chunk), "sizing the chunks");
+
+  std::optional<ZipChunkEncoder> zip;
+  if (compression != EXR_COMPRESSION_NONE) zip.emplace(job.output.zip_level);
+  const auto row_bytes = static_cast<std::size_t>(image.width) * sizeof(T);
+  std::vector<std::uint8_t> packed;
+  std::vector<float> floats;
+  for (int first = 0; first < image.height; first += lines_per_chunk) {
+    const int last = std::min(image.height, first + lines_per_chunk);
+    packed.resize(row_bytes * names.size() * static_cast<std::size_t>(last - first));
+    std::uint8_t* out = packed.data();
+    for (int y = first; y < last; ++y) {
+      for (const int channel : order) {
+        channelRow(image, job.output.channels, channel, y, reinterpret_cast<T*>(out), floats);
+        out += row_bytes;
+      }
+    }
+    const std::span<const std::uint8_t> chunk = zip ? zip->encode(packed) : packed;
+    core.check(exr_write_scanline_chunk(context, part, first, chunk.data(), chunk.size()),
+               "writing pixels");
+  }
+  core.finish();
+}
+
+// Writes the frame through the library that has its compression.
+template <class T>
+void writeFrame(detail::AtomicFile& file, const FrameAttributes& attributes, const Image& image,
+                const Job& job, int gradient_axes) {
+  switch (job.output.compression) {
+    case Compression::kNone:
+      return writeWithCore<T>(file, attributes, image, job, gradient_axes, EXR_COMPRESSION_NONE);
+    case Compression::kZip:
+      return writeWithCore<T>(file, attributes, image, job, gradient_axes, EXR_COMPRESSION_ZIP);
+    case Compression::kZips:
+      return writeWithCore<T>(file, attributes, image, job, gradient_axes, EXR_COMPRESSION_ZIPS);
+    case Compression::kPiz:
+      return writeWithImf<T>(file, attributes, image, job, gradient_axes, Imf::PIZ_COMPRESSION);
+    case Compression::kDwaa:
+      return writeWithImf<T>(file, attributes, image, job, gradient_axes, Imf::DWAA_COMPRESSION);
+    case Compression::kDwab:
+      return writeWithImf<T>(file, attributes, image, job, gradient_axes, Imf::DWAB_COMPRESSION);
+  }
+}
+
 }  // namespace
 
 void writeExr(const std::filesystem::path& path, const Image& image, const Job& job,
               std::int64_t frame) {
   try {
-    Imf::Header header(image.width, image.height);
-    header.compression() = exrCompression(job.output.compression);
-    header.zipCompressionLevel() = job.output.zip_level;
-    Imf::addFramesPerSecond(header, Imf::guessExactFps(job.output.fps));
-    Imf::addCapDate(header, captureDate());
-    if (const char* user = std::getenv("USER"); user != nullptr) Imf::addOwner(header, user);
-    header.insert("software", Imf::StringAttribute(fmt::format("noisefarm {}", kVersion)));
-    header.insert(kJobAttribute, Imf::StringAttribute(job.canonical));
-    header.insert(kJobHashAttribute, Imf::StringAttribute(job.hash));
-    header.insert(kFrameAttribute, Imf::IntAttribute(static_cast<int>(frame)));
-
+    const FrameAttributes attributes(job, frame);
     detail::AtomicFile file(path);
     const int gradient_axes = image.gradients.empty() ? 0 : job.pattern.root.dimensions();
     if (job.output.pixel == PixelType::kHalf) {
-      writeChannels<half>(file, header, image, job.output.channels, gradient_axes,
-                          Imf::PixelType::HALF);
+      writeFrame<half>(file, attributes, image, job, gradient_axes);
     } else {
-      writeChannels<float>(file, header, image, job.output.channels, gradient_axes,
-                           Imf::PixelType::FLOAT);
+      writeFrame<float>(file, attributes, image, job, gradient_axes);
     }
     file.commit();
   } catch (const IoError&) {

@@ -19,7 +19,7 @@ depends=$(dpkg-deb -f "$deb" Depends)
 recommends=$(dpkg-deb -f "$deb" Recommends)
 echo "Depends: $depends"
 echo "Recommends: $recommends"
-for package in ocl-icd-libopencl1 libopenexr libfmt libpng16 libc6 libstdc++6; do
+for package in ocl-icd-libopencl1 libopenexr libdeflate0 libfmt libpng16 libc6 libstdc++6; do
   grep -q "$package" <<< "$depends" || fail "Depends lacks $package"
 done
 grep -q pocl-opencl-icd <<< "$recommends" || fail "PoCL is not recommended"
