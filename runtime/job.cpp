@@ -149,7 +149,7 @@ TableSpec outputTable() {
                .type = ValueType::kInteger,
                .default_value = std::int64_t{4},
                .summary = "deflate's level for zip, zips and dwa's lossless part: 1 encodes "
-                          "1.4x as fast as 4 (OpenEXR's) into 14% larger files",
+                          "1.2-1.4x as fast as 4 (OpenEXR's) into 1-14% larger files",
                .min = 1,
                .max = 9},
               {.name = "derivatives",

@@ -419,17 +419,17 @@ TEST_CASE("the same job renders byte-identical files in two processes", "[cli][r
 }
 
 TEST_CASE(
-    "render --fast writes PIZ unless --set names a compression, and --writers changes no pixel",
+    "render --fast deflates at level 1 unless --set names a level, and --writers changes no pixel",
     "[cli][render]") {
   const std::vector<std::string> environment = {"SOURCE_DATE_EPOCH=1700000000"};
   test::TempDir fast;
   writeText(fast.path() / "job.toml", kSmallJob);
   REQUIRE(runCli({"render", "job.toml", "--fast"}, "", fast.path(), environment).exit_code == 0);
   CHECK(Imf::InputFile((fast.path() / "frames/n.0002.exr").c_str()).header().compression() ==
-        Imf::PIZ_COMPRESSION);
-  CHECK_THAT(runCli({"validate", "--print", "--fast"}).out, Contains("compression = \"piz\""));
-  CHECK_THAT(runCli({"validate", "--print", "--fast", "--set", "output.compression=\"dwab\""}).out,
-             Contains("compression = \"dwab\""));
+        Imf::ZIP_COMPRESSION);
+  CHECK_THAT(runCli({"validate", "--print", "--fast"}).out, Contains("zip_level = 1"));
+  CHECK_THAT(runCli({"validate", "--print", "--fast", "--set", "output.zip_level=7"}).out,
+             Contains("zip_level = 7"));
 
   // Three writers and one write the same files (the job, output path included, is in each).
   test::TempDir one, three;

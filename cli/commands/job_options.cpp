@@ -38,9 +38,9 @@ void JobOptions::addTo(CLI::App& app) {
                  "(MP4 and GIF of sequences, where ffmpeg is installed), or none; default: all")
       ->type_name("LIST");
   app.add_flag("--fast", fast,
-               fmt::format("encode frames faster, into larger files: output.compression = \"{}\" "
-                           "(lossless) unless --set gives one",
-                           kFastCompression));
+               fmt::format("encode frames faster, into slightly larger files: output.zip_level "
+                           "= {} unless --set gives one",
+                           kFastZipLevel));
   app.add_option("--max-pixels", limits.max_pixels,
                  fmt::format("the most pixels a frame or input image may have (a guard against "
                              "typos; default {}, at most {})",
@@ -79,7 +79,7 @@ std::vector<std::string> JobOptions::arguments(const Job& job) const {
 Job JobOptions::load(bool for_writing) const {
   // The preset first, so that the job's own --set wins over it.
   std::vector<std::string> all;
-  if (fast) all.push_back(fmt::format("output.compression=\"{}\"", kFastCompression));
+  if (fast) all.push_back(fmt::format("output.zip_level={}", kFastZipLevel));
   all.insert(all.end(), overrides.begin(), overrides.end());
   if (const std::string spec = frameSpec(); !spec.empty()) {
     all.push_back("output.frames=\"" + spec + "\"");

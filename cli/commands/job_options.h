@@ -12,9 +12,10 @@
 
 namespace noisefarm::cli {
 
-// What --fast writes frames with: lossless and 1.4-2.4x faster to encode than ZIP, the default,
-// for files as large (fire) to 3x larger (smooth noise); docs/performance.md has the figures.
-inline constexpr const char* kFastCompression = "piz";
+// What --fast sets: ZIP deflated at level 1, lossless, 1.2-1.4x faster to encode than the
+// default level for files 1-14% larger. PIZ, the preset until ZIP was deflated by libdeflate,
+// is now slower than this and up to 2.4x larger; docs/performance.md has the figures.
+inline constexpr const char* kFastZipLevel = "1";
 
 // `--set KEY=VALUE`, repeatable, one value each time, so that a positional argument after it
 // (`render --set a=1 job.toml`) stays a positional argument.
@@ -28,7 +29,7 @@ struct JobOptions {
   std::optional<std::int64_t> start, end, step;  // --start/--end/--step: another way to --frames
   std::string previews;                          // --preview: "png,mp4,gif" or "none"
   JobLimits limits;                              // --max-pixels
-  bool fast = false;  // --fast: output.compression = kFastCompression unless --set says otherwise
+  bool fast = false;  // --fast: output.zip_level = kFastZipLevel unless --set says otherwise
 
   void addTo(CLI::App& app);
   // Loads and validates the job, and its output location unless it is loaded only to be
