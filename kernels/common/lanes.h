@@ -71,28 +71,31 @@ typedef NF_LANE_CAT(uint, NF_LANES) nf_lu;
 #define NF_LANE_TRUE (-1)
 #endif
 
-// table[i] a lane, as uint: OpenCL C has no gather, so W scalar loads, which cost more than the
-// rest of the noise (simplex 3D: 211 against 500 Msamples/s hashed). For the reference-exact
-// tables alone (simplex at seed 0); the fast noises hash instead. `i` is evaluated once a lane:
-// pass a variable.
+// table[i] a lane, as `type` (a scalar type's name), built lane by lane. From memory that is W
+// scalar loads (OpenCL C has no gather), which cost more than the rest of a noise (simplex 3D:
+// 211 against 500 Msamples/s hashed): for the reference-exact tables alone (simplex at seed 0);
+// the fast noises hash instead. From a 16-entry vector in registers, with 16 lanes, LLVM
+// recognises this form as one permute (vpermps on AVX-512), where OpenCL's shuffle() compiles
+// under PoCL 3.1 to code 5x slower than selects. `i` is evaluated once a lane: pass a variable.
 #if NF_LANES == 1
-#define NF_LANE_GATHER(table, i) ((uint)(table)[i])
+#define NF_LANE_PICK(type, table, i) ((type)(table)[i])
 #elif NF_LANES == 2
-#define NF_LANE_GATHER(table, i) ((uint2)((table)[(i).s0], (table)[(i).s1]))
+#define NF_LANE_PICK(type, table, i) ((type##2)((table)[(i).s0], (table)[(i).s1]))
 #elif NF_LANES == 4
-#define NF_LANE_GATHER(table, i) \
-  ((uint4)((table)[(i).s0], (table)[(i).s1], (table)[(i).s2], (table)[(i).s3]))
+#define NF_LANE_PICK(type, table, i) \
+  ((type##4)((table)[(i).s0], (table)[(i).s1], (table)[(i).s2], (table)[(i).s3]))
 #elif NF_LANES == 8
-#define NF_LANE_GATHER(table, i)                                                                \
-  ((uint8)((table)[(i).s0], (table)[(i).s1], (table)[(i).s2], (table)[(i).s3], (table)[(i).s4], \
-           (table)[(i).s5], (table)[(i).s6], (table)[(i).s7]))
+#define NF_LANE_PICK(type, table, i)                                                              \
+  ((type##8)((table)[(i).s0], (table)[(i).s1], (table)[(i).s2], (table)[(i).s3], (table)[(i).s4], \
+             (table)[(i).s5], (table)[(i).s6], (table)[(i).s7]))
 #else
-#define NF_LANE_GATHER(table, i)                                                                 \
-  ((uint16)((table)[(i).s0], (table)[(i).s1], (table)[(i).s2], (table)[(i).s3], (table)[(i).s4], \
-            (table)[(i).s5], (table)[(i).s6], (table)[(i).s7], (table)[(i).s8], (table)[(i).s9], \
-            (table)[(i).sa], (table)[(i).sb], (table)[(i).sc], (table)[(i).sd], (table)[(i).se], \
-            (table)[(i).sf]))
+#define NF_LANE_PICK(type, table, i)                                                               \
+  ((type##16)((table)[(i).s0], (table)[(i).s1], (table)[(i).s2], (table)[(i).s3], (table)[(i).s4], \
+              (table)[(i).s5], (table)[(i).s6], (table)[(i).s7], (table)[(i).s8], (table)[(i).s9], \
+              (table)[(i).sa], (table)[(i).sb], (table)[(i).sc], (table)[(i).sd], (table)[(i).se], \
+              (table)[(i).sf]))
 #endif
+#define NF_LANE_GATHER(table, i) NF_LANE_PICK(uint, table, i)
 
 // A split point over lanes: the lattice cell and the fraction within it, axis by axis.
 typedef struct {
