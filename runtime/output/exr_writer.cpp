@@ -1,8 +1,8 @@
 // OpenEXR output and frames read back (for the video previews). Uncompressed, ZIP and ZIPS
-// frames are written through OpenEXRCore with chunks deflated by libdeflate (1.8x zlib's speed
-// at OpenEXR's default level, for files no larger: docs/performance.md, "EXR encoding through
-// libdeflate"); PIZ and DWA through OpenEXR's general interface, whose compressors they are.
-// Either way into an AtomicFile.
+// frames are written through OpenEXRCore's chunk writer, ZIP's chunks deflated by libdeflate
+// (1.7-1.8x zlib's speed at OpenEXR's default level, for files no larger: docs/performance.md,
+// "EXR encoding through libdeflate"); PIZ and DWA through OpenEXR's general interface, whose
+// compressors they are. Either way into an AtomicFile.
 #include <ImfArray.h>
 #include <ImfChannelList.h>
 #include <ImfCompression.h>
@@ -28,7 +28,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdlib>
-#include <cstring>
 #include <ctime>
 #include <exception>
 #include <functional>
@@ -300,15 +299,15 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, 
   exr_context_t context = core.context();
   int part = 0;
   core.check(exr_add_part(context, nullptr, EXR_STORAGE_SCANLINE, &part), "adding the image");
-  // Attributes go in sorted by name, as OpenEXR's C++ library writes them. Fragile readers
-  // depend on it: ffmpeg 5.1 reads at most 255 bytes of an attribute it does not know, so after
-  // the job's text it finds its place again only among the short attributes that follow.
   const std::vector<std::string> names = channelNames(job.output.channels, gradient_axes);
   exr_attr_box2i_t window{};
   window.max.x = image.width - 1;
   window.max.y = image.height - 1;
   const exr_attr_rational_t fps{attributes.fps.n, attributes.fps.d};
   const exr_attr_v2f_t window_center{};
+  // Attributes go in sorted by name, as OpenEXR's C++ library writes them. Fragile readers
+  // depend on it: ffmpeg 5.1 reads at most 255 bytes of an attribute it does not know, so after
+  // the job's text it finds its place again only among the short attributes that follow.
   std::vector<std::pair<std::string, std::function<exr_result_t()>>> setters = {
       {"channels",
        [&] {
