@@ -8,6 +8,7 @@
 #include <half.h>
 #include <png.h>
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -86,7 +87,9 @@ TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
   REQUIRE(Imf::hasFramesPerSecond(header));
   CHECK(Imf::framesPerSecond(header) == Imf::Rational(25, 1));
   CHECK(Imf::hasCapDate(header));
-  CHECK(header.typedAttribute<Imf::StringAttribute>(kJobAttribute).value() == job.canonical);
+  const std::string job_text = header.typedAttribute<Imf::StringAttribute>(kJobAttribute).value();
+  CHECK(job_text.starts_with(job.canonical));
+  CHECK(job_text.find_first_not_of('\n', job.canonical.size()) == std::string::npos);
   CHECK(header.typedAttribute<Imf::StringAttribute>(kJobHashAttribute).value() == job.hash);
   CHECK(header.typedAttribute<Imf::IntAttribute>(kFrameAttribute).value() == 3);
   CHECK_THAT(header.typedAttribute<Imf::StringAttribute>("software").value(),
@@ -174,6 +177,28 @@ TEST_CASE("exrheader reads what noisefarm writes", "[exr]") {
   REQUIRE(result.exit_code == 0);
   CHECK_THAT(result.out, Catch::Matchers::Contains("compression (type compression): dwa"));
   CHECK_THAT(result.out, Catch::Matchers::Contains("noisefarm/jobHash"));
+}
+
+TEST_CASE("ffmpeg reads frames whatever the length of their job's text", "[exr]") {
+  // Debian 12's ffmpeg (5.1) loses its place after an attribute longer than 255 bytes unless
+  // what follows brings it back, by the length of that attribute modulo 771 (exr_writer.cpp):
+  // one frame a length for 771 lengths in a row, set by the output path's, read by one ffmpeg
+  // that stops at the first frame it cannot decode.
+  test::TempDir dir;
+  const Image image = testImage(32, 16, 32);
+  for (int extra = 0; extra < 771; ++extra) {
+    const Job job = parseJob(
+        "[pattern]\ntype = \"white\"\n", "<test>",
+        std::vector<std::string>{
+            "output.path=\"" + std::string(static_cast<std::size_t>(extra), 'x') + ".####.exr\""});
+    writeExr(dir.path() / fmt::format("f.{:04}.exr", extra), image, job, 1);
+  }
+  const test::CliResult ffmpeg =
+      test::runProgram("ffmpeg", {"-v", "error", "-xerror", "-start_number", "0", "-i",
+                                  (dir.path() / "f.%04d.exr").string(), "-f", "null", "-"});
+  INFO(ffmpeg.err);
+  CHECK(ffmpeg.exit_code == 0);
+  CHECK(ffmpeg.err.empty());
 }
 
 TEST_CASE("a failed write leaves no file under the final name", "[exr]") {

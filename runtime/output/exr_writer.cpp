@@ -60,6 +60,19 @@ std::string captureDate() {
   return text;
 }
 
+// The job's text as a frame stores it: with newlines appended so that ffmpeg 5.1 (Debian 12's)
+// reads the file. Its EXR reader takes at most 255 bytes of an attribute it does not know, then
+// parses the rest of the text as further attributes of 771 bytes each (a 255-byte name, a
+// 255-byte type, a size and 255 bytes of value, as no NUL comes); a rest that is a multiple of
+// 771 lands it exactly on the next attribute. Without this, one job in five or six was unreadable
+// to it, by the length of its text alone.
+std::string storedJobText(const std::string& canonical) {
+  constexpr std::size_t kRead = 255, kRound = 771;
+  std::string text = canonical;
+  if (text.size() > kRead) text.append((kRound - (text.size() - kRead) % kRound) % kRound, '\n');
+  return text;
+}
+
 // What a frame's header says besides its pixels' layout, whichever library writes it.
 struct FrameAttributes {
   Imf::Rational fps;
@@ -72,7 +85,7 @@ struct FrameAttributes {
     if (const char* user = std::getenv("USER"); user != nullptr)
       strings.emplace_back("owner", user);
     strings.emplace_back("software", fmt::format("noisefarm {}", kVersion));
-    strings.emplace_back(kJobAttribute, job.canonical);
+    strings.emplace_back(kJobAttribute, storedJobText(job.canonical));
     strings.emplace_back(kJobHashAttribute, job.hash);
   }
 };

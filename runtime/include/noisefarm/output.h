@@ -79,7 +79,8 @@ void writeCsv(const std::filesystem::path& path, const Image& image);
 // folder keep theirs. Returns how many were removed.
 std::size_t removeStaleTemporaries(std::span<const std::filesystem::path> finals);
 
-// The names of the EXR header attributes noisefarm adds.
+// The names of the EXR header attributes noisefarm adds. The job's text may end in extra
+// newlines (for ffmpeg 5.1's reader: exr_writer.cpp).
 inline constexpr const char* kJobAttribute = "noisefarm/job";
 inline constexpr const char* kJobHashAttribute = "noisefarm/jobHash";
 inline constexpr const char* kFrameAttribute = "noisefarm/frame";
