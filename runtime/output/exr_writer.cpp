@@ -374,20 +374,22 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, 
 
   std::optional<ZipChunkEncoder> zip;
   if (compression != EXR_COMPRESSION_NONE) zip.emplace(job.output.zip_level);
-  const auto row_bytes = static_cast<std::size_t>(image.width) * sizeof(T);
-  std::vector<std::uint8_t> packed;
+  const auto width = static_cast<std::size_t>(image.width);
+  std::vector<T> packed;
   std::vector<float> floats;
   for (int first = 0; first < image.height; first += lines_per_chunk) {
     const int last = std::min(image.height, first + lines_per_chunk);
-    packed.resize(row_bytes * names.size() * static_cast<std::size_t>(last - first));
-    std::uint8_t* out = packed.data();
+    packed.resize(width * names.size() * static_cast<std::size_t>(last - first));
+    T* out = packed.data();
     for (int y = first; y < last; ++y) {
       for (const int channel : order) {
-        channelRow(image, job.output.channels, channel, y, reinterpret_cast<T*>(out), floats);
-        out += row_bytes;
+        channelRow(image, job.output.channels, channel, y, out, floats);
+        out += width;
       }
     }
-    const std::span<const std::uint8_t> chunk = zip ? zip->encode(packed) : packed;
+    const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(packed.data()),
+                                              packed.size() * sizeof(T));
+    const std::span<const std::uint8_t> chunk = zip ? zip->encode(bytes) : bytes;
     core.check(exr_write_scanline_chunk(context, part, first, chunk.data(), chunk.size()),
                "writing pixels");
   }
