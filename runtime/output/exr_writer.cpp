@@ -82,8 +82,9 @@ struct FrameAttributes {
   FrameAttributes(const Job& job, std::int64_t frame_number)
       : fps(Imf::guessExactFps(job.output.fps)), frame(frame_number) {
     strings.emplace_back("capDate", captureDate());
-    if (const char* user = std::getenv("USER"); user != nullptr)
+    if (const char* user = std::getenv("USER"); user != nullptr) {
       strings.emplace_back("owner", user);
+    }
     strings.emplace_back("software", fmt::format("noisefarm {}", kVersion));
     strings.emplace_back(kJobAttribute, storedJobText(job.canonical));
     strings.emplace_back(kJobHashAttribute, job.hash);
@@ -324,14 +325,12 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, 
   std::vector<std::pair<std::string, std::function<exr_result_t()>>> setters = {
       {"channels",
        [&] {
-         exr_result_t result = EXR_ERR_SUCCESS;
          for (const std::string& name : names) {
-           if (result == EXR_ERR_SUCCESS) {
-             result = exr_add_channel(context, part, name.c_str(), type,
-                                      EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1);
-           }
+           const exr_result_t result = exr_add_channel(context, part, name.c_str(), type,
+                                                       EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1);
+           if (result != EXR_ERR_SUCCESS) return result;
          }
-         return result;
+         return exr_result_t{EXR_ERR_SUCCESS};
        }},
       {"compression", [&] { return exr_set_compression(context, part, compression); }},
       {"dataWindow", [&] { return exr_set_data_window(context, part, &window); }},
