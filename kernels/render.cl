@@ -15,14 +15,18 @@
 
 // One axis of the split noise-space point of pixel (qx - 0.5, qy - 0.5): the centre is
 // origin + qx step_x + qy step_y. Over lanes: a row's pixels side by side, qy in every lane as
-// well, so that qy step_y rounds as in scalars (fused into the sum, not before a splat).
-NF_INLINE nf_lf nf_pixel_axis(int origin_cell, float origin_frac, float step_x, float step_y,
-                              nf_lf qx, nf_lf qy, nf_li* cell) {
-  nf_lf offset = origin_frac + qx * step_x + qy * step_y;
-  nf_lf whole = NF_LANE_FLOOR(offset);
-  *cell = origin_cell + NF_LANE_INT(whole);
-  return offset - whole;
-}
+// well, so that qy step_y rounds as in scalars (fused into the sum, not before a splat); and as
+// nf_pixel_axis_uniform for the axes a row's pixels share (common/lanes.h).
+#define NF_DEFINE_PIXEL_AXIS(name, W)                                                        \
+  NF_INLINE NF_LANE_CAT(float, W)                                                            \
+      name(int origin_cell, float origin_frac, float step_x, float step_y,                   \
+           NF_LANE_CAT(float, W) qx, NF_LANE_CAT(float, W) qy, NF_LANE_CAT(int, W) * cell) { \
+    NF_LANE_CAT(float, W) offset = origin_frac + qx * step_x + qy * step_y;                  \
+    NF_LANE_CAT(float, W) whole = NF_LANE_FLOOR(offset);                                     \
+    *cell = origin_cell + NF_LANE_CAT(convert_int, W)(whole);                                \
+    return offset - whole;                                                                   \
+  }
+NF_DEFINE_LANE_AND_UNIFORM(NF_DEFINE_PIXEL_AXIS, nf_pixel_axis)
 
 // The split point of pixel (px, py), in scalars (see NF_DOMAIN_ARGS).
 #define NF_PIXEL_POINT(px, py, cell, frac)                                         \
@@ -48,17 +52,19 @@ NF_INLINE nf_lf nf_pixel_axis(int origin_cell, float origin_frac, float step_x, 
 #if NF_LANES > 1
 // The value pass over lanes (common/lanes.h): NF_LANES pixels of a row a work-item, so the
 // global size's first axis is the padded row's pixels / NF_LANES. The only entry point of
-// such a program.
+// such a program. A frame's rows run along noise-space x (step_x has no other component,
+// as frameDomain() on the host makes it), so the lanes share the point's y, z and w: those take
+// qx = 0, which adds the same exact 0 as qx step_x does in the scalar kernel.
 __kernel void nf_render(__global float* values, int pitch, NF_DOMAIN_ARGS, int first_row,
                         __global const float* images, float frame, float fps) {
   int px = (int)get_global_id(0) * NF_LANES, row = (int)get_global_id(1);
   nf_lf qx = NF_LANE_FLOAT(px + NF_LANE_INDEX) + 0.5f;
-  nf_lf qy = (nf_lf)((float)(first_row + row) + 0.5f);
+  float qy = (float)(first_row + row) + 0.5f;
   nf_lpoint p;
-  p.frac[0] = nf_pixel_axis(cell_x, frac_x, step_x_x, step_y_x, qx, qy, &p.cell[0]);
-  p.frac[1] = nf_pixel_axis(cell_y, frac_y, step_x_y, step_y_y, qx, qy, &p.cell[1]);
-  p.frac[2] = nf_pixel_axis(cell_z, frac_z, step_x_z, step_y_z, qx, qy, &p.cell[2]);
-  p.frac[3] = nf_pixel_axis(cell_w, frac_w, step_x_w, step_y_w, qx, qy, &p.cell[3]);
+  p.frac_x = nf_pixel_axis(cell_x, frac_x, step_x_x, step_y_x, qx, (nf_lf)(qy), &p.cell_x);
+  p.frac_y = nf_pixel_axis_uniform(cell_y, frac_y, 0.0f, step_y_y, 0.0f, qy, &p.cell_y);
+  p.frac_z = nf_pixel_axis_uniform(cell_z, frac_z, 0.0f, step_y_z, 0.0f, qy, &p.cell_z);
+  p.frac_w = nf_pixel_axis_uniform(cell_w, frac_w, 0.0f, step_y_w, 0.0f, qy, &p.cell_w);
   nf_context context = {images, frame, fps};
   NF_LANE_STORE(nf_value_lanes(p, context), values + row * pitch + px);
 }

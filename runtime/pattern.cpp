@@ -36,6 +36,9 @@ constexpr std::array<std::uint8_t, 256> kPerlinPermutation = {
 
 constexpr int kMaxPeriod = 1 << 24;
 
+// The axes' names in OpenCL C: components and nf_lpoint's members.
+constexpr std::array<char, 4> kAxisNames = {'x', 'y', 'z', 'w'};
+
 const char* swizzle(int dimensions) {
   static constexpr const char* kSwizzles[] = {"", ".x", ".xy", ".xyz", ""};
   return kSwizzles[dimensions];
@@ -612,8 +615,8 @@ class SourceWriter {
     const int dims = spec.dimensions;
     std::vector<std::string> args;
     args.reserve(3 * static_cast<std::size_t>(dims) + 1 + noise.params.size());
-    for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.cell[{}]", a));
-    for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.frac[{}]", a));
+    for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.cell_{}", kAxisNames[a]));
+    for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.frac_{}", kAxisNames[a]));
     args.push_back(fmt::format("{}u", spec.seed));
     if (noise.uses_permutation) args.push_back(permutation(spec, name));
     if (noise.tileable) {
@@ -683,12 +686,13 @@ class SourceWriter {
     const Affine normal = normalization(spec.normalize, node.ownRange(footprint_));
     if (lanes_ > 1) {
       std::string scaled;
+      // x over lanes, the axes the lanes share in scalars (common/lanes.h's nf_lpoint).
       for (int a = 0; a < 4; ++a) {
         scaled += fmt::format(
-            "    q.frac[{0}] = nf_scale_axis(p.cell[{0}], p.frac[{0}], {1}_whole[i], {1}_low[i],\n"
-            "                              {1}_scale[i], {1}_offset_cell[i].s{0},\n"
-            "                              {1}_offset_frac[i].s{0}, &q.cell[{0}]);\n",
-            a, name);
+            "    q.frac_{0} = nf_scale_axis{1}(p.cell_{0}, p.frac_{0}, {2}_whole[i], {2}_low[i],\n"
+            "                              {2}_scale[i], {2}_offset_cell[i].s{3},\n"
+            "                              {2}_offset_frac[i].s{3}, &q.cell_{0});\n",
+            kAxisNames[a], a == 0 ? "" : "_uniform", name, a);
       }
       body_ += fmt::format(
           "// {0}: {1} octaves of {2}, lacunarity {3}, gain {4}, over lanes\n"

@@ -245,6 +245,10 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
       if (noise.tileable)
         cases.push_back(
             {{"pattern.type=" + type, dimensions, "pattern.period=[3, 2, 5]"}, device_width});
+      // Several cells a pixel: a work-item's lanes span more corners than a table of them holds
+      // (kernels/common/lanes.h's nf_lane_table), so each lane hashes its own.
+      cases.push_back(
+          {{"pattern.type=" + type, dimensions, "pattern.frequency=200"}, device_width});
       if (noise.uses_permutation)  // seed 0's reference table as well as the other seeds' hash
         cases.push_back({{"pattern.type=" + type, dimensions, "pattern.seed=0"}, device_width});
       for (const FractalInfo& fractal : fractalRegistry()) {

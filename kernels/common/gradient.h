@@ -11,10 +11,12 @@
 #if NF_LANES == 16
 // Over 16 lanes, each component is a register permute of its column of the table
 // (NF_LANE_PICK): perlin 3D 1300 against 950 Msamples/s with the selects below.
+#define NF_CUBE_EDGE_X ((float16)(1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 1, 0, -1, 0))
+#define NF_CUBE_EDGE_Y ((float16)(1, 1, -1, -1, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1))
+#define NF_CUBE_EDGE_Z ((float16)(0, 0, 0, 0, 1, 1, -1, -1, 1, 1, -1, -1, 0, 1, 0, -1))
+
 NF_INLINE void nf_cube_edge_components(nf_lu h, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
-  const float16 x = (float16)(1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 1, 0, -1, 0);
-  const float16 y = (float16)(1, 1, -1, -1, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1);
-  const float16 z = (float16)(0, 0, 0, 0, 1, 1, -1, -1, 1, 1, -1, -1, 0, 1, 0, -1);
+  const float16 x = NF_CUBE_EDGE_X, y = NF_CUBE_EDGE_Y, z = NF_CUBE_EDGE_Z;
   const nf_lu i = h & 15u;
   *gx = NF_LANE_PICK(float, x, i);
   *gy = NF_LANE_PICK(float, y, i);
@@ -51,6 +53,32 @@ NF_INLINE nf_lf nf_cube_edge_dot(nf_lu h, nf_lf x, nf_lf y, nf_lf z) {
   nf_lf u = NF_LANE_SELECT(y, x, h < 8u);
   nf_lf v = NF_LANE_SELECT(NF_LANE_SELECT(z, x, (h == 12u) | (h == 14u)), y, h < 4u);
   return NF_LANE_SELECT(u, -u, (h & 1u) != 0u) + NF_LANE_SELECT(v, -v, (h & 2u) != 0u);
+}
+#endif
+
+// The same dot products along a line of corners, the lanes differing in x alone (common/lanes.h):
+// the line's y and z parts are computed once. Over 16 lanes, the line is the table of the 16
+// gradients' gy y + gz z, from which a corner picks its entry: an exact +-y or +-z where gx is
+// not 0, the rounded sum where it is, so the dot products are nf_cube_edge_dot's bit for bit.
+#if NF_LANES == 16
+typedef float16 nf_cube_edge_line;
+
+NF_INLINE nf_cube_edge_line nf_cube_edge_line_at(float y, float z) {
+  return NF_CUBE_EDGE_Y * y + NF_CUBE_EDGE_Z * z;
+}
+
+NF_INLINE nf_lf nf_cube_edge_line_dot(nf_lu h, nf_lf x, nf_cube_edge_line line) {
+  const float16 gx = NF_CUBE_EDGE_X;
+  const nf_lu i = h & 15u;
+  return NF_LANE_PICK(float, gx, i) * x + NF_LANE_PICK(float, line, i);
+}
+#else
+typedef float2 nf_cube_edge_line;
+
+NF_INLINE nf_cube_edge_line nf_cube_edge_line_at(float y, float z) { return (float2)(y, z); }
+
+NF_INLINE nf_lf nf_cube_edge_line_dot(nf_lu h, nf_lf x, nf_cube_edge_line line) {
+  return nf_cube_edge_dot(h, x, (nf_lf)(line.x), (nf_lf)(line.y));
 }
 #endif
 

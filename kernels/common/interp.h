@@ -13,24 +13,27 @@
 #define NF_FADE_HERMITE 2  // cubic Hermite H1(t) = 3t^2 - 2t^3 (smoothstep)
 #define NF_FADE_QUINTIC 3  // Perlin 2002: 6t^5 - 15t^4 + 10t^3
 
-// Over lanes (common/lanes.h), for the lane-capable noises; `kind` is a literal, so all but one
-// branch fold away.
-NF_INLINE nf_lf nf_fade(int kind, nf_lf t, nf_lf* slope) {
-  if (kind == NF_FADE_LINEAR) {
-    *slope = (nf_lf)(1.0f);
-    return t;
+// Over lanes (common/lanes.h), for the lane-capable noises, and nf_fade_uniform for an axis
+// the lanes share; `kind` is a literal, so all but one branch fold away.
+#define NF_DEFINE_FADE(name, W)                                                \
+  NF_INLINE NF_LANE_CAT(float, W)                                              \
+      name(int kind, NF_LANE_CAT(float, W) t, NF_LANE_CAT(float, W) * slope) { \
+    if (kind == NF_FADE_LINEAR) {                                              \
+      *slope = (NF_LANE_CAT(float, W))(1.0f);                                  \
+      return t;                                                                \
+    }                                                                          \
+    if (kind == NF_FADE_COSINE) {                                              \
+      *slope = 0.5f * M_PI_F * sinpi(t);                                       \
+      return 0.5f - 0.5f * cospi(t);                                           \
+    }                                                                          \
+    if (kind == NF_FADE_HERMITE) {                                             \
+      *slope = 6.0f * t * (1.0f - t);                                          \
+      return t * t * (3.0f - 2.0f * t);                                        \
+    }                                                                          \
+    *slope = 30.0f * t * t * (t * (t - 2.0f) + 1.0f);                          \
+    return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);                       \
   }
-  if (kind == NF_FADE_COSINE) {
-    *slope = 0.5f * M_PI_F * sinpi(t);
-    return 0.5f - 0.5f * cospi(t);
-  }
-  if (kind == NF_FADE_HERMITE) {
-    *slope = 6.0f * t * (1.0f - t);
-    return t * t * (3.0f - 2.0f * t);
-  }
-  *slope = 30.0f * t * t * (t * (t - 2.0f) + 1.0f);
-  return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);
-}
+NF_DEFINE_LANE_AND_UNIFORM(NF_DEFINE_FADE, nf_fade)
 
 // a + s (b - a) for two (value, gradient) pairs over lanes, s the fade of the coordinate on
 // `axis` (0, 1, 2, a literal) with slope ds; the result's gradient into (a_x, a_y, a_z). Nested,

@@ -16,6 +16,9 @@
 #define NF_LANES 1
 #endif
 
+#define NF_LANE_CAT_(a, b) a##b
+#define NF_LANE_CAT(a, b) NF_LANE_CAT_(a, b)
+
 #if NF_LANES == 1
 typedef float nf_lf;
 typedef int nf_li;
@@ -26,8 +29,6 @@ typedef uint nf_lu;
 #define NF_LANE_AS_INT(x) ((int)(x))
 #define NF_LANE_FLOOR(x) NF_FLOOR(x)
 #else
-#define NF_LANE_CAT_(a, b) a##b
-#define NF_LANE_CAT(a, b) NF_LANE_CAT_(a, b)
 typedef NF_LANE_CAT(float, NF_LANES) nf_lf;
 typedef NF_LANE_CAT(int, NF_LANES) nf_li;
 typedef NF_LANE_CAT(uint, NF_LANES) nf_lu;
@@ -97,21 +98,56 @@ typedef NF_LANE_CAT(uint, NF_LANES) nf_lu;
 #endif
 #define NF_LANE_GATHER(table, i) NF_LANE_PICK(uint, table, i)
 
-// A split point over lanes: the lattice cell and the fraction within it, axis by axis.
+// A split point over lanes: the lattice cell and the fraction within it, axis by axis. The lanes
+// are pixels of one row, which runs along noise-space x, and the nodes with a lane form scale
+// each axis on its own: the lanes differ in x alone, and the other axes are scalars they share
+// (their hashes, fades and dot products then cost one scalar per work-item, not one a lane).
 typedef struct {
-  nf_li cell[4];
-  nf_lf frac[4];
+  nf_li cell_x;
+  nf_lf frac_x;
+  int cell_y, cell_z, cell_w;
+  float frac_y, frac_z, frac_w;
 } nf_lpoint;
+
+// A helper that both the lanes and their shared axes use is written once, as
+// define(name, W) with its types spelled NF_LANE_CAT(float, W) and so on, and made twice: `name`
+// over lanes and `name##_uniform` in scalars (W empty: float, and OpenCL C's scalar convert_float,
+// as_uint, select...). In a scalar program both are scalar.
+#if NF_LANES == 1
+#define NF_DEFINE_LANE_AND_UNIFORM(define, name) define(name, ) define(name##_uniform, )
+#else
+#define NF_DEFINE_LANE_AND_UNIFORM(define, name) define(name, NF_LANES) define(name##_uniform, )
+#endif
+
+// A table of lattice corners along x for the lanes, for noises whose corner values along a line
+// of x are a hash of the corner's x and a scalar for the rest: where the lanes' cells, `before`
+// corners below them and `after` above, all lie among the NF_LANES consecutive corners from
+// `first` (at frequencies below about a cell a pixel), a line's values are computed once for
+// those corners, lane l computing corner first + l, and each lane picks its corners' values from
+// them (NF_LANE_PICK), instead of every lane computing each of its corners. Over 16 lanes alone,
+// where a pick is one permute; `fits` is 0 elsewhere, and the same in every lane.
+typedef struct {
+  int fits;
+  int first;
+  nf_li index;  // cell - first: each lane's cell's place in the table
+} nf_lane_table;
+
+NF_INLINE nf_lane_table nf_lane_table_for(nf_li cell, int before, int after) {
+  nf_lane_table table;
+#if NF_LANES == 16
+  table.first = cell.s0 - before;
+  table.index = cell - table.first;
+  table.fits = !NF_LANE_ANY((table.index < before) | (table.index > NF_LANES - 1 - after));
+#else
+  table.fits = 0;
+  table.first = 0;
+  table.index = cell;
+#endif
+  return table;
+}
 
 // b where the comparison `mask` holds, else a (OpenCL's select, named for the reader).
 #define NF_LANE_SELECT(a, b, mask) select(a, b, mask)
-
-// a * b as a 64-bit product of a signed and an unsigned 32-bit lane: its high word (as
-// two's-complement bits) and its low word. mul_hi keeps it in 32-bit lanes, where a long
-// product would halve the vectors.
-NF_INLINE nf_lu nf_lane_mul_hi_signed(nf_li a, nf_lu b) {
-  return mul_hi(NF_LANE_AS_UINT(a), b) - NF_LANE_SELECT((nf_lu)(0u), b, a < 0);
-}
 
 // c modulo period, in [0, period); a period of 0 leaves c as it is (common/lattice.h's nf_wrap
 // over lanes: the period is the same in every lane, and usually a literal 0).

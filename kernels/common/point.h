@@ -21,17 +21,25 @@
 // whole + low / 2^32 (and as the float `scale` for the fraction), o as offset_cell +
 // offset_frac. cell * low is an exact 64-bit product whose high word is whole cells and low word
 // a fraction, so the result's cell is exact: integer cells wrap modulo 2^32 like the hashed
-// lattice itself. Over lanes (common/lanes.h).
-NF_INLINE nf_lf nf_scale_axis(nf_li cell, nf_lf frac, uint whole, uint low, float scale,
-                              int offset_cell, float offset_frac, nf_li* out_cell) {
-  nf_lu carried = nf_lane_mul_hi_signed(cell, low);
-  nf_lf carried_frac = NF_LANE_FLOAT(NF_LANE_AS_UINT(cell) * low) * 0x1p-32f;
-  nf_lf f = frac * scale + carried_frac + offset_frac;
-  nf_lf w = NF_SCALE_FLOOR(f);
-  *out_cell = NF_LANE_AS_INT(NF_LANE_AS_UINT(cell) * whole + carried + (uint)offset_cell +
-                             NF_LANE_AS_UINT(NF_LANE_INT(w)));
-  return f - w;
-}
+// lattice itself. The high word comes from mul_hi in 32-bit lanes (a long product would halve
+// the vectors), corrected for a negative cell. Over lanes and, as nf_scale_axis_uniform, for an
+// axis they share (common/lanes.h).
+#define NF_DEFINE_SCALE_AXIS(name, W)                                                            \
+  NF_INLINE NF_LANE_CAT(float, W)                                                                \
+      name(NF_LANE_CAT(int, W) cell, NF_LANE_CAT(float, W) frac, uint whole, uint low,           \
+           float scale, int offset_cell, float offset_frac, NF_LANE_CAT(int, W) * out_cell) {    \
+    NF_LANE_CAT(uint, W) bits = NF_LANE_CAT(as_uint, W)(cell);                                   \
+    NF_LANE_CAT(uint, W)                                                                         \
+    carried = mul_hi(bits, low) -                                                                \
+              select((NF_LANE_CAT(uint, W))(0u), (NF_LANE_CAT(uint, W))(low), cell < 0);         \
+    NF_LANE_CAT(float, W) carried_frac = NF_LANE_CAT(convert_float, W)(bits * low) * 0x1p-32f;   \
+    NF_LANE_CAT(float, W) f = frac * scale + carried_frac + offset_frac;                         \
+    NF_LANE_CAT(float, W) w = NF_SCALE_FLOOR(f);                                                 \
+    *out_cell = NF_LANE_CAT(as_int, W)(bits * whole + carried + (uint)offset_cell +              \
+                                       NF_LANE_CAT(as_uint, W)(NF_LANE_CAT(convert_int, W)(w))); \
+    return f - w;                                                                                \
+  }
+NF_DEFINE_LANE_AND_UNIFORM(NF_DEFINE_SCALE_AXIS, nf_scale_axis)
 
 #if NF_LANES == 1
 // The split point s x + o, per axis as nf_scale_axis.

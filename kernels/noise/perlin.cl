@@ -16,64 +16,85 @@
 
 // 2D and 3D over lanes (common/lanes.h), axis by axis: in a scalar program PoCL vectorises the
 // work-item loop only when no vector-typed value is left, and its SLP pass would pack per-corner
-// float3 arithmetic into vectors (docs/performance.md, "What stops PoCL vectorising").
+// float3 arithmetic into vectors (docs/performance.md, "What stops PoCL vectorising"). The lanes
+// differ in x alone, so the corners come in lines along x whose y and z parts (hash terms,
+// offsets, fades) are scalars.
 
-// Corner gradient h >> 28 of the cube edges dotted with the offset (x, y, z) from the
-// corner, and the gradient itself (which a program rendering values alone drops).
-NF_INLINE nf_lf perlin_corner(nf_lu h, nf_lf x, nf_lf y, nf_lf z, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
+// Corner gradient h >> 28 of the cube edges dotted with the offset (x, y, z) from the corner,
+// `line` holding y and z's part (nf_cube_edge_line_at), and the gradient itself (which a program
+// rendering values alone drops).
+NF_INLINE nf_lf perlin_corner(nf_lu h, nf_lf x, nf_cube_edge_line line, nf_lf* gx, nf_lf* gy,
+                              nf_lf* gz) {
   nf_cube_edge_components(h >> 28, gx, gy, gz);
-  return nf_cube_edge_dot(h >> 28, x, y, z);
+  return nf_cube_edge_line_dot(h >> 28, x, line);
 }
 
-// The square of corners (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1) at offset
-// z from the plane: hx*, hy* the axes' hash terms, hz the rest of the hash.
-NF_INLINE nf_lf perlin_square(nf_lu hx0, nf_lu hx1, nf_lu hy0, nf_lu hy1, nf_lu hz, nf_lf x,
-                              nf_lf y, nf_lf z, nf_lf sx, nf_lf dsx, nf_lf sy, nf_lf dsy, nf_lf* gx,
+// The line of corners x0 and x0 + 1 at offset (x, y, z) from the first: hx* the x axis' hash
+// terms, hyz the line's (the rest of the hash), blended along x.
+NF_INLINE nf_lf perlin_line(nf_lu hx0, nf_lu hx1, uint hyz, nf_lf x, float y, float z, nf_lf sx,
+                            nf_lf dsx, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
+  const nf_cube_edge_line line = nf_cube_edge_line_at(y, z);
+  nf_lf bx, by, bz;
+  nf_lf a = perlin_corner((hx0 ^ hyz) * NF_CORNER_MIX, x, line, gx, gy, gz);
+  nf_lf b = perlin_corner((hx1 ^ hyz) * NF_CORNER_MIX, x - 1.0f, line, &bx, &by, &bz);
+  return nf_lerp_gradient(a, b, sx, dsx, 0, gx, gy, gz, bx, by, bz);
+}
+
+// The square of lines y0 and y0 + 1 at offset z from the plane (hz the rest of the hash),
+// blended along y.
+NF_INLINE nf_lf perlin_square(nf_lu hx0, nf_lu hx1, uint hy0, uint hy1, uint hz, nf_lf x, float y,
+                              float z, nf_lf sx, nf_lf dsx, float sy, float dsy, nf_lf* gx,
                               nf_lf* gy, nf_lf* gz) {
-  nf_lf bx, by, bz, cx, cy, cz, dx, dy, dz;
-  nf_lf a = perlin_corner((hx0 ^ hy0 ^ hz) * NF_CORNER_MIX, x, y, z, gx, gy, gz);
-  nf_lf b = perlin_corner((hx1 ^ hy0 ^ hz) * NF_CORNER_MIX, x - 1.0f, y, z, &bx, &by, &bz);
-  nf_lf c = perlin_corner((hx0 ^ hy1 ^ hz) * NF_CORNER_MIX, x, y - 1.0f, z, &cx, &cy, &cz);
-  nf_lf d = perlin_corner((hx1 ^ hy1 ^ hz) * NF_CORNER_MIX, x - 1.0f, y - 1.0f, z, &dx, &dy, &dz);
-  nf_lf ab = nf_lerp_gradient(a, b, sx, dsx, 0, gx, gy, gz, bx, by, bz);
-  nf_lf cd = nf_lerp_gradient(c, d, sx, dsx, 0, &cx, &cy, &cz, dx, dy, dz);
-  return nf_lerp_gradient(ab, cd, sy, dsy, 1, gx, gy, gz, cx, cy, cz);
+  nf_lf cx, cy, cz;
+  nf_lf ab = perlin_line(hx0, hx1, hy0 ^ hz, x, y, z, sx, dsx, gx, gy, gz);
+  nf_lf cd = perlin_line(hx0, hx1, hy1 ^ hz, x, y - 1.0f, z, sx, dsx, &cx, &cy, &cz);
+  return nf_lerp_gradient(ab, cd, (nf_lf)(sy), (nf_lf)(dsy), 1, gx, gy, gz, cx, cy, cz);
 }
 
-// The hash term of lattice line `cell` of an axis (its multiplier `axis_key`).
+// The hash term of lattice line `cell` of an axis (its multiplier `axis_key`), over lanes and
+// for an axis they share.
 NF_INLINE nf_lu perlin_axis(nf_li cell, int period, uint axis_key) {
   return NF_LANE_AS_UINT(nf_lane_wrap(cell, period)) * axis_key;
 }
 
-// The 2D noise, the 3D one on z = 0 (its four corners there).
-NF_INLINE nf_lf perlin2_lanes(nf_li cell_x, nf_li cell_y, nf_lf x, nf_lf y, uint seed, int period_x,
-                              int period_y, nf_lf* gx, nf_lf* gy) {
-  nf_lf dsx, dsy, gz;
-  nf_lf sx = nf_fade(NF_FADE_QUINTIC, x, &dsx), sy = nf_fade(NF_FADE_QUINTIC, y, &dsy);
-  return perlin_square(
-      perlin_axis(cell_x, period_x, NF_CORNER_X), perlin_axis(cell_x + 1, period_x, NF_CORNER_X),
-      perlin_axis(cell_y, period_y, NF_CORNER_Y), perlin_axis(cell_y + 1, period_y, NF_CORNER_Y),
-      (nf_lu)(nf_hash_u32(seed)), x, y, (nf_lf)(0.0f), sx, dsx, sy, dsy, gx, gy, &gz);
+NF_INLINE uint perlin_axis_uniform(int cell, int period, uint axis_key) {
+  return (uint)nf_wrap(cell, period) * axis_key;
 }
 
-NF_INLINE nf_lf perlin3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, nf_lf y, nf_lf z,
+// The 2D noise, the 3D one on z = 0 (its four corners there).
+NF_INLINE nf_lf perlin2_lanes(nf_li cell_x, int cell_y, nf_lf x, float y, uint seed, int period_x,
+                              int period_y, nf_lf* gx, nf_lf* gy) {
+  nf_lf dsx, gz;
+  float dsy;
+  nf_lf sx = nf_fade(NF_FADE_QUINTIC, x, &dsx);
+  float sy = nf_fade_uniform(NF_FADE_QUINTIC, y, &dsy);
+  return perlin_square(perlin_axis(cell_x, period_x, NF_CORNER_X),
+                       perlin_axis(cell_x + 1, period_x, NF_CORNER_X),
+                       perlin_axis_uniform(cell_y, period_y, NF_CORNER_Y),
+                       perlin_axis_uniform(cell_y + 1, period_y, NF_CORNER_Y), nf_hash_u32(seed), x,
+                       y, 0.0f, sx, dsx, sy, dsy, gx, gy, &gz);
+}
+
+NF_INLINE nf_lf perlin3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, float y, float z,
                               uint seed, int period_x, int period_y, int period_z, nf_lf* gx,
                               nf_lf* gy, nf_lf* gz) {
   const uint seed_hash = nf_hash_u32(seed);
   nf_lu hx0 = perlin_axis(cell_x, period_x, NF_CORNER_X);
   nf_lu hx1 = perlin_axis(cell_x + 1, period_x, NF_CORNER_X);
-  nf_lu hy0 = perlin_axis(cell_y, period_y, NF_CORNER_Y);
-  nf_lu hy1 = perlin_axis(cell_y + 1, period_y, NF_CORNER_Y);
-  nf_lu hz0 = perlin_axis(cell_z, period_z, NF_CORNER_Z) ^ seed_hash;
-  nf_lu hz1 = perlin_axis(cell_z + 1, period_z, NF_CORNER_Z) ^ seed_hash;
-  nf_lf dsx, dsy, dsz;
-  nf_lf sx = nf_fade(NF_FADE_QUINTIC, x, &dsx), sy = nf_fade(NF_FADE_QUINTIC, y, &dsy);
-  nf_lf sz = nf_fade(NF_FADE_QUINTIC, z, &dsz);
+  uint hy0 = perlin_axis_uniform(cell_y, period_y, NF_CORNER_Y);
+  uint hy1 = perlin_axis_uniform(cell_y + 1, period_y, NF_CORNER_Y);
+  uint hz0 = perlin_axis_uniform(cell_z, period_z, NF_CORNER_Z) ^ seed_hash;
+  uint hz1 = perlin_axis_uniform(cell_z + 1, period_z, NF_CORNER_Z) ^ seed_hash;
+  nf_lf dsx;
+  float dsy, dsz;
+  nf_lf sx = nf_fade(NF_FADE_QUINTIC, x, &dsx);
+  float sy = nf_fade_uniform(NF_FADE_QUINTIC, y, &dsy);
+  float sz = nf_fade_uniform(NF_FADE_QUINTIC, z, &dsz);
   nf_lf fx, fy, fz;
   nf_lf near = perlin_square(hx0, hx1, hy0, hy1, hz0, x, y, z, sx, dsx, sy, dsy, gx, gy, gz);
   nf_lf far =
       perlin_square(hx0, hx1, hy0, hy1, hz1, x, y, z - 1.0f, sx, dsx, sy, dsy, &fx, &fy, &fz);
-  return nf_lerp_gradient(near, far, sz, dsz, 2, gx, gy, gz, fx, fy, fz);
+  return nf_lerp_gradient(near, far, (nf_lf)(sz), (nf_lf)(dsz), 2, gx, gy, gz, fx, fy, fz);
 }
 
 #if NF_LANES == 1

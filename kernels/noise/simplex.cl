@@ -65,7 +65,7 @@ NF_INLINE nf_lf simplex_corner3(nf_lu index, nf_lf x, nf_lf y, nf_lf z, nf_lf* d
   return t2 * t2 * dot;
 }
 
-NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, nf_lf y, nf_lf z,
+NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, float y, float z,
                                uint seed, __constant uchar* perm, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
   const float G3 = 1.0f / 6.0f;
   nf_li sum = cell_x + cell_y + cell_z;

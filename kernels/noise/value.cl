@@ -44,20 +44,39 @@ NF_INLINE void value_cubic_weights(int interp, nf_lf t, nf_lf* w, nf_lf* dw) {
   dw[3] = m3 + t * dm3;
 }
 
+// The values of corners x0 and x0 + 1 of a line along x, hx0 and hx1 their x, hyz the hash of
+// the rest: from a table of the line's values where the lanes' corners fit one
+// (common/lanes.h's nf_lane_table: half the hashes), else a hash a lane and corner.
+NF_INLINE void value_corners(nf_lu hx0, nf_lu hx1, uint hyz, nf_lane_table table, int period_x,
+                             nf_lf* n0, nf_lf* n1) {
+#if NF_LANES == 16
+  if (table.fits) {
+    nf_lf values = nf_lane_hash_to_signed(nf_lane_hash_u32(
+        NF_LANE_AS_UINT(nf_lane_wrap(table.first + NF_LANE_INDEX, period_x)) + hyz));
+    nf_lu at0 = NF_LANE_AS_UINT(table.index), at1 = at0 + 1u;
+    *n0 = NF_LANE_PICK(float, values, at0);
+    *n1 = NF_LANE_PICK(float, values, at1);
+    return;
+  }
+#endif
+  *n0 = nf_lane_hash_to_signed(nf_lane_hash_u32(hx0 + hyz));
+  *n1 = nf_lane_hash_to_signed(nf_lane_hash_u32(hx1 + hyz));
+}
+
 // 2D and 3D over lanes (common/lanes.h). A corner's value is H(x + H(y [+ H(z)] + H(seed))), as
-// nf_hashN chains the axes; the corners share their inner hashes.
-NF_INLINE nf_lf value2_lanes(nf_li cell_x, nf_li cell_y, nf_lf x, nf_lf y, uint seed, int period_x,
+// nf_hashN chains the axes; the corners share their inner hashes, and as the lanes differ in x
+// alone, those are scalars.
+NF_INLINE nf_lf value2_lanes(nf_li cell_x, int cell_y, nf_lf x, float y, uint seed, int period_x,
                              int period_y, int interp, nf_lf* gx, nf_lf* gy) {
   const uint seed_hash = nf_hash_u32(seed);
   if (interp >= VALUE_CATMULL_ROM) {
     nf_lf wx[4], wy[4], dwx[4], dwy[4], v = (nf_lf)(0.0f);
     *gx = *gy = (nf_lf)(0.0f);
     value_cubic_weights(interp, x, wx, dwx);
-    value_cubic_weights(interp, y, wy, dwy);
+    value_cubic_weights(interp, (nf_lf)(y), wy, dwy);
 #pragma unroll
     for (int j = 0; j < 4; ++j) {
-      nf_lu hy =
-          nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + (j - 1), period_y)) + seed_hash);
+      uint hy = nf_hash_u32((uint)nf_wrap(cell_y + (j - 1), period_y) + seed_hash);
 #pragma unroll
       for (int i = 0; i < 4; ++i) {
         nf_lf value = nf_lane_hash_to_signed(
@@ -71,23 +90,25 @@ NF_INLINE nf_lf value2_lanes(nf_li cell_x, nf_li cell_y, nf_lf x, nf_lf y, uint 
   }
   nf_lu hx0 = NF_LANE_AS_UINT(nf_lane_wrap(cell_x, period_x));
   nf_lu hx1 = NF_LANE_AS_UINT(nf_lane_wrap(cell_x + 1, period_x));
-  nf_lu hy0 = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y, period_y)) + seed_hash);
-  nf_lu hy1 = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + 1, period_y)) + seed_hash);
-  nf_lf dsx, dsy;
-  nf_lf sx = nf_fade(interp, x, &dsx), sy = nf_fade(interp, y, &dsy);
+  uint hy0 = nf_hash_u32((uint)nf_wrap(cell_y, period_y) + seed_hash);
+  uint hy1 = nf_hash_u32((uint)nf_wrap(cell_y + 1, period_y) + seed_hash);
+  nf_lf dsx;
+  float dsy;
+  nf_lf sx = nf_fade(interp, x, &dsx);
+  float sy = nf_fade_uniform(interp, y, &dsy);
   const nf_lf zero = (nf_lf)(0.0f);
   nf_lf gz = zero, bx = zero, by = zero, bz = zero, cx = zero, cy = zero, cz = zero;
   *gx = *gy = zero;
-  nf_lf a = nf_lane_hash_to_signed(nf_lane_hash_u32(hx0 + hy0));
-  nf_lf b = nf_lane_hash_to_signed(nf_lane_hash_u32(hx1 + hy0));
-  nf_lf c = nf_lane_hash_to_signed(nf_lane_hash_u32(hx0 + hy1));
-  nf_lf d = nf_lane_hash_to_signed(nf_lane_hash_u32(hx1 + hy1));
+  const nf_lane_table table = nf_lane_table_for(cell_x, 0, 1);
+  nf_lf a, b, c, d;
+  value_corners(hx0, hx1, hy0, table, period_x, &a, &b);
+  value_corners(hx0, hx1, hy1, table, period_x, &c, &d);
   nf_lf ab = nf_lerp_gradient(a, b, sx, dsx, 0, gx, gy, &gz, bx, by, bz);
   nf_lf cd = nf_lerp_gradient(c, d, sx, dsx, 0, &cx, &cy, &cz, bx, by, bz);
-  return nf_lerp_gradient(ab, cd, sy, dsy, 1, gx, gy, &gz, cx, cy, cz);
+  return nf_lerp_gradient(ab, cd, (nf_lf)(sy), (nf_lf)(dsy), 1, gx, gy, &gz, cx, cy, cz);
 }
 
-NF_INLINE nf_lf value3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, nf_lf y, nf_lf z,
+NF_INLINE nf_lf value3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, float y, float z,
                              uint seed, int period_x, int period_y, int period_z, int interp,
                              nf_lf* gx, nf_lf* gy, nf_lf* gz) {
   const uint seed_hash = nf_hash_u32(seed);
@@ -96,13 +117,12 @@ NF_INLINE nf_lf value3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, 
   if (interp >= VALUE_CATMULL_ROM) {
     nf_lf wx[4], wy[4], wz[4], dwx[4], dwy[4], dwz[4], v = zero;
     value_cubic_weights(interp, x, wx, dwx);
-    value_cubic_weights(interp, y, wy, dwy);
-    value_cubic_weights(interp, z, wz, dwz);
+    value_cubic_weights(interp, (nf_lf)(y), wy, dwy);
+    value_cubic_weights(interp, (nf_lf)(z), wz, dwz);
     for (int k = 0; k < 4; ++k) {
-      nf_lu hz =
-          nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_z + (k - 1), period_z)) + seed_hash);
+      uint hz = nf_hash_u32((uint)nf_wrap(cell_z + (k - 1), period_z) + seed_hash);
       for (int j = 0; j < 4; ++j) {
-        nf_lu hy = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + (j - 1), period_y)) + hz);
+        uint hy = nf_hash_u32((uint)nf_wrap(cell_y + (j - 1), period_y) + hz);
 #pragma unroll
         for (int i = 0; i < 4; ++i) {
           nf_lf value = nf_lane_hash_to_signed(
@@ -116,34 +136,35 @@ NF_INLINE nf_lf value3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, 
     }
     return v;
   }
-  nf_lu hx[2], hyz[2][2];
-  nf_lf s[3], ds[3];
-  s[0] = nf_fade(interp, x, &ds[0]);
-  s[1] = nf_fade(interp, y, &ds[1]);
-  s[2] = nf_fade(interp, z, &ds[2]);
+  nf_lu hx[2];
+  uint hyz[2][2];
+  nf_lf sx, dsx;
+  float sy, dsy, sz, dsz;
+  sx = nf_fade(interp, x, &dsx);
+  sy = nf_fade_uniform(interp, y, &dsy);
+  sz = nf_fade_uniform(interp, z, &dsz);
 #pragma unroll
   for (int c = 0; c < 2; ++c) {
     hx[c] = NF_LANE_AS_UINT(nf_lane_wrap(cell_x + c, period_x));
-    nf_lu hz = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_z + c, period_z)) + seed_hash);
+    uint hz = nf_hash_u32((uint)nf_wrap(cell_z + c, period_z) + seed_hash);
 #pragma unroll
-    for (int b = 0; b < 2; ++b) {
-      hyz[c][b] = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + b, period_y)) + hz);
-    }
+    for (int b = 0; b < 2; ++b) hyz[c][b] = nf_hash_u32((uint)nf_wrap(cell_y + b, period_y) + hz);
   }
   // Corners blended along x, then y, then z; each face's gradient in g*[k][j].
+  const nf_lane_table table = nf_lane_table_for(cell_x, 0, 1);
   nf_lf face[2], fx[2], fy[2], fz[2];
 #pragma unroll
   for (int k = 0; k < 2; ++k) {
     nf_lf edge[2], ex[2], ey[2], ez[2];
 #pragma unroll
     for (int j = 0; j < 2; ++j) {
-      nf_lf n0 = nf_lane_hash_to_signed(nf_lane_hash_u32(hx[0] + hyz[k][j]));
-      nf_lf n1 = nf_lane_hash_to_signed(nf_lane_hash_u32(hx[1] + hyz[k][j]));
+      nf_lf n0, n1;
+      value_corners(hx[0], hx[1], hyz[k][j], table, period_x, &n0, &n1);
       ex[j] = ey[j] = ez[j] = zero;
-      edge[j] = nf_lerp_gradient(n0, n1, s[0], ds[0], 0, &ex[j], &ey[j], &ez[j], zero, zero, zero);
+      edge[j] = nf_lerp_gradient(n0, n1, sx, dsx, 0, &ex[j], &ey[j], &ez[j], zero, zero, zero);
     }
-    face[k] = nf_lerp_gradient(edge[0], edge[1], s[1], ds[1], 1, &ex[0], &ey[0], &ez[0], ex[1],
-                               ey[1], ez[1]);
+    face[k] = nf_lerp_gradient(edge[0], edge[1], (nf_lf)(sy), (nf_lf)(dsy), 1, &ex[0], &ey[0],
+                               &ez[0], ex[1], ey[1], ez[1]);
     fx[k] = ex[0];
     fy[k] = ey[0];
     fz[k] = ez[0];
@@ -151,7 +172,8 @@ NF_INLINE nf_lf value3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, 
   *gx = fx[0];
   *gy = fy[0];
   *gz = fz[0];
-  return nf_lerp_gradient(face[0], face[1], s[2], ds[2], 2, gx, gy, gz, fx[1], fy[1], fz[1]);
+  return nf_lerp_gradient(face[0], face[1], (nf_lf)(sz), (nf_lf)(dsz), 2, gx, gy, gz, fx[1], fy[1],
+                          fz[1]);
 }
 
 #if NF_LANES == 1

@@ -84,28 +84,67 @@ NF_INLINE nf_lf worley_distance(nf_lf dx, nf_lf dy, nf_lf dz, int metric, float 
 // The hash of the row of cells (j, k) from the point's cell, wrapped: the feature hash of cell
 // (X, Y, Z) is H(X + H(Y + H(Z + H(seed)))) (common/hash.h's nf_hash3), so a row shares all but
 // its last step.
-NF_INLINE nf_lu worley_row_hash(nf_li cell_y, nf_li cell_z, int j, int k, int period_y,
-                                int period_z, uint seed_hash) {
-  nf_lu hz = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_z + k, period_z)) + seed_hash);
-  return nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_y + j, period_y)) + hz);
+NF_INLINE uint worley_row_hash(int cell_y, int cell_z, int j, int k, int period_y, int period_z,
+                               uint seed_hash) {
+  uint hz = nf_hash_u32((uint)nf_wrap(cell_z + k, period_z) + seed_hash);
+  return nf_hash_u32((uint)nf_wrap(cell_y + j, period_y) + hz);
+}
+
+// A feature point's place within its cell before jitter, u uniform in [0, 1)^3 from the cell's
+// hash h, H of it and H of that; in the plane (2D noise) its z is the cell's middle, as is the
+// point's.
+NF_INLINE void worley_unit(nf_lu h, int planar, nf_lf* ux, nf_lf* uy, nf_lf* uz) {
+  nf_lu h2 = nf_lane_hash_u32(h);
+  *ux = NF_LANE_FLOAT(h >> 8) * 0x1p-24f;
+  *uy = NF_LANE_FLOAT(h2 >> 8) * 0x1p-24f;
+  *uz = planar ? (nf_lf)(0.5f) : NF_LANE_FLOAT(nf_lane_hash_u32(h2) >> 8) * 0x1p-24f;
+}
+
+// The feature points of a row of cells along x for a table of the lanes' corners
+// (common/lanes.h's nf_lane_table): lane l holds corner first + l's hash and place.
+typedef struct {
+  nf_lu h;
+  nf_lf ux, uy, uz;
+} worley_row;
+
+NF_INLINE worley_row worley_row_table(uint row_hash, nf_lane_table table, int period_x,
+                                      int planar) {
+  worley_row row;
+  row.h = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(table.first + NF_LANE_INDEX, period_x)) +
+                           row_hash);
+  worley_unit(row.h, planar, &row.ux, &row.uy, &row.uz);
+  return row;
 }
 
 // The feature point of the cell at (i, j, k) from the point's cell, relative to the point's cell
-// corner, and the cell's hash: at its centre + jitter (u - 0.5), u from the hash, H of it and
-// H of that. In the plane (2D noise) its z is the cell's middle, as is the point's.
-NF_INLINE nf_lu worley_feature(nf_lu row_hash, nf_li cell_x, int i, int j, int k, int period_x,
-                               float jitter, int planar, nf_lf* x, nf_lf* y, nf_lf* z) {
-  nf_lu h = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_x + i, period_x)) + row_hash);
-  nf_lu h2 = nf_lane_hash_u32(h);
-  nf_lf uz = planar ? (nf_lf)(0.5f) : NF_LANE_FLOAT(nf_lane_hash_u32(h2) >> 8) * 0x1p-24f;
-  *x = (float)i + 0.5f + jitter * (NF_LANE_FLOAT(h >> 8) * 0x1p-24f - 0.5f);
-  *y = (float)j + 0.5f + jitter * (NF_LANE_FLOAT(h2 >> 8) * 0x1p-24f - 0.5f);
-  *z = (float)k + 0.5f + jitter * (uz - 0.5f);
+// corner, and the cell's hash: at its centre + jitter (u - 0.5). From the row's table where the
+// lanes' corners fit it, else hashed a lane.
+NF_INLINE nf_lu worley_feature(uint row_hash, nf_lane_table table, const worley_row* row,
+                               nf_li cell_x, int i, int j, int k, int period_x, float jitter,
+                               int planar, nf_lf* x, nf_lf* y, nf_lf* z) {
+  nf_lu h;
+  nf_lf ux, uy, uz;
+#if NF_LANES == 16
+  if (table.fits) {
+    nf_lu at = NF_LANE_AS_UINT(table.index + i);
+    h = NF_LANE_PICK(uint, row->h, at);
+    ux = NF_LANE_PICK(float, row->ux, at);
+    uy = NF_LANE_PICK(float, row->uy, at);
+    uz = NF_LANE_PICK(float, row->uz, at);
+  } else
+#endif
+  {
+    h = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_x + i, period_x)) + row_hash);
+    worley_unit(h, planar, &ux, &uy, &uz);
+  }
+  *x = (float)i + (0.5f + jitter * (ux - 0.5f));
+  *y = (float)j + (0.5f + jitter * (uy - 0.5f));
+  *z = (float)k + (0.5f + jitter * (uz - 0.5f));
   return h;
 }
 
 // The 3D noise, or with `planar` the 2D one computed on the lattice plane z = 0.
-NF_INLINE nf_lf worley_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf fx, nf_lf fy, nf_lf fz,
+NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, float fy, float fz,
                              uint seed, int period_x, int period_y, int period_z, int output,
                              int metric, float exponent, float jitter, float smoothness, int planar,
                              nf_lf* gx, nf_lf* gy, nf_lf* gz) {
@@ -129,13 +168,17 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf fx,
       if (!NF_LANE_ANY(active)) break;
     }
     int depth = planar ? 0 : ring;
+    const nf_lane_table table = nf_lane_table_for(cell_x, ring, ring);
     for (int k = -depth; k <= depth; ++k) {
       for (int j = -ring; j <= ring; ++j) {
-        nf_lu row_hash = worley_row_hash(cell_y, cell_z, j, k, period_y, period_z, seed_hash);
+        uint row_hash = worley_row_hash(cell_y, cell_z, j, k, period_y, period_z, seed_hash);
+        worley_row row;
+        if (table.fits) row = worley_row_table(row_hash, table, period_x, planar);
         for (int i = -ring; i <= ring; ++i) {
           if (max(abs(i), max(abs(j), abs(k))) != ring) continue;
           nf_lf x, y, z, dgx, dgy, dgz;
-          nf_lu h = worley_feature(row_hash, cell_x, i, j, k, period_x, jitter, planar, &x, &y, &z);
+          nf_lu h = worley_feature(row_hash, table, &row, cell_x, i, j, k, period_x, jitter, planar,
+                                   &x, &y, &z);
           nf_lf d = worley_distance(fx - x, fy - y, fz - z, metric, exponent, &dgx, &dgy, &dgz);
           if (output == WORLEY_SMOOTH_F1) {
             nf_lf w = NF_LANE_SELECT(zero, exp(-d / smoothness), active);
@@ -200,12 +243,16 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf fx,
   nf_lf edge = (nf_lf)(INFINITY);
   *gx = *gy = *gz = zero;
   // The nearest border is a bisector of the nearest feature and one within 2 f1 + 2 of it.
+  const nf_lane_table table = nf_lane_table_for(cell_x, 2, 2);
   for (int k = planar ? 0 : -2; k <= (planar ? 0 : 2); ++k) {
     for (int j = -2; j <= 2; ++j) {
-      nf_lu row_hash = worley_row_hash(cell_y, cell_z, j, k, period_y, period_z, seed_hash);
+      uint row_hash = worley_row_hash(cell_y, cell_z, j, k, period_y, period_z, seed_hash);
+      worley_row row;
+      if (table.fits) row = worley_row_table(row_hash, table, period_x, planar);
       for (int i = -2; i <= 2; ++i) {
         nf_lf x, y, z;
-        worley_feature(row_hash, cell_x, i, j, k, period_x, jitter, planar, &x, &y, &z);
+        worley_feature(row_hash, table, &row, cell_x, i, j, k, period_x, jitter, planar, &x, &y,
+                       &z);
         nf_lf abx = x - near_x, aby = y - near_y, abz = z - near_z;
         nf_lf length2 = abx * abx + aby * aby + abz * abz;
         nf_lf inverse = rsqrt(length2);
@@ -224,15 +271,15 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf fx,
   return edge;
 }
 
-NF_INLINE nf_lf worley2_lanes(nf_li cell_x, nf_li cell_y, nf_lf x, nf_lf y, uint seed, int period_x,
+NF_INLINE nf_lf worley2_lanes(nf_li cell_x, int cell_y, nf_lf x, float y, uint seed, int period_x,
                               int period_y, int output, int metric, float exponent, float jitter,
                               float smoothness, nf_lf* gx, nf_lf* gy) {
   nf_lf gz;
-  return worley_lanes(cell_x, cell_y, (nf_li)(0), x, y, (nf_lf)(0.5f), seed, period_x, period_y, 0,
-                      output, metric, exponent, jitter, smoothness, 1, gx, gy, &gz);
+  return worley_lanes(cell_x, cell_y, 0, x, y, 0.5f, seed, period_x, period_y, 0, output, metric,
+                      exponent, jitter, smoothness, 1, gx, gy, &gz);
 }
 
-NF_INLINE nf_lf worley3_lanes(nf_li cell_x, nf_li cell_y, nf_li cell_z, nf_lf x, nf_lf y, nf_lf z,
+NF_INLINE nf_lf worley3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, float y, float z,
                               uint seed, int period_x, int period_y, int period_z, int output,
                               int metric, float exponent, float jitter, float smoothness, nf_lf* gx,
                               nf_lf* gy, nf_lf* gz) {
