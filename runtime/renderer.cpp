@@ -212,13 +212,15 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
     std::size_t local_x = 1, local_y = 1;  // pixels
     if (!root.wholeImage()) {
       r.evaluate = cl::Kernel(program, job.output.derivatives ? "nf_render_gradient" : "nf_render");
-      // A fixed work-group shape, so PoCL compiles the kernel for one local size only: 128
-      // pixels by 4 rows. PoCL runs a group's items as loops, and narrower groups left those
-      // loops too short to overlap (32 pixels: perlin 3D 1530 against 1800 Msamples/s, fBm-8
-      // 200 against 307; docs/performance.md).
+      // A fixed work-group shape, so PoCL compiles the kernel for one local size only: 4 rows
+      // of 32 pixels, or of 128 over lanes. PoCL runs a group's items as loops, and 2 items of
+      // 16 lanes left those too short to overlap (perlin 3D 1530 against 1800 Msamples/s,
+      // fBm-8 200 against 307), where one pixel an item the default fire ran 7% slower at 128
+      // (docs/performance.md).
       const std::size_t limit = r.evaluate.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
       const auto lanes = static_cast<std::size_t>(r.lanes);
-      const std::size_t items_x = std::max<std::size_t>(1, std::min(128 / lanes, limit));
+      const std::size_t row_pixels = lanes > 1 ? 128 : 32;
+      const std::size_t items_x = std::max<std::size_t>(1, std::min(row_pixels / lanes, limit));
       local_x = items_x * lanes;
       local_y = std::max<std::size_t>(1, std::min<std::size_t>(4, limit / items_x));
       r.local = cl::NDRange(local_x, local_y);

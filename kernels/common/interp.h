@@ -19,7 +19,7 @@
   NF_INLINE NF_LANE_CAT(float, W)                                              \
       name(int kind, NF_LANE_CAT(float, W) t, NF_LANE_CAT(float, W) * slope) { \
     if (kind == NF_FADE_LINEAR) {                                              \
-      *slope = (NF_LANE_CAT(float, W))(1.0f);                                  \
+      *slope = NF_LANE_SPLAT(float, W, 1.0f);                                  \
       return t;                                                                \
     }                                                                          \
     if (kind == NF_FADE_COSINE) {                                              \

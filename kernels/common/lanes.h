@@ -109,10 +109,11 @@ typedef struct {
   float frac_y, frac_z, frac_w;
 } nf_lpoint;
 
-// A helper that both the lanes and their shared axes use is written once, as
-// define(name, W) with its types spelled NF_LANE_CAT(float, W) and so on, and made twice: `name`
-// over lanes and `name##_uniform` in scalars (W empty: float, and OpenCL C's scalar convert_float,
-// as_uint, select...). In a scalar program both are scalar.
+// A helper that both the lanes and their shared axes use is written once, as define(name, W)
+// with its types spelled NF_LANE_CAT(float, W) and so on (a constant as NF_LANE_SPLAT(float, W,
+// x)), and made twice: `name` over lanes and `name##_uniform` in scalars (W empty: float, and
+// OpenCL C's scalar convert_float, as_uint, select...). In a scalar program both are scalar.
+#define NF_LANE_SPLAT(type, W, x) ((NF_LANE_CAT(type, W))(x))
 #if NF_LANES == 1
 #define NF_DEFINE_LANE_AND_UNIFORM(define, name) define(name, ) define(name##_uniform, )
 #else

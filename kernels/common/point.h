@@ -29,9 +29,8 @@
       name(NF_LANE_CAT(int, W) cell, NF_LANE_CAT(float, W) frac, uint whole, uint low,           \
            float scale, int offset_cell, float offset_frac, NF_LANE_CAT(int, W) * out_cell) {    \
     NF_LANE_CAT(uint, W) bits = NF_LANE_CAT(as_uint, W)(cell);                                   \
-    NF_LANE_CAT(uint, W)                                                                         \
-    carried = mul_hi(bits, low) -                                                                \
-              select((NF_LANE_CAT(uint, W))(0u), (NF_LANE_CAT(uint, W))(low), cell < 0);         \
+    const NF_LANE_CAT(uint, W) zero = NF_LANE_SPLAT(uint, W, 0u);                                \
+    NF_LANE_CAT(uint, W) carried = mul_hi(bits, low) - select(zero, zero + low, cell < 0);       \
     NF_LANE_CAT(float, W) carried_frac = NF_LANE_CAT(convert_float, W)(bits * low) * 0x1p-32f;   \
     NF_LANE_CAT(float, W) f = frac * scale + carried_frac + offset_frac;                         \
     NF_LANE_CAT(float, W) w = NF_SCALE_FLOOR(f);                                                 \
