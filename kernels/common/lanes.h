@@ -68,7 +68,16 @@ typedef NF_LANE_CAT(uint, NF_LANES) nf_lu;
 #define NF_LANE_ANY(mask) ((mask) != 0)
 #define NF_LANE_TRUE 1
 #else
+// PoCL's any() reduces a lane at a time, with a branch each (about 45 instructions over 16
+// lanes); clang's reduction is a compare into a mask register and one test.
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_reduce_or)
+#define NF_LANE_ANY(mask) (__builtin_reduce_or(mask) != 0)
+#endif
+#endif
+#ifndef NF_LANE_ANY
 #define NF_LANE_ANY(mask) any(mask)
+#endif
 #define NF_LANE_TRUE (-1)
 #endif
 
