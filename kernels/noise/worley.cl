@@ -90,56 +90,57 @@ NF_INLINE uint worley_row_hash(int cell_y, int cell_z, int j, int k, int period_
   return nf_hash_u32((uint)nf_wrap(cell_y + j, period_y) + hz);
 }
 
-// A feature point's place within its cell before jitter, u uniform in [0, 1)^3 from the cell's
-// hash h, H of it and H of that; in the plane (2D noise) its z is the cell's middle, as is the
-// point's.
-NF_INLINE void worley_unit(nf_lu h, int planar, nf_lf* ux, nf_lf* uy, nf_lf* uz) {
+// A feature point's place within its cell, 0.5 + jitter (u - 0.5), u uniform in [0, 1)^3 from
+// the cell's hash h, H of it and H of that; in the plane (2D noise) its z is the cell's middle,
+// as is the point's.
+NF_INLINE void worley_place(nf_lu h, float jitter, int planar, nf_lf* x, nf_lf* y, nf_lf* z) {
   nf_lu h2 = nf_lane_hash_u32(h);
-  *ux = NF_LANE_FLOAT(h >> 8) * 0x1p-24f;
-  *uy = NF_LANE_FLOAT(h2 >> 8) * 0x1p-24f;
-  *uz = planar ? (nf_lf)(0.5f) : NF_LANE_FLOAT(nf_lane_hash_u32(h2) >> 8) * 0x1p-24f;
+  nf_lf uz = planar ? (nf_lf)(0.5f) : NF_LANE_FLOAT(nf_lane_hash_u32(h2) >> 8) * 0x1p-24f;
+  *x = 0.5f + jitter * (NF_LANE_FLOAT(h >> 8) * 0x1p-24f - 0.5f);
+  *y = 0.5f + jitter * (NF_LANE_FLOAT(h2 >> 8) * 0x1p-24f - 0.5f);
+  *z = 0.5f + jitter * (uz - 0.5f);
 }
 
 // The feature points of a row of cells along x for a table of the lanes' corners
 // (common/lanes.h's nf_lane_table): lane l holds corner first + l's hash and place.
 typedef struct {
   nf_lu h;
-  nf_lf ux, uy, uz;
+  nf_lf x, y, z;
 } worley_row;
 
 NF_INLINE worley_row worley_row_table(uint row_hash, nf_lane_table table, int period_x,
-                                      int planar) {
+                                      float jitter, int planar) {
   worley_row row;
   row.h = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(table.first + NF_LANE_INDEX, period_x)) +
                            row_hash);
-  worley_unit(row.h, planar, &row.ux, &row.uy, &row.uz);
+  worley_place(row.h, jitter, planar, &row.x, &row.y, &row.z);
   return row;
 }
 
 // The feature point of the cell at (i, j, k) from the point's cell, relative to the point's cell
-// corner, and the cell's hash: at its centre + jitter (u - 0.5). From the row's table where the
-// lanes' corners fit it, else hashed a lane.
+// corner, and the cell's hash: from the row's table where the lanes' corners fit it, else hashed
+// a lane.
 NF_INLINE nf_lu worley_feature(uint row_hash, nf_lane_table table, const worley_row* row,
                                nf_li cell_x, int i, int j, int k, int period_x, float jitter,
                                int planar, nf_lf* x, nf_lf* y, nf_lf* z) {
   nf_lu h;
-  nf_lf ux, uy, uz;
+  nf_lf px, py, pz;
 #if NF_LANES == 16
   if (table.fits) {
     nf_lu at = NF_LANE_AS_UINT(table.index + i);
     h = NF_LANE_PICK(uint, row->h, at);
-    ux = NF_LANE_PICK(float, row->ux, at);
-    uy = NF_LANE_PICK(float, row->uy, at);
-    uz = NF_LANE_PICK(float, row->uz, at);
+    px = NF_LANE_PICK(float, row->x, at);
+    py = NF_LANE_PICK(float, row->y, at);
+    pz = NF_LANE_PICK(float, row->z, at);
   } else
 #endif
   {
     h = nf_lane_hash_u32(NF_LANE_AS_UINT(nf_lane_wrap(cell_x + i, period_x)) + row_hash);
-    worley_unit(h, planar, &ux, &uy, &uz);
+    worley_place(h, jitter, planar, &px, &py, &pz);
   }
-  *x = (float)i + (0.5f + jitter * (ux - 0.5f));
-  *y = (float)j + (0.5f + jitter * (uy - 0.5f));
-  *z = (float)k + (0.5f + jitter * (uz - 0.5f));
+  *x = (float)i + px;
+  *y = (float)j + py;
+  *z = (float)k + pz;
   return h;
 }
 
@@ -157,12 +158,17 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, flo
   const int needs_f2 = output == WORLEY_F2 || output == WORLEY_F2_MINUS_F1 ||
                        (output == WORLEY_EDGE && metric != WORLEY_EUCLIDEAN);
   nf_li active = (nf_li)(NF_LANE_TRUE);
+  // Euclidean distances are compared squared and rooted once at the end (a root a cell cost
+  // 6-12%): the root is monotonic, so the same features win, and (2 dx) / (2 r) is dx / r
+  // exactly. Not for smooth-f1, which sums a function of every distance.
+  const int rooted_late = metric == WORLEY_EUCLIDEAN && output != WORLEY_SMOOTH_F1;
+  const int cell_metric = rooted_late ? WORLEY_EUCLIDEAN_SQUARED : metric;
   // Rings 0..4 reach every feature that can be nearest or second nearest at jitter 1 for every
   // metric (the farthest: manhattan f2 <= 4 in 3D, and ring 4 lies at least 3 away).
   for (int ring = 0; ring <= 4; ++ring) {
     if (ring > 1) {
       float bound = (float)(ring - 1);
-      if (metric == WORLEY_EUCLIDEAN_SQUARED) bound *= bound;
+      if (cell_metric == WORLEY_EUCLIDEAN_SQUARED) bound *= bound;
       nf_lf needed = output == WORLEY_SMOOTH_F1 ? f1 + 20.0f * smoothness : needs_f2 ? f2 : f1;
       active &= (bound > needed) == 0;
       if (!NF_LANE_ANY(active)) break;
@@ -173,13 +179,14 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, flo
       for (int j = -ring; j <= ring; ++j) {
         uint row_hash = worley_row_hash(cell_y, cell_z, j, k, period_y, period_z, seed_hash);
         worley_row row;
-        if (table.fits) row = worley_row_table(row_hash, table, period_x, planar);
+        if (table.fits) row = worley_row_table(row_hash, table, period_x, jitter, planar);
         for (int i = -ring; i <= ring; ++i) {
           if (max(abs(i), max(abs(j), abs(k))) != ring) continue;
           nf_lf x, y, z, dgx, dgy, dgz;
           nf_lu h = worley_feature(row_hash, table, &row, cell_x, i, j, k, period_x, jitter, planar,
                                    &x, &y, &z);
-          nf_lf d = worley_distance(fx - x, fy - y, fz - z, metric, exponent, &dgx, &dgy, &dgz);
+          nf_lf d =
+              worley_distance(fx - x, fy - y, fz - z, cell_metric, exponent, &dgx, &dgy, &dgz);
           if (output == WORLEY_SMOOTH_F1) {
             nf_lf w = NF_LANE_SELECT(zero, exp(-d / smoothness), active);
             smooth += w;
@@ -204,6 +211,17 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, flo
         }
       }
     }
+  }
+  if (rooted_late) {
+    f1 = sqrt(f1);
+    f2 = sqrt(f2);
+    nf_li positive1 = f1 > 0.0f, positive2 = f2 > 0.0f;
+    g1x = NF_LANE_SELECT(zero, g1x / (2.0f * f1), positive1);
+    g1y = NF_LANE_SELECT(zero, g1y / (2.0f * f1), positive1);
+    g1z = NF_LANE_SELECT(zero, g1z / (2.0f * f1), positive1);
+    g2x = NF_LANE_SELECT(zero, g2x / (2.0f * f2), positive2);
+    g2y = NF_LANE_SELECT(zero, g2y / (2.0f * f2), positive2);
+    g2z = NF_LANE_SELECT(zero, g2z / (2.0f * f2), positive2);
   }
   if (output == WORLEY_F1) {
     *gx = g1x;
@@ -248,7 +266,7 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, flo
     for (int j = -2; j <= 2; ++j) {
       uint row_hash = worley_row_hash(cell_y, cell_z, j, k, period_y, period_z, seed_hash);
       worley_row row;
-      if (table.fits) row = worley_row_table(row_hash, table, period_x, planar);
+      if (table.fits) row = worley_row_table(row_hash, table, period_x, jitter, planar);
       for (int i = -2; i <= 2; ++i) {
         nf_lf x, y, z;
         worley_feature(row_hash, table, &row, cell_x, i, j, k, period_x, jitter, planar, &x, &y,
