@@ -60,7 +60,10 @@ typedef NF_LANE_CAT(uint, NF_LANES) nf_lu;
 #else
 #error "NF_LANES must be 1, 2, 4, 8 or 16"
 #endif
-#define NF_LANE_STORE(v, p) NF_LANE_CAT(vstore, NF_LANES)(v, 0, p)
+// A vector store, which p must be aligned for: the renderer pads rows to whole work-groups of
+// lanes, so every work-item's pixels start on a vector boundary (vstoreN, for any alignment, is
+// split into 128-bit stores by PoCL: value 3D 5-15% slower).
+#define NF_LANE_STORE(v, p) (*(__global nf_lf*)(p) = (v))
 #endif
 
 // Whether the comparison `mask` holds in any lane (a uniform branch), and a mask holding in all.
