@@ -50,23 +50,28 @@ NF_DEFINE_LANE_AND_UNIFORM(NF_DEFINE_PIXEL_AXIS, nf_pixel_axis)
 #define NF_SAMPLE_GRADIENT 4
 
 #if NF_LANES > 1
-// The value pass over lanes (common/lanes.h): NF_LANES pixels of a row a work-item, so the
-// global size's first axis is the padded row's pixels / NF_LANES. The only entry point of
-// such a program. A frame's rows run along noise-space x (step_x has no other component,
-// as frameDomain() on the host makes it), so the lanes share the point's y, z and w: those take
-// qx = 0, which adds the same exact 0 as qx step_x does in the scalar kernel.
+// The value pass over lanes (common/lanes.h): NF_LANE_VECTORS vectors of NF_LANES pixels of a
+// row a work-item, so the global size's first axis is the padded row's pixels / (NF_LANES
+// NF_LANE_VECTORS). The only entry point of such a program. A frame's rows run along
+// noise-space x (step_x has no other component, as frameDomain() on the host makes it), so the
+// lanes share the point's y, z and w: those take qx = 0, which adds the same exact 0 as
+// qx step_x does in the scalar kernel, and are computed once for the item's vectors.
 __kernel void nf_render(__global float* values, int pitch, NF_DOMAIN_ARGS, int first_row,
                         __global const float* images, float frame, float fps) {
-  int px = (int)get_global_id(0) * NF_LANES, row = (int)get_global_id(1);
-  nf_lf qx = NF_LANE_FLOAT(px + NF_LANE_INDEX) + 0.5f;
+  int first_px = (int)get_global_id(0) * NF_LANES * NF_LANE_VECTORS, row = (int)get_global_id(1);
   float qy = (float)(first_row + row) + 0.5f;
   nf_lpoint p;
-  p.frac_x = nf_pixel_axis(cell_x, frac_x, step_x_x, step_y_x, qx, (nf_lf)(qy), &p.cell_x);
   p.frac_y = nf_pixel_axis_uniform(cell_y, frac_y, 0.0f, step_y_y, 0.0f, qy, &p.cell_y);
   p.frac_z = nf_pixel_axis_uniform(cell_z, frac_z, 0.0f, step_y_z, 0.0f, qy, &p.cell_z);
   p.frac_w = nf_pixel_axis_uniform(cell_w, frac_w, 0.0f, step_y_w, 0.0f, qy, &p.cell_w);
   nf_context context = {images, frame, fps};
-  NF_LANE_STORE(nf_value_lanes(p, context), values + row * pitch + px);
+#pragma unroll
+  for (int vector = 0; vector < NF_LANE_VECTORS; ++vector) {
+    int px = first_px + vector * NF_LANES;
+    nf_lf qx = NF_LANE_FLOAT(px + NF_LANE_INDEX) + 0.5f;
+    p.frac_x = nf_pixel_axis(cell_x, frac_x, step_x_x, step_y_x, qx, (nf_lf)(qy), &p.cell_x);
+    NF_LANE_STORE(nf_value_lanes(p, context), values + row * pitch + px);
+  }
 }
 #else
 

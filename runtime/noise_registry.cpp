@@ -147,6 +147,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           // -1.066..1.088.
           .range = improvedPerlinRange,
           .lane_dimensions = {2, 3},
+          .lane_vectors = 2,
       },
       {
           .name = "perlin-classic",

@@ -197,7 +197,8 @@ struct FrameRenderer::Impl {
   // block itself, and read-back is a map (no copy).
   bool shade_in_place = false;
   cl::NDRange local;           // a work-group of the frame passes, one pixel an item
-  int lanes = 1;               // pixels an item of `evaluate` renders (patternLanes)
+  int lanes = 1;               // the lane width of `evaluate`'s program (patternLanes)
+  int item_pixels = 1;         // pixels an item of `evaluate` renders: lanes x lane vectors
   cl::NDRange evaluate_local;  // the same pixels as `local`, in items of `evaluate`
   std::chrono::steady_clock::time_point first_launch{};
   FrameTimings timings;
@@ -211,6 +212,7 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
   const int width = job.output.width, height = job.output.height;
   if (!root.wholeImage() && !job.output.derivatives) {
     r.lanes = patternLanes(root, options.lanes > 0 ? options.lanes : d.info.lanes);
+    r.item_pixels = r.lanes > 1 ? r.lanes * patternLaneVectors(root) : 1;
   }
   cl::Program program = buildPattern(d, root, job.pattern.footprint(job.output),
                                      job.output.derivatives ? "NF_RENDER_GRADIENT" : "NF_RENDER",
@@ -225,10 +227,11 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
       // Msamples/s, fBm-8 200 against 307), where one pixel an item the default fire ran 7%
       // slower at 128, and table gathers 15% (docs/performance.md).
       const std::size_t limit = r.evaluate.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
-      const auto lanes = static_cast<std::size_t>(r.lanes);
-      const std::size_t row_pixels = lanes > 1 && !readsPermutation(root) ? 128 : 32;
-      const std::size_t items_x = std::max<std::size_t>(1, std::min(row_pixels / lanes, limit));
-      local_x = items_x * lanes;
+      const auto item_pixels = static_cast<std::size_t>(r.item_pixels);
+      const std::size_t row_pixels = r.lanes > 1 && !readsPermutation(root) ? 128 : 32;
+      const std::size_t items_x =
+          std::max<std::size_t>(1, std::min(row_pixels / item_pixels, limit));
+      local_x = items_x * item_pixels;
       local_y = std::max<std::size_t>(1, std::min<std::size_t>(4, limit / items_x));
       r.local = cl::NDRange(local_x, local_y);
       r.evaluate_local = cl::NDRange(items_x, local_y);
@@ -344,7 +347,7 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
     detail::injectFault(d.info.id, detail::FaultSite::kEnqueue);
     d.queue.enqueueNDRangeKernel(
         evaluate, cl::NullRange,
-        cl::NDRange(static_cast<std::size_t>(pitch / lanes), static_cast<std::size_t>(band)),
+        cl::NDRange(static_cast<std::size_t>(pitch / item_pixels), static_cast<std::size_t>(band)),
         evaluate_local, nullptr, &started);
   }
   if (first_launch == std::chrono::steady_clock::time_point{}) {

@@ -54,6 +54,10 @@ struct NoiseInfo {
   // (nf_lf*). Patterns made of lane forms render several pixels a work-item on CPUs
   // (patternLanes in pattern.h).
   std::vector<int> lane_dimensions;
+  // Lane vectors a work-item evaluates where the pattern is this noise alone (1 or 2): a second
+  // vector shares the item's work on the axes lanes share (perlin's line tables) and costs
+  // registers (value and worley ran 5-12% slower with 2; docs/performance.md).
+  int lane_vectors = 1;
   std::vector<KeySpec> params;  // noise-specific parameters, appended to the call in order
   // Checks what the keys' own ranges cannot (a kernel's shape): throws JobError naming
   // `prefix` + the key. Empty: nothing more to check.

@@ -173,6 +173,10 @@ std::string generatePatternSource(const PatternNode& root, double footprint,
 // their lane_dimensions, fractals of them), else 1.
 int patternLanes(const PatternNode& root, int device_lanes);
 
+// The vectors of those lanes a work-item evaluates: the noise's lane_vectors where the pattern
+// is a noise alone, 1 under a fractal (its octaves' code already fills the registers).
+int patternLaneVectors(const PatternNode& root);
+
 // The table noises with a permutation use: Ken Perlin's published permutation, repeated, for
 // seed 0 (a Fisher-Yates shuffle of it driven by nf_hash_u32 otherwise), then those 512 values
 // mod 12 (Gustavson's permMod12, simplex's gradient index).
