@@ -68,10 +68,12 @@ cl::Buffer imageBuffer(Device::Impl& device, const PatternNode& root) {
 }
 
 // Whether a pattern's value pass may read a permutation table a lane at a time (simplex at
-// seed 0): those gathers run 15% slower in the 128-pixel work-groups that hashed lanes want.
+// seed 0, not at other seeds): those gathers run 15% slower in the 128-pixel work-groups that
+// hashed lanes want.
 bool readsPermutation(const PatternNode& node) {
   if (node.kind == NodeKind::kFractal) return readsPermutation(node.children.front());
-  return node.kind == NodeKind::kNoise && node.noise.noise->uses_permutation;
+  if (node.kind != NodeKind::kNoise || !node.noise.noise->uses_permutation) return false;
+  return node.noise.seed == 0 || !node.noise.noise->permutation_at_seed_zero_only;
 }
 
 // The noise-space placement of a frame's pixels at `time`. Pixel (px, py) lies at origin +
