@@ -11,8 +11,9 @@
 // Exact at any jitter: cells are visited ring by ring around the point's cell, and a ring is
 // skipped once its nearest possible distance (ring - 1, as every metric is at least the
 // Chebyshev distance) exceeds the largest distance the output needs (f1 for f1, cell-id and the
-// euclidean edge; f2 for the others; f1 + 20 s for smooth-f1). Tileable (cells wrap; feature
-// positions do not, so the pattern stays continuous).
+// euclidean edge; f2 for the others; f1 + 20 s for smooth-f1), and in 3D a row of cells along x
+// once its least distance in y and z does. Tileable (cells wrap; feature positions do not, so
+// the pattern stays continuous).
 //
 // Over lanes (common/lanes.h), the scalar worley2/worley3 its wrappers: the rings' loops are the
 // same in every lane, a ring is visited while any lane needs it, and a lane that needs it no
@@ -79,6 +80,28 @@ NF_INLINE nf_lf worley_distance(nf_lf dx, nf_lf dy, nf_lf dz, int metric, float 
   *gy = NF_LANE_SELECT(zero, dy / r, positive);
   *gz = NF_LANE_SELECT(zero, dz / r, positive);
   return r;
+}
+
+// The least distance along one axis from a point at `frac` within its cell to the cells
+// `offset` away on that axis, and a lower bound of the cell metric's distance built from such
+// gaps, one axis added to `bound` at a time: their sum of squares (euclidean squared), their sum
+// (manhattan) or the largest (every metric is at least the Chebyshev distance).
+NF_INLINE float worley_axis_gap(int offset, float frac) {
+  if (offset > 0) return (float)offset - frac;
+  if (offset < 0) return frac - (float)(offset + 1);
+  return 0.0f;
+}
+
+NF_INLINE float worley_bound_with(float bound, float gap, int metric) {
+  if (metric == WORLEY_EUCLIDEAN_SQUARED) return bound + gap * gap;
+  if (metric == WORLEY_MANHATTAN) return bound + gap;
+  return NF_FMAX(bound, gap);
+}
+
+// The largest distance whose features the output needs, as the search stands.
+NF_INLINE nf_lf worley_needed(int output, int needs_f2, nf_lf f1, nf_lf f2, float smoothness) {
+  if (output == WORLEY_SMOOTH_F1) return f1 + 20.0f * smoothness;
+  return needs_f2 ? f2 : f1;
 }
 
 // The hash of the row of cells (j, k) from the point's cell, wrapped: the feature hash of cell
@@ -169,14 +192,25 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, flo
     if (ring > 1) {
       float bound = (float)(ring - 1);
       if (cell_metric == WORLEY_EUCLIDEAN_SQUARED) bound *= bound;
-      nf_lf needed = output == WORLEY_SMOOTH_F1 ? f1 + 20.0f * smoothness : needs_f2 ? f2 : f1;
-      active &= (bound > needed) == 0;
+      active &= (bound > worley_needed(output, needs_f2, f1, f2, smoothness)) == 0;
       if (!NF_LANE_ANY(active)) break;
     }
     int depth = planar ? 0 : ring;
     const nf_lane_table table = nf_lane_table_for(cell_x, ring, ring);
     for (int k = -depth; k <= depth; ++k) {
       for (int j = -ring; j <= ring; ++j) {
+        // A lane takes nothing from a row of cells whose features all lie beyond what it
+        // needs, and the row is skipped when no lane takes from it: the lanes share y and z,
+        // so the row's bound is one scalar. Not in the plane, where rows are 3 cells and the
+        // test cost more than it saved (docs/performance.md).
+        nf_li takes = active;
+        if (!planar) {
+          const float row_bound =
+              worley_bound_with(worley_bound_with(0.0f, worley_axis_gap(j, fy), cell_metric),
+                                worley_axis_gap(k, fz), cell_metric);
+          takes &= row_bound < worley_needed(output, needs_f2, f1, f2, smoothness);
+          if (!NF_LANE_ANY(takes)) continue;
+        }
         uint row_hash = worley_row_hash(cell_y, cell_z, j, k, period_y, period_z, seed_hash);
         worley_row row;
         if (table.fits) row = worley_row_table(row_hash, table, period_x, jitter, planar);
@@ -188,14 +222,14 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, flo
           nf_lf d =
               worley_distance(fx - x, fy - y, fz - z, cell_metric, exponent, &dgx, &dgy, &dgz);
           if (output == WORLEY_SMOOTH_F1) {
-            nf_lf w = NF_LANE_SELECT(zero, exp(-d / smoothness), active);
+            nf_lf w = NF_LANE_SELECT(zero, exp(-d / smoothness), takes);
             smooth += w;
             sgx += w * dgx;
             sgy += w * dgy;
             sgz += w * dgz;
           }
-          nf_li nearest = active & (d < f1);
-          nf_li second = active & (nearest == 0) & (d < f2);
+          nf_li nearest = takes & (d < f1);
+          nf_li second = takes & (nearest == 0) & (d < f2);
           f2 = NF_LANE_SELECT(NF_LANE_SELECT(f2, d, second), f1, nearest);
           g2x = NF_LANE_SELECT(NF_LANE_SELECT(g2x, dgx, second), g1x, nearest);
           g2y = NF_LANE_SELECT(NF_LANE_SELECT(g2y, dgy, second), g1y, nearest);
