@@ -48,6 +48,26 @@ NF_INLINE nf_lu simplex_gradient3(nf_li i, nf_li j, nf_li k, uint seed, uint see
   return simplex_grad3_index(h * NF_CORNER_MIX);
 }
 
+#if NF_LANES == 16
+// The gradient indices of the 12 corners i0..i0 + 2 by j0..j0 + 1 by k0..k0 + 1, corner
+// (i0 + a, j0 + b, k0 + c) in lane a + 3 b + 6 c (the last 4 lanes repeat the first). At seed 0,
+// the table's first two steps take 2 and 4 values, looked up once each rather than a lane each.
+NF_INLINE nf_lu simplex_corner_table3(int i0, int j0, int k0, uint seed, uint seed_hash,
+                                      __constant uchar* perm) {
+  const int16 a = (int16)(0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 0, 0, 0);
+  const int16 b = (int16)(0, 0, 0, 1, 1, 1, 0, 0, 0, 1, 1, 1, 0, 0, 0, 0);
+  const int16 c = (int16)(0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0);
+  if (seed != 0u) return simplex_gradient3(i0 + a, j0 + b, k0 + c, seed, seed_hash, perm);
+  const uint k_near = perm[(uint)k0 & 255u], k_far = perm[(uint)(k0 + 1) & 255u];
+  const uint jk00 = perm[((uint)j0 & 255u) + k_near], jk10 = perm[((uint)(j0 + 1) & 255u) + k_near];
+  const uint jk01 = perm[((uint)j0 & 255u) + k_far], jk11 = perm[((uint)(j0 + 1) & 255u) + k_far];
+  const uint16 jk = select(select((uint16)(jk00), (uint16)(jk10), b != 0),
+                           select((uint16)(jk01), (uint16)(jk11), b != 0), c != 0);
+  const uint16 index = 512u + (as_uint16(i0 + a) & 255u) + jk;
+  return NF_LANE_GATHER(perm, index);
+}
+#endif
+
 // One corner's contribution (0.6 - |x|^2)^4 (g . x), g grad3[index], at offset (x, y, z); its
 // gradient is added to (dx, dy, dz). Past the radius, t is 0, where both vanish, instead of a
 // branch.
@@ -90,10 +110,31 @@ NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, fl
   nf_li k2 = NF_LANE_SELECT(zero, one, zy | (yx & zx));
   nf_li i = cell_x + A + dx, j = cell_y + A + dy, k = cell_z + A + dz;
   const uint seed_hash = nf_hash_u32(seed);
-  nf_lu g0 = simplex_gradient3(i, j, k, seed, seed_hash, perm);
-  nf_lu g1 = simplex_gradient3(i + i1, j + j1, k + k1, seed, seed_hash, perm);
-  nf_lu g2 = simplex_gradient3(i + i2, j + j2, k + k2, seed, seed_hash, perm);
-  nf_lu g3 = simplex_gradient3(i + 1, j + 1, k + 1, seed, seed_hash, perm);
+  nf_lu g0, g1, g2, g3;
+  // Where the lanes' cells differ by at most one along i and not at all along j and k (at
+  // frequencies well below a cell a pixel), their corners are 12 of the lattice, i0..i0 + 2 by
+  // j0..j0 + 1 by k0..k0 + 1: their gradients are computed once, lane l taking corner l, and
+  // each lane picks its four (common/lanes.h's nf_lane_table).
+  const nf_lane_table table = nf_lane_table_for(i, 0, NF_LANES - 2);
+#if NF_LANES == 16
+  if (table.fits && !NF_LANE_ANY((j != j.s0) | (k != k.s0))) {
+    const nf_lu corners = simplex_corner_table3(i.s0, j.s0, k.s0, seed, seed_hash, perm);
+    const nf_lu at = NF_LANE_AS_UINT(table.index);
+    const nf_lu at1 = at + NF_LANE_AS_UINT(i1 + 3 * j1 + 6 * k1);
+    const nf_lu at2 = at + NF_LANE_AS_UINT(i2 + 3 * j2 + 6 * k2);
+    const nf_lu at3 = at + 10u;
+    g0 = NF_LANE_PICK(uint, corners, at);
+    g1 = NF_LANE_PICK(uint, corners, at1);
+    g2 = NF_LANE_PICK(uint, corners, at2);
+    g3 = NF_LANE_PICK(uint, corners, at3);
+  } else
+#endif
+  {
+    g0 = simplex_gradient3(i, j, k, seed, seed_hash, perm);
+    g1 = simplex_gradient3(i + i1, j + j1, k + k1, seed, seed_hash, perm);
+    g2 = simplex_gradient3(i + i2, j + j2, k + k2, seed, seed_hash, perm);
+    g3 = simplex_gradient3(i + 1, j + 1, k + 1, seed, seed_hash, perm);
+  }
   *gx = (nf_lf)(0.0f);
   *gy = (nf_lf)(0.0f);
   *gz = (nf_lf)(0.0f);
