@@ -332,7 +332,6 @@ std::span<const NoiseInfo> noiseRegistry() {
           // Beyond the extremes of 10^6 random points (2D +-0.998, 3D and 4D +-0.99).
           .range = fixedRange(-1.0f, 1.0f),
           .uses_permutation = true,
-          .permutation_at_seed_zero_only = true,
           .tileable = false,
           .lattice_cells = false,
           .lane_dimensions = {3},

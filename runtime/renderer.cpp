@@ -67,15 +67,6 @@ cl::Buffer imageBuffer(Device::Impl& device, const PatternNode& root) {
                        texels.data());
 }
 
-// Whether a pattern's value pass may read a permutation table a lane at a time (simplex at
-// seed 0, not at other seeds): those gathers run 15% slower in the 128-pixel work-groups that
-// hashed lanes want.
-bool readsPermutation(const PatternNode& node) {
-  if (node.kind == NodeKind::kFractal) return readsPermutation(node.children.front());
-  if (node.kind != NodeKind::kNoise || !node.noise.noise->uses_permutation) return false;
-  return node.noise.seed == 0 || !node.noise.noise->permutation_at_seed_zero_only;
-}
-
 // The noise-space placement of a frame's pixels at `time`. Pixel (px, py) lies at origin +
 // (px + 0.5) step_x + (py + 0.5) step_y; noise-space y points up, so that what rises in noise
 // space rises on screen.
@@ -224,13 +215,13 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
     if (!root.wholeImage()) {
       r.evaluate = cl::Kernel(program, job.output.derivatives ? "nf_render_gradient" : "nf_render");
       // A fixed work-group shape, so PoCL compiles the kernel for one local size only: 4 rows
-      // of 32 pixels, or of 128 over hashing lanes. PoCL runs a group's items as loops, and 2
-      // items of 16 lanes left those too short to overlap (perlin 3D 1530 against 1800
-      // Msamples/s, fBm-8 200 against 307), where one pixel an item the default fire ran 7%
-      // slower at 128, and table gathers 15% (docs/performance.md).
+      // of 32 pixels, or of 128 over lanes. PoCL runs a group's items as loops, and 2 items of
+      // 16 lanes left those too short to overlap (perlin 3D 1530 against 1800 Msamples/s, fBm-8
+      // 200 against 307), where one pixel an item the default fire ran 7% slower at 128
+      // (docs/performance.md).
       const std::size_t limit = r.evaluate.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d.device);
       const auto item_pixels = static_cast<std::size_t>(r.item_pixels);
-      const std::size_t row_pixels = r.lanes > 1 && !readsPermutation(root) ? 128 : 32;
+      const std::size_t row_pixels = r.lanes > 1 ? 128 : 32;
       const std::size_t items_x =
           std::max<std::size_t>(1, std::min(row_pixels / item_pixels, limit));
       local_x = items_x * item_pixels;

@@ -40,9 +40,6 @@ struct NoiseInfo {
   // The function takes `__constant uchar* perm`: the seeded permutation, twice, then its values
   // mod 12 (permutationTable in pattern.h).
   bool uses_permutation = false;
-  // It reads that table only at seed 0 and hashes at every other seed (simplex: Gustavson's
-  // values at seed 0), so the renderer may shape work-groups for hashing there.
-  bool permutation_at_seed_zero_only = false;
   // The function takes `__constant floatN* gradients`: 256 seeded unit vectors (N = dimensions).
   bool uses_gradients = false;
   // The function takes `intN period` and repeats with it: f(x + period) = f(x).
