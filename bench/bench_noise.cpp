@@ -1,14 +1,18 @@
 // Kernel throughput of every registered noise in every dimension, and of fractals of each: a
 // 1920x1080 frame on each OpenCL device, the pattern's evaluation timed by OpenCL profiling
 // events (shading the frame is not counted, as noise libraries only generate values).
-// items/s = samples/s. A peer in the same run: libnoise's Perlin module over the same grid, on
-// every core, alternating frame by frame with noisefarm's perlin, their ratio as a counter.
+// items/s = samples/s. Peers in the same run: libnoise's modules over the same grid, on every
+// core, alternating frame by frame with noisefarm's pattern of the same noise, their ratio as a
+// counter.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <libnoise/noise.h>
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -67,22 +71,63 @@ void registerPattern(const std::string& name, const noisefarm::Device& device,
   }
 }
 
-// libnoise's Perlin module (Debian's libnoise-dev) with `octaves` octaves over the frame's
-// grid at depth z, rows split across every hardware thread: the machine's whole throughput,
-// like the OpenCL device's. Returns the wall time.
-double libnoiseFrame(int octaves, double z, std::vector<float>& out) {
+// A libnoise module (Debian's libnoise-dev) and the noisefarm pattern of the same kind of noise,
+// 3D as the other libraries' figures (a 4D velocity would make the pattern 4D).
+struct Peer {
+  std::string name;     // benchmarked as peer/libnoise/<name>
+  std::string pattern;  // noisefarm's [pattern] table
+  // A module a thread: libnoise's modules are not safe to share between threads.
+  std::function<std::unique_ptr<noise::module::Module>()> make;
+};
+
+template <typename Module>
+std::function<std::unique_ptr<noise::module::Module>()> octaveModule(int octaves) {
+  return [octaves] {
+    auto module = std::make_unique<Module>();
+    module->SetOctaveCount(octaves);
+    module->SetFrequency(1.0);
+    return module;
+  };
+}
+
+std::string fractalOfPerlin(const std::string& fractal, int octaves) {
+  return fmt::format(
+      "type = \"{}\"\ndimensions = 3\noctaves = {}\n[pattern.noise]\ntype = \"perlin\"\n", fractal,
+      octaves);
+}
+
+// libnoise's gradient noise with 1 and 8 octaves, its billow and ridged multifractal, and its
+// Voronoi cells (their random values, without the distance: worley's cell-id).
+std::vector<Peer> libnoisePeers() {
+  return {
+      {"perlin/3D/octaves:1", "type = \"perlin\"\ndimensions = 3\n",
+       octaveModule<noise::module::Perlin>(1)},
+      {"perlin/3D/octaves:8", fractalOfPerlin("fbm", 8), octaveModule<noise::module::Perlin>(8)},
+      {"billow/3D/octaves:8", fractalOfPerlin("billow", 8), octaveModule<noise::module::Billow>(8)},
+      {"ridgedmulti/3D/octaves:8", fractalOfPerlin("ridged", 8),
+       octaveModule<noise::module::RidgedMulti>(8)},
+      {"voronoi/3D", "type = \"worley\"\ndimensions = 3\noutput = \"cell-id\"\n",
+       [] {
+         auto module = std::make_unique<noise::module::Voronoi>();
+         module->SetFrequency(1.0);
+         return module;
+       }},
+  };
+}
+
+// `peer`'s module over the frame's grid at depth z, rows split across every hardware thread:
+// the machine's whole throughput, like the OpenCL device's. Returns the wall time.
+double libnoiseFrame(const Peer& peer, double z, std::vector<float>& out) {
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   const auto started = std::chrono::steady_clock::now();
   std::vector<std::thread> workers;
   for (unsigned t = 0; t < threads; ++t) {
     workers.emplace_back([&, t] {
-      noise::module::Perlin perlin;  // modules are not thread-safe to share
-      perlin.SetOctaveCount(octaves);
-      perlin.SetFrequency(1.0);
+      const std::unique_ptr<noise::module::Module> module = peer.make();
       for (int y = static_cast<int>(t); y < kHeight; y += static_cast<int>(threads)) {
         for (int x = 0; x < kWidth; ++x) {
-          out[static_cast<std::size_t>(y) * kWidth + x] = static_cast<float>(
-              perlin.GetValue((x + 0.5) * kFrequency / kWidth, (y + 0.5) * kFrequency / kWidth, z));
+          out[static_cast<std::size_t>(y) * kWidth + x] = static_cast<float>(module->GetValue(
+              (x + 0.5) * kFrequency / kWidth, (y + 0.5) * kFrequency / kWidth, z));
         }
       }
     });
@@ -91,15 +136,9 @@ double libnoiseFrame(int octaves, double z, std::vector<float>& out) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 
-// libnoise against noisefarm's perlin (fbm for several octaves) on `device`, frame for frame.
-void libnoisePeer(benchmark::State& state, const noisefarm::Device& device, int octaves) {
-  // 3D, as the other libraries' figures: a 4D velocity would make the pattern 4D.
-  const std::string pattern = octaves == 1 ? std::string("type = \"perlin\"\ndimensions = 3\n")
-                                           : fmt::format(
-                                                 "type = \"fbm\"\ndimensions = 3\noctaves = {}\n"
-                                                 "[pattern.noise]\ntype = \"perlin\"\n",
-                                                 octaves);
-  noisefarm::FrameRenderer renderer(device, benchJob(pattern));
+// libnoise against noisefarm's pattern of the same noise on `device`, frame for frame.
+void libnoisePeer(benchmark::State& state, const noisefarm::Device& device, const Peer& peer) {
+  noisefarm::FrameRenderer renderer(device, benchJob(peer.pattern));
   renderer.render(0);
   std::vector<float> values(static_cast<std::size_t>(kWidth) * kHeight);
   double noisefarm_seconds = 0, libnoise_seconds = 0;
@@ -107,7 +146,7 @@ void libnoisePeer(benchmark::State& state, const noisefarm::Device& device, int 
   for (auto _ : state) {
     renderer.render(frame);
     noisefarm_seconds += renderer.lastTimings().pattern_seconds;
-    const double seconds = libnoiseFrame(octaves, static_cast<double>(frame++), values);
+    const double seconds = libnoiseFrame(peer, static_cast<double>(frame++), values);
     libnoise_seconds += seconds;
     state.SetIterationTime(seconds);
     benchmark::DoNotOptimize(values.data());
@@ -151,13 +190,12 @@ int main(int argc, char** argv) {
     }
   }
   if (const std::vector<noisefarm::Device> devices = noisefarm::openDevices(); !devices.empty()) {
-    for (int octaves : {1, 8}) {
-      benchmark::RegisterBenchmark(fmt::format("peer/libnoise/perlin/3D/octaves:{}/device:{}",
-                                               octaves, devices.front().info().id)
-                                       .c_str(),
-                                   [device = devices.front(), octaves](benchmark::State& state) {
-                                     libnoisePeer(state, device, octaves);
-                                   })
+    for (const Peer& peer : libnoisePeers()) {
+      benchmark::RegisterBenchmark(
+          fmt::format("peer/libnoise/{}/device:{}", peer.name, devices.front().info().id).c_str(),
+          [device = devices.front(), peer](benchmark::State& state) {
+            libnoisePeer(state, device, peer);
+          })
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
     }
