@@ -115,8 +115,8 @@ NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, fl
   // frequencies well below a cell a pixel), their corners are 12 of the lattice, i0..i0 + 2 by
   // j0..j0 + 1 by k0..k0 + 1: their gradients are computed once, lane l taking corner l, and
   // each lane picks its four (common/lanes.h's nf_lane_table).
-  const nf_lane_table table = nf_lane_table_for(i, 0, NF_LANES - 2);
 #if NF_LANES == 16
+  const nf_lane_table table = nf_lane_table_for(i, 0, NF_LANES - 2);
   if (table.fits && !NF_LANE_ANY((j != j.s0) | (k != k.s0))) {
     const nf_lu corners = simplex_corner_table3(i.s0, j.s0, k.s0, seed, seed_hash, perm);
     const nf_lu at = NF_LANE_AS_UINT(table.index);
