@@ -171,9 +171,8 @@ NF_INLINE int simplex_mul_split(int n, ulong multiplier, float* frac) {
   return -(int)whole - 1;
 }
 
-// One corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient; 2D passes its vectors
-// padded with zeros, which cost nothing once the compiler folds them (3D has its own, over
-// lanes, above).
+// One 4D corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient (2D and 3D have
+// their own, in scalars and over lanes).
 NF_INLINE float simplex_corner(float4 x, float4 g, float r2, float4* gradient) {
   float t = r2 - dot(x, x);
   if (t <= 0.0f) {
@@ -194,32 +193,42 @@ NF_INLINE uint simplex_gradient2(int2 corner, uint seed, __constant uchar* perm)
   return simplex_grad3_index(h * NF_CORNER_MIX);
 }
 
+// One 2D corner's contribution (0.5 - |x|^2)^4 (g . x), g grad3[index]'s xy part, and its
+// gradient added to (dx, dy). In scalars: through the 4D corner's float4s (PoCL's library dot
+// and a float2 floor) 2D simplex ran 26% slower (docs/performance.md).
+NF_INLINE float simplex_corner2(uint index, float x, float y, float* dx, float* dy) {
+  float gx, gy, gz;
+  nf_cube_edge_components(index, &gx, &gy, &gz);
+  float t = 0.5f - (x * x + y * y);
+  t = t > 0.0f ? t : 0.0f;
+  float t2 = t * t, dot = gx * x + gy * y;
+  float slope = t2 * t, radial = 8.0f * dot;
+  *dx += slope * (t * gx - radial * x);
+  *dy += slope * (t * gy - radial * y);
+  return t2 * t2 * dot;
+}
+
 NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* perm,
                          float2* gradient) {
   const float F2 = 0.366025403784f, G2 = 0.211324865405f;
   int sum = cell.x + cell.y;
   float a, b;
   int A = simplex_mul_split(sum, 0x5db3d742c265539eul, &a);  // F2 * sum
-  float2 skewed = frac + a + F2 * (frac.x + frac.y);
-  int2 d = convert_int2(floor(skewed));
-  int2 ij = cell + A + d;
-  int B = simplex_mul_split(sum + 2 * A + d.x + d.y, 0x361962e9bf338ecbul, &b);  // G2 * sum(i)
-  float2 x0 = convert_float2(B - A - d) + frac + b;
+  float skew = F2 * (frac.x + frac.y);
+  int dx = (int)NF_FLOOR(frac.x + a + skew), dy = (int)NF_FLOOR(frac.y + a + skew);
+  int i = cell.x + A + dx, j = cell.y + A + dy;
+  int B = simplex_mul_split(sum + 2 * A + dx + dy, 0x361962e9bf338ecbul, &b);  // G2 * sum(i)
+  float x0 = (float)(B - A - dx) + frac.x + b, y0 = (float)(B - A - dy) + frac.y + b;
 
-  int2 i1 = x0.x > x0.y ? (int2)(1, 0) : (int2)(0, 1);
-  float2 x1 = x0 - convert_float2(i1) + G2;
-  float2 x2 = x0 - 1.0f + 2.0f * G2;
-  uint g0 = simplex_gradient2(ij, seed, perm);
-  uint g1 = simplex_gradient2(ij + i1, seed, perm);
-  uint g2 = simplex_gradient2(ij + 1, seed, perm);
-  float4 d0, d1, d2;
-  float n = simplex_corner((float4)(x0, 0.0f, 0.0f),
-                           (float4)(nf_cube_edge_gradient(g0).xy, 0.0f, 0.0f), 0.5f, &d0) +
-            simplex_corner((float4)(x1, 0.0f, 0.0f),
-                           (float4)(nf_cube_edge_gradient(g1).xy, 0.0f, 0.0f), 0.5f, &d1) +
-            simplex_corner((float4)(x2, 0.0f, 0.0f),
-                           (float4)(nf_cube_edge_gradient(g2).xy, 0.0f, 0.0f), 0.5f, &d2);
-  *gradient = 70.0f * (d0 + d1 + d2).xy;
+  int i1 = x0 > y0 ? 1 : 0, j1 = 1 - i1;
+  uint g0 = simplex_gradient2((int2)(i, j), seed, perm);
+  uint g1 = simplex_gradient2((int2)(i + i1, j + j1), seed, perm);
+  uint g2 = simplex_gradient2((int2)(i + 1, j + 1), seed, perm);
+  float gx = 0.0f, gy = 0.0f;
+  float n = simplex_corner2(g0, x0, y0, &gx, &gy) +
+            simplex_corner2(g1, x0 - (float)i1 + G2, y0 - (float)j1 + G2, &gx, &gy) +
+            simplex_corner2(g2, x0 - 1.0f + 2.0f * G2, y0 - 1.0f + 2.0f * G2, &gx, &gy);
+  *gradient = (float2)(70.0f * gx, 70.0f * gy);
   return 70.0f * n;
 }
 
