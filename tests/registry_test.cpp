@@ -233,6 +233,8 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
       const std::string type = fmt::format("\"{}\"", noise.name);
       const std::string dimensions = fmt::format("pattern.dimensions={}", dims);
       cases.push_back({{"pattern.type=" + type, dimensions}, every_width});
+      if (noise.uses_permutation)  // seed 0's reference table as well as the other seeds' hash
+        cases.push_back({{"pattern.type=" + type, dimensions, "pattern.seed=0"}, device_width});
       if (dims != noise.lane_dimensions.back()) continue;
       for (const KeySpec& param : noise.params) {  // every choice of its enumerated parameters
         for (const std::string& choice : param.choices) {
@@ -249,8 +251,6 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
       // (kernels/common/lanes.h's nf_lane_table), so each lane hashes its own.
       cases.push_back(
           {{"pattern.type=" + type, dimensions, "pattern.frequency=200"}, device_width});
-      if (noise.uses_permutation)  // seed 0's reference table as well as the other seeds' hash
-        cases.push_back({{"pattern.type=" + type, dimensions, "pattern.seed=0"}, device_width});
       for (const FractalInfo& fractal : fractalRegistry()) {
         cases.push_back({{fmt::format("pattern.type=\"{}\"", fractal.name), dimensions,
                           "pattern.noise.type=" + type, "pattern.octaves=5",
@@ -290,13 +290,13 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
       CHECK(differing == 0);
     }
   }
-  // Without a lane form (simplex in 2D), or with derivatives, one pixel a work-item.
+  // Without a lane form (simplex in 4D), or with derivatives, one pixel a work-item.
   auto lanesOf = [](std::vector<std::string> overrides) {
     overrides.insert(overrides.begin(), {"output.width=67", "output.height=45"});
     return FrameRenderer(test::testDevice(), parseJob(test::baseJobText(), "<test>", overrides),
                          {.lanes = 16})
         .lanes();
   };
-  CHECK(lanesOf({"pattern.type=\"simplex\"", "pattern.dimensions=2"}) == 1);
+  CHECK(lanesOf({"pattern.type=\"simplex\"", "pattern.dimensions=4"}) == 1);
   CHECK(lanesOf({"pattern.type=\"perlin\"", "output.derivatives=true"}) == 1);
 }

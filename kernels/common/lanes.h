@@ -1,8 +1,9 @@
-// Lane types: the code of a lane-capable noise is written once over nf_lf/nf_li/nf_lu, which a
-// program built with -D NF_LANES=W (W = 2, 4, 8 or 16) makes W-wide vectors, one pixel a lane,
-// and any other program plain scalars. PoCL's implicit vectorisation packs at most 8 work-items
-// into a vector; explicit 16-lane vectors use all of AVX-512 (docs/performance.md, "Explicit
-// lanes"). GPUs get W = 1: one pixel a work-item is what they want.
+// Lane types: the code of a lane-capable noise is written once over nf_lf/nf_li/nf_lu (nf_ll for
+// 64-bit integers), which a program built with -D NF_LANES=W (W = 2, 4, 8 or 16) makes W-wide
+// vectors, one pixel a lane, and any other program plain scalars. PoCL's implicit
+// vectorisation packs at most 8 work-items into a vector; explicit 16-lane vectors use all of
+// AVX-512 (docs/performance.md, "Explicit lanes"). GPUs get W = 1: one pixel a work-item is
+// what they want.
 //
 // The few places where scalar and vector OpenCL C differ are macros here: a comparison is 1 or 0
 // on scalars and -1 or 0 on vectors, so conditions go through select() with a comparison, never
@@ -28,10 +29,14 @@ typedef uint nf_lu;
 #define NF_LANE_AS_UINT(x) ((uint)(x))
 #define NF_LANE_AS_INT(x) ((int)(x))
 #define NF_LANE_FLOOR(x) NF_FLOOR(x)
+typedef long nf_ll;
+#define NF_LANE_LONG(x) ((long)(x))
 #else
 typedef NF_LANE_CAT(float, NF_LANES) nf_lf;
 typedef NF_LANE_CAT(int, NF_LANES) nf_li;
 typedef NF_LANE_CAT(uint, NF_LANES) nf_lu;
+typedef NF_LANE_CAT(long, NF_LANES) nf_ll;
+#define NF_LANE_LONG(x) NF_LANE_CAT(convert_long, NF_LANES)(x)
 #define NF_LANE_FLOAT(x) NF_LANE_CAT(convert_float, NF_LANES)(x)
 #define NF_LANE_INT(x) NF_LANE_CAT(convert_int, NF_LANES)(x)
 #define NF_LANE_AS_UINT(x) NF_LANE_CAT(as_uint, NF_LANES)(x)

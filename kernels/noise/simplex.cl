@@ -18,7 +18,7 @@
 #include "common/hash.h"
 #include "common/lanes.h"
 
-// 3D over lanes (common/lanes.h); the scalar simplex3 is its wrapper.
+// 2D and 3D over lanes (common/lanes.h); the scalar simplex2 and simplex3 are their wrappers.
 
 // n / d as floor and fraction in [0, 1), d a literal: the skew and unskew of 3D (F3 = 1/3,
 // G3 = 1/6) are exact divisions, so no fixed point is needed.
@@ -152,27 +152,78 @@ NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, fl
   return 32.0f * n;
 }
 
-#if NF_LANES == 1
-// n * c, with c = multiplier / 2^64 in (0, 1), as floor plus fraction in [0, 1): exact but for
-// the fraction's rounding to float.
-NF_INLINE int simplex_mul_split(int n, ulong multiplier, float* frac) {
-  ulong magnitude = (ulong)(n < 0 ? -(long)n : (long)n);
-  ulong whole = mul_hi(magnitude, multiplier);
-  ulong fraction = magnitude * multiplier;
-  if (n >= 0) {
-    *frac = (float)(fraction >> 40) * 0x1p-24f;
-    return (int)whole;
-  }
-  if (fraction == 0ul) {
-    *frac = 0.0f;
-    return -(int)whole;
-  }
-  *frac = (float)((0ul - fraction) >> 40) * 0x1p-24f;
-  return -(int)whole - 1;
+// n * c, with c = multiplier / 2^64 in (0, 1) (below 1/2), as floor plus fraction in [0, 1):
+// exact but for the fraction's rounding down to 24 bits. n c 2^64 = (n m_hi 2^32 + n m_lo), a
+// 96-bit number from two signed 32 x 64-bit products; its top 32 bits are the floor and the 24
+// below them the fraction.
+NF_INLINE nf_li simplex_mul_split(nf_li n, ulong multiplier, nf_lf* frac) {
+  const nf_ll wide = NF_LANE_LONG(n);
+  const nf_ll low = wide * (long)(multiplier & 0xffffffffUL);
+  const nf_ll high = wide * (long)(multiplier >> 32) + (low >> 32);
+  *frac = NF_LANE_FLOAT(NF_LANE_INT((high >> 8) & 0xffffffL)) * 0x1p-24f;
+  return NF_LANE_INT(high >> 32);
 }
 
+// simplex_gradient3's 2D twin. perm[512 + i] is perm[i] % 12: a table rather than a `urem`,
+// which the front end's SLP pass packs across corners and octaves into one vector instruction
+// that keeps PoCL's loop vectoriser off the whole kernel.
+NF_INLINE nf_lu simplex_gradient2(nf_li i, nf_li j, uint seed, uint seed_hash,
+                                  __constant uchar* perm) {
+  if (seed == 0u) {
+    nf_lu index =
+        512u + (NF_LANE_AS_UINT(i) & 255u) + NF_LANE_GATHER(perm, NF_LANE_AS_UINT(j) & 255u);
+    return NF_LANE_GATHER(perm, index);
+  }
+  nf_lu h = (NF_LANE_AS_UINT(i) * NF_CORNER_X) ^ (NF_LANE_AS_UINT(j) * NF_CORNER_Y) ^ seed_hash;
+  return simplex_grad3_index(h * NF_CORNER_MIX);
+}
+
+// One 2D corner's contribution (0.5 - |x|^2)^4 (g . x), g grad3[index]'s xy part, and its
+// gradient added to (dx, dy).
+NF_INLINE nf_lf simplex_corner2(nf_lu index, nf_lf x, nf_lf y, nf_lf* dx, nf_lf* dy) {
+  nf_lf gx, gy, gz;
+  nf_cube_edge_components(index, &gx, &gy, &gz);
+  nf_lf t = 0.5f - (x * x + y * y);
+  t = NF_LANE_SELECT((nf_lf)(0.0f), t, t > 0.0f);
+  nf_lf t2 = t * t, dot = gx * x + gy * y;
+  nf_lf slope = t2 * t, radial = 8.0f * dot;
+  *dx += slope * (t * gx - radial * x);
+  *dy += slope * (t * gy - radial * y);
+  return t2 * t2 * dot;
+}
+
+NF_INLINE nf_lf simplex2_lanes(nf_li cell_x, int cell_y, nf_lf x, float y, uint seed,
+                               __constant uchar* perm, nf_lf* gx, nf_lf* gy) {
+  const float F2 = 0.366025403784f, G2 = 0.211324865405f;
+  nf_li sum = cell_x + cell_y;
+  nf_lf a, b;
+  nf_li A = simplex_mul_split(sum, 0x5db3d742c265539eul, &a);  // F2 * sum
+  nf_lf skew = F2 * (x + y);
+  nf_li dx = NF_LANE_INT(NF_LANE_FLOOR(x + a + skew));
+  nf_li dy = NF_LANE_INT(NF_LANE_FLOOR(y + a + skew));
+  nf_li i = cell_x + A + dx, j = cell_y + A + dy;
+  nf_li B = simplex_mul_split(sum + 2 * A + dx + dy, 0x361962e9bf338ecbul, &b);  // G2 * sum(i)
+  nf_lf x0 = NF_LANE_FLOAT(B - A - dx) + x + b, y0 = NF_LANE_FLOAT(B - A - dy) + y + b;
+
+  const nf_li zero = (nf_li)(0), one = (nf_li)(1);
+  nf_li i1 = NF_LANE_SELECT(zero, one, x0 > y0), j1 = one - i1;
+  const uint seed_hash = nf_hash_u32(seed);
+  nf_lu g0 = simplex_gradient2(i, j, seed, seed_hash, perm);
+  nf_lu g1 = simplex_gradient2(i + i1, j + j1, seed, seed_hash, perm);
+  nf_lu g2 = simplex_gradient2(i + 1, j + 1, seed, seed_hash, perm);
+  *gx = (nf_lf)(0.0f);
+  *gy = (nf_lf)(0.0f);
+  nf_lf n = simplex_corner2(g0, x0, y0, gx, gy) +
+            simplex_corner2(g1, x0 - NF_LANE_FLOAT(i1) + G2, y0 - NF_LANE_FLOAT(j1) + G2, gx, gy) +
+            simplex_corner2(g2, x0 - 1.0f + 2.0f * G2, y0 - 1.0f + 2.0f * G2, gx, gy);
+  *gx *= 70.0f;
+  *gy *= 70.0f;
+  return 70.0f * n;
+}
+
+#if NF_LANES == 1
 // One 4D corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient (2D and 3D have
-// their own, in scalars and over lanes).
+// their own, over lanes).
 NF_INLINE float simplex_corner(float4 x, float4 g, float r2, float4* gradient) {
   float t = r2 - dot(x, x);
   if (t <= 0.0f) {
@@ -184,52 +235,12 @@ NF_INLINE float simplex_corner(float4 x, float4 g, float r2, float4* gradient) {
   return t2 * t2 * gx;
 }
 
-// simplex_gradient3's 2D twin. perm[512 + i] is perm[i] % 12: a table rather than a `urem`,
-// which the front end's SLP pass packs across corners and octaves into one vector instruction
-// that keeps PoCL's loop vectoriser off the whole kernel.
-NF_INLINE uint simplex_gradient2(int2 corner, uint seed, __constant uchar* perm) {
-  if (seed == 0u) return perm[512u + ((uint)corner.x & 255u) + perm[(uint)corner.y & 255u]];
-  uint h = ((uint)corner.x * NF_CORNER_X) ^ ((uint)corner.y * NF_CORNER_Y) ^ nf_hash_u32(seed);
-  return simplex_grad3_index(h * NF_CORNER_MIX);
-}
-
-// One 2D corner's contribution (0.5 - |x|^2)^4 (g . x), g grad3[index]'s xy part, and its
-// gradient added to (dx, dy). In scalars: through the 4D corner's float4s (PoCL's library dot
-// and a float2 floor) 2D simplex ran 26% slower (docs/performance.md).
-NF_INLINE float simplex_corner2(uint index, float x, float y, float* dx, float* dy) {
-  float gx, gy, gz;
-  nf_cube_edge_components(index, &gx, &gy, &gz);
-  float t = 0.5f - (x * x + y * y);
-  t = t > 0.0f ? t : 0.0f;
-  float t2 = t * t, dot = gx * x + gy * y;
-  float slope = t2 * t, radial = 8.0f * dot;
-  *dx += slope * (t * gx - radial * x);
-  *dy += slope * (t * gy - radial * y);
-  return t2 * t2 * dot;
-}
-
 NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* perm,
                          float2* gradient) {
-  const float F2 = 0.366025403784f, G2 = 0.211324865405f;
-  int sum = cell.x + cell.y;
-  float a, b;
-  int A = simplex_mul_split(sum, 0x5db3d742c265539eul, &a);  // F2 * sum
-  float skew = F2 * (frac.x + frac.y);
-  int dx = (int)NF_FLOOR(frac.x + a + skew), dy = (int)NF_FLOOR(frac.y + a + skew);
-  int i = cell.x + A + dx, j = cell.y + A + dy;
-  int B = simplex_mul_split(sum + 2 * A + dx + dy, 0x361962e9bf338ecbul, &b);  // G2 * sum(i)
-  float x0 = (float)(B - A - dx) + frac.x + b, y0 = (float)(B - A - dy) + frac.y + b;
-
-  int i1 = x0 > y0 ? 1 : 0, j1 = 1 - i1;
-  uint g0 = simplex_gradient2((int2)(i, j), seed, perm);
-  uint g1 = simplex_gradient2((int2)(i + i1, j + j1), seed, perm);
-  uint g2 = simplex_gradient2((int2)(i + 1, j + 1), seed, perm);
-  float gx = 0.0f, gy = 0.0f;
-  float n = simplex_corner2(g0, x0, y0, &gx, &gy) +
-            simplex_corner2(g1, x0 - (float)i1 + G2, y0 - (float)j1 + G2, &gx, &gy) +
-            simplex_corner2(g2, x0 - 1.0f + 2.0f * G2, y0 - 1.0f + 2.0f * G2, &gx, &gy);
-  *gradient = (float2)(70.0f * gx, 70.0f * gy);
-  return 70.0f * n;
+  float gx, gy;
+  float value = simplex2_lanes(cell.x, cell.y, frac.x, frac.y, seed, perm, &gx, &gy);
+  *gradient = (float2)(gx, gy);
+  return value;
 }
 
 NF_INLINE float simplex3(int3 cell, float3 frac, uint seed, __constant uchar* perm,
