@@ -334,7 +334,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           .uses_permutation = true,
           .tileable = false,
           .lattice_cells = false,
-          .lane_dimensions = {2, 3},
+          .lane_dimensions = {2, 3, 4},
       },
       {
           .name = "colored",

@@ -217,10 +217,11 @@ TEST_CASE("normalize maps the documented range onto [-1, 1]", "[sweep][registry]
 
 TEST_CASE("patterns with a lane form render the same pixels at every lane width",
           "[sweep][registry]") {
-  // Each lane noise in each of its lane dimensions; with each choice of its enumerated
-  // parameters, tiled, and under every fractal (an odd lacunarity, far from the origin, where
-  // cells are negative), in the largest. 67 pixels a row: the last work-item's lanes run past
-  // the frame's edge into the padding.
+  // Each lane noise in each of its lane dimensions, at seed 0 too where it takes a table; with
+  // each choice of its enumerated parameters, tiled, at several cells a pixel and under every
+  // fractal (an odd lacunarity, far from the origin, where cells are negative), in 3D (or its
+  // largest). 67 pixels a row: the last work-item's lanes run past the frame's edge into the
+  // padding.
   // Every width on each noise's own pattern; the device's alone on its variants (a compile each).
   struct Case {
     std::vector<std::string> pattern;
@@ -229,13 +230,18 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
   const std::vector<int> every_width = {2, 16}, device_width = {16};
   std::vector<Case> cases;
   for (const NoiseInfo& noise : noiseRegistry()) {
-    for (int dims : noise.lane_dimensions) {
+    const std::vector<int>& lane_dims = noise.lane_dimensions;
+    const int variant_dims =
+        std::find(lane_dims.begin(), lane_dims.end(), 3) != lane_dims.end() || lane_dims.empty()
+            ? 3
+            : lane_dims.back();
+    for (int dims : lane_dims) {
       const std::string type = fmt::format("\"{}\"", noise.name);
       const std::string dimensions = fmt::format("pattern.dimensions={}", dims);
       cases.push_back({{"pattern.type=" + type, dimensions}, every_width});
       if (noise.uses_permutation)  // seed 0's reference table as well as the other seeds' hash
         cases.push_back({{"pattern.type=" + type, dimensions, "pattern.seed=0"}, device_width});
-      if (dims != noise.lane_dimensions.back()) continue;
+      if (dims != variant_dims) continue;
       for (const KeySpec& param : noise.params) {  // every choice of its enumerated parameters
         for (const std::string& choice : param.choices) {
           if (Value(choice) == param.default_value) continue;
@@ -290,13 +296,13 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
       CHECK(differing == 0);
     }
   }
-  // Without a lane form (simplex in 4D), or with derivatives, one pixel a work-item.
+  // Without a lane form (perlin-improved), or with derivatives, one pixel a work-item.
   auto lanesOf = [](std::vector<std::string> overrides) {
     overrides.insert(overrides.begin(), {"output.width=67", "output.height=45"});
     return FrameRenderer(test::testDevice(), parseJob(test::baseJobText(), "<test>", overrides),
                          {.lanes = 16})
         .lanes();
   };
-  CHECK(lanesOf({"pattern.type=\"simplex\"", "pattern.dimensions=4"}) == 1);
+  CHECK(lanesOf({"pattern.type=\"perlin-improved\""}) == 1);
   CHECK(lanesOf({"pattern.type=\"perlin\"", "output.derivatives=true"}) == 1);
 }

@@ -18,7 +18,7 @@
 #include "common/hash.h"
 #include "common/lanes.h"
 
-// 2D and 3D over lanes (common/lanes.h); the scalar simplex2 and simplex3 are their wrappers.
+// Over lanes (common/lanes.h), the scalar simplex2, simplex3 and simplex4 their wrappers.
 
 // n / d as floor and fraction in [0, 1), d a literal: the skew and unskew of 3D (F3 = 1/3,
 // G3 = 1/6) are exact divisions, so no fixed point is needed.
@@ -221,20 +221,89 @@ NF_INLINE nf_lf simplex2_lanes(nf_li cell_x, int cell_y, nf_lf x, float y, uint 
   return 70.0f * n;
 }
 
-#if NF_LANES == 1
-// One 4D corner's contribution (r2 - |x|^2)^4 (g . x) and its gradient (2D and 3D have
-// their own, over lanes).
-NF_INLINE float simplex_corner(float4 x, float4 g, float r2, float4* gradient) {
-  float t = r2 - dot(x, x);
-  if (t <= 0.0f) {
-    *gradient = (float4)(0.0f);
-    return 0.0f;
+// simplex_gradient3's 4D twin, in grad4 order.
+NF_INLINE nf_lu simplex_gradient4(nf_li i, nf_li j, nf_li k, nf_li l, uint seed, uint seed_hash,
+                                  __constant uchar* perm) {
+  if (seed == 0u) {
+    nf_lu index = (NF_LANE_AS_UINT(k) & 255u) + NF_LANE_GATHER(perm, NF_LANE_AS_UINT(l) & 255u);
+    index = (NF_LANE_AS_UINT(j) & 255u) + NF_LANE_GATHER(perm, index);
+    index = (NF_LANE_AS_UINT(i) & 255u) + NF_LANE_GATHER(perm, index);
+    return NF_LANE_GATHER(perm, index) % 32u;
   }
-  float t2 = t * t, gx = dot(g, x);
-  *gradient = t2 * t * (t * g - 8.0f * gx * x);
-  return t2 * t2 * gx;
+  return (((NF_LANE_AS_UINT(i) * NF_CORNER_X) ^ (NF_LANE_AS_UINT(j) * NF_CORNER_Y) ^
+           (NF_LANE_AS_UINT(k) * NF_CORNER_Z) ^ (NF_LANE_AS_UINT(l) * NF_CORNER_W) ^ seed_hash) *
+          NF_CORNER_MIX) >>
+         27;
 }
 
+// One 4D corner's contribution (0.6 - |x|^2)^4 (g . x), g grad4[index], and its gradient added
+// to (dx, dy, dz, dw).
+NF_INLINE nf_lf simplex_corner4(nf_lu index, nf_lf x, nf_lf y, nf_lf z, nf_lf w, nf_lf* dx,
+                                nf_lf* dy, nf_lf* dz, nf_lf* dw) {
+  nf_lf gx, gy, gz, gw;
+  nf_tesseract_edge_components(index, &gx, &gy, &gz, &gw);
+  nf_lf t = 0.6f - (x * x + y * y + z * z + w * w);
+  t = NF_LANE_SELECT((nf_lf)(0.0f), t, t > 0.0f);
+  nf_lf t2 = t * t, dot = gx * x + gy * y + gz * z + gw * w;
+  nf_lf slope = t2 * t, radial = 8.0f * dot;
+  *dx += slope * (t * gx - radial * x);
+  *dy += slope * (t * gy - radial * y);
+  *dz += slope * (t * gz - radial * z);
+  *dw += slope * (t * gw - radial * w);
+  return t2 * t2 * dot;
+}
+
+// 1 where coordinate a ranks above b (ties: the later one ranks higher, as Gustavson's).
+#define SIMPLEX_ABOVE(a, b) NF_LANE_SELECT(zero, one, (a) > (b))
+
+NF_INLINE nf_lf simplex4_lanes(nf_li cell_x, int cell_y, int cell_z, int cell_w, nf_lf x, float y,
+                               float z, float w, uint seed, __constant uchar* perm, nf_lf* gx,
+                               nf_lf* gy, nf_lf* gz, nf_lf* gw) {
+  const float F4 = 0.309016994375f, G4 = 0.138196601125f;
+  nf_li sum = cell_x + cell_y + cell_z + cell_w;
+  nf_lf a, b;
+  nf_li A = simplex_mul_split(sum, 0x4f1bbcdcbfa53e0bul, &a);
+  nf_lf skew = F4 * (x + y + z + w);
+  nf_li dx = NF_LANE_INT(NF_LANE_FLOOR(x + a + skew));
+  nf_li dy = NF_LANE_INT(NF_LANE_FLOOR(y + a + skew));
+  nf_li dz = NF_LANE_INT(NF_LANE_FLOOR(z + a + skew));
+  nf_li dw = NF_LANE_INT(NF_LANE_FLOOR(w + a + skew));
+  nf_li i = cell_x + A + dx, j = cell_y + A + dy, k = cell_z + A + dz, l = cell_w + A + dw;
+  nf_li B = simplex_mul_split(sum + 4 * A + dx + dy + dz + dw, 0x2360da3a401226cbul, &b);
+  nf_lf x0 = NF_LANE_FLOAT(B - A - dx) + x + b, y0 = NF_LANE_FLOAT(B - A - dy) + y + b;
+  nf_lf z0 = NF_LANE_FLOAT(B - A - dz) + z + b, w0 = NF_LANE_FLOAT(B - A - dw) + w + b;
+
+  // Each coordinate's rank among the four; corner n steps along the axes ranked 4 - n or above.
+  const nf_li zero = (nf_li)(0), one = (nf_li)(1);
+  nf_li xy = SIMPLEX_ABOVE(x0, y0), xz = SIMPLEX_ABOVE(x0, z0), xw = SIMPLEX_ABOVE(x0, w0);
+  nf_li yz = SIMPLEX_ABOVE(y0, z0), yw = SIMPLEX_ABOVE(y0, w0), zw = SIMPLEX_ABOVE(z0, w0);
+  nf_li rank_x = xy + xz + xw, rank_y = (one - xy) + yz + yw;
+  nf_li rank_z = (one - xz) + (one - yz) + zw, rank_w = (one - xw) + (one - yw) + (one - zw);
+  const uint seed_hash = nf_hash_u32(seed);
+  *gx = *gy = *gz = *gw = (nf_lf)(0.0f);
+  nf_lf value = (nf_lf)(0.0f);
+  for (int n = 0; n < 5; ++n) {  // corner 0 is the cell's, 4 the opposite one
+    nf_li si = NF_LANE_SELECT(zero, one, rank_x >= 4 - n);
+    nf_li sj = NF_LANE_SELECT(zero, one, rank_y >= 4 - n);
+    nf_li sk = NF_LANE_SELECT(zero, one, rank_z >= 4 - n);
+    nf_li sl = NF_LANE_SELECT(zero, one, rank_w >= 4 - n);
+    nf_lu index = simplex_gradient4(i + si, j + sj, k + sk, l + sl, seed, seed_hash, perm);
+    // n G4 rounded on its own, as a literal would be: within one expression the compiler may
+    // fuse it into a multiply-add where the loop is not unrolled, and round differently.
+    const float unskew = (float)n * G4;
+    value += simplex_corner4(index, x0 - NF_LANE_FLOAT(si) + unskew,
+                             y0 - NF_LANE_FLOAT(sj) + unskew, z0 - NF_LANE_FLOAT(sk) + unskew,
+                             w0 - NF_LANE_FLOAT(sl) + unskew, gx, gy, gz, gw);
+  }
+  *gx *= 27.0f;
+  *gy *= 27.0f;
+  *gz *= 27.0f;
+  *gw *= 27.0f;
+  return 27.0f * value;
+}
+#undef SIMPLEX_ABOVE
+
+#if NF_LANES == 1
 NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* perm,
                          float2* gradient) {
   float gx, gy;
@@ -252,72 +321,12 @@ NF_INLINE float simplex3(int3 cell, float3 frac, uint seed, __constant uchar* pe
   return value;
 }
 
-// simplex_gradient3's 4D twin, in grad4 order.
-NF_INLINE uint simplex_gradient4(int4 corner, uint seed, __constant uchar* perm) {
-  if (seed == 0u) {
-    uint4 k = as_uint4(corner) & 255u;
-    return perm[k.x + perm[k.y + perm[k.z + perm[k.w]]]] % 32u;
-  }
-  return nf_corner_hash4(as_uint4(corner), nf_hash_u32(seed)) >> 27;
-}
-
 NF_INLINE float simplex4(int4 cell, float4 frac, uint seed, __constant uchar* perm,
                          float4* gradient) {
-  const float F4 = 0.309016994375f, G4 = 0.138196601125f;
-  int sum = cell.x + cell.y + cell.z + cell.w;
-  float a, b;
-  int A = simplex_mul_split(sum, 0x4f1bbcdcbfa53e0bul, &a);
-  float4 skewed = frac + a + F4 * (frac.x + frac.y + frac.z + frac.w);
-  int4 d = convert_int4(floor(skewed));
-  int4 ijkl = cell + A + d;
-  int B = simplex_mul_split(sum + 4 * A + d.x + d.y + d.z + d.w, 0x2360da3a401226cbul, &b);
-  float4 x0 = convert_float4(B - A - d) + frac + b;
-
-  // Each coordinate's rank among the four (ties: the later one ranks higher, as Gustavson's).
-  int4 rank = (int4)(0);
-  if (x0.x > x0.y)
-    rank.x++;
-  else
-    rank.y++;
-  if (x0.x > x0.z)
-    rank.x++;
-  else
-    rank.z++;
-  if (x0.x > x0.w)
-    rank.x++;
-  else
-    rank.w++;
-  if (x0.y > x0.z)
-    rank.y++;
-  else
-    rank.z++;
-  if (x0.y > x0.w)
-    rank.y++;
-  else
-    rank.w++;
-  if (x0.z > x0.w)
-    rank.z++;
-  else
-    rank.w++;
-  int4 i1 = select((int4)(0), (int4)(1), rank >= 3);
-  int4 i2 = select((int4)(0), (int4)(1), rank >= 2);
-  int4 i3 = select((int4)(0), (int4)(1), rank >= 1);
-  float4 x1 = x0 - convert_float4(i1) + G4;
-  float4 x2 = x0 - convert_float4(i2) + 2.0f * G4;
-  float4 x3 = x0 - convert_float4(i3) + 3.0f * G4;
-  float4 x4 = x0 - 1.0f + 4.0f * G4;
-  uint g0 = simplex_gradient4(ijkl, seed, perm);
-  uint g1 = simplex_gradient4(ijkl + i1, seed, perm);
-  uint g2 = simplex_gradient4(ijkl + i2, seed, perm);
-  uint g3 = simplex_gradient4(ijkl + i3, seed, perm);
-  uint g4 = simplex_gradient4(ijkl + 1, seed, perm);
-  float4 d0, d1, d2, d3, d4;
-  float n = simplex_corner(x0, nf_tesseract_edge_gradient(g0), 0.6f, &d0) +
-            simplex_corner(x1, nf_tesseract_edge_gradient(g1), 0.6f, &d1) +
-            simplex_corner(x2, nf_tesseract_edge_gradient(g2), 0.6f, &d2) +
-            simplex_corner(x3, nf_tesseract_edge_gradient(g3), 0.6f, &d3) +
-            simplex_corner(x4, nf_tesseract_edge_gradient(g4), 0.6f, &d4);
-  *gradient = 27.0f * (d0 + d1 + d2 + d3 + d4);
-  return 27.0f * n;
+  float gx, gy, gz, gw;
+  float value = simplex4_lanes(cell.x, cell.y, cell.z, cell.w, frac.x, frac.y, frac.z, frac.w, seed,
+                               perm, &gx, &gy, &gz, &gw);
+  *gradient = (float4)(gx, gy, gz, gw);
+  return value;
 }
 #endif  // NF_LANES == 1
