@@ -92,28 +92,29 @@ NF_INLINE float3 nf_cube_edge_gradient(uint h) {
 
 // The 32 edges of the tesseract, one zero component and three of +-1, in the order of
 // Gustavson's grad4 table: the zero is component h >> 3, bits 2, 1, 0 negate the other three.
-// Over lanes and in scalars (common/lanes.h's NF_DEFINE_LANE_AND_UNIFORM).
-#define NF_DEFINE_TESSERACT_EDGE(name, W)                                     \
-  NF_INLINE void name(NF_LANE_CAT(uint, W) h, NF_LANE_CAT(float, W) * gx,     \
-                      NF_LANE_CAT(float, W) * gy, NF_LANE_CAT(float, W) * gz, \
-                      NF_LANE_CAT(float, W) * gw) {                           \
-    const NF_LANE_CAT(float, W) one = NF_LANE_SPLAT(float, W, 1.0f);          \
-    const NF_LANE_CAT(float, W) zero = NF_LANE_SPLAT(float, W, 0.0f);         \
-    const NF_LANE_CAT(uint, W) zero_axis = (h & 31u) >> 3;                    \
-    const NF_LANE_CAT(float, W) a = select(one, -one, (h & 4u) != 0u);        \
-    const NF_LANE_CAT(float, W) b = select(one, -one, (h & 2u) != 0u);        \
-    const NF_LANE_CAT(float, W) c = select(one, -one, (h & 1u) != 0u);        \
-    *gx = select(a, zero, zero_axis == 0u);                                   \
-    *gy = select(select(b, zero, zero_axis == 1u), a, zero_axis == 0u);       \
-    *gz = select(select(c, zero, zero_axis == 2u), b, zero_axis <= 1u);       \
-    *gw = select(c, zero, zero_axis == 3u);                                   \
-  }
-NF_DEFINE_LANE_AND_UNIFORM(NF_DEFINE_TESSERACT_EDGE, nf_tesseract_edge_components)
-
 NF_INLINE float4 nf_tesseract_edge_gradient(uint h) {
-  float gx, gy, gz, gw;
-  nf_tesseract_edge_components_uniform(h, &gx, &gy, &gz, &gw);
-  return (float4)(gx, gy, gz, gw);
+  h &= 31u;
+  float a = (h & 4u) ? -1.0f : 1.0f, b = (h & 2u) ? -1.0f : 1.0f, c = (h & 1u) ? -1.0f : 1.0f;
+  uint zero_axis = h >> 3;
+  return zero_axis == 0u   ? (float4)(0.0f, a, b, c)
+         : zero_axis == 1u ? (float4)(a, 0.0f, b, c)
+         : zero_axis == 2u ? (float4)(a, b, 0.0f, c)
+                           : (float4)(a, b, c, 0.0f);
+}
+
+// The same edges over lanes, a component each (simplex 4D's lane form). The float4 form above
+// stays for the scalar 4D noises, which run 2x faster with it than through these selects
+// (perlin 4D 40 against 20 Msamples/s; docs/performance.md).
+NF_INLINE void nf_tesseract_edge_components(nf_lu h, nf_lf* gx, nf_lf* gy, nf_lf* gz, nf_lf* gw) {
+  const nf_lf one = (nf_lf)(1.0f), zero = (nf_lf)(0.0f);
+  const nf_lu zero_axis = (h & 31u) >> 3;
+  const nf_lf a = NF_LANE_SELECT(one, -one, (h & 4u) != 0u);
+  const nf_lf b = NF_LANE_SELECT(one, -one, (h & 2u) != 0u);
+  const nf_lf c = NF_LANE_SELECT(one, -one, (h & 1u) != 0u);
+  *gx = NF_LANE_SELECT(a, zero, zero_axis == 0u);
+  *gy = NF_LANE_SELECT(NF_LANE_SELECT(b, zero, zero_axis == 1u), a, zero_axis == 0u);
+  *gz = NF_LANE_SELECT(NF_LANE_SELECT(c, zero, zero_axis == 2u), b, zero_axis <= 1u);
+  *gw = NF_LANE_SELECT(c, zero, zero_axis == 3u);
 }
 
 #endif  // NF_COMMON_GRADIENT_H
