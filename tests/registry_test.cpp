@@ -231,17 +231,14 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
   std::vector<Case> cases;
   for (const NoiseInfo& noise : noiseRegistry()) {
     const std::vector<int>& lane_dims = noise.lane_dimensions;
-    const int variant_dims =
-        std::find(lane_dims.begin(), lane_dims.end(), 3) != lane_dims.end() || lane_dims.empty()
-            ? 3
-            : lane_dims.back();
+    const bool has_3d = std::find(lane_dims.begin(), lane_dims.end(), 3) != lane_dims.end();
     for (int dims : lane_dims) {
       const std::string type = fmt::format("\"{}\"", noise.name);
       const std::string dimensions = fmt::format("pattern.dimensions={}", dims);
       cases.push_back({{"pattern.type=" + type, dimensions}, every_width});
       if (noise.uses_permutation)  // seed 0's reference table as well as the other seeds' hash
         cases.push_back({{"pattern.type=" + type, dimensions, "pattern.seed=0"}, device_width});
-      if (dims != variant_dims) continue;
+      if (dims != (has_3d ? 3 : lane_dims.back())) continue;
       for (const KeySpec& param : noise.params) {  // every choice of its enumerated parameters
         for (const std::string& choice : param.choices) {
           if (Value(choice) == param.default_value) continue;

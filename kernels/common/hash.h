@@ -46,11 +46,22 @@ NF_INLINE nf_lf nf_lane_hash_to_signed(nf_lu h) {
 #define NF_CORNER_W 0x3F8A6FC7u
 #define NF_CORNER_MIX 0x27D4EB2Du
 
+// The corner hash of corner (x, y, z, w), given H(seed), over lanes and in scalars
+// (common/lanes.h's NF_DEFINE_LANE_AND_UNIFORM); a dimension lacking an axis passes 0 for it,
+// whose term the compiler folds away.
+#define NF_DEFINE_CORNER_HASH(name, W)                                                      \
+  NF_INLINE NF_LANE_CAT(uint, W)                                                            \
+      name(NF_LANE_CAT(uint, W) x, NF_LANE_CAT(uint, W) y, NF_LANE_CAT(uint, W) z,          \
+           NF_LANE_CAT(uint, W) w, uint seed_hash) {                                        \
+    return ((x * NF_CORNER_X) ^ (y * NF_CORNER_Y) ^ (z * NF_CORNER_Z) ^ (w * NF_CORNER_W) ^ \
+            seed_hash) *                                                                    \
+           NF_CORNER_MIX;                                                                   \
+  }
+NF_DEFINE_LANE_AND_UNIFORM(NF_DEFINE_CORNER_HASH, nf_corner_hash)
+
 // The corner hash of 4D corner k, given H(seed).
 NF_INLINE uint nf_corner_hash4(uint4 k, uint seed_hash) {
-  return ((k.x * NF_CORNER_X) ^ (k.y * NF_CORNER_Y) ^ (k.z * NF_CORNER_Z) ^ (k.w * NF_CORNER_W) ^
-          seed_hash) *
-         NF_CORNER_MIX;
+  return nf_corner_hash_uniform(k.x, k.y, k.z, k.w, seed_hash);
 }
 
 // Coordinates are chained from the last axis to the first, the seed innermost; with a literal

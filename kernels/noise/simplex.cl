@@ -43,9 +43,9 @@ NF_INLINE nf_lu simplex_gradient3(nf_li i, nf_li j, nf_li k, uint seed, uint see
     index = 512u + (NF_LANE_AS_UINT(i) & 255u) + NF_LANE_GATHER(perm, index);
     return NF_LANE_GATHER(perm, index);
   }
-  nf_lu h = (NF_LANE_AS_UINT(i) * NF_CORNER_X) ^ (NF_LANE_AS_UINT(j) * NF_CORNER_Y) ^
-            (NF_LANE_AS_UINT(k) * NF_CORNER_Z) ^ seed_hash;
-  return simplex_grad3_index(h * NF_CORNER_MIX);
+  const nf_lu none = (nf_lu)(0u);
+  return simplex_grad3_index(
+      nf_corner_hash(NF_LANE_AS_UINT(i), NF_LANE_AS_UINT(j), NF_LANE_AS_UINT(k), none, seed_hash));
 }
 
 #if NF_LANES == 16
@@ -174,8 +174,9 @@ NF_INLINE nf_lu simplex_gradient2(nf_li i, nf_li j, uint seed, uint seed_hash,
         512u + (NF_LANE_AS_UINT(i) & 255u) + NF_LANE_GATHER(perm, NF_LANE_AS_UINT(j) & 255u);
     return NF_LANE_GATHER(perm, index);
   }
-  nf_lu h = (NF_LANE_AS_UINT(i) * NF_CORNER_X) ^ (NF_LANE_AS_UINT(j) * NF_CORNER_Y) ^ seed_hash;
-  return simplex_grad3_index(h * NF_CORNER_MIX);
+  const nf_lu none = (nf_lu)(0u);
+  return simplex_grad3_index(
+      nf_corner_hash(NF_LANE_AS_UINT(i), NF_LANE_AS_UINT(j), none, none, seed_hash));
 }
 
 // One 2D corner's contribution (0.5 - |x|^2)^4 (g . x), g grad3[index]'s xy part, and its
@@ -230,9 +231,8 @@ NF_INLINE nf_lu simplex_gradient4(nf_li i, nf_li j, nf_li k, nf_li l, uint seed,
     index = (NF_LANE_AS_UINT(i) & 255u) + NF_LANE_GATHER(perm, index);
     return NF_LANE_GATHER(perm, index) % 32u;
   }
-  return (((NF_LANE_AS_UINT(i) * NF_CORNER_X) ^ (NF_LANE_AS_UINT(j) * NF_CORNER_Y) ^
-           (NF_LANE_AS_UINT(k) * NF_CORNER_Z) ^ (NF_LANE_AS_UINT(l) * NF_CORNER_W) ^ seed_hash) *
-          NF_CORNER_MIX) >>
+  return nf_corner_hash(NF_LANE_AS_UINT(i), NF_LANE_AS_UINT(j), NF_LANE_AS_UINT(k),
+                        NF_LANE_AS_UINT(l), seed_hash) >>
          27;
 }
 
@@ -253,8 +253,10 @@ NF_INLINE nf_lf simplex_corner4(nf_lu index, nf_lf x, nf_lf y, nf_lf z, nf_lf w,
   return t2 * t2 * dot;
 }
 
-// 1 where coordinate a ranks above b (ties: the later one ranks higher, as Gustavson's).
-#define SIMPLEX_ABOVE(a, b) NF_LANE_SELECT(zero, one, (a) > (b))
+// 1 where coordinate a ranks above b, else 0 (ties: the later one ranks higher, as Gustavson's).
+NF_INLINE nf_li simplex_above(nf_lf a, nf_lf b) {
+  return NF_LANE_SELECT((nf_li)(0), (nf_li)(1), a > b);
+}
 
 NF_INLINE nf_lf simplex4_lanes(nf_li cell_x, int cell_y, int cell_z, int cell_w, nf_lf x, float y,
                                float z, float w, uint seed, __constant uchar* perm, nf_lf* gx,
@@ -275,8 +277,8 @@ NF_INLINE nf_lf simplex4_lanes(nf_li cell_x, int cell_y, int cell_z, int cell_w,
 
   // Each coordinate's rank among the four; corner n steps along the axes ranked 4 - n or above.
   const nf_li zero = (nf_li)(0), one = (nf_li)(1);
-  nf_li xy = SIMPLEX_ABOVE(x0, y0), xz = SIMPLEX_ABOVE(x0, z0), xw = SIMPLEX_ABOVE(x0, w0);
-  nf_li yz = SIMPLEX_ABOVE(y0, z0), yw = SIMPLEX_ABOVE(y0, w0), zw = SIMPLEX_ABOVE(z0, w0);
+  nf_li xy = simplex_above(x0, y0), xz = simplex_above(x0, z0), xw = simplex_above(x0, w0);
+  nf_li yz = simplex_above(y0, z0), yw = simplex_above(y0, w0), zw = simplex_above(z0, w0);
   nf_li rank_x = xy + xz + xw, rank_y = (one - xy) + yz + yw;
   nf_li rank_z = (one - xz) + (one - yz) + zw, rank_w = (one - xw) + (one - yw) + (one - zw);
   const uint seed_hash = nf_hash_u32(seed);
@@ -301,7 +303,6 @@ NF_INLINE nf_lf simplex4_lanes(nf_li cell_x, int cell_y, int cell_z, int cell_w,
   *gw *= 27.0f;
   return 27.0f * value;
 }
-#undef SIMPLEX_ABOVE
 
 #if NF_LANES == 1
 NF_INLINE float simplex2(int2 cell, float2 frac, uint seed, __constant uchar* perm,
