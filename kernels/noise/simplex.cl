@@ -12,20 +12,21 @@
 // skewed lattice does not line up with the axes.
 //
 // Precision: the skew F * sum(x) and unskew G * sum(i) of large coordinates are split into
-// integer and fraction exactly (3D: sum / 3 and sum / 6 by integer division; 2D and 4D in
-// 64-bit fixed point), so x0 keeps full float precision at any distance.
+// integer and fraction exactly (3D: sum / 3 by integer division, the unskew's integer part
+// following from it; 2D and 4D in 64-bit fixed point), so x0 keeps full float precision at any
+// distance.
 #include "common/gradient.h"
 #include "common/hash.h"
 #include "common/lanes.h"
 
 // Over lanes (common/lanes.h), the scalar simplex2, simplex3 and simplex4 their wrappers.
 
-// n / d as floor and fraction in [0, 1), d a literal: the skew and unskew of 3D (F3 = 1/3,
-// G3 = 1/6) are exact divisions, so no fixed point is needed.
-NF_INLINE nf_li simplex_divide(nf_li n, int d, nf_lf* frac) {
-  nf_li q = n / d, r = n - q * d;
+// floor(n / 3), its remainder in [0, 3) stored to *rest: F3 = 1/3 makes the skew an exact
+// division, so no fixed point is needed.
+NF_INLINE nf_li simplex_divide3(nf_li n, nf_li* rest) {
+  nf_li q = n / 3, r = n - q * 3;
   nf_li below = r < 0;
-  *frac = NF_LANE_FLOAT(NF_LANE_SELECT(r, r + d, below)) * (1.0f / (float)d);
+  *rest = NF_LANE_SELECT(r, r + 3, below);
   return NF_LANE_SELECT(q, q - 1, below);
 }
 
@@ -88,22 +89,25 @@ NF_INLINE nf_lf simplex_corner3(nf_lu index, nf_lf x, nf_lf y, nf_lf z, nf_lf* d
 NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, float y, float z,
                                uint seed, __constant uchar* perm, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
   const float G3 = 1.0f / 6.0f;
-  nf_li sum = cell_x + cell_y + cell_z;
-  nf_lf a, b;
-  nf_li A = simplex_divide(sum, 3, &a);
+  const nf_li zero = (nf_li)(0), one = (nf_li)(1);
+  nf_li rest;
+  nf_li A = simplex_divide3(cell_x + cell_y + cell_z, &rest);  // the cell's F3 * sum
+  nf_lf a = NF_LANE_FLOAT(rest) * (1.0f / 3.0f);
   nf_lf skew = (1.0f / 3.0f) * (x + y + z);
   nf_li dx = NF_LANE_INT(NF_LANE_FLOOR(x + a + skew));
   nf_li dy = NF_LANE_INT(NF_LANE_FLOOR(y + a + skew));
   nf_li dz = NF_LANE_INT(NF_LANE_FLOOR(z + a + skew));
-  nf_li B = simplex_divide(sum + 3 * A + dx + dy + dz, 6, &b);
-  nf_lf x0 = NF_LANE_FLOAT(B - A - dx) + x + b, y0 = NF_LANE_FLOAT(B - A - dy) + y + b;
-  nf_lf z0 = NF_LANE_FLOAT(B - A - dz) + z + b;
+  // The corner i = cell + A + d unskews to i - G3 * sum(i), and G3 * sum(i) = (sum + 3 A + dx +
+  // dy + dz) / 6 = A + (rest + dx + dy + dz) / 6: A cancels from x0, leaving small numbers
+  // instead of a second division.
+  nf_lf b = NF_LANE_FLOAT(rest + dx + dy + dz) * (1.0f / 6.0f);
+  nf_lf x0 = NF_LANE_FLOAT(-dx) + x + b, y0 = NF_LANE_FLOAT(-dy) + y + b;
+  nf_lf z0 = NF_LANE_FLOAT(-dz) + z + b;
 
   // Gustavson's ranking of x0, y0, z0 picks the second and third corners; his branches, as
   // masks (common/lanes.h: a comparison is -1 in a vector lane, 1 in a scalar).
   nf_li xy = x0 >= y0, yz = y0 >= z0, xz = x0 >= z0;
   nf_li yx = xy == 0, zy = yz == 0, zx = xz == 0;
-  const nf_li zero = (nf_li)(0), one = (nf_li)(1);
   nf_li i1 = NF_LANE_SELECT(zero, one, xy & xz), j1 = NF_LANE_SELECT(zero, one, yx & yz);
   nf_li k1 = NF_LANE_SELECT(zero, one, zy & (yx | zx));
   nf_li i2 = NF_LANE_SELECT(zero, one, xy | (yz & xz)), j2 = NF_LANE_SELECT(zero, one, yx | yz);
