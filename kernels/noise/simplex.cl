@@ -86,32 +86,34 @@ NF_INLINE nf_lf simplex_corner3(nf_lu index, nf_lf x, nf_lf y, nf_lf z, nf_lf* d
   return t2 * t2 * dot;
 }
 
+// A corner's step along an axis, 1 where `mask` is set, else 0; and the offset x0 from that
+// corner along it, x0 - 1 or x0 (the same bits as x0 - 0).
+NF_INLINE nf_li simplex_step(nf_li mask) { return NF_LANE_SELECT((nf_li)(0), (nf_li)(1), mask); }
+NF_INLINE nf_lf simplex_back(nf_lf x0, nf_li mask) { return NF_LANE_SELECT(x0, x0 - 1.0f, mask); }
+
 NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, float y, float z,
                                uint seed, __constant uchar* perm, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
   const float G3 = 1.0f / 6.0f;
-  const nf_li zero = (nf_li)(0), one = (nf_li)(1);
   nf_li rest;
   nf_li A = simplex_divide3(cell_x + cell_y + cell_z, &rest);  // the cell's F3 * sum
   nf_lf a = NF_LANE_FLOAT(rest) * (1.0f / 3.0f);
   nf_lf skew = (1.0f / 3.0f) * (x + y + z);
-  nf_li dx = NF_LANE_INT(NF_LANE_FLOOR(x + a + skew));
-  nf_li dy = NF_LANE_INT(NF_LANE_FLOOR(y + a + skew));
-  nf_li dz = NF_LANE_INT(NF_LANE_FLOOR(z + a + skew));
+  nf_lf step_x = NF_LANE_FLOOR(x + a + skew), step_y = NF_LANE_FLOOR(y + a + skew);
+  nf_lf step_z = NF_LANE_FLOOR(z + a + skew);
+  nf_li dx = NF_LANE_INT(step_x), dy = NF_LANE_INT(step_y), dz = NF_LANE_INT(step_z);
   // The corner i = cell + A + d unskews to i - G3 * sum(i), and G3 * sum(i) = (sum + 3 A + dx +
   // dy + dz) / 6 = A + (rest + dx + dy + dz) / 6: A cancels from x0, leaving small numbers
-  // instead of a second division.
-  nf_lf b = NF_LANE_FLOAT(rest + dx + dy + dz) * (1.0f / 6.0f);
-  nf_lf x0 = NF_LANE_FLOAT(-dx) + x + b, y0 = NF_LANE_FLOAT(-dy) + y + b;
-  nf_lf z0 = NF_LANE_FLOAT(-dz) + z + b;
+  // (exact in floats) instead of a second division.
+  nf_lf b = (NF_LANE_FLOAT(rest) + step_x + step_y + step_z) * (1.0f / 6.0f);
+  nf_lf x0 = (x - step_x) + b, y0 = (y - step_y) + b, z0 = (z - step_z) + b;
 
   // Gustavson's ranking of x0, y0, z0 picks the second and third corners; his branches, as
-  // masks (common/lanes.h: a comparison is -1 in a vector lane, 1 in a scalar).
+  // masks (common/lanes.h: a comparison is -1 in a vector lane, 1 in a scalar). Corner 1 steps
+  // along the largest coordinate's axis, corner 2 along all but the smallest's.
   nf_li xy = x0 >= y0, yz = y0 >= z0, xz = x0 >= z0;
   nf_li yx = xy == 0, zy = yz == 0, zx = xz == 0;
-  nf_li i1 = NF_LANE_SELECT(zero, one, xy & xz), j1 = NF_LANE_SELECT(zero, one, yx & yz);
-  nf_li k1 = NF_LANE_SELECT(zero, one, zy & (yx | zx));
-  nf_li i2 = NF_LANE_SELECT(zero, one, xy | (yz & xz)), j2 = NF_LANE_SELECT(zero, one, yx | yz);
-  nf_li k2 = NF_LANE_SELECT(zero, one, zy | (yx & zx));
+  nf_li i1 = xy & xz, j1 = yx & yz, k1 = zy & (yx | zx);
+  nf_li i2 = xy | (yz & xz), j2 = yx | yz, k2 = zy | (yx & zx);
   nf_li i = cell_x + A + dx, j = cell_y + A + dy, k = cell_z + A + dz;
   const uint seed_hash = nf_hash_u32(seed);
   nf_lu g0, g1, g2, g3;
@@ -124,8 +126,11 @@ NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, fl
   if (table.fits && !NF_LANE_ANY((j != j.s0) | (k != k.s0))) {
     const nf_lu corners = simplex_corner_table3(i.s0, j.s0, k.s0, seed, seed_hash, perm);
     const nf_lu at = NF_LANE_AS_UINT(table.index);
-    const nf_lu at1 = at + NF_LANE_AS_UINT(i1 + 3 * j1 + 6 * k1);
-    const nf_lu at2 = at + NF_LANE_AS_UINT(i2 + 3 * j2 + 6 * k2);
+    // Corner (a, b, c) in lane a + 3 b + 6 c: corner 1 steps along one axis, corner 2 along
+    // all but one.
+    const nf_lu one = (nf_lu)(1u), three = (nf_lu)(3u), six = (nf_lu)(6u);
+    const nf_lu at1 = at + NF_LANE_SELECT(NF_LANE_SELECT(six, three, j1), one, i1);
+    const nf_lu at2 = at + 10u - NF_LANE_SELECT(NF_LANE_SELECT(six, three, j2 == 0), one, i2 == 0);
     const nf_lu at3 = at + 10u;
     g0 = NF_LANE_PICK(uint, corners, at);
     g1 = NF_LANE_PICK(uint, corners, at1);
@@ -135,21 +140,22 @@ NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, fl
 #endif
   {
     g0 = simplex_gradient3(i, j, k, seed, seed_hash, perm);
-    g1 = simplex_gradient3(i + i1, j + j1, k + k1, seed, seed_hash, perm);
-    g2 = simplex_gradient3(i + i2, j + j2, k + k2, seed, seed_hash, perm);
+    g1 = simplex_gradient3(i + simplex_step(i1), j + simplex_step(j1), k + simplex_step(k1), seed,
+                           seed_hash, perm);
+    g2 = simplex_gradient3(i + simplex_step(i2), j + simplex_step(j2), k + simplex_step(k2), seed,
+                           seed_hash, perm);
     g3 = simplex_gradient3(i + 1, j + 1, k + 1, seed, seed_hash, perm);
   }
   *gx = (nf_lf)(0.0f);
   *gy = (nf_lf)(0.0f);
   *gz = (nf_lf)(0.0f);
-  nf_lf n =
-      simplex_corner3(g0, x0, y0, z0, gx, gy, gz) +
-      simplex_corner3(g1, x0 - NF_LANE_FLOAT(i1) + G3, y0 - NF_LANE_FLOAT(j1) + G3,
-                      z0 - NF_LANE_FLOAT(k1) + G3, gx, gy, gz) +
-      simplex_corner3(g2, x0 - NF_LANE_FLOAT(i2) + 2.0f * G3, y0 - NF_LANE_FLOAT(j2) + 2.0f * G3,
-                      z0 - NF_LANE_FLOAT(k2) + 2.0f * G3, gx, gy, gz) +
-      simplex_corner3(g3, x0 - 1.0f + 3.0f * G3, y0 - 1.0f + 3.0f * G3, z0 - 1.0f + 3.0f * G3, gx,
-                      gy, gz);
+  nf_lf n = simplex_corner3(g0, x0, y0, z0, gx, gy, gz) +
+            simplex_corner3(g1, simplex_back(x0, i1) + G3, simplex_back(y0, j1) + G3,
+                            simplex_back(z0, k1) + G3, gx, gy, gz) +
+            simplex_corner3(g2, simplex_back(x0, i2) + 2.0f * G3, simplex_back(y0, j2) + 2.0f * G3,
+                            simplex_back(z0, k2) + 2.0f * G3, gx, gy, gz) +
+            simplex_corner3(g3, x0 - 1.0f + 3.0f * G3, y0 - 1.0f + 3.0f * G3, z0 - 1.0f + 3.0f * G3,
+                            gx, gy, gz);
   *gx *= 32.0f;
   *gy *= 32.0f;
   *gz *= 32.0f;
