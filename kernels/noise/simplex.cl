@@ -21,13 +21,17 @@
 
 // Over lanes (common/lanes.h), the scalar simplex2, simplex3 and simplex4 their wrappers.
 
-// floor(n / 3), its remainder in [0, 3) stored to *rest: F3 = 1/3 makes the skew an exact
-// division, so no fixed point is needed.
-NF_INLINE nf_li simplex_divide3(nf_li n, nf_li* rest) {
-  nf_li q = n / 3, r = n - q * 3;
-  nf_li below = r < 0;
-  *rest = NF_LANE_SELECT(r, r + 3, below);
-  return NF_LANE_SELECT(q, q - 1, below);
+// floor(n / 3), its remainder in [0, 3) (a float) stored to *rest: F3 = 1/3 makes the skew an
+// exact division, so no fixed point is needed. With n = 65536 h + low (h = n >> 16, low its low
+// 16 bits) and 65536 = 3 * 21845 + 1, n = 3 * 21845 h + (h + low): what is left to divide lies
+// in [-2^15, 2^17), exact in floats (for every 32-bit n, checked exhaustively), instead of a
+// vector integer division (two 32 x 32 -> 64-bit multiplies, a permute and a floor's fix-up).
+NF_INLINE nf_li simplex_divide3(nf_li n, nf_lf* rest) {
+  const nf_li high = n >> 16, left = high + (n & 0xffff);
+  const nf_lf numerator = NF_LANE_FLOAT(left);
+  const nf_lf quotient = NF_LANE_FLOOR(numerator * (1.0f / 3.0f));
+  *rest = numerator - 3.0f * quotient;
+  return 21845 * high + NF_LANE_INT(quotient);
 }
 
 // grad3[floor(12 (h >> 4) / 2^28)] of a corner hash h: its top bits, evenly over the 12 edges,
@@ -94,9 +98,9 @@ NF_INLINE nf_lf simplex_back(nf_lf x0, nf_li mask) { return NF_LANE_SELECT(x0, x
 NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, float y, float z,
                                uint seed, __constant uchar* perm, nf_lf* gx, nf_lf* gy, nf_lf* gz) {
   const float G3 = 1.0f / 6.0f;
-  nf_li rest;
+  nf_lf rest;
   nf_li A = simplex_divide3(cell_x + cell_y + cell_z, &rest);  // the cell's F3 * sum
-  nf_lf a = NF_LANE_FLOAT(rest) * (1.0f / 3.0f);
+  nf_lf a = rest * (1.0f / 3.0f);
   nf_lf skew = (1.0f / 3.0f) * (x + y + z);
   nf_lf step_x = NF_LANE_FLOOR(x + a + skew), step_y = NF_LANE_FLOOR(y + a + skew);
   nf_lf step_z = NF_LANE_FLOOR(z + a + skew);
@@ -104,7 +108,7 @@ NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, fl
   // The corner i = cell + A + d unskews to i - G3 * sum(i), and G3 * sum(i) = (sum + 3 A + dx +
   // dy + dz) / 6 = A + (rest + dx + dy + dz) / 6: A cancels from x0, leaving small numbers
   // (exact in floats) instead of a second division.
-  nf_lf b = (NF_LANE_FLOAT(rest) + step_x + step_y + step_z) * (1.0f / 6.0f);
+  nf_lf b = (rest + step_x + step_y + step_z) * (1.0f / 6.0f);
   nf_lf x0 = (x - step_x) + b, y0 = (y - step_y) + b, z0 = (z - step_z) + b;
 
   // Gustavson's ranking of x0, y0, z0 picks the second and third corners; his branches, as
