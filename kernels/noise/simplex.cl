@@ -12,9 +12,8 @@
 // skewed lattice does not line up with the axes.
 //
 // Precision: the skew F * sum(x) and unskew G * sum(i) of large coordinates are split into
-// integer and fraction exactly (3D: sum / 3 by integer division, the unskew's integer part
-// following from it; 2D and 4D in 64-bit fixed point), so x0 keeps full float precision at any
-// distance.
+// integer and fraction exactly (3D: sum / 3, the unskew's integer part following from it; 2D
+// and 4D in 64-bit fixed point), so x0 keeps full float precision at any distance.
 #include "common/gradient.h"
 #include "common/hash.h"
 #include "common/lanes.h"
