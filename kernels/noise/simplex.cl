@@ -33,6 +33,10 @@ NF_INLINE nf_li simplex_divide3(nf_li n, nf_lf* rest) {
   return 21845 * high + NF_LANE_INT(quotient);
 }
 
+// 1 where the comparison `mask` holds, else 0: a corner's step along an axis, or one term of a
+// coordinate's rank.
+NF_INLINE nf_li simplex_step(nf_li mask) { return NF_LANE_SELECT((nf_li)(0), (nf_li)(1), mask); }
+
 // grad3[floor(12 (h >> 4) / 2^28)] of a corner hash h: its top bits, evenly over the 12 edges,
 // in 32-bit integer arithmetic.
 NF_INLINE nf_lu simplex_grad3_index(nf_lu h) { return ((h >> 4) * 12u) >> 28; }
@@ -89,9 +93,8 @@ NF_INLINE nf_lf simplex_corner3(nf_lu index, nf_lf x, nf_lf y, nf_lf z, nf_lf* d
   return t2 * t2 * dot;
 }
 
-// A corner's step along an axis, 1 where `mask` is set, else 0; and the offset x0 from that
-// corner along it, x0 - 1 or x0 (the same bits as x0 - 0).
-NF_INLINE nf_li simplex_step(nf_li mask) { return NF_LANE_SELECT((nf_li)(0), (nf_li)(1), mask); }
+// The offset from a corner along an axis: x0 - 1 where the corner steps along it (`mask`),
+// else x0 (the same bits as x0 - 0).
 NF_INLINE nf_lf simplex_back(nf_lf x0, nf_li mask) { return NF_LANE_SELECT(x0, x0 - 1.0f, mask); }
 
 NF_INLINE nf_lf simplex3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, float y, float z,
@@ -219,8 +222,7 @@ NF_INLINE nf_lf simplex2_lanes(nf_li cell_x, int cell_y, nf_lf x, float y, uint 
   nf_li B = simplex_mul_split(sum + 2 * A + dx + dy, 0x361962e9bf338ecbul, &b);  // G2 * sum(i)
   nf_lf x0 = NF_LANE_FLOAT(B - A - dx) + x + b, y0 = NF_LANE_FLOAT(B - A - dy) + y + b;
 
-  const nf_li zero = (nf_li)(0), one = (nf_li)(1);
-  nf_li i1 = NF_LANE_SELECT(zero, one, x0 > y0), j1 = one - i1;
+  nf_li i1 = simplex_step(x0 > y0), j1 = 1 - i1;
   const uint seed_hash = nf_hash_u32(seed);
   nf_lu g0 = simplex_gradient2(i, j, seed, seed_hash, perm);
   nf_lu g1 = simplex_gradient2(i + i1, j + j1, seed, seed_hash, perm);
@@ -266,11 +268,6 @@ NF_INLINE nf_lf simplex_corner4(nf_lu index, nf_lf x, nf_lf y, nf_lf z, nf_lf w,
   return t2 * t2 * dot;
 }
 
-// 1 where coordinate a ranks above b, else 0 (ties: the later one ranks higher, as Gustavson's).
-NF_INLINE nf_li simplex_above(nf_lf a, nf_lf b) {
-  return NF_LANE_SELECT((nf_li)(0), (nf_li)(1), a > b);
-}
-
 NF_INLINE nf_lf simplex4_lanes(nf_li cell_x, int cell_y, int cell_z, int cell_w, nf_lf x, float y,
                                float z, float w, uint seed, __constant uchar* perm, nf_lf* gx,
                                nf_lf* gy, nf_lf* gz, nf_lf* gw) {
@@ -288,20 +285,19 @@ NF_INLINE nf_lf simplex4_lanes(nf_li cell_x, int cell_y, int cell_z, int cell_w,
   nf_lf x0 = NF_LANE_FLOAT(B - A - dx) + x + b, y0 = NF_LANE_FLOAT(B - A - dy) + y + b;
   nf_lf z0 = NF_LANE_FLOAT(B - A - dz) + z + b, w0 = NF_LANE_FLOAT(B - A - dw) + w + b;
 
-  // Each coordinate's rank among the four; corner n steps along the axes ranked 4 - n or above.
-  const nf_li zero = (nf_li)(0), one = (nf_li)(1);
-  nf_li xy = simplex_above(x0, y0), xz = simplex_above(x0, z0), xw = simplex_above(x0, w0);
-  nf_li yz = simplex_above(y0, z0), yw = simplex_above(y0, w0), zw = simplex_above(z0, w0);
+  // Each coordinate's rank among the four (ties: the later one ranks higher, as Gustavson's);
+  // corner n steps along the axes ranked 4 - n or above.
+  const nf_li one = (nf_li)(1);
+  nf_li xy = simplex_step(x0 > y0), xz = simplex_step(x0 > z0), xw = simplex_step(x0 > w0);
+  nf_li yz = simplex_step(y0 > z0), yw = simplex_step(y0 > w0), zw = simplex_step(z0 > w0);
   nf_li rank_x = xy + xz + xw, rank_y = (one - xy) + yz + yw;
   nf_li rank_z = (one - xz) + (one - yz) + zw, rank_w = (one - xw) + (one - yw) + (one - zw);
   const uint seed_hash = nf_hash_u32(seed);
   *gx = *gy = *gz = *gw = (nf_lf)(0.0f);
   nf_lf value = (nf_lf)(0.0f);
   for (int n = 0; n < 5; ++n) {  // corner 0 is the cell's, 4 the opposite one
-    nf_li si = NF_LANE_SELECT(zero, one, rank_x >= 4 - n);
-    nf_li sj = NF_LANE_SELECT(zero, one, rank_y >= 4 - n);
-    nf_li sk = NF_LANE_SELECT(zero, one, rank_z >= 4 - n);
-    nf_li sl = NF_LANE_SELECT(zero, one, rank_w >= 4 - n);
+    nf_li si = simplex_step(rank_x >= 4 - n), sj = simplex_step(rank_y >= 4 - n);
+    nf_li sk = simplex_step(rank_z >= 4 - n), sl = simplex_step(rank_w >= 4 - n);
     nf_lu index = simplex_gradient4(i + si, j + sj, k + sk, l + sl, seed, seed_hash, perm);
     // n G4 rounded on its own, as a literal would be: within one expression the compiler may
     // fuse it into a multiply-add where the loop is not unrolled, and round differently.
