@@ -4,36 +4,29 @@
 configure_file(include/noisefarm/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/noisefarm/version.h)
 
 add_library(noisefarm_runtime SHARED
-  analysis/field_analyzer.cpp
-  cl/device.cpp
-  cl/fault_injection.cpp
-  cl/program_cache.cpp
-  error.cpp
-  fft/real_fft.cpp
-  fractal_registry.cpp
-  frame_set.cpp
-  function_registry.cpp
-  hash.cpp
-  image.cpp
-  image/convolution_stage.cpp
-  image/fourier_stages.cpp
-  image/integral_stage.cpp
-  image/midpoint_stage.cpp
-  input/input_image.cpp
-  job.cpp
-  kernel_sources.cpp
-  material_registry.cpp
-  noise_registry.cpp
-  output/atomic_file.cpp
-  output/csv_writer.cpp
-  output/exr_writer.cpp
-  output/png_writer.cpp
-  output/video_preview.cpp
-  pattern.cpp
-  ramp.cpp
-  renderer.cpp
-  sequence.cpp
-  schema.cpp)
+  # One folder a layer, each using only the layers before it (docs/architecture.md).
+  # core: errors, hashing, typed keys, frame sets, atomic files, host frames
+  core/atomic_file.cpp core/error.cpp core/frame_set.cpp core/hash.cpp core/image.cpp
+  core/schema.cpp
+  # cl: devices, kernel sources, program cache, FFTs
+  cl/device.cpp cl/fault_injection.cpp cl/kernel_sources.cpp cl/program_cache.cpp cl/real_fft.cpp
+  cl/status.cpp
+  # io: files in and out
+  io/csv_writer.cpp io/exr_writer.cpp io/input_image.cpp io/png_writer.cpp io/video_preview.cpp
+  # registries: what noises, fractals, functions, materials and ramps exist
+  registries/convolution_filter.cpp registries/fractal_registry.cpp
+  registries/function_registry.cpp registries/material_registry.cpp registries/noise_registry.cpp
+  registries/ramp_registry.cpp
+  # pattern: node trees and the code they generate
+  pattern/pattern.cpp
+  # job: job files read and checked
+  job/job.cpp
+  # render: frames on one device
+  render/field_analyzer.cpp render/frame_renderer.cpp render/stages/convolution_stage.cpp
+  render/stages/fourier_stages.cpp render/stages/integral_stage.cpp
+  render/stages/midpoint_stage.cpp render/stages/stage_list.cpp
+  # schedule: sequences on many devices
+  schedule/render_sequence.cpp)
 add_library(noisefarm::runtime ALIAS noisefarm_runtime)
 # 0.x: the ABI changes with every minor version, so the soname carries both.
 set_target_properties(noisefarm_runtime PROPERTIES
@@ -48,7 +41,7 @@ target_include_directories(noisefarm_runtime
   PRIVATE . ${NOISEFARM_KERNEL_DIR})
 target_compile_features(noisefarm_runtime PUBLIC cxx_std_20)
 target_compile_definitions(noisefarm_runtime PRIVATE CL_TARGET_OPENCL_VERSION=120)
-# VkFFT's OpenCL backend, for fft/real_fft.cpp (the only file that includes vkFFT.h).
+# VkFFT's OpenCL backend, for cl/real_fft.cpp (the only file that includes vkFFT.h).
 add_library(noisefarm_vkfft INTERFACE)
 target_include_directories(noisefarm_vkfft SYSTEM INTERFACE ${NOISEFARM_VKFFT_INCLUDE_DIR})
 target_compile_definitions(noisefarm_vkfft INTERFACE VKFFT_BACKEND=3 CL_TARGET_OPENCL_VERSION=120)
@@ -58,7 +51,7 @@ target_link_libraries(noisefarm_vkfft INTERFACE OpenCL::OpenCL)
 # that x86 turns into 0 and clang's UndefinedBehaviorSanitizer reports at every transform. That
 # one check is off for the file that includes it; every other check stays.
 if(CMAKE_CXX_FLAGS MATCHES "fsanitize=[^ ]*undefined")
-  set_source_files_properties(fft/real_fft.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(cl/real_fft.cpp PROPERTIES COMPILE_OPTIONS
                               -fno-sanitize=float-cast-overflow)
 endif()
 

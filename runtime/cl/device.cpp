@@ -12,7 +12,7 @@
 #include "cl/device_impl.h"
 #include "cl/fault_injection.h"
 #include "cl/program_cache.h"
-#include "hash.h"
+#include "core/hash.h"
 #include "noisefarm/error.h"
 
 namespace noisefarm {

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "noisefarm/noise_registry.h"
+#include "noisefarm/range.h"
 
 namespace noisefarm {
 

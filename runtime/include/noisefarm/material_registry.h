@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "noisefarm/noise_registry.h"
+#include "noisefarm/range.h"
 #include "noisefarm/schema.h"
 
 namespace noisefarm {

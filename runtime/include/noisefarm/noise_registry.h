@@ -4,27 +4,15 @@
 
 #include <functional>
 #include <map>
-#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "noisefarm/range.h"
 #include "noisefarm/schema.h"
 
 namespace noisefarm {
-
-namespace detail {
-class ImageStage;
-struct ImageStageContext;
-}  // namespace detail
-
-// The values a noise can take, as documented: a bound where one is known, else measured over
-// 10^6 random points and checked by its tests.
-struct Range {
-  float min = -1.0f;
-  float max = 1.0f;
-};
 
 struct NoiseInfo {
   std::string name;             // stable name used in jobs and `sample`, e.g. "perlin-improved"
@@ -63,11 +51,12 @@ struct NoiseInfo {
   // `prefix` + the key. Empty: nothing more to check.
   std::function<void(const std::map<std::string, Value>& params, const std::string& prefix)> check;
   // Whole-image noises only (white noise filtered, integrated or transformed as a whole frame,
-  // on the frame's pixel lattice): prepares the passes that compute a frame. Such a noise has
-  // no point-by-point form, so `function`, `sample` and `period` do not apply to it.
-  std::unique_ptr<detail::ImageStage> (*image_stage)(const detail::ImageStageContext&) = nullptr;
+  // on the frame's pixel lattice): the name of the stage that computes a frame's passes
+  // (render/stages/stage_list.cpp). Such a noise has no point-by-point form, so `function`,
+  // `sample` and `period` do not apply to it.
+  std::string stage;
 
-  bool wholeImage() const { return image_stage != nullptr; }
+  bool wholeImage() const { return !stage.empty(); }
 
   bool supports(int dims) const;
   std::string dimensionsText() const;  // "1, 2, 3, 4"

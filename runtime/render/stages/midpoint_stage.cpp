@@ -2,7 +2,7 @@
 // midpoint pass (1D) per level, then the crop to the frame.
 #include <cmath>
 
-#include "image/image_stage.h"
+#include "render/stages/image_stage.h"
 
 namespace noisefarm::detail {
 namespace {
@@ -80,18 +80,6 @@ class MidpointStage final : public ImageStage {
 };
 
 }  // namespace
-
-// Each point is a convex combination of earlier points plus its own draw, of deviation 2^-lH at
-// level l (the corners are level 0): a bound is the sum of the largest draws of all levels. The
-// display range is three deviations of a point, whose variance is at most the levels' variances
-// summed times the 0.45 that averaging passes on (over frames of 960 x 540 the measured
-// deviation is 0.6 to 0.9 of that, for H from 0.05 to 1).
-Range midpointRange(const Params& params, double largest_white) {
-  const double ratio = std::pow(2.0, -std::get<double>(params.at("hurst")));
-  const double bound = largest_white > 0 ? largest_white / (1.0 - ratio)
-                                         : 3.0 * std::sqrt(0.45 / (1.0 - ratio * ratio));
-  return {static_cast<float>(-bound), static_cast<float>(bound)};
-}
 
 std::unique_ptr<ImageStage> makeMidpointStage(const ImageStageContext& context) {
   return std::make_unique<MidpointStage>(context);

@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 
 #include "cl/device_impl.h"
-#include "fft/real_fft.h"
+#include "cl/real_fft.h"
 #include "noisefarm/analysis.h"
 #include "noisefarm/error.h"
 

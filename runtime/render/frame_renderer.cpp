@@ -11,9 +11,9 @@
 
 #include "cl/device_impl.h"
 #include "cl/fault_injection.h"
-#include "image/image_stage.h"
-#include "kernel_sources.h"
+#include "cl/kernel_sources.h"
 #include "noisefarm/error.h"
+#include "render/stages/image_stage.h"
 
 #include "common/domain.h"
 
@@ -251,11 +251,13 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
     }
     if (root.wholeImage()) {
       const NoiseSpec& spec = root.noise;
-      r.image_stage = spec.noise->image_stage({d, program, spec, width, height, r.band_rows});
+      r.image_stage =
+          detail::makeImageStage(spec.noise->stage, {d, program, spec, width, height, r.band_rows});
       if (tile_rows < static_cast<std::size_t>(r.band_rows) && r.image_stage->bands() &&
           !job.output.derivatives) {
         r.band_rows = static_cast<int>(tile_rows);
-        r.image_stage = spec.noise->image_stage({d, program, spec, width, height, r.band_rows});
+        r.image_stage = detail::makeImageStage(spec.noise->stage,
+                                               {d, program, spec, width, height, r.band_rows});
       }
       // Differences need each pixel's neighbours, and most stages the whole frame at once.
       if (r.band_rows < height && (job.output.derivatives || !r.image_stage->bands())) {

@@ -1,5 +1,5 @@
 // Temporary-file-and-rename writing with every POSIX call checked.
-#include "output/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>

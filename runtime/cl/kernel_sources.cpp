@@ -1,5 +1,5 @@
 // Kernel source lookup and #include resolution.
-#include "kernel_sources.h"
+#include "cl/kernel_sources.h"
 
 #include <fmt/format.h>
 

@@ -15,7 +15,7 @@
 
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
-#include "output/atomic_file.h"
+#include "core/atomic_file.h"
 
 extern char** environ;
 

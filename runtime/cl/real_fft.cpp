@@ -1,5 +1,5 @@
 // RealFft over VkFFT's OpenCL backend: the one translation unit that includes vkFFT.h.
-#include "fft/real_fft.h"
+#include "cl/real_fft.h"
 
 #include <fmt/format.h>
 

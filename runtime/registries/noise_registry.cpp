@@ -10,12 +10,25 @@
 #include <numbers>
 #include <vector>
 
-#include "image/image_stage.h"
+#include "registries/convolution_filter.h"
 
 namespace noisefarm {
 namespace {
 
 using Params = std::map<std::string, Value>;
+
+// Each point is a convex combination of earlier points plus its own draw, of deviation 2^-lH at
+// level l (the corners are level 0): a bound is the sum of the largest draws of all levels. The
+// display range is three deviations of a point, whose variance is at most the levels' variances
+// summed times the 0.45 that averaging passes on (over frames of 960 x 540 the measured
+// deviation is 0.6 to 0.9 of that, for H from 0.05 to 1). With `largest_white` the bound of one
+// gaussian draw: a bound; with 0: three deviations.
+Range midpointRange(const Params& params, double largest_white) {
+  const double ratio = std::pow(2.0, -std::get<double>(params.at("hurst")));
+  const double bound = largest_white > 0 ? largest_white / (1.0 - ratio)
+                                         : 3.0 * std::sqrt(0.45 / (1.0 - ratio * ratio));
+  return {static_cast<float>(-bound), static_cast<float>(bound)};
+}
 
 // A range that depends on neither dimension nor parameters.
 auto fixedRange(float min, float max) {
@@ -352,7 +365,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                                  "brown",
                       .min = 0.0,
                       .max = 3.0}},
-          .image_stage = detail::makeColoredStage,
+          .stage = "colored",
       },
       {
           .name = "spectral",
@@ -384,7 +397,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                                  "width)^dispersion (0.5 as deep-water waves)",
                       .min = 0.0,
                       .max = 2.0}},
-          .image_stage = detail::makeSpectralStage,
+          .stage = "spectral",
       },
       {
           .name = "convolution",
@@ -432,7 +445,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                                  "variance 1",
                       .choices = {"uniform", "gaussian"}}},
           .check = detail::checkConvolution,
-          .image_stage = detail::makeConvolutionStage,
+          .stage = "convolution",
       },
       {
           .name = "integral",
@@ -462,7 +475,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                       .default_value = true,
                       .summary = "subtract each signal's least-squares line (1D rows) or plane "
                                  "(2D) and divide by its RMS, so long signals stay in range"}},
-          .image_stage = detail::makeIntegralStage,
+          .stage = "integral",
       },
       {
           .name = "midpoint",
@@ -470,9 +483,8 @@ std::span<const NoiseInfo> noiseRegistry() {
                      "image)",
           .source = "image/midpoint.cl",
           .dimensions = {1, 2},
-          .range = [](int, const Params& params) { return detail::midpointRange(params, 5.77); },
-          .display_range = [](int,
-                              const Params& params) { return detail::midpointRange(params, 0.0); },
+          .range = [](int, const Params& params) { return midpointRange(params, 5.77); },
+          .display_range = [](int, const Params& params) { return midpointRange(params, 0.0); },
           .tileable = false,
           .params = {{.name = "hurst",
                       .type = ValueType::kNumber,
@@ -481,7 +493,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                                  "rough, 1 is smooth",
                       .min = 0.05,
                       .max = 1.0}},
-          .image_stage = detail::makeMidpointStage,
+          .stage = "midpoint",
       },
   };
   return kRegistry;

@@ -2,7 +2,7 @@
 // (rows, and columns in 2D), then optionally the de-trend and RMS passes.
 #include <cmath>
 
-#include "image/image_stage.h"
+#include "render/stages/image_stage.h"
 
 namespace noisefarm::detail {
 namespace {

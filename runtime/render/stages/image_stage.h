@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include "cl/device_impl.h"
 #include "noisefarm/pattern.h"
@@ -39,6 +40,8 @@ class ImageStage {
   virtual std::optional<Range> displayRange() const { return std::nullopt; }
 };
 
+using Params = std::map<std::string, Value>;  // a noise's parameters, as NoiseSpec holds them
+
 // Sets a kernel's arguments, in order.
 template <class... Args>
 void setArgs(cl::Kernel& kernel, const Args&... args) {
@@ -51,18 +54,14 @@ inline std::size_t roundUp(std::size_t size, std::size_t group) {
   return (size + group - 1) / group * group;
 }
 
+// Each stage, prepared for `context` (its own file).
+std::unique_ptr<ImageStage> makeColoredStage(const ImageStageContext& context);
 std::unique_ptr<ImageStage> makeConvolutionStage(const ImageStageContext& context);
 std::unique_ptr<ImageStage> makeIntegralStage(const ImageStageContext& context);
 std::unique_ptr<ImageStage> makeMidpointStage(const ImageStageContext& context);
-std::unique_ptr<ImageStage> makeColoredStage(const ImageStageContext& context);
 std::unique_ptr<ImageStage> makeSpectralStage(const ImageStageContext& context);
 
-// What the registry entries of whole-image noises need from their stage's mathematics.
-using Params = std::map<std::string, Value>;
-Range convolutionRange(int dimensions, const Params& params);
-Range convolutionDisplayRange(int dimensions, const Params& params);
-void checkConvolution(const Params& params, const std::string& prefix);
-// With `largest_white` the bound of one gaussian draw: a bound; with 0: three deviations.
-Range midpointRange(const Params& params, double largest_white);
+// The stage that NoiseInfo::stage names (stage_list.cpp), prepared for `context`.
+std::unique_ptr<ImageStage> makeImageStage(std::string_view name, const ImageStageContext& context);
 
 }  // namespace noisefarm::detail

@@ -1,5 +1,5 @@
 // Formatting of content hashes.
-#include "hash.h"
+#include "core/hash.h"
 
 #include <fmt/format.h>
 

@@ -1,9 +1,8 @@
-// Messages of the runtime's exceptions and the names of OpenCL status codes.
-#include "noisefarm/error.h"
-
+// OpenCL status codes by name, and the message of ClError, which names them.
 #include <fmt/format.h>
 
 #include "cl/cl.h"
+#include "noisefarm/error.h"
 
 namespace noisefarm {
 
@@ -11,23 +10,6 @@ ClError::ClError(int status, const std::string& call, const std::string& context
     : Error(fmt::format("{}: {} failed with {} ({})", context, call, clStatusName(status), status),
             ExitCode::kRenderFailure),
       status_(status) {}
-
-BuildError::BuildError(const std::string& device, const std::string& options,
-                       const std::string& log)
-    : Error(fmt::format("the OpenCL program did not build on device {} (options: \"{}\"):\n{}",
-                        device, options, log),
-            ExitCode::kRenderFailure) {}
-
-JobError::JobError(const std::string& where, const std::string& key, const std::string& message)
-    : Error(where.empty() ? fmt::format("{}: {}", key, message)
-                          : fmt::format("{}: {}: {}", where, key, message),
-            ExitCode::kBadInput),
-      where_(where),
-      key_(key),
-      message_(message) {}
-
-IoError::IoError(const std::string& path, const std::string& what)
-    : Error(fmt::format("cannot write '{}': {}", path, what), ExitCode::kOutputFailure) {}
 
 const char* clStatusName(int status) {
   switch (status) {

@@ -3,8 +3,8 @@
 // through RealFft, both scaled to unit variance.
 #include <cmath>
 
-#include "fft/real_fft.h"
-#include "image/image_stage.h"
+#include "cl/real_fft.h"
+#include "render/stages/image_stage.h"
 
 namespace noisefarm::detail {
 namespace {

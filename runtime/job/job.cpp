@@ -18,7 +18,7 @@
 #include <utility>
 #pragma GCC diagnostic pop
 
-#include "hash.h"
+#include "core/hash.h"
 #include "noisefarm/error.h"
 #include "noisefarm/fractal_registry.h"
 #include "noisefarm/function_registry.h"
