@@ -17,6 +17,7 @@ add_executable(noisefarm_tests
   registry_test.cpp
   render_test.cpp
   sequence_test.cpp
+  schedule/scheduler_test.cpp
   fractal/fractal_test.cpp
   image/convolution_test.cpp
   pattern/composition_test.cpp

@@ -457,7 +457,7 @@ Image FrameRenderer::finish() {
 }
 
 Image FrameRenderer::render(std::int64_t frame) {
-  submit(frame);
+  submit(frame, {});
   return finish();
 }
 

@@ -9,18 +9,12 @@
 #include <vector>
 
 #include "noisefarm/device.h"
+#include "noisefarm/frame_source.h"
 #include "noisefarm/image.h"
 #include "noisefarm/job.h"
 #include "noisefarm/pattern.h"
 
 namespace noisefarm {
-
-// Where the time of one frame went, from OpenCL profiling events.
-struct FrameTimings {
-  double kernel_seconds = 0;   // from evaluating the pattern to the end of shading
-  double pattern_seconds = 0;  // evaluating the pattern alone (what noise libraries compare)
-  double read_seconds = 0;
-};
 
 struct RenderOptions {
   bool values = false;  // also read back the pattern's values (Image::values)
@@ -33,32 +27,29 @@ struct RenderOptions {
   int lanes = 0;
 };
 
-class FrameRenderer {
+class FrameRenderer final : public FrameSource {
  public:
   // Builds (or takes from the device's cache) the job's program and prepares the frame's
   // buffers; throws Error before any rendering when the frame does not fit the device.
   FrameRenderer(Device device, const Job& job, RenderOptions options = {});
-  ~FrameRenderer();
+  ~FrameRenderer() override;
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   // Renders `frame` and reads it back; blocks until done.
   Image render(std::int64_t frame);
 
-  // The same in two halves, so that the device renders one frame while the host takes the
-  // one before: submit() enqueues a frame's kernels and its non-blocking read-back and
-  // returns; finish() waits for the oldest frame submitted and returns it. At most two frames
-  // are in flight (submit throws std::logic_error beyond); lastTimings() is the finished one's.
-  // `reuse`: an image this renderer returned before and its caller is done with, whose memory
-  // the frame is read into (a fresh 1080p frame's 33 MB cost more to fault in than to render).
-  void submit(std::int64_t frame, Image reuse = {});
-  Image finish();
+  // The same in two halves (FrameSource): submit() enqueues a frame's kernels and its
+  // non-blocking read-back and returns; finish() waits for the oldest. Beyond two frames in
+  // flight submit throws std::logic_error. `reuse` is read into (a fresh 1080p frame's 33 MB
+  // cost more to fault in than to render).
+  void submit(std::int64_t frame, Image reuse) override;
+  Image finish() override;
+  const FrameTimings& lastTimings() const override;
+  std::chrono::steady_clock::time_point firstLaunch() const override;
 
   const Device& device() const;
-  const FrameTimings& lastTimings() const;
   int lanes() const;  // pixels a work-item of the value pass renders (RenderOptions::lanes)
-  // When the first kernel of this renderer was enqueued (for start-up measurements).
-  std::chrono::steady_clock::time_point firstLaunch() const;
 
  private:
   struct Impl;

@@ -7,11 +7,13 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "noisefarm/device.h"
+#include "noisefarm/frame_source.h"
 #include "noisefarm/image.h"
 #include "noisefarm/job.h"
 #include "noisefarm/renderer.h"
@@ -35,6 +37,8 @@ struct SequenceStats {
   double wall_seconds = 0;
   // When the first kernel was enqueued, on any device (for start-up measurements).
   std::chrono::steady_clock::time_point first_launch{};
+
+  std::size_t frames() const;  // rendered, on every device
 };
 
 // A frame that has been written: which device rendered it and how long it took end to end.
@@ -70,6 +74,28 @@ struct SequenceOptions {
 // fails that OpenCL call; several faults are separated by commas (runtime/cl/fault_injection.h).
 SequenceStats renderSequence(std::span<const Device> devices, const Job& job,
                              std::span<const std::int64_t> frames, const SequenceOptions& options);
+
+// A device as the scheduler sees it: its id (for stats and messages) and how to open its
+// frame source, which may throw Error: the device then leaves the job before any frame.
+struct SequenceDevice {
+  std::string id;
+  std::function<std::unique_ptr<FrameSource>()> open;
+};
+
+// What renderSequence does once it knows how to open each device's FrameRenderer, for any frame
+// sources (tests run it with fakes of chosen speeds and failures). The sources are opened one
+// after another before any frame; each is then driven by a thread of its own, two frames in
+// flight, and closed before this returns.
+SequenceStats renderFrames(std::span<const SequenceDevice> devices,
+                           std::span<const std::int64_t> frames, const SequenceOptions& options);
+
+// The scheduler's batch policy: the frames a device takes next, from its measured seconds a
+// frame and those of every device still rendering (itself among them; 0: not measured yet), with
+// `remaining` frames not yet taken. A quarter of its fair share by speed, so that batches shrink
+// towards the end and no device holds a long batch while another idles; at least one, and one
+// until every device has been measured.
+std::size_t batchSize(double seconds_per_frame, std::span<const double> working,
+                      std::size_t remaining);
 
 // The most host memory, in bytes, a sequence of `job` holds on `devices` devices: the frames in
 // flight and queued for the writers (however long the sequence: the queue is bounded) and the
