@@ -13,9 +13,12 @@ add_executable(noisefarm
   commands/plot.cpp
   commands/point_reader.cpp
   commands/previews.cpp
+  commands/progress.cpp
   commands/render.cpp
+  commands/render_flags.cpp
   commands/sample.cpp
   commands/schema.cpp
+  commands/stop_signal.cpp
   commands/validate.cpp)
 target_include_directories(noisefarm PRIVATE .)
 target_link_libraries(noisefarm PRIVATE noisefarm::runtime noisefarm_strict_warnings CLI11::CLI11

@@ -11,14 +11,13 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
-#include <mutex>
 #include <optional>
 
 #include "noisefarm/device.h"
 #include "noisefarm/error.h"
 #include "noisefarm/job.h"
-#include "noisefarm/output.h"
 #include "noisefarm/pattern.h"
+#include "noisefarm/render_session.h"
 #include "noisefarm/renderer.h"
 #include "noisefarm/sequence.h"
 #include "noisefarm/version.h"
@@ -27,6 +26,12 @@ namespace py = pybind11;
 using namespace noisefarm;
 
 namespace {
+
+// A RuntimeWarning, from whichever thread says it.
+void warn(const std::string& message) {
+  py::gil_scoped_acquire locked;
+  PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1);
+}
 
 // The devices opened once per process and kept, each with its cache of built programs: a
 // second call on a device builds nothing.
@@ -161,19 +166,10 @@ py::object render(const py::object& job_argument,
     }
   }
   checkOutputLocation(job);
-  SequenceOptions options;
-  std::once_flag folder_made;
-  options.write = [&](std::int64_t frame, const Image& image) {
-    const std::filesystem::path path = job.output.framePath(frame);
-    std::call_once(folder_made, [&] {
-      std::error_code error;
-      if (!path.parent_path().empty() &&
-          !std::filesystem::create_directories(path.parent_path(), error) && error) {
-        throw IoError(path.parent_path().string(), error.message());
-      }
-    });
-    writeExr(path, image, job, frame);
-  };
+  const RenderSession session(
+      job, todo,
+      {.partial = todo != all, .warn = [](const std::string& message) { warn(message); }});
+  SequenceOptions options = session.sequenceOptions();
   // The callback's own exception stops the render and is raised once it has stopped.
   std::atomic<bool> stop = false;
   std::optional<py::error_already_set> callback_error;
@@ -190,14 +186,14 @@ py::object render(const py::object& job_argument,
     };
   }
   options.stop = [&] { return stop.load(); };
-  options.warn = [](const std::string& message) {
-    py::gil_scoped_acquire locked;
-    PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1);
-  };
+  options.warn = [](const std::string& message) { warn(message); };
   SequenceStats stats;
   {
     py::gil_scoped_release unlocked;
-    stats = renderSequence(openedDevices(), job, todo, options);
+    const std::vector<Device> devices = openedDevices();
+    checkHostMemory(job, options, devices.size(), 0);
+    stats = renderSequence(devices, job, session.frames(), options);
+    if (!callback_error) session.finish([] { return false; });
   }
   if (callback_error) throw std::move(*callback_error);
   return py::module_::import("json").attr("loads")(statsJson(stats));

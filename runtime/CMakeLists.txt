@@ -26,7 +26,7 @@ add_library(noisefarm_runtime SHARED
   render/stages/fourier_stages.cpp render/stages/integral_stage.cpp
   render/stages/midpoint_stage.cpp render/stages/stage_list.cpp
   # schedule: sequences on many devices
-  schedule/faulty_source.cpp schedule/render_sequence.cpp
+  schedule/faulty_source.cpp schedule/render_sequence.cpp schedule/render_session.cpp
   schedule/scheduler.cpp)
 add_library(noisefarm::runtime ALIAS noisefarm_runtime)
 # 0.x: the ABI changes with every minor version, so the soname carries both.

@@ -28,6 +28,8 @@ struct GlobalOptions {
   std::vector<Device> openChosenDevices() const;
   // A line on stderr with the time since start-up, when --verbose.
   void trace(const std::string& message) const;
+  // A "WARNING: " line on stderr, whatever --quiet says.
+  static void warn(const std::string& message);
 };
 
 struct Command {

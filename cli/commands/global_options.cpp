@@ -72,4 +72,8 @@ void GlobalOptions::trace(const std::string& message) const {
   if (verbose) std::fprintf(stderr, "[%9.1f ms] %s\n", millisecondsSinceStart(), message.c_str());
 }
 
+void GlobalOptions::warn(const std::string& message) {
+  std::fprintf(stderr, "WARNING: %s\n", message.c_str());
+}
+
 }  // namespace noisefarm::cli

@@ -117,4 +117,13 @@ Job JobOptions::load(bool for_writing) const {
   return job;
 }
 
+FrameSet chunkOf(const FrameSet& frames, const std::string& chunk_text) {
+  try {
+    const ChunkSpec chunk = ChunkSpec::parse(chunk_text);
+    return frames.chunk(chunk.index, chunk.count);
+  } catch (const std::invalid_argument& error) {
+    throw JobError("", "--chunk", error.what());
+  }
+}
+
 }  // namespace noisefarm::cli

@@ -22,6 +22,10 @@ inline constexpr const char* kFastZipLevel = "1";
 CLI::Option* addSetOption(CLI::App& app, std::vector<std::string>& overrides,
                           const std::string& description = "override a job key, repeatable");
 
+// The I-th of N chunks of `frames` that `chunk_text` ("I/N", --chunk) names; throws JobError
+// naming --chunk.
+FrameSet chunkOf(const FrameSet& frames, const std::string& chunk_text);
+
 struct JobOptions {
   std::string file;  // empty: the built-in default job
   std::vector<std::string> overrides;

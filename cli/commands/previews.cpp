@@ -1,4 +1,4 @@
-// Sequence previews from EXR files, and `noisefarm preview`, a farm's final task.
+// `noisefarm preview`, a farm's final task: the sequence's previews from its EXR files.
 #include "commands/previews.h"
 
 #include <fmt/format.h>
@@ -11,23 +11,12 @@
 
 namespace noisefarm::cli {
 
-void writeVideos(const Job& job, bool quiet, const std::function<bool()>& stopped) {
-  const auto& frames = job.output.frames.frames();
-  if (frames.size() < 2 || (!job.preview.mp4 && !job.preview.gif)) return;
-  VideoPreview video(job.output, job.preview.mp4, job.preview.gif, job.preview.tone);
-  if (!video.active()) {
-    std::fprintf(stderr,
-                 "WARNING: ffmpeg not found, so no MP4/GIF preview (install ffmpeg, or "
-                 "--preview png)\n");
-    return;
-  }
-  for (std::int64_t frame : frames) {
-    if (stopped()) return;  // the preview's temporary files go with `video`
-    video.addFrame(readExr(job.output.framePath(frame), job.output.pixels()));
-  }
-  for (const std::filesystem::path& preview : video.finish()) {
-    if (!quiet) std::printf("preview %s\n", preview.c_str());
-  }
+SessionOptions sessionReporting(const GlobalOptions& global, SessionOptions plan) {
+  plan.warn = GlobalOptions::warn;
+  plan.previewed = [&global](const std::filesystem::path& path) {
+    if (!global.quiet) std::printf("preview %s\n", path.c_str());
+  };
+  return plan;
 }
 
 Command addPreviewCommand(CLI::App& parent, const GlobalOptions& global) {
@@ -66,7 +55,7 @@ Command addPreviewCommand(CLI::App& parent, const GlobalOptions& global) {
               writePng(png, readExr(path, job.output.pixels()), job.preview.tone);
               if (!global.quiet) std::printf("preview %s\n", png.c_str());
             }
-            writeVideos(job, global.quiet, [] { return false; });
+            writeVideoPreviews(job, sessionReporting(global), [] { return false; });
             return 0;
           }};
 }

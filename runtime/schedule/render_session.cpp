@@ -1,0 +1,127 @@
+// A render of a job's frames to its files: planning, writing each frame, previews; and the
+// host-memory check every render makes first.
+#include "noisefarm/render_session.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+
+#include "noisefarm/error.h"
+#include "noisefarm/output.h"
+
+namespace noisefarm {
+namespace {
+
+std::filesystem::path besideFrame(const std::filesystem::path& frame, const char* extension) {
+  return std::filesystem::path(frame).replace_extension(extension);
+}
+
+// The host memory a job may use: what the kernel says is available, or less where a cgroup
+// (a container, a farm's task) allows less.
+std::uint64_t availableHostBytes() {
+  std::uint64_t available = 0;
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string line; std::getline(meminfo, line);) {
+    if (line.starts_with("MemAvailable:")) available = std::stoull(line.substr(13)) * 1024;
+  }
+  std::ifstream cgroup("/sys/fs/cgroup/memory.max");
+  std::string limit;
+  if (cgroup >> limit && !limit.empty() && std::isdigit(static_cast<unsigned char>(limit[0]))) {
+    available = std::min<std::uint64_t>(available, std::stoull(limit));
+  }
+  return available;
+}
+
+}  // namespace
+
+RenderSession::RenderSession(const Job& job, std::span<const std::int64_t> frames,
+                             SessionOptions options)
+    : job_(job), options_(std::move(options)), frames_(frames.begin(), frames.end()) {
+  if (!options_.files) return;
+  // What a killed run left of these frames; other chunks' frames are theirs.
+  std::vector<std::filesystem::path> finals;
+  for (const std::int64_t frame : frames_) {
+    const std::filesystem::path path = job_.output.framePath(frame);
+    finals.push_back(path);
+    if (options_.csv) finals.push_back(besideFrame(path, ".csv"));
+    if (job_.preview.png) finals.push_back(besideFrame(path, ".png"));
+  }
+  stale_removed_ = removeStaleTemporaries(finals);
+  if (!options_.resume) return;
+  std::erase_if(frames_, [&](std::int64_t frame) {
+    const std::filesystem::path path = job_.output.framePath(frame);
+    const FrameCheck check = checkFrame(path, job_, frame);
+    if ((check.state == FrameState::kDamaged || check.state == FrameState::kForeign) &&
+        options_.warn) {
+      options_.warn(fmt::format("{} is {}: rendering it again", path.string(), check.reason));
+    }
+    return check.state == FrameState::kComplete;
+  });
+  skipped_ = frames.size() - frames_.size();
+}
+
+SequenceOptions RenderSession::sequenceOptions() const {
+  SequenceOptions sequence;
+  sequence.render.values = options_.csv;
+  if (options_.files) {
+    sequence.write = [this](std::int64_t frame, const Image& image) { write(frame, image); };
+  }
+  return sequence;
+}
+
+void RenderSession::write(std::int64_t frame, const Image& image) const {
+  const std::filesystem::path path = job_.output.framePath(frame);
+  std::call_once(folder_made_, [&] {
+    const std::filesystem::path folder = path.parent_path();
+    std::error_code error;
+    if (!folder.empty() && !std::filesystem::create_directories(folder, error) && error) {
+      throw IoError(folder.string(), error.message());
+    }
+  });
+  writeExr(path, image, job_, frame);
+  if (options_.csv) writeCsv(besideFrame(path, ".csv"), image);
+  if (frame == job_.output.frames.frames().front() && job_.preview.png) {
+    writePng(besideFrame(path, ".png"), image, job_.preview.tone);
+  }
+}
+
+void RenderSession::finish(const std::function<bool()>& stopped) const {
+  if (options_.files && !options_.partial) writeVideoPreviews(job_, options_, stopped);
+}
+
+void writeVideoPreviews(const Job& job, const SessionOptions& options,
+                        const std::function<bool()>& stopped) {
+  const auto& frames = job.output.frames.frames();
+  if (frames.size() < 2 || (!job.preview.mp4 && !job.preview.gif)) return;
+  VideoPreview video(job.output, job.preview.mp4, job.preview.gif, job.preview.tone);
+  if (!video.active()) {
+    if (options.warn) {
+      options.warn("ffmpeg not found, so no MP4/GIF preview (install ffmpeg, or --preview png)");
+    }
+    return;
+  }
+  for (const std::int64_t frame : frames) {
+    if (stopped()) return;  // the preview's temporary files go with `video`
+    video.addFrame(readExr(job.output.framePath(frame), job.output.pixels()));
+  }
+  for (const std::filesystem::path& preview : video.finish()) {
+    if (options.previewed) options.previewed(preview);
+  }
+}
+
+void checkHostMemory(const Job& job, const SequenceOptions& sequence, std::size_t devices,
+                     std::uint64_t limit_mib) {
+  const std::uint64_t needed = sequenceHostBytes(job, sequence, devices);
+  const std::uint64_t limit = limit_mib > 0 ? limit_mib << 20 : availableHostBytes();
+  if (limit == 0 || needed <= limit) return;
+  throw JobError("", limit_mib > 0 ? "--max-memory" : "output.width",
+                 fmt::format("{}x{} frames on {} device(s) need about {} MiB of host memory in "
+                             "flight, more than the {} MiB {}: render smaller frames, on fewer "
+                             "devices (--device), or raise the limit with --max-memory MIB",
+                             job.output.width, job.output.height, devices, needed >> 20,
+                             limit >> 20, limit_mib > 0 ? "--max-memory allows" : "available"));
+}
+
+}  // namespace noisefarm
