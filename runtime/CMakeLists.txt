@@ -17,8 +17,10 @@ add_library(noisefarm_runtime SHARED
   registries/convolution_filter.cpp registries/fractal_registry.cpp
   registries/function_registry.cpp registries/material_registry.cpp registries/noise_registry.cpp
   registries/ramp_registry.cpp
-  # pattern: node trees and the code they generate
-  pattern/pattern.cpp
+  # pattern: node trees, a file per node kind, and the code they generate
+  pattern/fractal_node.cpp pattern/function_node.cpp pattern/image_node.cpp
+  pattern/material_node.cpp pattern/modulate_node.cpp pattern/node_types.cpp
+  pattern/noise_node.cpp pattern/pattern.cpp pattern/source_writer.cpp pattern/warp_node.cpp
   # job: job files read and checked
   job/job.cpp
   # render: frames on one device

@@ -57,7 +57,7 @@ bool isExr(const std::string& path) {
 }
 
 bool hasPeriod(const PatternNode& node) {
-  if (node.kind == NodeKind::kNoise &&
+  if (node.noise.noise != nullptr &&
       std::any_of(node.noise.period.begin(), node.noise.period.end(), [](int p) { return p; })) {
     return true;
   }

@@ -51,44 +51,8 @@ std::vector<SchemaSection> schemaSections() {
     sections.push_back(
         {table.name, fmt::format("[{}]: {}", table.name, table.summary), table.keys});
   }
-  for (const NoiseInfo& noise : noiseRegistry()) {
-    if (noise.params.empty()) continue;
-    sections.push_back(
-        {"pattern", fmt::format("[pattern] keys of type = \"{}\"", noise.name), noise.params});
-  }
-  // Fractals share their keys but for a few of their own.
-  std::string fractals;
-  for (const FractalInfo& fractal : fractalRegistry()) {
-    fractals += (fractals.empty() ? "" : " | ") + fractal.name;
-  }
-  sections.push_back({"pattern",
-                      fmt::format("[pattern] keys of every fractal (type = {}): its basis noise "
-                                  "is the child table [pattern.noise], any pointwise noise with "
-                                  "its keys (default {})",
-                                  fractals, kDefaultBasis),
-                      fractalKeys(FractalInfo{})});
-  for (const FractalInfo& fractal : fractalRegistry()) {
-    if (fractal.params.empty()) continue;
-    sections.push_back(
-        {"pattern", fmt::format("[pattern] keys of type = \"{}\"", fractal.name), fractal.params});
-  }
-  sections.push_back({"pattern",
-                      "[pattern] keys of type = \"warp\": child tables [pattern.source] "
-                      "(default sine) and [pattern.displacement] (default turbulence)",
-                      warpKeys()});
-  sections.push_back({"pattern",
-                      "[pattern] keys of type = \"modulate\": child table [pattern.turbulence] "
-                      "(default turbulence)",
-                      modulateKeys()});
-  sections.push_back(
-      {"pattern", "[pattern] keys of type = \"image\": an input image", imageKeys()});
-  for (const MaterialInfo& material : materialRegistry()) {
-    sections.push_back({"pattern",
-                        fmt::format("[pattern] keys of type = \"{}\": child table "
-                                    "[pattern.{}] (default {})",
-                                    material.name, material.child, material.child_default),
-                        material.params});
-  }
+  for (const PatternKeys& keys : patternKeys())
+    sections.push_back({"pattern", keys.title, keys.keys});
   return sections;
 }
 

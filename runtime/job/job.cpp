@@ -25,6 +25,7 @@
 #include "noisefarm/material_registry.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/ramp.h"
+#include "pattern/node_type.h"
 
 namespace noisefarm {
 namespace {
@@ -60,36 +61,14 @@ frequency = 4.0
 velocity = [0.25, 0.0, 0.5]
 )";
 
-// What a pattern node's `type` may be: a noise, a fractal, an explicit function, a warp or a
-// modulation.
-std::vector<std::string> nodeTypes() {
+// What a pattern node's `type` may be: every kind's names.
+std::vector<std::string> nodeTypeNames() {
   std::vector<std::string> names;
-  for (const NoiseInfo& noise : noiseRegistry()) names.push_back(noise.name);
-  for (const FractalInfo& fractal : fractalRegistry()) names.push_back(fractal.name);
-  for (const FunctionInfo& function : functionRegistry()) names.push_back(function.name);
-  for (const MaterialInfo& material : materialRegistry()) names.push_back(material.name);
-  names.emplace_back("warp");
-  names.emplace_back("modulate");
-  names.emplace_back("image");
+  for (const NodeType* kind : nodeTypes()) {
+    const std::vector<std::string> own = kind->names();
+    names.insert(names.end(), own.begin(), own.end());
+  }
   return names;
-}
-
-NodeKind kindOf(const std::string& type) {
-  if (findNoise(type) != nullptr) return NodeKind::kNoise;
-  if (findFractal(type) != nullptr) return NodeKind::kFractal;
-  if (findFunction(type) != nullptr) return NodeKind::kFunction;
-  if (findMaterial(type) != nullptr) return NodeKind::kMaterial;
-  if (type == "image") return NodeKind::kImage;
-  return type == "warp" ? NodeKind::kWarp : NodeKind::kModulate;
-}
-
-// A list of up to four numbers as a vector, missing axes `fill`.
-std::array<double, 4> axes(const Value& value, double fill) {
-  std::array<double, 4> result;
-  result.fill(fill);
-  const auto& list = std::get<std::vector<double>>(value);
-  std::copy(list.begin(), list.end(), result.begin());
-  return result;
 }
 
 std::vector<std::string> rampChoices() {
@@ -169,7 +148,7 @@ TableSpec patternTable() {
                .type = ValueType::kString,
                .default_value = std::string("perlin-improved"),
                .summary = "the node: a noise, or a fractal of the noise in its [.noise] table",
-               .choices = nodeTypes(),
+               .choices = nodeTypeNames(),
                .required = true},
               {.name = "seed",
                .type = ValueType::kInteger,
@@ -490,18 +469,10 @@ class PatternReader {
         if (key.name != "type" && key.name != "seed") spec.keys.push_back(key);
       }
     }
-    const NodeKind kind = kindOf(type);
-    const NoiseInfo* noise = findNoise(type);
-    const FractalInfo* fractal = findFractal(type);
-    std::vector<KeySpec> own;
-    if (kind == NodeKind::kNoise) own = noiseKeys(*noise);
-    if (kind == NodeKind::kFractal) own = fractalKeys(*fractal);
-    if (kind == NodeKind::kWarp) own = warpKeys();
-    if (kind == NodeKind::kModulate) own = modulateKeys();
-    if (kind == NodeKind::kMaterial) own = findMaterial(type)->params;
-    if (kind == NodeKind::kImage) own = imageKeys();
+    const NodeType& kind = *findNodeType(type);
+    const std::vector<KeySpec> own = kind.keys(type);
     spec.keys.insert(spec.keys.end(), own.begin(), own.end());
-    const std::vector<ChildSlot> slots = childSlots(kind, type, default_basis);
+    const std::vector<ChildSlot> slots = kind.childSlots(type, default_basis);
     std::vector<std::string> children;
     children.reserve(slots.size());
     for (const ChildSlot& slot : slots) children.push_back(slot.name);
@@ -511,7 +482,7 @@ class PatternReader {
 
     PatternNode node;
     node.path = path;
-    node.kind = kind;
+    node.kind = &kind;
     node.dims = dimensions;
     const std::size_t table_index = tables_.size();
     tables_.push_back({path, spec.keys, {}});
@@ -529,47 +500,13 @@ class PatternReader {
                                      node.children.back().noise.noise->name, type));
         }
       }
-      switch (kind) {
-        case NodeKind::kFractal:
-          node.fractal =
-              makeFractalSpec(*fractal, static_cast<std::uint32_t>(seed), values, path + ".");
-          break;
-        case NodeKind::kFunction:
-          node.function = findFunction(type);
-          break;
-        case NodeKind::kMaterial:
-          node.material = findMaterial(type);
-          for (const KeySpec& key : node.material->params)
-            node.params[key.name] = values.at(key.name);
-          if (values.contains("mask")) node.image = readMask(values, path);
-          break;
-        case NodeKind::kWarp:
-          node.warp.strength = axes(values.at("strength"), 0.0);
-          node.warp.scale = std::get<double>(values.at("scale"));
-          node.warp.depth = static_cast<int>(std::get<std::int64_t>(values.at("depth")));
-          break;
-        case NodeKind::kModulate:
-          node.modulate.function = findFunction(std::get<std::string>(values.at("function")));
-          node.modulate.alpha = axes(values.at("alpha"), 0.0);
-          node.modulate.beta = axes(values.at("beta"), 0.0);
-          node.modulate.gamma = axes(values.at("gamma"), 1.0);
-          break;
-        case NodeKind::kImage:
-          node.image = readImageNode(values, path);
-          break;
-        case NodeKind::kNoise:
-          if (!noise->supports(dimensions)) {
-            throw JobError(where(root ? "dimensions" : "type"), "pattern.dimensions",
-                           fmt::format("{} noise{} has dimensions {}, got {}", noise->name,
-                                       root ? "" : fmt::format(" ([{}])", path),
-                                       noise->dimensionsText(), dimensions));
-          }
-          node.noise = makeNoiseSpec(*noise, dimensions, static_cast<std::uint32_t>(seed), values,
-                                     path + ".");
-          const auto& period = node.noise.period;
-          values["period"] = std::vector<double>(period.begin(), period.end());
-          break;
-      }
+      kind.read(node, type, values,
+                {.path = path,
+                 .type_where = where(root ? "dimensions" : "type"),
+                 .dimensions = dimensions,
+                 .seed = static_cast<std::uint32_t>(seed),
+                 .folder = folder_,
+                 .max_pixels = max_pixels_});
     } catch (const JobError& error) {
       // The specs know the key, the reader where it was written.
       if (!error.where().empty() || !error.key().starts_with(path + ".")) throw;
@@ -588,11 +525,8 @@ class PatternReader {
       type = table->at("type").as_string().str;
     }
     if (const NoiseInfo* noise = findNoise(type)) return noise;
-    const std::vector<std::string> types = nodeTypes();
-    if (std::find(types.begin(), types.end(), type) == types.end()) {
-      return nullptr;  // reported when the tree is read
-    }
-    for (const ChildSlot& slot : childSlots(kindOf(type), type, default_basis)) {
+    // A type no kind has is reported when the tree is read.
+    for (const ChildSlot& slot : childSlots(type, default_basis)) {
       const TomlValue* child =
           table != nullptr && table->contains(slot.name) && table->at(slot.name).is_table()
               ? &table->at(slot.name)
@@ -605,47 +539,6 @@ class PatternReader {
   }
 
  private:
-  ImageSpec readImageNode(const Resolved& values, const std::string& path) const {
-    auto text = [&](const char* key) { return std::get<std::string>(values.at(key)); };
-    const std::vector<std::string>& channels = imageChannelNames();
-    const auto channel = static_cast<ImageChannel>(
-        std::find(channels.begin(), channels.end(), text("channel")) - channels.begin());
-    const std::filesystem::path file = folder_ / text("path");
-    ImageSpec spec;
-    spec.data = std::make_shared<const InputImage>(
-        readInputImage(file, channel, max_pixels_, path + ".path"));
-    static const std::vector<std::string> kEdges = {"clamp", "repeat", "mirror"};
-    spec.edge = static_cast<ImageSpec::Edge>(std::find(kEdges.begin(), kEdges.end(), text("edge")) -
-                                             kEdges.begin());
-    const std::array<double, 4> size = axes(values.at("size"), 0.0);
-    const std::array<double, 4> center = axes(values.at("center"), 0.0);
-    spec.size = {size[0], size[1]};
-    spec.center = {center[0], center[1]};
-    return spec;
-  }
-
-  // Fire's mask: read when its base is "mask", spanning its width with its bottom edge centred
-  // on its origin.
-  ImageSpec readMask(const Resolved& values, const std::string& path) const {
-    const auto& mask = std::get<std::string>(values.at("mask"));
-    const bool wanted = std::get<std::string>(values.at("base")) == "mask";
-    if (wanted == mask.empty()) {
-      throw JobError("", path + ".mask",
-                     wanted ? "base = \"mask\" burns a mask image: give its file, e.g. mask = "
-                              "\"logo.png\""
-                            : "a mask is read only with base = \"mask\"");
-    }
-    ImageSpec spec;
-    if (!wanted) return spec;
-    spec.data = std::make_shared<const InputImage>(
-        readInputImage(folder_ / mask, ImageChannel::kLuminance, max_pixels_, path + ".mask"));
-    const double width = std::get<double>(values.at("width"));
-    const std::array<double, 4> origin = axes(values.at("origin"), 0.0);
-    spec.size = {width, width * spec.data->height / spec.data->width};
-    spec.center = {origin[0], origin[1] + 0.5 * spec.size[1]};
-    return spec;
-  }
-
   std::string childWhere(const TomlValue* child) const {
     return child != nullptr && child->contains("type") ? whereOf(child->at("type")) : source_;
   }
@@ -660,7 +553,7 @@ class PatternReader {
 // aspect.
 void placeImages(PatternNode& node, double frame_width) {
   for (PatternNode& child : node.children) placeImages(child, frame_width);
-  if (node.kind != NodeKind::kImage) return;
+  if (node.image.data == nullptr) return;
   std::array<double, 2>& size = node.image.size;
   if (size[0] == 0) size[0] = frame_width;
   if (size[1] == 0) size[1] = size[0] * node.image.data->height / node.image.data->width;
@@ -978,8 +871,8 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   }
   job.pattern.frequency = std::get<double>(pat.at("frequency"));
   placeImages(job.pattern.root, job.pattern.frequency);
-  job.pattern.offset = axes(pat.at("offset"), 0.0);
-  job.pattern.velocity = axes(pat.at("velocity"), 0.0);
+  job.pattern.offset = axesOf(pat.at("offset"), 0.0);
+  job.pattern.velocity = axesOf(pat.at("velocity"), 0.0);
   // Missing axes are zero: canonicalise, so [1, 2] and [1, 2, 0, 0] are the same job.
   pat["offset"] = std::vector<double>(job.pattern.offset.begin(), job.pattern.offset.end());
   pat["velocity"] = std::vector<double>(job.pattern.velocity.begin(), job.pattern.velocity.end());

@@ -77,41 +77,35 @@ struct ImageSpec {
   std::array<double, 2> center{};  // the noise-space point its centre is at
 };
 
-enum class NodeKind { kNoise, kFractal, kFunction, kWarp, kModulate, kMaterial, kImage };
+// A kind of node (noise, fractal, function, warp, modulate, material, image): its keys,
+// children, ranges and code (runtime/pattern/node_type.h; opaque outside the library).
+class NodeType;
 
 // A node of the pattern tree. Children by kind: a fractal's {basis noise}, a warp's {source,
 // displacement}, a modulation's {turbulence}, a material's {its field}.
 struct PatternNode {
   std::string path = "pattern";  // where the node is in the job, for errors
-  NodeKind kind = NodeKind::kNoise;
+  const NodeType* kind = nullptr;
   int dims = 3;                            // the pattern's dimensions, shared by every node
-  NoiseSpec noise;                         // kNoise
-  FractalSpec fractal;                     // kFractal
-  const FunctionInfo* function = nullptr;  // kFunction
-  WarpSpec warp;                           // kWarp
-  ModulateSpec modulate;                   // kModulate
-  ImageSpec image;                         // kImage, and a fire's mask
-  const MaterialInfo* material = nullptr;  // kMaterial
-  std::map<std::string, Value> params;     // kMaterial: its parameters, defaults filled in
+  NoiseSpec noise;                         // a noise
+  FractalSpec fractal;                     // a fractal
+  const FunctionInfo* function = nullptr;  // a function
+  WarpSpec warp;                           // a warp
+  ModulateSpec modulate;                   // a modulation
+  ImageSpec image;                         // an image, and a fire's mask
+  const MaterialInfo* material = nullptr;  // a material
+  std::map<std::string, Value> params;     // a material's parameters, defaults filled in
   std::vector<PatternNode> children;
 
-  bool isFractal() const { return kind == NodeKind::kFractal; }
   int dimensions() const { return dims; }
   const std::string& type() const;  // its `type` in the job
-  bool wholeImage() const { return kind == NodeKind::kNoise && noise.noise->wholeImage(); }
-  // The fractal's range before its own normalisation.
-  Range ownRange(double footprint) const;
+  bool wholeImage() const { return noise.noise != nullptr && noise.noise->wholeImage(); }
   // The documented range and the display range of the node's output, for a frame whose pixels
   // span `footprint` noise-space units (which auto octaves depend on).
   Range range(double footprint) const;
   Range displayRange(double footprint) const;
 };
 
-// The keys of warp, modulate and image nodes, and their child tables with the type each
-// defaults to.
-std::vector<KeySpec> warpKeys();
-std::vector<KeySpec> modulateKeys();
-std::vector<KeySpec> imageKeys();
 // The basis of a fractal whose [.noise] table does not say: the hashed perlin, which PoCL
 // vectorises (perlin-improved, the table-exact one, gathers from its table per corner).
 inline constexpr const char* kDefaultBasis = "perlin";
@@ -121,10 +115,18 @@ struct ChildSlot {
   std::string default_type;
   std::string default_basis;  // when the default is a fractal: its basis, if not the usual
 };
-// The child tables of a node of `type` (of `kind`). A fractal's basis defaults to
-// `default_basis` when one is given (its parent's choice, as fire's simplex).
-std::vector<ChildSlot> childSlots(NodeKind kind, const std::string& type,
-                                  const std::string& default_basis = "");
+// The child tables of a node of `type` (none for a type no kind has). A fractal's basis
+// defaults to `default_basis` when one is given (its parent's choice, as fire's simplex).
+std::vector<ChildSlot> childSlots(const std::string& type, const std::string& default_basis = "");
+
+// A section of `noisefarm schema` and docs/jobs.md: the keys of a node type (or of the types
+// that share them), with a title saying which and what child tables they have.
+struct PatternKeys {
+  std::string title;
+  std::vector<KeySpec> keys;
+};
+// Every node kind's, in the order of `type`'s allowed values.
+std::vector<PatternKeys> patternKeys();
 
 // The keys every noise takes besides its own parameters (`period`, `normalize`).
 std::vector<KeySpec> commonNoiseKeys();

@@ -1,0 +1,216 @@
+// Material nodes (marble, wood, clouds, fire): a registry material's shaping of its child,
+// fire's flow (the child's drift, crossfaded into a loop) and its mask.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+
+#include "noisefarm/error.h"
+#include "pattern/node_type.h"
+#include "pattern/source_writer.h"
+
+namespace noisefarm {
+namespace {
+
+using detail::clLiteral;
+using detail::FixedScale;
+using detail::fixedScale;
+using detail::floatLiteral;
+using detail::ImagePlacement;
+using detail::SourceWriter;
+
+// Fire's mask: read when its base is "mask", spanning its width with its bottom edge centred
+// on its origin.
+ImageSpec readMask(const std::map<std::string, Value>& values, const NodeReading& reading) {
+  const auto& mask = std::get<std::string>(values.at("mask"));
+  const bool wanted = std::get<std::string>(values.at("base")) == "mask";
+  if (wanted == mask.empty()) {
+    throw JobError("", reading.path + ".mask",
+                   wanted ? "base = \"mask\" burns a mask image: give its file, e.g. mask = "
+                            "\"logo.png\""
+                          : "a mask is read only with base = \"mask\"");
+  }
+  ImageSpec spec;
+  if (!wanted) return spec;
+  spec.data = std::make_shared<const InputImage>(readInputImage(
+      reading.folder / mask, ImageChannel::kLuminance, reading.max_pixels, reading.path + ".mask"));
+  const double width = std::get<double>(values.at("width"));
+  const std::array<double, 4> origin = axesOf(values.at("origin"), 0.0);
+  spec.size = {width, width * spec.data->height / spec.data->width};
+  spec.center = {origin[0], origin[1] + 0.5 * spec.size[1]};
+  return spec;
+}
+
+// An animated material's child at q = scale (p - drift t). Looping every N frames, two
+// phases of the drift, half a loop apart and at decorrelated places, are crossfaded: phase
+// u = frac(frame / N + k / 2) moves its copy by drift u N / fps with weight sin^2(pi u), so
+// each copy restarts where its weight is 0 and the weights sum to 1. The phase comes from
+// fmod(frame, N), exact, so frame N + k is frame k bit for bit.
+std::string writeFlow(const PatternNode& child, const MaterialFlow& flow, const std::string& path,
+                      SourceWriter& writer) {
+  const std::string field = writer.scaledChild(child, std::max(flow.scale[0], flow.scale[1]));
+  std::string name = writer.newFunctionName();
+  writer.include("common/point.h");
+  std::array<std::string, 4> wholes, lows, scales, drifts;
+  for (int axis = 0; axis < 4; ++axis) {
+    const FixedScale scale = fixedScale(flow.scale[axis]);
+    wholes[axis] = scale.whole;
+    lows[axis] = scale.low;
+    scales[axis] = scale.scale;
+    drifts[axis] = floatLiteral(flow.scale[axis] * flow.drift[axis]);
+  }
+  std::string body = fmt::format(
+      "  int4 sc;\n"
+      "  float4 sf = nf_scale_point(cell, frac, (uint4)({}), (uint4)({}), (float4)({}), "
+      "(int4)(0), (float4)(0.0f), &sc);\n"
+      "  float4 drift = (float4)({});\n",
+      fmt::join(wholes, ", "), fmt::join(lows, ", "), fmt::join(scales, ", "),
+      fmt::join(drifts, ", "));
+  if (flow.loop == 0) {
+    body += fmt::format(
+        "  int4 c;\n"
+        "  float4 f = nf_displace_point(sc, sf, nf_scaled(drift, -nf_time(ctx)), &c);\n"
+        "  float4 g;\n"
+        "  float v = {}(c, f, &g, ctx);\n",
+        field);
+  } else {
+    body += fmt::format(
+        "  float phase = fmod(ctx.frame, {0}.0f) / {0}.0f;\n"
+        "  float v = 0.0f;\n"
+        "  float4 g = (float4)(0.0f);\n"
+        "#pragma unroll\n"
+        "  for (int copy = 0; copy < 2; ++copy) {{\n"
+        "    float u = phase + 0.5f * (float)copy;\n"
+        "    u -= NF_FLOOR(u);\n"
+        "    float weight = sinpi(u);\n"
+        "    int4 c;\n"
+        "    float4 f = nf_displace_point(nf_cell_sum(sc, (int4)(7919, 6007, 5003, 4001) * "
+        "copy),\n"
+        "                                 sf, nf_scaled(drift, -(u * ({0}.0f / ctx.fps))), &c);\n"
+        "    float4 gc;\n"
+        "    v += weight * weight * {1}(c, f, &gc, ctx);\n"
+        "    g += weight * weight * gc;\n"
+        "  }}\n",
+        flow.loop, field);
+  }
+  writer.define(fmt::format(
+      "// {}: {} moving at {} a second{}\n"
+      "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
+      "{}"
+      "  *gradient = g * (float4)({});\n"
+      "  return v;\n"
+      "}}\n",
+      path, field, fmt::join(drifts, ", "),
+      flow.loop > 0 ? fmt::format(", looping every {} frames", flow.loop) : "", name, body,
+      fmt::join(scales, ", ")));
+  return name;
+}
+
+// Fire rising from a mask: the profile s is the greatest of the mask's light at 33 points
+// from the pixel down to a flame height below it, each less the height it lies below (so
+// light burns where it is and fades by 1 a flame height above it); none outside the mask.
+std::string writeFireMask(const PatternNode& node, const std::string& child, SourceWriter& writer) {
+  const InputImage& data = *node.image.data;
+  const ImagePlacement at = writer.placement(node.image);
+  std::string name = writer.newFunctionName();
+  constexpr int kTaps = 32;
+  const double step = std::get<double>(node.params.at("height")) / kTaps;
+  writer.define(fmt::format(
+      "// {}: fire from the mask '{}' ({} x {})\n"
+      "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
+      "  float4 gt;\n"
+      "  float t = {}(cell, frac, &gt, ctx);\n"
+      "{}"
+      "  float s = -1.0f;\n"
+      "  float4 ds = (float4)(0.0f);\n"
+      "  for (int k = 0; k <= {}; ++k) {{\n"
+      "    float u = p.x * {} - 0.5f, v = (p.y - (float)k * {}) * {} - 0.5f;\n"
+      "    float2 slope = (float2)(0.0f);\n"
+      "    float light = u > -0.5f && u < {}.0f - 0.5f && v > -0.5f && v < {}.0f - 0.5f\n"
+      "                      ? nf_image_bilinear({}, u, v, &slope) : 0.0f;\n"
+      "    float c = light - (float)k / {}.0f;\n"
+      "    if (c > s) {{\n"
+      "      s = c;\n"
+      "      ds = (float4)(slope.x * {}, slope.y * {}, 0.0f, 0.0f);\n"
+      "    }}\n"
+      "  }}\n"
+      "  return nf_material_fire_mask(s, ds, t, gt, {}, gradient);\n"
+      "}}\n",
+      node.path, data.path, data.width, data.height, name, child, at.point, kTaps, at.su,
+      floatLiteral(step), at.sv, data.width, data.height, at.texels, kTaps, at.su, at.sv,
+      floatLiteral(std::get<double>(node.params.at("strength")))));
+  return name;
+}
+
+std::string writeMaterial(const PatternNode& node, SourceWriter& writer) {
+  const MaterialInfo& info = *node.material;
+  const std::string child =
+      info.flow ? writeFlow(node.children[0], info.flow(node.params), node.path, writer)
+                : writer.node(node.children[0]);
+  writer.include("common/point.h");
+  writer.include("material/materials.cl");
+  if (node.image.data != nullptr) return writeFireMask(node, child, writer);
+  std::string name = writer.newFunctionName();
+  std::string params;
+  for (std::size_t i = 0; i < info.shape_params; ++i) {
+    const KeySpec& key = info.params[i];
+    Value value = node.params.at(key.name);
+    // Vectors as long as the kernel's parameter: missing axes 0.
+    if (auto* list = std::get_if<std::vector<double>>(&value)) list->resize(key.max_length);
+    params += ", " + clLiteral(key, value);
+  }
+  writer.define(fmt::format(
+      "// {}: {} of {}\n"
+      "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
+      "  float4 gt;\n"
+      "  float t = {}(cell, frac, &gt, ctx);\n"
+      "  return {}(nf_point_float(cell, frac), t, gt{}, gradient);\n"
+      "}}\n",
+      node.path, info.name, child, name, child, info.function, params));
+  return name;
+}
+
+class MaterialNodes final : public NodeType {
+ public:
+  std::vector<std::string> names() const override {
+    std::vector<std::string> names;
+    for (const MaterialInfo& material : materialRegistry()) names.push_back(material.name);
+    return names;
+  }
+  const std::string& name(const PatternNode& node) const override { return node.material->name; }
+  std::vector<KeySpec> keys(const std::string& type) const override {
+    return findMaterial(type)->params;
+  }
+  std::vector<ChildSlot> childSlots(const std::string& type, const std::string&) const override {
+    const MaterialInfo& material = *findMaterial(type);
+    return {{material.child, material.child_default, material.child_basis}};
+  }
+  void read(PatternNode& node, const std::string& type, std::map<std::string, Value>& values,
+            const NodeReading& reading) const override {
+    node.material = findMaterial(type);
+    for (const KeySpec& key : node.material->params) node.params[key.name] = values.at(key.name);
+    if (values.contains("mask")) node.image = readMask(values, reading);
+  }
+  Range range(const PatternNode& node, double) const override { return node.material->range; }
+  std::vector<PatternKeys> schema() const override {
+    std::vector<PatternKeys> sections;
+    for (const MaterialInfo& material : materialRegistry()) {
+      sections.push_back({fmt::format("[pattern] keys of type = \"{}\"{}", material.name,
+                                      childTablesText(childSlots(material.name, ""))),
+                          material.params});
+    }
+    return sections;
+  }
+  std::string write(const PatternNode& node, SourceWriter& writer) const override {
+    return writeMaterial(node, writer);
+  }
+};
+
+}  // namespace
+
+const NodeType& materialNodeType() {
+  static const MaterialNodes kType;
+  return kType;
+}
+
+}  // namespace noisefarm

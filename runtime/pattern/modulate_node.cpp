@@ -1,0 +1,128 @@
+// Modulate nodes: the modulating form f(alpha p + beta t(gamma p)) of an explicit function f
+// and a turbulence node t.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+
+#include "pattern/node_type.h"
+#include "pattern/source_writer.h"
+
+namespace noisefarm {
+namespace {
+
+using detail::FixedScale;
+using detail::fixedScale;
+using detail::floatLiteral;
+using detail::SourceWriter;
+
+// f(alpha p + beta t(gamma p)): grad = alpha grad f + (grad f . beta) gamma grad t.
+std::string writeModulate(const PatternNode& node, SourceWriter& writer) {
+  const ModulateSpec& spec = node.modulate;
+  // A pixel spans gamma times more of the turbulence, along the frame's finer axis.
+  const std::string turbulence =
+      writer.scaledChild(node.children[0], std::max(spec.gamma[0], spec.gamma[1]));
+  std::string name = writer.newFunctionName();
+  writer.include("common/point.h");
+  writer.include("function/functions.cl");
+  std::array<std::string, 4> wholes, lows, scales;
+  for (int axis = 0; axis < 4; ++axis) {
+    const FixedScale scale = fixedScale(spec.gamma[axis]);
+    wholes[axis] = scale.whole;
+    lows[axis] = scale.low;
+    scales[axis] = scale.scale;
+  }
+  auto vector = [](const std::array<double, 4>& v) {
+    return fmt::format("(float4)({}, {}, {}, {})", floatLiteral(v[0]), floatLiteral(v[1]),
+                       floatLiteral(v[2]), floatLiteral(v[3]));
+  };
+  writer.define(fmt::format(
+      "// {}: {} of alpha p + beta {}(gamma p)\n"
+      "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
+      "  int4 sc;\n"
+      "  float4 sf = nf_scale_point(cell, frac, (uint4)({}), (uint4)({}), (float4)({}), "
+      "(int4)(0), (float4)(0.0f), &sc);\n"
+      "  float4 gt, gf;\n"
+      "  float t = {}(sc, sf, &gt, ctx);\n"
+      "  float v = {}({} * nf_point_float(cell, frac) + {} * t, &gf);\n"
+      "  *gradient = {} * gf + dot(gf, {}) * ({} * gt);\n"
+      "  return v;\n"
+      "}}\n",
+      node.path, spec.function->name, turbulence, name, fmt::join(wholes, ", "),
+      fmt::join(lows, ", "), fmt::join(scales, ", "), turbulence, spec.function->function,
+      vector(spec.alpha), vector(spec.beta), vector(spec.alpha), vector(spec.beta),
+      vector(spec.gamma)));
+  return name;
+}
+
+std::vector<KeySpec> modulateKeys() {
+  std::vector<std::string> functions;
+  for (const FunctionInfo& function : functionRegistry()) functions.push_back(function.name);
+  return {
+      {.name = "function",
+       .type = ValueType::kString,
+       .default_value = std::string("sin-x"),
+       .summary = "f, of the modulated point",
+       .choices = functions},
+      {.name = "alpha",
+       .type = ValueType::kNumberList,
+       .default_value = std::vector<double>{1, 1, 1, 1},
+       .summary = "alpha: the point's scale per axis (missing axes: 0)",
+       .min = -1e6,
+       .max = 1e6,
+       .max_length = 4},
+      {.name = "beta",
+       .type = ValueType::kNumberList,
+       .default_value = std::vector<double>{1, 0, 0, 0},
+       .summary = "beta: the turbulence's weight per axis (missing axes: 0)",
+       .min = -1e6,
+       .max = 1e6,
+       .max_length = 4},
+      {.name = "gamma",
+       .type = ValueType::kNumberList,
+       .default_value = std::vector<double>{1, 1, 1, 1},
+       .summary = "gamma: the turbulence is t(gamma p), per axis (missing axes: 1)",
+       .min = 1.0 / 16,
+       .max = 16.0,
+       .max_length = 4},
+  };
+}
+
+class ModulateNodes final : public NodeType {
+ public:
+  std::vector<std::string> names() const override { return {"modulate"}; }
+  const std::string& name(const PatternNode&) const override {
+    static const std::string kName = "modulate";
+    return kName;
+  }
+  std::vector<KeySpec> keys(const std::string&) const override { return modulateKeys(); }
+  std::vector<ChildSlot> childSlots(const std::string&, const std::string&) const override {
+    return {{"turbulence", "turbulence"}};
+  }
+  void read(PatternNode& node, const std::string&, std::map<std::string, Value>& values,
+            const NodeReading&) const override {
+    node.modulate.function = findFunction(std::get<std::string>(values.at("function")));
+    node.modulate.alpha = axesOf(values.at("alpha"), 0.0);
+    node.modulate.beta = axesOf(values.at("beta"), 0.0);
+    node.modulate.gamma = axesOf(values.at("gamma"), 1.0);
+  }
+  Range range(const PatternNode& node, double) const override {
+    return node.modulate.function->range;
+  }
+  std::vector<PatternKeys> schema() const override {
+    return {{"[pattern] keys of type = \"modulate\"" + childTablesText(childSlots("modulate", "")),
+             modulateKeys()}};
+  }
+  std::string write(const PatternNode& node, SourceWriter& writer) const override {
+    return writeModulate(node, writer);
+  }
+};
+
+}  // namespace
+
+const NodeType& modulateNodeType() {
+  static const ModulateNodes kType;
+  return kType;
+}
+
+}  // namespace noisefarm

@@ -1,0 +1,275 @@
+// Noise nodes: a registry noise with its seed, period and parameters, called with them as
+// literals (and its seeded tables as __constant arrays).
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+
+#include "noisefarm/error.h"
+#include "pattern/node_type.h"
+#include "pattern/source_writer.h"
+
+namespace noisefarm {
+namespace {
+
+using detail::Affine;
+using detail::clLiteral;
+using detail::floatLiteral;
+using detail::kAxisNames;
+using detail::normalization;
+using detail::SourceWriter;
+using detail::swizzle;
+using detail::vectorType;
+
+constexpr int kMaxPeriod = 1 << 24;
+
+// The name of the noise's seeded permutation table, defined here.
+std::string permutation(const NoiseSpec& spec, const std::string& name, SourceWriter& writer) {
+  writer.define(fmt::format("__constant uchar {}_perm[{}] = {{{}}};\n", name, kPermutationTableSize,
+                            fmt::join(permutationTable(spec.seed), ",")));
+  return name + "_perm";
+}
+
+// The noise's lane form: its value alone (lanes render values, never gradients).
+std::string writeLaneNoise(const NoiseSpec& spec, const std::string& name, SourceWriter& writer) {
+  const NoiseInfo& noise = *spec.noise;
+  const int dims = spec.dimensions;
+  std::vector<std::string> args;
+  args.reserve(3 * static_cast<std::size_t>(dims) + 1 + noise.params.size());
+  for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.cell_{}", kAxisNames[a]));
+  for (int a = 0; a < dims; ++a) args.push_back(fmt::format("p.frac_{}", kAxisNames[a]));
+  args.push_back(fmt::format("{}u", spec.seed));
+  if (noise.uses_permutation) args.push_back(permutation(spec, name, writer));
+  if (noise.tileable) {
+    for (int a = 0; a < dims; ++a) args.push_back(std::to_string(spec.period[a]));
+  }
+  for (const KeySpec& param : noise.params) {
+    args.push_back(clLiteral(param, spec.params.at(param.name)));
+  }
+  for (int a = 0; a < dims; ++a) args.push_back(fmt::format("&g[{}]", a));
+  const Affine normal = normalization(spec.normalize, noise.range(dims, spec.params));
+  writer.define(
+      fmt::format("// {} noise, {}D, seed {}, over lanes\n"
+                  "NF_INLINE nf_lf {}(nf_lpoint p, nf_context ctx) {{\n"
+                  "  nf_lf g[{}];\n"
+                  "  nf_lf v = {}{}_lanes({});\n"
+                  "  return (v + {}) * {};\n"
+                  "}}\n",
+                  noise.name, dims, spec.seed, name, dims, noise.function, dims,
+                  fmt::join(args, ", "), floatLiteral(normal.shift), floatLiteral(normal.scale)));
+  return name;
+}
+
+// A noise's function: its value (normalised when asked) and noise-space gradient.
+std::string writeNoise(const NoiseSpec& spec, SourceWriter& writer) {
+  const NoiseInfo& noise = *spec.noise;
+  const int dims = spec.dimensions;
+  std::string name = writer.newFunctionName();
+  writer.include(noise.source);
+  if (writer.lanes() > 1) return writeLaneNoise(spec, name, writer);
+  std::string call = fmt::format("{}{}(cell{}, frac{}, {}u", noise.function, dims, swizzle(dims),
+                                 swizzle(dims), spec.seed);
+  if (noise.uses_permutation) call += ", " + permutation(spec, name, writer);
+  if (noise.uses_gradients) {
+    std::vector<std::string> vectors;
+    const std::vector<float> table = gradientTable(dims, spec.seed);
+    for (std::size_t i = 0; i < table.size(); i += dims) {
+      std::vector<std::string> components;
+      components.reserve(static_cast<std::size_t>(dims));
+      for (int a = 0; a < dims; ++a) components.push_back(floatLiteral(table[i + a]));
+      vectors.push_back(dims == 1 ? components[0]
+                                  : fmt::format("({})({})", vectorType("float", dims),
+                                                fmt::join(components, ", ")));
+    }
+    writer.define(fmt::format("__constant {} {}_gradients[256] = {{{}}};\n",
+                              vectorType("float", dims), name, fmt::join(vectors, ",\n  ")));
+    call += fmt::format(", {}_gradients", name);
+  }
+  if (noise.tileable) {
+    const std::vector<int> period(spec.period.begin(), spec.period.begin() + dims);
+    call += dims == 1 ? fmt::format(", {}", period[0])
+                      : fmt::format(", (int{})({})", dims, fmt::join(period, ", "));
+  }
+  for (const KeySpec& param : noise.params) {
+    call += ", " + clLiteral(param, spec.params.at(param.name));
+  }
+  call += ", &g)";
+  const Affine normal = normalization(spec.normalize, spec.noise->range(dims, spec.params));
+  const std::string zeros[] = {"", ", 0.0f, 0.0f, 0.0f", ", 0.0f, 0.0f", ", 0.0f", ""};
+  writer.define(fmt::format(
+      "// {} noise, {}D, seed {}\n"
+      "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
+      "  {} g;\n"
+      "  float v = {};\n"
+      "  *gradient = (float4)(g{}) * {};\n"
+      "  return (v + {}) * {};\n"
+      "}}\n",
+      noise.name, dims, spec.seed, name, vectorType("float", dims), call, zeros[dims],
+      floatLiteral(normal.scale), floatLiteral(normal.shift), floatLiteral(normal.scale)));
+  return name;
+}
+
+class NoiseNodes final : public NodeType {
+ public:
+  std::vector<std::string> names() const override {
+    std::vector<std::string> names;
+    for (const NoiseInfo& noise : noiseRegistry()) names.push_back(noise.name);
+    return names;
+  }
+  const std::string& name(const PatternNode& node) const override { return node.noise.noise->name; }
+  std::vector<KeySpec> keys(const std::string& type) const override {
+    return noiseKeys(*findNoise(type));
+  }
+
+  void read(PatternNode& node, const std::string& type, std::map<std::string, Value>& values,
+            const NodeReading& reading) const override {
+    const NoiseInfo& noise = *findNoise(type);
+    if (!noise.supports(reading.dimensions)) {
+      const bool root = reading.path == "pattern";
+      throw JobError(reading.type_where, "pattern.dimensions",
+                     fmt::format("{} noise{} has dimensions {}, got {}", noise.name,
+                                 root ? "" : fmt::format(" ([{}])", reading.path),
+                                 noise.dimensionsText(), reading.dimensions));
+    }
+    node.noise = makeNoiseSpec(noise, reading.dimensions, reading.seed, values, reading.path + ".");
+    const auto& period = node.noise.period;
+    values["period"] = std::vector<double>(period.begin(), period.end());
+  }
+
+  Range range(const PatternNode& node, double) const override { return node.noise.range(); }
+  Range displayRange(const PatternNode& node, double) const override {
+    return node.noise.displayRange();
+  }
+  bool hasLaneForm(const PatternNode& node) const override {
+    const std::vector<int>& dims = node.noise.noise->lane_dimensions;
+    return std::find(dims.begin(), dims.end(), node.noise.dimensions) != dims.end();
+  }
+  int laneVectors(const PatternNode& node) const override { return node.noise.noise->lane_vectors; }
+  std::vector<PatternKeys> schema() const override {
+    std::vector<PatternKeys> sections;
+    for (const NoiseInfo& noise : noiseRegistry()) {
+      if (noise.params.empty()) continue;
+      sections.push_back(
+          {fmt::format("[pattern] keys of type = \"{}\"", noise.name), noise.params});
+    }
+    return sections;
+  }
+  std::string write(const PatternNode& node, SourceWriter& writer) const override {
+    return writeNoise(node.noise, writer);
+  }
+};
+
+}  // namespace
+
+const NodeType& noiseNodeType() {
+  static const NoiseNodes kType;
+  return kType;
+}
+
+std::vector<KeySpec> commonNoiseKeys() {
+  return {
+      {.name = "period",
+       .type = ValueType::kIntegerList,
+       .default_value = std::vector<double>{0, 0, 0, 0},
+       .summary = "lattice cells after which the noise repeats, per axis (0: never); needs a "
+                  "tileable noise",
+       .min = 0,
+       .max = kMaxPeriod,
+       .max_length = 4},
+      {.name = "normalize",
+       .type = ValueType::kBoolean,
+       .default_value = false,
+       .summary = "map the noise's documented range onto [-1, 1]"},
+  };
+}
+
+std::vector<KeySpec> noiseKeys(const NoiseInfo& noise) {
+  std::vector<KeySpec> keys = commonNoiseKeys();
+  keys.insert(keys.end(), noise.params.begin(), noise.params.end());
+  return keys;
+}
+
+Range NoiseSpec::range() const {
+  if (normalize) return {-1.0f, 1.0f};
+  return noise->range(dimensions, params);
+}
+
+Range NoiseSpec::displayRange() const {
+  if (!noise->display_range) return range();
+  const Range display = noise->display_range(dimensions, params);
+  return normalize ? detail::normalizedDisplay(display, noise->range(dimensions, params)) : display;
+}
+
+NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t seed,
+                        const std::map<std::string, Value>& values, const std::string& prefix) {
+  if (!noise.supports(dimensions)) {
+    throw JobError("", prefix + "dimensions",
+                   fmt::format("{} noise has dimensions {}, got {}", noise.name,
+                               noise.dimensionsText(), dimensions));
+  }
+  NoiseSpec spec;
+  spec.noise = &noise;
+  spec.dimensions = dimensions;
+  spec.seed = seed;
+  auto value = [&](const KeySpec& key) -> const Value& {
+    auto it = values.find(key.name);
+    return it == values.end() ? key.default_value : it->second;
+  };
+  for (const KeySpec& key : noise.params) spec.params[key.name] = value(key);
+  const std::vector<KeySpec> common = commonNoiseKeys();
+  const auto& period = std::get<std::vector<double>>(value(common[0]));
+  std::copy(period.begin(), period.end(), spec.period.begin());
+  const bool periodic =
+      std::any_of(spec.period.begin(), spec.period.end(), [](int p) { return p; });
+  if (periodic && !noise.tileable) {
+    throw JobError("", prefix + "period",
+                   fmt::format("{} noise cannot tile; the tileable noises are those listed with "
+                               "'tileable' in `noisefarm schema`",
+                               noise.name));
+  }
+  if (periodic && static_cast<int>(period.size()) > dimensions) {
+    throw JobError("", prefix + "period",
+                   fmt::format("{} entries for {}D noise", period.size(), dimensions));
+  }
+  spec.normalize = std::get<bool>(value(common[1]));
+  if (noise.check) noise.check(spec.params, prefix);
+  return spec;
+}
+
+PatternNode noiseNode(const NoiseSpec& spec) {
+  PatternNode node;
+  node.kind = findNodeType(spec.noise->name);
+  node.noise = spec;
+  node.dims = spec.dimensions;
+  return node;
+}
+
+const NoiseInfo& noiseForOption(const std::string& name) {
+  const NoiseInfo* noise = findNoise(name);
+  if (noise == nullptr) {
+    throw JobError("", "--noise",
+                   fmt::format("unknown noise '{}': must be {}", name, noiseNamesText()));
+  }
+  return *noise;
+}
+
+NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t seed,
+                         const std::map<std::string, std::string>& params) {
+  const NoiseInfo* noise = &noiseForOption(name);
+  const std::vector<KeySpec> keys = noiseKeys(*noise);
+  std::map<std::string, Value> values;
+  for (const auto& [key, text] : params) {
+    auto spec = std::find_if(keys.begin(), keys.end(),
+                             [&key = key](const KeySpec& k) { return k.name == key; });
+    if (spec == keys.end()) {
+      std::string known;
+      for (const KeySpec& k : keys) known += (known.empty() ? "" : " | ") + k.name;
+      throw JobError("", "--param " + key,
+                     fmt::format("{} noise has no parameter '{}'; it takes {}", name, key, known));
+    }
+    values[key] = parseValueText(*spec, text, "--param " + key, "");
+  }
+  return makeNoiseSpec(*noise, dimensions, seed, values, "--param ");
+}
+
+}  // namespace noisefarm
