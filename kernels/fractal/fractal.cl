@@ -1,8 +1,9 @@
 // Fractal sums: octave i of a basis noise n at the point s_i x + o_i (s_i = lacunarity^i, o_i a
 // seeded offset, o_0 = 0), weighted by amplitude a_i = gain^i (the last octave scaled by the
-// fraction of a fractional octave count), combined by one of the accumulators below. The
-// generated program loops over the octaves' constants (tables in __constant memory), calling
-// nf_scale_point and the accumulator once per octave. Each accumulator also carries the
+// fraction of a fractional octave count), combined by one of the accumulators below. A fractal
+// node's function (NF_FRACTAL_NODE, at the end) loops over the octaves' constants (tables the
+// generated program defines in __constant memory), calling nf_scale_point and the accumulator
+// once per octave. Each accumulator also carries the
 // gradient, by the chain rule: octave i's gradient is s_i times the basis noise's. Over lanes
 // (common/lanes.h), the gradient axis by axis; a program rendering values alone drops it.
 #include "common/point.h"
@@ -86,3 +87,52 @@ NF_INLINE void ridged_octave(nf_fractal* sum, nf_lf n, const nf_lf* dn, float am
   }
   sum->weight = NF_CLAMP(next, 0.0f, 1.0f);
 }
+
+// A fractal node's function `name`: `octaves` octaves of the node `basis` at the point scaled
+// and offset by the tables name##_whole, _low, _scale (nf_scale_point's), _offset_cell and
+// _offset_frac, weighted by name##_amplitude, summed by `accumulate` (one of the *_octave above,
+// with its parameters p0, p1), then normalised: (sum + shift) * scale. The octaves are a loop
+// over the tables: unrolled by hand, the basis noise's code would be copied once per octave.
+#define NF_FRACTAL_NODE(name, basis, octaves, accumulate, p0, p1, shift, scale)                 \
+  NF_INLINE float name(int4 cell, float4 frac, float4* gradient, nf_context ctx) {              \
+    nf_fractal sum = nf_fractal_begin();                                                        \
+    _Pragma("unroll") for (int i = 0; i < (octaves); ++i) {                                     \
+      int4 c;                                                                                   \
+      float4 g;                                                                                 \
+      float4 f = nf_scale_point(cell, frac, (uint4)(name##_whole[i]), (uint4)(name##_low[i]),   \
+                                (float4)(name##_scale[i]), name##_offset_cell[i],               \
+                                name##_offset_frac[i], &c);                                     \
+      float n = basis(c, f, &g, ctx);                                                           \
+      const float s = name##_scale[i];                                                          \
+      const float dn[4] = {g.x * s, g.y * s, g.z * s, g.w * s};                                 \
+      accumulate(&sum, n, dn, name##_amplitude[i], p0, p1);                                     \
+    }                                                                                           \
+    *gradient =                                                                                 \
+        (float4)(sum.gradient[0], sum.gradient[1], sum.gradient[2], sum.gradient[3]) * (scale); \
+    return (sum.value + (shift)) * (scale);                                                     \
+  }
+
+// The same over lanes, its value alone: x over lanes, the axes the lanes share in scalars
+// (common/lanes.h's nf_lpoint).
+#define NF_FRACTAL_LANES_NODE(name, basis, octaves, accumulate, p0, p1, shift, scale)          \
+  NF_INLINE nf_lf name(nf_lpoint p, nf_context ctx) {                                          \
+    nf_fractal sum = nf_fractal_begin();                                                       \
+    const nf_lf no_gradient[4] = {(nf_lf)(0.0f), (nf_lf)(0.0f), (nf_lf)(0.0f), (nf_lf)(0.0f)}; \
+    _Pragma("unroll") for (int i = 0; i < (octaves); ++i) {                                    \
+      nf_lpoint q;                                                                             \
+      q.frac_x =                                                                               \
+          nf_scale_axis(p.cell_x, p.frac_x, name##_whole[i], name##_low[i], name##_scale[i],   \
+                        name##_offset_cell[i].s0, name##_offset_frac[i].s0, &q.cell_x);        \
+      q.frac_y = nf_scale_axis_uniform(p.cell_y, p.frac_y, name##_whole[i], name##_low[i],     \
+                                       name##_scale[i], name##_offset_cell[i].s1,              \
+                                       name##_offset_frac[i].s1, &q.cell_y);                   \
+      q.frac_z = nf_scale_axis_uniform(p.cell_z, p.frac_z, name##_whole[i], name##_low[i],     \
+                                       name##_scale[i], name##_offset_cell[i].s2,              \
+                                       name##_offset_frac[i].s2, &q.cell_z);                   \
+      q.frac_w = nf_scale_axis_uniform(p.cell_w, p.frac_w, name##_whole[i], name##_low[i],     \
+                                       name##_scale[i], name##_offset_cell[i].s3,              \
+                                       name##_offset_frac[i].s3, &q.cell_w);                   \
+      accumulate(&sum, basis(q, ctx), no_gradient, name##_amplitude[i], p0, p1);               \
+    }                                                                                          \
+    return (sum.value + (shift)) * (scale);                                                    \
+  }

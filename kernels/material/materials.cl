@@ -1,6 +1,7 @@
 // Named materials: a formula of the position p and of their child field t (value and gradient),
 // with their own parameters; each returns the material's value and stores its gradient.
 #include "common/compat.h"
+#include "function/image.cl"
 
 // Marble (the lecture's: the source sin(y) plus turbulence): sin(2 pi bands y + strength t).
 NF_INLINE float nf_material_marble(float4 p, float t, float4 dt, float bands, float strength,
@@ -71,8 +72,32 @@ NF_INLINE float nf_material_fire(float4 p, float t, float4 dt, int base, float2 
                       t, dt, strength, gradient);
 }
 
-// Fire rising from a mask: s is the profile the generated program measured from the mask (its
-// light, fading by 1 a flame height above it), and the height carved by is 1 - s.
+// Fire rising from a mask: its profile s at p, the greatest of the mask's light at taps + 1
+// points from p down to a flame height (taps * step) below it, each less the part of the flame
+// height it lies below (so light burns where it is and fades by 1 a flame height above it);
+// none (-1) outside the mask. p is the point from the mask's top-left corner, su and sv its
+// texels a noise-space unit (the generated program's placement); ds is s's gradient.
+NF_INLINE float nf_fire_mask_profile(__global const float* texels, int width, int height, int edge,
+                                     float2 p, float su, float sv, int taps, float step,
+                                     float4* ds) {
+  float s = -1.0f;
+  *ds = (float4)(0.0f);
+  for (int k = 0; k <= taps; ++k) {
+    float u = p.x * su - 0.5f, v = (p.y - (float)k * step) * sv - 0.5f;
+    float2 slope = (float2)(0.0f);
+    float light = u > -0.5f && u < (float)width - 0.5f && v > -0.5f && v < (float)height - 0.5f
+                      ? nf_image_bilinear(texels, width, height, edge, u, v, &slope)
+                      : 0.0f;
+    float c = light - (float)k / (float)taps;
+    if (c > s) {
+      s = c;
+      *ds = (float4)(slope.x * su, slope.y * sv, 0.0f, 0.0f);
+    }
+  }
+  return s;
+}
+
+// Fire from a mask's profile s (nf_fire_mask_profile): the height carved by is 1 - s.
 NF_INLINE float nf_material_fire_mask(float s, float4 ds, float t, float4 dt, float strength,
                                       float4* gradient) {
   return nf_fire_burn(s, ds, 1.0f - s, -ds, t, dt, strength, gradient);

@@ -19,7 +19,6 @@ using detail::clLiteral;
 using detail::FixedScale;
 using detail::fixedScale;
 using detail::floatLiteral;
-using detail::kAxisNames;
 using detail::normalization;
 using detail::SourceWriter;
 
@@ -87,56 +86,13 @@ std::string writeFractal(const PatternNode& node, SourceWriter& writer) {
                   name, n, fmt::join(wholes, ", "), fmt::join(lows, ", "), fmt::join(scales, ", "),
                   fmt::join(cells, ", "), fmt::join(fracs, ", "), fmt::join(weights, ", ")));
   const Affine normal = normalization(spec.normalize, ownRange(node, writer.footprint()));
-  if (writer.lanes() > 1) {
-    std::string scaled;
-    // x over lanes, the axes the lanes share in scalars (common/lanes.h's nf_lpoint).
-    for (int a = 0; a < 4; ++a) {
-      scaled += fmt::format(
-          "    q.frac_{0} = nf_scale_axis{1}(p.cell_{0}, p.frac_{0}, {2}_whole[i], {2}_low[i],\n"
-          "                              {2}_scale[i], {2}_offset_cell[i].s{3},\n"
-          "                              {2}_offset_frac[i].s{3}, &q.cell_{0});\n",
-          kAxisNames[a], a == 0 ? "" : "_uniform", name, a);
-    }
-    writer.define(fmt::format(
-        "// {0}: {1} octaves of {2}, lacunarity {3}, gain {4}, over lanes\n"
-        "NF_INLINE nf_lf {5}(nf_lpoint p, nf_context ctx) {{\n"
-        "  nf_fractal sum = nf_fractal_begin();\n"
-        "  const nf_lf no_gradient[4] = {{(nf_lf)(0.0f), (nf_lf)(0.0f), (nf_lf)(0.0f),\n"
-        "                                (nf_lf)(0.0f)}};\n"
-        "#pragma unroll\n"
-        "  for (int i = 0; i < {1}; ++i) {{\n"
-        "    nf_lpoint q;\n"
-        "{6}"
-        "    {7}(&sum, {2}(q, ctx), no_gradient, {5}_amplitude[i]{8});\n"
-        "  }}\n"
-        "  return (sum.value + {9}) * {10};\n"
-        "}}\n",
-        node.path, n, child, spec.lacunarity, spec.gain, name, scaled, spec.fractal->accumulator,
-        params, floatLiteral(normal.shift), floatLiteral(normal.scale)));
-    return name;
-  }
-  writer.define(fmt::format(
-      "// {0}: {1} octaves of {2}, lacunarity {3}, gain {4}\n"
-      "NF_INLINE float {5}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
-      "  nf_fractal sum = nf_fractal_begin();\n"
-      "#pragma unroll\n"
-      "  for (int i = 0; i < {1}; ++i) {{\n"
-      "    int4 c;\n"
-      "    float4 g;\n"
-      "    float4 f = nf_scale_point(cell, frac, (uint4)({5}_whole[i]), (uint4)({5}_low[i]),\n"
-      "                              (float4)({5}_scale[i]), {5}_offset_cell[i],\n"
-      "                              {5}_offset_frac[i], &c);\n"
-      "    float n = {2}(c, f, &g, ctx);\n"
-      "    const float s = {5}_scale[i];\n"
-      "    const float dn[4] = {{g.x * s, g.y * s, g.z * s, g.w * s}};\n"
-      "    {6}(&sum, n, dn, {5}_amplitude[i]{7});\n"
-      "  }}\n"
-      "  *gradient = (float4)(sum.gradient[0], sum.gradient[1], sum.gradient[2],\n"
-      "                       sum.gradient[3]) * {8};\n"
-      "  return (sum.value + {9}) * {8};\n"
-      "}}\n",
-      node.path, n, child, spec.lacunarity, spec.gain, name, spec.fractal->accumulator, params,
-      floatLiteral(normal.scale), floatLiteral(normal.shift)));
+  writer.define(fmt::format("// {}: {} octaves of {}, lacunarity {}, gain {}{}\n", node.path, n,
+                            child, spec.lacunarity, spec.gain,
+                            writer.lanes() > 1 ? ", over lanes" : ""));
+  writer.define(fmt::format("{}({}, {}, {}, {}{}, {}, {})\n",
+                            writer.lanes() > 1 ? "NF_FRACTAL_LANES_NODE" : "NF_FRACTAL_NODE", name,
+                            child, n, spec.fractal->accumulator, params, floatLiteral(normal.shift),
+                            floatLiteral(normal.scale)));
   return name;
 }
 

@@ -41,16 +41,13 @@ ImageSpec readMask(const std::map<std::string, Value>& values, const NodeReading
   return spec;
 }
 
-// An animated material's child at q = scale (p - drift t). Looping every N frames, two
-// phases of the drift, half a loop apart and at decorrelated places, are crossfaded: phase
-// u = frac(frame / N + k / 2) moves its copy by drift u N / fps with weight sin^2(pi u), so
-// each copy restarts where its weight is 0 and the weights sum to 1. The phase comes from
-// fmod(frame, N), exact, so frame N + k is frame k bit for bit.
+// An animated material's child at q = scale (p - drift t), looping when asked
+// (kernels/pattern/flow.h).
 std::string writeFlow(const PatternNode& child, const MaterialFlow& flow, const std::string& path,
                       SourceWriter& writer) {
   const std::string field = writer.scaledChild(child, std::max(flow.scale[0], flow.scale[1]));
   std::string name = writer.newFunctionName();
-  writer.include("common/point.h");
+  writer.include("pattern/flow.h");
   std::array<std::string, 4> wholes, lows, scales, drifts;
   for (int axis = 0; axis < 4; ++axis) {
     const FixedScale scale = fixedScale(flow.scale[axis]);
@@ -59,56 +56,19 @@ std::string writeFlow(const PatternNode& child, const MaterialFlow& flow, const 
     scales[axis] = scale.scale;
     drifts[axis] = floatLiteral(flow.scale[axis] * flow.drift[axis]);
   }
-  std::string body = fmt::format(
-      "  int4 sc;\n"
-      "  float4 sf = nf_scale_point(cell, frac, (uint4)({}), (uint4)({}), (float4)({}), "
-      "(int4)(0), (float4)(0.0f), &sc);\n"
-      "  float4 drift = (float4)({});\n",
-      fmt::join(wholes, ", "), fmt::join(lows, ", "), fmt::join(scales, ", "),
-      fmt::join(drifts, ", "));
-  if (flow.loop == 0) {
-    body += fmt::format(
-        "  int4 c;\n"
-        "  float4 f = nf_displace_point(sc, sf, nf_scaled(drift, -nf_time(ctx)), &c);\n"
-        "  float4 g;\n"
-        "  float v = {}(c, f, &g, ctx);\n",
-        field);
-  } else {
-    body += fmt::format(
-        "  float phase = fmod(ctx.frame, {0}.0f) / {0}.0f;\n"
-        "  float v = 0.0f;\n"
-        "  float4 g = (float4)(0.0f);\n"
-        "#pragma unroll\n"
-        "  for (int copy = 0; copy < 2; ++copy) {{\n"
-        "    float u = phase + 0.5f * (float)copy;\n"
-        "    u -= NF_FLOOR(u);\n"
-        "    float weight = sinpi(u);\n"
-        "    int4 c;\n"
-        "    float4 f = nf_displace_point(nf_cell_sum(sc, (int4)(7919, 6007, 5003, 4001) * "
-        "copy),\n"
-        "                                 sf, nf_scaled(drift, -(u * ({0}.0f / ctx.fps))), &c);\n"
-        "    float4 gc;\n"
-        "    v += weight * weight * {1}(c, f, &gc, ctx);\n"
-        "    g += weight * weight * gc;\n"
-        "  }}\n",
-        flow.loop, field);
-  }
-  writer.define(fmt::format(
-      "// {}: {} moving at {} a second{}\n"
-      "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
-      "{}"
-      "  *gradient = g * (float4)({});\n"
-      "  return v;\n"
-      "}}\n",
-      path, field, fmt::join(drifts, ", "),
-      flow.loop > 0 ? fmt::format(", looping every {} frames", flow.loop) : "", name, body,
-      fmt::join(scales, ", ")));
+  writer.define(
+      fmt::format("// {}: {} moving at {} a second{}\n", path, field, fmt::join(drifts, ", "),
+                  flow.loop > 0 ? fmt::format(", looping every {} frames", flow.loop) : ""));
+  const std::string arguments =
+      fmt::format("{}, {}, (uint4)({}), (uint4)({}), (float4)({}), (float4)({})", name, field,
+                  fmt::join(wholes, ", "), fmt::join(lows, ", "), fmt::join(scales, ", "),
+                  fmt::join(drifts, ", "));
+  writer.define(flow.loop > 0 ? fmt::format("NF_FLOW_NODE({}, {}.0f)\n", arguments, flow.loop)
+                              : fmt::format("NF_DRIFT_NODE({})\n", arguments));
   return name;
 }
 
-// Fire rising from a mask: the profile s is the greatest of the mask's light at 33 points
-// from the pixel down to a flame height below it, each less the height it lies below (so
-// light burns where it is and fades by 1 a flame height above it); none outside the mask.
+// Fire rising from the mask's profile (kernels/material/materials.cl).
 std::string writeFireMask(const PatternNode& node, const std::string& child, SourceWriter& writer) {
   const InputImage& data = *node.image.data;
   const ImagePlacement at = writer.placement(node.image);
@@ -121,24 +81,12 @@ std::string writeFireMask(const PatternNode& node, const std::string& child, Sou
       "  float4 gt;\n"
       "  float t = {}(cell, frac, &gt, ctx);\n"
       "{}"
-      "  float s = -1.0f;\n"
-      "  float4 ds = (float4)(0.0f);\n"
-      "  for (int k = 0; k <= {}; ++k) {{\n"
-      "    float u = p.x * {} - 0.5f, v = (p.y - (float)k * {}) * {} - 0.5f;\n"
-      "    float2 slope = (float2)(0.0f);\n"
-      "    float light = u > -0.5f && u < {}.0f - 0.5f && v > -0.5f && v < {}.0f - 0.5f\n"
-      "                      ? nf_image_bilinear({}, u, v, &slope) : 0.0f;\n"
-      "    float c = light - (float)k / {}.0f;\n"
-      "    if (c > s) {{\n"
-      "      s = c;\n"
-      "      ds = (float4)(slope.x * {}, slope.y * {}, 0.0f, 0.0f);\n"
-      "    }}\n"
-      "  }}\n"
+      "  float4 ds;\n"
+      "  float s = nf_fire_mask_profile({}, p, {}, {}, {}, {}, &ds);\n"
       "  return nf_material_fire_mask(s, ds, t, gt, {}, gradient);\n"
       "}}\n",
-      node.path, data.path, data.width, data.height, name, child, at.point, kTaps, at.su,
-      floatLiteral(step), at.sv, data.width, data.height, at.texels, kTaps, at.su, at.sv,
-      floatLiteral(std::get<double>(node.params.at("strength")))));
+      node.path, data.path, data.width, data.height, name, child, at.point, at.texels, at.su, at.sv,
+      kTaps, floatLiteral(step), floatLiteral(std::get<double>(node.params.at("strength")))));
   return name;
 }
 

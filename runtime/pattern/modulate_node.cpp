@@ -13,45 +13,30 @@ namespace {
 
 using detail::FixedScale;
 using detail::fixedScale;
-using detail::floatLiteral;
+using detail::float4Literal;
 using detail::SourceWriter;
 
-// f(alpha p + beta t(gamma p)): grad = alpha grad f + (grad f . beta) gamma grad t.
+// f(alpha p + beta t(gamma p)) (kernels/pattern/modulate.h).
 std::string writeModulate(const PatternNode& node, SourceWriter& writer) {
   const ModulateSpec& spec = node.modulate;
   // A pixel spans gamma times more of the turbulence, along the frame's finer axis.
   const std::string turbulence =
       writer.scaledChild(node.children[0], std::max(spec.gamma[0], spec.gamma[1]));
   std::string name = writer.newFunctionName();
-  writer.include("common/point.h");
+  writer.include("pattern/modulate.h");
   writer.include("function/functions.cl");
-  std::array<std::string, 4> wholes, lows, scales;
-  for (int axis = 0; axis < 4; ++axis) {
+  std::array<std::string, 4> wholes, lows;
+  for (std::size_t axis = 0; axis < 4; ++axis) {
     const FixedScale scale = fixedScale(spec.gamma[axis]);
     wholes[axis] = scale.whole;
     lows[axis] = scale.low;
-    scales[axis] = scale.scale;
   }
-  auto vector = [](const std::array<double, 4>& v) {
-    return fmt::format("(float4)({}, {}, {}, {})", floatLiteral(v[0]), floatLiteral(v[1]),
-                       floatLiteral(v[2]), floatLiteral(v[3]));
-  };
-  writer.define(fmt::format(
-      "// {}: {} of alpha p + beta {}(gamma p)\n"
-      "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
-      "  int4 sc;\n"
-      "  float4 sf = nf_scale_point(cell, frac, (uint4)({}), (uint4)({}), (float4)({}), "
-      "(int4)(0), (float4)(0.0f), &sc);\n"
-      "  float4 gt, gf;\n"
-      "  float t = {}(sc, sf, &gt, ctx);\n"
-      "  float v = {}({} * nf_point_float(cell, frac) + {} * t, &gf);\n"
-      "  *gradient = {} * gf + dot(gf, {}) * ({} * gt);\n"
-      "  return v;\n"
-      "}}\n",
-      node.path, spec.function->name, turbulence, name, fmt::join(wholes, ", "),
-      fmt::join(lows, ", "), fmt::join(scales, ", "), turbulence, spec.function->function,
-      vector(spec.alpha), vector(spec.beta), vector(spec.alpha), vector(spec.beta),
-      vector(spec.gamma)));
+  writer.define(fmt::format("// {}: {} of alpha p + beta {}(gamma p)\n", node.path,
+                            spec.function->name, turbulence));
+  writer.define(fmt::format("NF_MODULATE_NODE({}, {}, {}, (uint4)({}), (uint4)({}), {}, {}, {})\n",
+                            name, spec.function->function, turbulence, fmt::join(wholes, ", "),
+                            fmt::join(lows, ", "), float4Literal(spec.gamma),
+                            float4Literal(spec.alpha), float4Literal(spec.beta)));
   return name;
 }
 
