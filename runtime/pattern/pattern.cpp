@@ -45,59 +45,53 @@ double tableUniform(std::uint32_t index, std::uint32_t draw, std::uint32_t seed)
   return static_cast<double>(h >> 8) / 16777216.0;
 }
 
-// nf_shade through the ramp, branch-free: starting from the first colour, segment i blends
-// towards stop i + 1 by how far t is through it (0 before, 1 after), so only t's own segment
-// is partial.
+// nf_ramp_place, nf_background and nf_shade (kernels/frame.cl) for `ramp` (none: grey), through
+// kernels/common/ramp.h: nf_shade blends from the first colour through each segment in turn.
 std::string shadeSource(const Ramp* ramp) {
   auto colour = [](const RampStop& stop) {
     return fmt::format("(float4)({}, {}, {}, {})", floatLiteral(stop.rgba[0]),
                        floatLiteral(stop.rgba[1]), floatLiteral(stop.rgba[2]),
                        floatLiteral(stop.rgba[3]));
   };
-  const std::string place =
-      ramp != nullptr && ramp->period > 0
-          ? fmt::format(
-                "NF_INLINE float nf_ramp_place(float value, float lo, float inv_span) {{\n"
-                "  (void)lo;\n"
-                "  (void)inv_span;\n"
-                "  float phase = value * {};\n"
-                "  return 1.0f - fabs(2.0f * (phase - floor(phase)) - 1.0f);\n"
-                "}}\n",
-                floatLiteral(1.0 / ramp->period))
-          : "NF_INLINE float nf_ramp_place(float value, float lo, float inv_span) {\n"
-            "  return (value - lo) * inv_span;\n"
-            "}\n";
-  std::string background =
-      "NF_INLINE float4 nf_background(float v) {\n  (void)v;\n  return (float4)(0.0f);\n}\n";
+  std::string text = "#include \"common/ramp.h\"\n";
+  text += ramp != nullptr && ramp->period > 0
+              ? fmt::format(
+                    "NF_INLINE float nf_ramp_place(float value, float lo, float inv_span) {{\n"
+                    "  (void)lo;\n"
+                    "  (void)inv_span;\n"
+                    "  return nf_ramp_periodic_place(value, {});\n"
+                    "}}\n",
+                    floatLiteral(1.0 / ramp->period))
+              : "NF_INLINE float nf_ramp_place(float value, float lo, float inv_span) {\n"
+                "  return nf_ramp_linear_place(value, lo, inv_span);\n"
+                "}\n";
   if (ramp != nullptr && !ramp->background.empty()) {
     auto opaque = [](const std::array<double, 3>& c) {
       return fmt::format("(float4)({}, {}, {}, 1.0f)", floatLiteral(c[0]), floatLiteral(c[1]),
                          floatLiteral(c[2]));
     };
-    background =
-        fmt::format("NF_INLINE float4 nf_background(float v) {{ return mix({}, {}, v); }}\n",
-                    opaque(ramp->background.front()), opaque(ramp->background.back()));
+    text += fmt::format("NF_INLINE float4 nf_background(float v) {{ return mix({}, {}, v); }}\n",
+                        opaque(ramp->background.front()), opaque(ramp->background.back()));
+  } else {
+    text += "NF_INLINE float4 nf_background(float v) {\n  (void)v;\n  return (float4)(0.0f);\n}\n";
   }
   if (ramp == nullptr) {
-    return place + background +
-           "NF_INLINE float4 nf_shade(float t) { return (float4)(t, t, t, 1.0f); }\n";
+    return text + "NF_INLINE float4 nf_shade(float t) { return (float4)(t, t, t, 1.0f); }\n";
   }
-  std::string text = place + background +
-                     fmt::format(
-                         "NF_INLINE float4 nf_shade(float t) {{\n"
-                         "  t = clamp(t, 0.0f, 1.0f);\n"
-                         "  float4 c = {};\n"
-                         "  float s;\n",
-                         colour(ramp->stops.front()));
+  text += fmt::format(
+      "NF_INLINE float4 nf_shade(float t) {{\n"
+      "  t = clamp(t, 0.0f, 1.0f);\n"
+      "  float4 c = {};\n",
+      colour(ramp->stops.front()));
+  const int smooth = ramp->smooth ? 1 : 0;
   for (std::size_t i = 0; i + 1 < ramp->stops.size(); ++i) {
     const RampStop& a = ramp->stops[i];
     const RampStop& b = ramp->stops[i + 1];
     const double width = b.position - a.position;
-    text += width > 0 ? fmt::format("  s = clamp((t - {}) * {}, 0.0f, 1.0f);\n",
-                                    floatLiteral(a.position), floatLiteral(1.0 / width))
-                      : fmt::format("  s = t >= {} ? 1.0f : 0.0f;\n", floatLiteral(a.position));
-    if (ramp->smooth) text += "  s = s * s * (3.0f - 2.0f * s);\n";
-    text += fmt::format("  c = mix(c, {}, s);\n", colour(b));
+    text += width > 0 ? fmt::format("  c = nf_ramp_segment(c, {}, t, {}, {}, {});\n", colour(b),
+                                    floatLiteral(a.position), floatLiteral(1.0 / width), smooth)
+                      : fmt::format("  c = nf_ramp_step(c, {}, t, {}, {});\n", colour(b),
+                                    floatLiteral(a.position), smooth);
   }
   return text + "  return c;\n}\n";
 }
