@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "noisefarm/error.h"
+#include "noisefarm/job.h"
 #include "noisefarm/output.h"
 #include "support/cli_runner.h"
 

@@ -38,10 +38,10 @@
 #include <type_traits>
 #include <utility>
 
+#include "core/atomic_file.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
 #include "noisefarm/version.h"
-#include "core/atomic_file.h"
 
 namespace noisefarm {
 namespace {
@@ -79,21 +79,24 @@ struct FrameAttributes {
   std::vector<std::pair<std::string, std::string>> strings;
   std::int64_t frame = 0;
 
-  FrameAttributes(const Job& job, std::int64_t frame_number)
-      : fps(Imf::guessExactFps(job.output.fps)), frame(frame_number) {
+  FrameAttributes(const ExrFormat& format, const ExrProvenance& provenance)
+      : fps(Imf::guessExactFps(format.fps)), frame(provenance.frame) {
     strings.emplace_back("capDate", captureDate());
     if (const char* user = std::getenv("USER"); user != nullptr) {
       strings.emplace_back("owner", user);
     }
     strings.emplace_back("software", fmt::format("noisefarm {}", kVersion));
-    strings.emplace_back(kJobAttribute, storedJobText(job.canonical));
-    strings.emplace_back(kJobHashAttribute, job.hash);
+    for (const auto& [name, value] : provenance.strings) {
+      strings.emplace_back(name, name == kJobAttribute ? storedJobText(value) : value);
+    }
   }
 };
 
-// The file's channels: the colour channels the job asks for (luminance with Rec. 709 weights),
-// then, when the image carries gradients, dx, dy, ... for each noise axis.
-std::vector<std::string> channelNames(Channels channels, int gradient_axes) {
+// The file's channels: the colour channels the format asks for (luminance with Rec. 709
+// weights), then, when the image carries gradients, dx, dy, ... for each noise axis.
+std::vector<std::string> channelNames(const ExrFormat& format, const Image& image) {
+  const Channels channels = format.channels;
+  const int gradient_axes = image.gradients.empty() ? 0 : format.gradient_axes;
   std::vector<std::string> names = channels == Channels::kY ? std::vector<std::string>{"Y"}
                                    : channels == Channels::kRgb
                                        ? std::vector<std::string>{"R", "G", "B"}
@@ -170,18 +173,18 @@ class AtomicStream final : public Imf::OStream {
 // OpenEXR's OutputFile converts no pixel types: the planes are converted here.
 template <class T>
 void writeWithImf(detail::AtomicFile& file, const FrameAttributes& attributes, const Image& image,
-                  const Job& job, int gradient_axes, Imf::Compression compression) {
+                  const ExrFormat& format, Imf::Compression compression) {
   constexpr Imf::PixelType type = std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT;
   Imf::Header header(image.width, image.height);
   header.compression() = compression;
-  header.zipCompressionLevel() = job.output.zip_level;  // DWA deflates its lossless part
+  header.zipCompressionLevel() = format.zip_level;  // DWA deflates its lossless part
   Imf::addFramesPerSecond(header, attributes.fps);
   for (const auto& [name, value] : attributes.strings) {
     header.insert(name, Imf::StringAttribute(value));
   }
   header.insert(kFrameAttribute, Imf::IntAttribute(static_cast<int>(attributes.frame)));
 
-  const std::vector<std::string> names = channelNames(job.output.channels, gradient_axes);
+  const std::vector<std::string> names = channelNames(format, image);
   const auto plane = static_cast<std::size_t>(image.width) * image.height;
   std::vector<T> data(plane * names.size());
   std::vector<float> floats;
@@ -189,7 +192,7 @@ void writeWithImf(detail::AtomicFile& file, const FrameAttributes& attributes, c
   for (std::size_t c = 0; c < names.size(); ++c) {
     T* origin = data.data() + c * plane;
     for (int y = 0; y < image.height; ++y) {
-      channelRow(image, job.output.channels, static_cast<int>(c), y,
+      channelRow(image, format.channels, static_cast<int>(c), y,
                  origin + static_cast<std::size_t>(y) * image.width, floats);
     }
     header.channels().insert(names[c], Imf::Channel(type));
@@ -304,7 +307,7 @@ class ZipChunkEncoder {
 
 template <class T>
 void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, const Image& image,
-                   const Job& job, int gradient_axes, exr_compression_t compression) {
+                   const ExrFormat& format, exr_compression_t compression) {
   constexpr exr_pixel_type_t type = std::is_same_v<T, half> ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT;
   // A chunk holds its lines' channels one after another, each little-endian, as OpenEXR stores
   // them on disk; these are this machine's own bytes.
@@ -313,7 +316,7 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, 
   exr_context_t context = core.context();
   int part = 0;
   core.check(exr_add_part(context, nullptr, EXR_STORAGE_SCANLINE, &part), "adding the image");
-  const std::vector<std::string> names = channelNames(job.output.channels, gradient_axes);
+  const std::vector<std::string> names = channelNames(format, image);
   exr_attr_box2i_t window{};
   window.max.x = image.width - 1;
   window.max.y = image.height - 1;
@@ -372,7 +375,7 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, 
   core.check(exr_get_scanlines_per_chunk(context, part, &lines_per_chunk), "sizing the chunks");
 
   std::optional<ZipChunkEncoder> zip;
-  if (compression != EXR_COMPRESSION_NONE) zip.emplace(job.output.zip_level);
+  if (compression != EXR_COMPRESSION_NONE) zip.emplace(format.zip_level);
   const auto width = static_cast<std::size_t>(image.width);
   std::vector<T> packed;
   std::vector<float> floats;
@@ -382,7 +385,7 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, 
     T* out = packed.data();
     for (int y = first; y < last; ++y) {
       for (const int channel : order) {
-        channelRow(image, job.output.channels, channel, y, out, floats);
+        channelRow(image, format.channels, channel, y, out, floats);
         out += width;
       }
     }
@@ -398,35 +401,34 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, 
 // Writes the frame through the library that has its compression.
 template <class T>
 void writeFrame(detail::AtomicFile& file, const FrameAttributes& attributes, const Image& image,
-                const Job& job, int gradient_axes) {
-  switch (job.output.compression) {
+                const ExrFormat& format) {
+  switch (format.compression) {
     case Compression::kNone:
-      return writeWithCore<T>(file, attributes, image, job, gradient_axes, EXR_COMPRESSION_NONE);
+      return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_NONE);
     case Compression::kZip:
-      return writeWithCore<T>(file, attributes, image, job, gradient_axes, EXR_COMPRESSION_ZIP);
+      return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_ZIP);
     case Compression::kZips:
-      return writeWithCore<T>(file, attributes, image, job, gradient_axes, EXR_COMPRESSION_ZIPS);
+      return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_ZIPS);
     case Compression::kPiz:
-      return writeWithImf<T>(file, attributes, image, job, gradient_axes, Imf::PIZ_COMPRESSION);
+      return writeWithImf<T>(file, attributes, image, format, Imf::PIZ_COMPRESSION);
     case Compression::kDwaa:
-      return writeWithImf<T>(file, attributes, image, job, gradient_axes, Imf::DWAA_COMPRESSION);
+      return writeWithImf<T>(file, attributes, image, format, Imf::DWAA_COMPRESSION);
     case Compression::kDwab:
-      return writeWithImf<T>(file, attributes, image, job, gradient_axes, Imf::DWAB_COMPRESSION);
+      return writeWithImf<T>(file, attributes, image, format, Imf::DWAB_COMPRESSION);
   }
 }
 
 }  // namespace
 
-void writeExr(const std::filesystem::path& path, const Image& image, const Job& job,
-              std::int64_t frame) {
+void writeExr(const std::filesystem::path& path, const Image& image, const ExrFormat& format,
+              const ExrProvenance& provenance) {
   try {
-    const FrameAttributes attributes(job, frame);
+    const FrameAttributes attributes(format, provenance);
     detail::AtomicFile file(path);
-    const int gradient_axes = image.gradients.empty() ? 0 : job.pattern.root.dimensions();
-    if (job.output.pixel == PixelType::kHalf) {
-      writeFrame<half>(file, attributes, image, job, gradient_axes);
+    if (format.pixel == PixelType::kHalf) {
+      writeFrame<half>(file, attributes, image, format);
     } else {
-      writeFrame<float>(file, attributes, image, job, gradient_axes);
+      writeFrame<float>(file, attributes, image, format);
     }
     file.commit();
   } catch (const IoError&) {
@@ -438,7 +440,8 @@ void writeExr(const std::filesystem::path& path, const Image& image, const Job& 
   }
 }
 
-FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::int64_t frame) {
+FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_hash,
+                      std::int64_t frame) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) return {FrameState::kMissing, "missing"};
   try {
@@ -449,9 +452,9 @@ FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::in
     if (hash == nullptr || number == nullptr) {
       return {FrameState::kForeign, "not written by noisefarm (no job hash)"};
     }
-    if (hash->value() != job.hash) {
+    if (hash->value() != job_hash) {
       return {FrameState::kForeign,
-              fmt::format("another job's (hash {}, this job's {})", hash->value(), job.hash)};
+              fmt::format("another job's (hash {}, this job's {})", hash->value(), job_hash)};
     }
     if (number->value() != frame) {
       return {FrameState::kForeign, fmt::format("frame {}'s pixels", number->value())};

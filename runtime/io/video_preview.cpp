@@ -13,9 +13,9 @@
 #include <cstring>
 #include <fstream>
 
+#include "core/atomic_file.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
-#include "core/atomic_file.h"
 
 extern char** environ;
 
@@ -38,9 +38,10 @@ std::string lastLine(const std::filesystem::path& log) {
 
 }  // namespace
 
-VideoPreview::VideoPreview(const OutputSettings& output, bool mp4, bool gif, PreviewTone tone)
+VideoPreview::VideoPreview(int width, int height, double fps, const std::filesystem::path& mp4,
+                           const std::filesystem::path& gif, PreviewTone tone)
     : tone_(tone) {
-  if (!mp4 && !gif) return;
+  if (mp4.empty() && gif.empty()) return;
   const char* program = std::getenv("NOISEFARM_FFMPEG");
   const std::string ffmpeg = program != nullptr ? program : "ffmpeg";
   // Even sizes for H.264's 4:2:0; GIFs at most 480 pixels wide, their palette made from the
@@ -49,18 +50,18 @@ VideoPreview::VideoPreview(const OutputSettings& output, bool mp4, bool gif, Pre
                                    "error",    "-y",
                                    "-f",       "rawvideo",
                                    "-pix_fmt", "rgb24",
-                                   "-s",       fmt::format("{}x{}", output.width, output.height),
-                                   "-r",       fmt::format("{}", output.fps),
+                                   "-s",       fmt::format("{}x{}", width, height),
+                                   "-r",       fmt::format("{}", fps),
                                    "-i",       "-"};
   std::string graph = "[0:v]split=2[video][gif];";
-  if (mp4) {
-    outputs_.push_back(output.sequencePath(".mp4"));
+  if (!mp4.empty()) {
+    outputs_.push_back(mp4);
     graph += "[video]pad=ceil(iw/2)*2:ceil(ih/2)*2[mp4];";
   } else {
     graph += "[video]nullsink;";
   }
-  if (gif) {
-    outputs_.push_back(output.sequencePath(".gif"));
+  if (!gif.empty()) {
+    outputs_.push_back(gif);
     graph +=
         "[gif]scale='min(480,iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=full[p];"
         "[b][p]paletteuse=dither=sierra2_4a[out_gif]";
@@ -81,7 +82,7 @@ VideoPreview::VideoPreview(const OutputSettings& output, bool mp4, bool gif, Pre
   log_ = std::filesystem::temp_directory_path() / fmt::format("noisefarm-ffmpeg-{}.log", getpid());
 
   int pipe_fds[2];
-  if (pipe(pipe_fds) != 0) throw IoError(output.path, std::strerror(errno));
+  if (pipe(pipe_fds) != 0) throw IoError(outputs_.front().string(), std::strerror(errno));
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, pipe_fds[0], 0);

@@ -95,7 +95,11 @@ void writeVideoPreviews(const Job& job, const SessionOptions& options,
                         const std::function<bool()>& stopped) {
   const auto& frames = job.output.frames.frames();
   if (frames.size() < 2 || (!job.preview.mp4 && !job.preview.gif)) return;
-  VideoPreview video(job.output, job.preview.mp4, job.preview.gif, job.preview.tone);
+  const OutputSettings& output = job.output;
+  VideoPreview video(output.width, output.height, output.fps,
+                     job.preview.mp4 ? output.sequencePath(".mp4") : std::filesystem::path(),
+                     job.preview.gif ? output.sequencePath(".gif") : std::filesystem::path(),
+                     job.preview.tone);
   if (!video.active()) {
     if (options.warn) {
       options.warn("ffmpeg not found, so no MP4/GIF preview (install ffmpeg, or --preview png)");

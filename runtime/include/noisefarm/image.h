@@ -3,9 +3,18 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 
 namespace noisefarm {
+
+// Limits that keep a frame, or an image read, from exhausting memory before any error can be
+// reported.
+inline constexpr std::int64_t kMaxDimension = 65536;
+inline constexpr std::int64_t kMaxPixels = std::int64_t{1} << 28;  // 268 Mpixels: 4 GiB RGBA
+// What --max-pixels may raise the limit to: kernels index a frame's pixels with 32-bit ints,
+// and a padded frame of 2^30 pixels stays below 2^31.
+inline constexpr std::int64_t kLargestMaxPixels = std::int64_t{1} << 30;
 
 // Floats in host memory. The memory is either the array's own (heap) or a block it was given,
 // with whatever keeps that block alive: a renderer gives frames mapped, pinned device buffers,

@@ -12,22 +12,12 @@
 #include <vector>
 
 #include "noisefarm/frame_set.h"
+#include "noisefarm/output.h"
 #include "noisefarm/pattern.h"
 #include "noisefarm/ramp.h"
 #include "noisefarm/schema.h"
 
 namespace noisefarm {
-
-enum class PixelType { kHalf, kFloat };
-enum class Channels { kY, kRgb, kRgba };
-enum class Compression { kNone, kZip, kZips, kPiz, kDwaa, kDwab };
-
-// Limits that keep a job from exhausting memory before any error can be reported.
-inline constexpr std::int64_t kMaxDimension = 65536;
-inline constexpr std::int64_t kMaxPixels = std::int64_t{1} << 28;  // 268 Mpixels: 4 GiB RGBA
-// What --max-pixels may raise the limit to: kernels index a frame's pixels with 32-bit ints,
-// and a padded frame of 2^30 pixels stays below 2^31.
-inline constexpr std::int64_t kLargestMaxPixels = std::int64_t{1} << 30;
 
 // The limits a job is validated against, where a user may raise them.
 struct JobLimits {
@@ -52,13 +42,6 @@ struct OutputSettings {
   // A file about the whole sequence: the path without its placeholder and with `extension`
   // (out/fire.####.exr: out/fire.mp4).
   std::filesystem::path sequencePath(const std::string& extension) const;
-};
-
-// How previews map linear light to 8-bit sRGB: `exposure` stops, then values above 1 clipped
-// or, with `shoulder`, rolled off smoothly from 0.8 (HDR highlights keep their gradations).
-struct PreviewTone {
-  double exposure = 0.0;
-  bool shoulder = false;
 };
 
 struct PreviewSettings {
@@ -110,5 +93,13 @@ Job loadJob(const std::filesystem::path& file, std::span<const std::string> over
 
 // Checks that the output folder exists or can be created, and is writable; creates nothing.
 void checkOutputLocation(const Job& job);
+
+// Writes `image` as frame `frame` of `job`: its pixel type, channels, compression, frame rate,
+// and the job's canonical text and hash as header attributes (io's writeExr). Throws IoError.
+void writeExr(const std::filesystem::path& path, const Image& image, const Job& job,
+              std::int64_t frame);
+
+// io's checkFrame for frame `frame` of `job`.
+FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::int64_t frame);
 
 }  // namespace noisefarm

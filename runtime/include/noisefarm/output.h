@@ -7,17 +7,47 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "noisefarm/image.h"
-#include "noisefarm/job.h"
 
 namespace noisefarm {
 
-// Writes `image` as frame `frame` of `job`: its pixel type, channels, compression, frame rate,
-// and the job's canonical text and hash as header attributes. Throws IoError.
-void writeExr(const std::filesystem::path& path, const Image& image, const Job& job,
-              std::int64_t frame);
+enum class PixelType { kHalf, kFloat };
+enum class Channels { kY, kRgb, kRgba };
+enum class Compression { kNone, kZip, kZips, kPiz, kDwaa, kDwab };
+
+// How frames are stored: their pixel type, channels and compression (ZIP's deflate level where
+// it deflates), the sequence's frame rate, and the noise axes whose gradient channels (dx, dy,
+// ...) follow the colour when the image carries gradients.
+struct ExrFormat {
+  PixelType pixel = PixelType::kHalf;
+  Channels channels = Channels::kRgba;
+  Compression compression = Compression::kZip;
+  int zip_level = 4;
+  double fps = 24.0;
+  int gradient_axes = 0;
+};
+
+// What a frame's header says of where it came from: string attributes (noisefarm's job text and
+// hash, kJobAttribute and kJobHashAttribute) and its frame number (kFrameAttribute).
+struct ExrProvenance {
+  std::vector<std::pair<std::string, std::string>> strings;
+  std::int64_t frame = 0;
+};
+
+// How previews map linear light to 8-bit sRGB: `exposure` stops, then values above 1 clipped
+// or, with `shoulder`, rolled off smoothly from 0.8 (HDR highlights keep their gradations).
+struct PreviewTone {
+  double exposure = 0.0;
+  bool shoulder = false;
+};
+
+// Writes `image` in `format` with `provenance` (and the capture date, owner and software) as
+// header attributes, under a temporary name renamed into place. Throws IoError.
+void writeExr(const std::filesystem::path& path, const Image& image, const ExrFormat& format,
+              const ExrProvenance& provenance);
 
 // Reads an EXR file as RGBA (luminance as grey, no alpha as opaque), at most `max_pixels`.
 // Throws Error (exit code 3) saying why it cannot.
@@ -31,9 +61,11 @@ struct FrameCheck {
   std::string reason;  // why it is not complete, for the log
 };
 
-// Checks the EXR at `path` against frame `frame` of `job`: its header's job hash and frame
-// number, and every pixel decoded (a truncated file's header alone reads fine).
-FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::int64_t frame);
+// Checks the EXR at `path` against frame `frame` of the job whose hash is `job_hash`: its
+// header's job hash and frame number, and every pixel decoded (a truncated file's header alone
+// reads fine).
+FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_hash,
+                      std::int64_t frame);
 
 // The 8-bit sRGB RGB pixels of `image` composited over black (its colour is premultiplied)
 // through `tone`, rows top to bottom: what PNG and video previews show.
@@ -48,9 +80,10 @@ void writePng(const std::filesystem::path& path, const Image& image, PreviewTone
 // at $NOISEFARM_FFMPEG.
 class VideoPreview {
  public:
-  // Starts ffmpeg for the formats asked, writing output.sequencePath(".mp4") and (".gif").
-  // When ffmpeg cannot be started, active() is false and nothing is written.
-  VideoPreview(const OutputSettings& output, bool mp4, bool gif, PreviewTone tone);
+  // Starts ffmpeg for frames of width x height at `fps`, writing the MP4 and GIF paths that are
+  // not empty. When ffmpeg cannot be started, active() is false and nothing is written.
+  VideoPreview(int width, int height, double fps, const std::filesystem::path& mp4,
+               const std::filesystem::path& gif, PreviewTone tone);
   ~VideoPreview();  // without finish(): stops ffmpeg and removes its temporary files
   VideoPreview(const VideoPreview&) = delete;
   VideoPreview& operator=(const VideoPreview&) = delete;
