@@ -94,6 +94,9 @@ for example in modulate-wood-rings modulate-wood-grain modulate-marble-bands mod
                warp-swirl warp-image; do
   render "pattern-$example" "examples/$example.toml"
 done
+render pattern-blend --set 'pattern.type="blend"' --set pattern.weight=0.45 --set pattern.seed=3 \
+  --set pattern.frequency=3 --set 'pattern.a.type="marble"' --set 'pattern.b.type="worley"' \
+  --set 'pattern.b.output="f1"' --set 'pattern.ramp="marble"'
 for example in marble-light marble-strong wood clouds; do
   render "pattern-$example" "examples/$example.toml"
 done

@@ -18,7 +18,7 @@ add_library(noisefarm_runtime SHARED
   registries/function_registry.cpp registries/material_registry.cpp registries/noise_registry.cpp
   registries/ramp_registry.cpp
   # pattern: node trees, a file per node kind, and the code they generate
-  pattern/fractal_node.cpp pattern/function_node.cpp pattern/image_node.cpp
+  pattern/blend_node.cpp pattern/fractal_node.cpp pattern/function_node.cpp pattern/image_node.cpp
   pattern/material_node.cpp pattern/modulate_node.cpp pattern/node_types.cpp
   pattern/noise_node.cpp pattern/pattern.cpp pattern/source_writer.cpp pattern/warp_node.cpp
   # job: job files read and checked

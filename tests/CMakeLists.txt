@@ -20,6 +20,7 @@ add_executable(noisefarm_tests
   schedule/scheduler_test.cpp
   fractal/fractal_test.cpp
   image/convolution_test.cpp
+  pattern/blend_test.cpp
   pattern/composition_test.cpp
   pattern/fire_test.cpp
   pattern/image_source_test.cpp

@@ -16,12 +16,13 @@ const NodeType& functionNodeType();
 const NodeType& materialNodeType();
 const NodeType& warpNodeType();
 const NodeType& modulateNodeType();
+const NodeType& blendNodeType();
 const NodeType& imageNodeType();
 
 std::span<const NodeType* const> nodeTypes() {
   static const NodeType* const kTypes[] = {
       &noiseNodeType(), &fractalNodeType(),  &functionNodeType(), &materialNodeType(),
-      &warpNodeType(),  &modulateNodeType(), &imageNodeType(),
+      &warpNodeType(),  &modulateNodeType(), &blendNodeType(),    &imageNodeType(),
   };
   return kTypes;
 }

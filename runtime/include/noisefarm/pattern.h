@@ -94,7 +94,7 @@ struct PatternNode {
   ModulateSpec modulate;                   // a modulation
   ImageSpec image;                         // an image, and a fire's mask
   const MaterialInfo* material = nullptr;  // a material
-  std::map<std::string, Value> params;     // a material's parameters, defaults filled in
+  std::map<std::string, Value> params;  // a material's or blend's settings, defaults filled in
   std::vector<PatternNode> children;
 
   int dimensions() const { return dims; }
