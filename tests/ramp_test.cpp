@@ -90,7 +90,7 @@ TEST_CASE("a material's pattern defaults to its own ramp; a job's ramp wins", "[
     INFO(material.name);
     const std::vector<std::string> set = {"pattern.type=" + material.name};
     const Job job = parseJob(test::baseJobText(), "test", set);
-    const Ramp own = makeRamp(material.ramp, {}, "linear", 0, "pattern.");
+    const Ramp own = makeRamp(material.ramp, {}, "linear", 0, {.prefix = "pattern."});
     REQUIRE(job.pattern.ramp.stops.size() == own.stops.size());
     CHECK(job.pattern.ramp.stops.back().rgba[0] == own.stops.back().rgba[0]);
     CHECK(job.canonical.find("ramp = \"" + material.ramp + "\"") != std::string::npos);

@@ -255,4 +255,8 @@ Value parseValueText(const KeySpec& spec, std::string_view text, const std::stri
   return value;
 }
 
+JobError KeyPlace::error(const std::string& key, const std::string& message) const {
+  return JobError(where ? where(key) : "", path(key), message);
+}
+
 }  // namespace noisefarm

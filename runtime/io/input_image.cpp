@@ -36,12 +36,12 @@ float channelOf(const std::array<float, 4>& rgba, ImageChannel channel) {
 }
 
 void checkSize(std::int64_t width, std::int64_t height, std::int64_t max_pixels,
-               const std::filesystem::path& file, const std::string& key) {
+               const std::filesystem::path& file, const KeyPlace& place, const std::string& key) {
   if (width * height > max_pixels) {
-    throw JobError("", key,
-                   fmt::format("'{}' is {} x {}: more than the {} pixels an input image may "
-                               "have; raise the limit with --max-pixels N",
-                               file.string(), width, height, max_pixels));
+    throw place.error(key,
+                      fmt::format("'{}' is {} x {}: more than the {} pixels an input image may "
+                                  "have; raise the limit with --max-pixels N",
+                                  file.string(), width, height, max_pixels));
   }
 }
 
@@ -111,18 +111,17 @@ double pngToLinear(double code, double file_gamma) {
 }
 
 InputImage readPng(const std::filesystem::path& file, ImageChannel channel, std::int64_t max_pixels,
-                   const std::string& key) {
+                   const KeyPlace& place, const std::string& key) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> stream(std::fopen(file.c_str(), "rb"),
                                                          std::fclose);
   PngCodes codes;
   std::vector<png_bytep> rows;
   std::string error;
   if (stream == nullptr || !readPngCodes(stream.get(), max_pixels, codes, rows, error)) {
-    throw JobError("", key,
-                   fmt::format("cannot read '{}' as PNG: {}", file.string(),
-                               stream == nullptr ? "cannot open it" : error));
+    throw place.error(key, fmt::format("cannot read '{}' as PNG: {}", file.string(),
+                                       stream == nullptr ? "cannot open it" : error));
   }
-  checkSize(codes.width, codes.height, max_pixels, file, key);
+  checkSize(codes.width, codes.height, max_pixels, file, place, key);
   InputImage image;
   image.width = static_cast<int>(codes.width);
   image.height = static_cast<int>(codes.height);
@@ -144,12 +143,12 @@ InputImage readPng(const std::filesystem::path& file, ImageChannel channel, std:
 }
 
 InputImage readExr(const std::filesystem::path& file, ImageChannel channel, std::int64_t max_pixels,
-                   const std::string& key) {
+                   const KeyPlace& place, const std::string& key) {
   Image rgba;
   try {
     rgba = noisefarm::readExr(file, max_pixels);
   } catch (const Error& error) {
-    throw JobError("", key, error.what());
+    throw place.error(key, error.what());
   }
   InputImage image;
   image.width = rgba.width;
@@ -172,26 +171,25 @@ const std::vector<std::string>& imageChannelNames() {
 }
 
 InputImage readInputImage(const std::filesystem::path& file, ImageChannel channel,
-                          std::int64_t max_pixels, const std::string& key) {
+                          std::int64_t max_pixels, const KeyPlace& place, const std::string& key) {
   std::string extension = file.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
     // A folder, a FIFO or a device is refused too: reading one could block or never end.
-    throw JobError("", key,
-                   std::filesystem::exists(file, error)
-                       ? fmt::format("'{}' is not a regular file", file.string())
-                       : fmt::format("no such file: '{}'", file.string()));
+    throw place.error(key, std::filesystem::exists(file, error)
+                               ? fmt::format("'{}' is not a regular file", file.string())
+                               : fmt::format("no such file: '{}'", file.string()));
   }
   InputImage image;
   if (extension == ".png") {
-    image = readPng(file, channel, max_pixels, key);
+    image = readPng(file, channel, max_pixels, place, key);
   } else if (extension == ".exr") {
-    image = readExr(file, channel, max_pixels, key);
+    image = readExr(file, channel, max_pixels, place, key);
   } else {
-    throw JobError("", key,
-                   fmt::format("'{}' is neither .png nor .exr: input images are PNG or OpenEXR",
-                               file.string()));
+    throw place.error(key,
+                      fmt::format("'{}' is neither .png nor .exr: input images are PNG or OpenEXR",
+                                  file.string()));
   }
   image.path = file.string();
   return image;

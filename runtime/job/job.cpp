@@ -319,19 +319,17 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
                          .read(pattern_table, "pattern", root_keys, 0, 0);
   // cppcheck-suppress containerOutOfBounds ; read() appends the root's table before any other
   Resolved& pat = pattern_tables.front().values;
-  try {
-    job.pattern.ramp =
-        makeRamp(std::get<std::string>(pat.at("ramp")), std::get<Matrix>(pat.at("ramp_stops")),
-                 std::get<std::string>(pat.at("ramp_interpolation")),
-                 std::get<double>(pat.at("ramp_period")), "pattern.");
-    setBackground(job.pattern.ramp, std::get<Matrix>(pat.at("background")), "pattern.");
-  } catch (const JobError& error) {
-    const std::string key = error.key().substr(std::string_view("pattern.").size());
-    const TomlValue* at = pattern_table != nullptr && pattern_table->contains(key)
-                              ? &pattern_table->at(key)
-                              : nullptr;
-    throw JobError(at != nullptr ? whereOf(*at) : source_name, error.key(), error.message());
-  }
+  const KeyPlace root_place = {.prefix = "pattern.", .where = [&](const std::string& key) {
+                                 return pattern_table != nullptr && pattern_table->contains(key)
+                                            ? whereOf(pattern_table->at(key))
+                                            : source_name;
+                               }};
+  job.pattern.ramp =
+      makeRamp(std::get<std::string>(pat.at("ramp")), std::get<Matrix>(pat.at("ramp_stops")),
+               std::get<std::string>(pat.at("ramp_interpolation")),
+               std::get<double>(pat.at("ramp_period")), root_place);
+  setBackground(job.pattern.ramp, std::get<Matrix>(pat.at("background")), root_place);
+
   job.pattern.frequency = std::get<double>(pat.at("frequency"));
   detail::placeImages(job.pattern.root, job.pattern.frequency);
   job.pattern.offset = axesOf(pat.at("offset"), 0.0);

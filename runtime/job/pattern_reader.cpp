@@ -53,32 +53,27 @@ PatternNode PatternReader::read(const TomlValue* table, const std::string& path,
   node.dims = dimensions;
   const std::size_t table_index = tables_.size();
   tables_.push_back({path, spec.keys, {}});
-  try {
-    for (const ChildSlot& slot : slots) {
-      const std::string child_path = path + "." + slot.name;
-      const TomlValue* child =
-          table != nullptr && table->contains(slot.name) ? &table->at(slot.name) : nullptr;
-      node.children.push_back(read(child, child_path, root_keys, seed, dimensions,
-                                   slot.default_type, slot.default_basis));
-      if (node.children.back().wholeImage()) {
-        throw JobError(childWhere(child), child_path + ".type",
-                       fmt::format("{} is a whole-image noise; a {} needs a pointwise node, "
-                                   "evaluated at any point",
-                                   node.children.back().noise.noise->name, type));
-      }
+  for (const ChildSlot& slot : slots) {
+    const std::string child_path = path + "." + slot.name;
+    const TomlValue* child =
+        table != nullptr && table->contains(slot.name) ? &table->at(slot.name) : nullptr;
+    node.children.push_back(read(child, child_path, root_keys, seed, dimensions, slot.default_type,
+                                 slot.default_basis));
+    if (node.children.back().wholeImage()) {
+      throw JobError(childWhere(child), child_path + ".type",
+                     fmt::format("{} is a whole-image noise; a {} needs a pointwise node, "
+                                 "evaluated at any point",
+                                 node.children.back().noise.noise->name, type));
     }
-    kind.read(node, type, values,
-              {.path = path,
-               .type_where = where(root ? "dimensions" : "type"),
-               .dimensions = dimensions,
-               .seed = static_cast<std::uint32_t>(seed),
-               .folder = folder_,
-               .max_pixels = max_pixels_});
-  } catch (const JobError& error) {
-    // The specs know the key, the reader where it was written.
-    if (!error.where().empty() || !error.key().starts_with(path + ".")) throw;
-    throw JobError(where(error.key().substr(path.size() + 1)), error.key(), error.message());
   }
+  kind.read(node, type, values,
+            {.path = path,
+             .place = {.prefix = path + ".", .where = where},
+             .type_where = where(root ? "dimensions" : "type"),
+             .dimensions = dimensions,
+             .seed = static_cast<std::uint32_t>(seed),
+             .folder = folder_,
+             .max_pixels = max_pixels_});
   tables_[table_index].values = std::move(values);
   return node;
 }

@@ -115,7 +115,7 @@ class FractalNodes final : public NodeType {
   }
   void read(PatternNode& node, const std::string& type, std::map<std::string, Value>& values,
             const NodeReading& reading) const override {
-    node.fractal = makeFractalSpec(*findFractal(type), reading.seed, values, reading.path + ".");
+    node.fractal = makeFractalSpec(*findFractal(type), reading.seed, values, reading.place);
   }
 
   Range range(const PatternNode& node, double footprint) const override {
@@ -162,7 +162,7 @@ const NodeType& fractalNodeType() {
 }
 
 FractalSpec makeFractalSpec(const FractalInfo& fractal, std::uint32_t seed,
-                            const std::map<std::string, Value>& values, const std::string& prefix) {
+                            const std::map<std::string, Value>& values, const KeyPlace& place) {
   FractalSpec spec;
   spec.fractal = &fractal;
   spec.seed = seed;
@@ -182,8 +182,8 @@ FractalSpec makeFractalSpec(const FractalInfo& fractal, std::uint32_t seed,
   if (const auto* octaves = std::get_if<double>(&all.at("octaves"))) {
     spec.octaves = *octaves;
     if (std::ceil(spec.octaves) > maxOctaves(spec.lacunarity)) {
-      throw JobError("", prefix + "octaves",
-                     fmt::format("{} octaves at lacunarity {} reach a scale beyond 2^31: at most "
+      throw place.error(
+          "octaves", fmt::format("{} octaves at lacunarity {} reach a scale beyond 2^31: at most "
                                  "{} octaves",
                                  spec.octaves, spec.lacunarity, maxOctaves(spec.lacunarity)));
     }

@@ -22,7 +22,7 @@ ImageSpec readImageNode(const std::map<std::string, Value>& values, const NodeRe
   const std::filesystem::path file = reading.folder / text("path");
   ImageSpec spec;
   spec.data = std::make_shared<const InputImage>(
-      readInputImage(file, channel, reading.max_pixels, reading.path + ".path"));
+      readInputImage(file, channel, reading.max_pixels, reading.place, "path"));
   static const std::vector<std::string> kEdges = {"clamp", "repeat", "mirror"};
   spec.edge = static_cast<ImageSpec::Edge>(std::find(kEdges.begin(), kEdges.end(), text("edge")) -
                                            kEdges.begin());

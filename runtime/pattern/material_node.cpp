@@ -25,15 +25,15 @@ ImageSpec readMask(const std::map<std::string, Value>& values, const NodeReading
   const auto& mask = std::get<std::string>(values.at("mask"));
   const bool wanted = std::get<std::string>(values.at("base")) == "mask";
   if (wanted == mask.empty()) {
-    throw JobError("", reading.path + ".mask",
-                   wanted ? "base = \"mask\" burns a mask image: give its file, e.g. mask = "
-                            "\"logo.png\""
-                          : "a mask is read only with base = \"mask\"");
+    throw reading.place.error(
+        "mask", wanted ? "base = \"mask\" burns a mask image: give its file, e.g. mask = "
+                         "\"logo.png\""
+                       : "a mask is read only with base = \"mask\"");
   }
   ImageSpec spec;
   if (!wanted) return spec;
   spec.data = std::make_shared<const InputImage>(readInputImage(
-      reading.folder / mask, ImageChannel::kLuminance, reading.max_pixels, reading.path + ".mask"));
+      reading.folder / mask, ImageChannel::kLuminance, reading.max_pixels, reading.place, "mask"));
   const double width = std::get<double>(values.at("width"));
   const std::array<double, 4> origin = axesOf(values.at("origin"), 0.0);
   spec.size = {width, width * spec.data->height / spec.data->width};

@@ -24,6 +24,7 @@ class SourceWriter;
 // What reading a node from its table needs beyond the table's values.
 struct NodeReading {
   std::string path;        // the node's table, "pattern.noise", which errors name
+  KeyPlace place;          // its keys' paths and where each was written
   std::string type_where;  // file:line of its type (the root's: of its dimensions)
   int dimensions = 3;      // the pattern's
   std::uint32_t seed = 0;

@@ -131,7 +131,7 @@ class NoiseNodes final : public NodeType {
                                  root ? "" : fmt::format(" ([{}])", reading.path),
                                  noise.dimensionsText(), reading.dimensions));
     }
-    node.noise = makeNoiseSpec(noise, reading.dimensions, reading.seed, values, reading.path + ".");
+    node.noise = makeNoiseSpec(noise, reading.dimensions, reading.seed, values, reading.place);
     const auto& period = node.noise.period;
     values["period"] = std::vector<double>(period.begin(), period.end());
   }
@@ -201,11 +201,10 @@ Range NoiseSpec::displayRange() const {
 }
 
 NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t seed,
-                        const std::map<std::string, Value>& values, const std::string& prefix) {
+                        const std::map<std::string, Value>& values, const KeyPlace& place) {
   if (!noise.supports(dimensions)) {
-    throw JobError("", prefix + "dimensions",
-                   fmt::format("{} noise has dimensions {}, got {}", noise.name,
-                               noise.dimensionsText(), dimensions));
+    throw place.error("dimensions", fmt::format("{} noise has dimensions {}, got {}", noise.name,
+                                                noise.dimensionsText(), dimensions));
   }
   NoiseSpec spec;
   spec.noise = &noise;
@@ -222,17 +221,16 @@ NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t se
   const bool periodic =
       std::any_of(spec.period.begin(), spec.period.end(), [](int p) { return p; });
   if (periodic && !noise.tileable) {
-    throw JobError("", prefix + "period",
-                   fmt::format("{} noise cannot tile; the tileable noises are those listed with "
-                               "'tileable' in `noisefarm schema`",
-                               noise.name));
+    throw place.error("period",
+                      fmt::format("{} noise cannot tile; the tileable noises are those listed with "
+                                  "'tileable' in `noisefarm schema`",
+                                  noise.name));
   }
   if (periodic && static_cast<int>(period.size()) > dimensions) {
-    throw JobError("", prefix + "period",
-                   fmt::format("{} entries for {}D noise", period.size(), dimensions));
+    throw place.error("period", fmt::format("{} entries for {}D noise", period.size(), dimensions));
   }
   spec.normalize = std::get<bool>(value(common[1]));
-  if (noise.check) noise.check(spec.params, prefix);
+  if (noise.check) noise.check(spec.params, place);
   return spec;
 }
 
@@ -269,7 +267,7 @@ NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t 
     }
     values[key] = parseValueText(*spec, text, "--param " + key, "");
   }
-  return makeNoiseSpec(*noise, dimensions, seed, values, "--param ");
+  return makeNoiseSpec(*noise, dimensions, seed, values, {.prefix = "--param "});
 }
 
 }  // namespace noisefarm

@@ -114,19 +114,19 @@ Range convolutionDisplayRange(int, const Params& params) {
   return {static_cast<float>(-3 * sigma), static_cast<float>(3 * sigma)};
 }
 
-void checkConvolution(const Params& params, const std::string& prefix) {
+void checkConvolution(const Params& params, const KeyPlace& place) {
   if (std::get<std::string>(params.at("filter")) != "custom") return;
   const auto& k = std::get<Matrix>(params.at("weights"));
   if (k.size() % 2 == 0 || k[0].size() % 2 == 0) {
-    throw JobError("", prefix + "weights",
-                   fmt::format("the kernel is {}x{} (columns x rows): both must be odd, so that "
-                               "it has a centre pixel",
-                               k[0].size(), k.size()));
+    throw place.error("weights",
+                      fmt::format("the kernel is {}x{} (columns x rows): both must be odd, so that "
+                                  "it has a centre pixel",
+                                  k[0].size(), k.size()));
   }
   if (std::get<bool>(params.at("normalize_weights")) && std::fabs(weightSum(k)) < 1e-12) {
-    throw JobError("", prefix + "weights",
-                   "the weights sum to 0, so they cannot be normalised; set normalize_weights = "
-                   "false");
+    throw place.error("weights",
+                      "the weights sum to 0, so they cannot be normalised; set normalize_weights = "
+                      "false");
   }
 }
 

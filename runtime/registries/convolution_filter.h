@@ -19,6 +19,6 @@ bool gaussianWhite(const Params& params);
 
 Range convolutionRange(int dimensions, const Params& params);
 Range convolutionDisplayRange(int dimensions, const Params& params);
-void checkConvolution(const Params& params, const std::string& prefix);
+void checkConvolution(const Params& params, const KeyPlace& place);
 
 }  // namespace noisefarm::detail

@@ -61,12 +61,12 @@ std::vector<std::string> rampNames() {
 }
 
 Ramp makeRamp(const std::string& name, const Matrix& stops, const std::string& interpolation,
-              double period, const std::string& prefix) {
+              double period, const KeyPlace& place) {
   const Matrix& rows = name == "custom" ? stops : builtInRamps().at(name);
-  const std::string key = prefix + "ramp_stops";
+  const std::string key = "ramp_stops";
   if (rows.size() < 2 || (rows[0].size() != 4 && rows[0].size() != 5)) {
-    throw JobError("", key,
-                   "must have at least two rows [position, r, g, b] or [position, r, g, b, a]");
+    throw place.error(key,
+                      "must have at least two rows [position, r, g, b] or [position, r, g, b, a]");
   }
   Ramp ramp;
   ramp.smooth = interpolation == "smooth";
@@ -74,23 +74,22 @@ Ramp makeRamp(const std::string& name, const Matrix& stops, const std::string& i
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::vector<double>& row = rows[i];
     if (i > 0 && row[0] < rows[i - 1][0]) {
-      throw JobError("", key,
-                     fmt::format("positions must ascend: row {} is at {}, after {}", i + 1, row[0],
-                                 rows[i - 1][0]));
+      throw place.error(key, fmt::format("positions must ascend: row {} is at {}, after {}", i + 1,
+                                         row[0], rows[i - 1][0]));
     }
     ramp.stops.push_back({row[0], {row[1], row[2], row[3], row.size() == 5 ? row[4] : 1.0}});
   }
   if (ramp.stops.front().position != 0.0 || ramp.stops.back().position != 1.0) {
-    throw JobError("", key, "the first stop must be at position 0 and the last at 1");
+    throw place.error(key, "the first stop must be at position 0 and the last at 1");
   }
   return ramp;
 }
 
-void setBackground(Ramp& ramp, const Matrix& rows, const std::string& prefix) {
+void setBackground(Ramp& ramp, const Matrix& rows, const KeyPlace& place) {
   if (rows.size() > 2 || (!rows.empty() && rows[0].size() != 3)) {
-    throw JobError("", prefix + "background",
-                   "must be [] (none), [[r, g, b]] (one colour) or [[r, g, b], [r, g, b]] (the "
-                   "top row's colour, then the bottom row's)");
+    throw place.error("background",
+                      "must be [] (none), [[r, g, b]] (one colour) or [[r, g, b], [r, g, b]] (the "
+                      "top row's colour, then the bottom row's)");
   }
   ramp.background.clear();
   for (const std::vector<double>& row : rows) ramp.background.push_back({row[0], row[1], row[2]});

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "noisefarm/schema.h"
+
 namespace noisefarm {
 
 enum class ImageChannel { kLuminance, kRed, kGreen, kBlue, kAlpha };
@@ -27,8 +29,8 @@ const std::vector<std::string>& imageChannelNames();
 // Reads one channel of `file` by its extension (.png, .exr). PNG is decoded to linear light
 // (its sRGB or gAMA transfer undone), colour premultiplied by alpha as noisefarm's own EXRs
 // are; luminance is Rec. 709's 0.2126 R + 0.7152 G + 0.0722 B. An EXR without alpha reads as
-// opaque. At most `max_pixels`. Throws JobError naming `key` with the reason.
+// opaque. At most `max_pixels`. Throws JobError naming `key` of `place` with the reason.
 InputImage readInputImage(const std::filesystem::path& file, ImageChannel channel,
-                          std::int64_t max_pixels, const std::string& key);
+                          std::int64_t max_pixels, const KeyPlace& place, const std::string& key);
 
 }  // namespace noisefarm

@@ -47,9 +47,9 @@ struct NoiseInfo {
   // registers (value and worley ran 5-12% slower with 2; docs/performance.md).
   int lane_vectors = 1;
   std::vector<KeySpec> params;  // noise-specific parameters, appended to the call in order
-  // Checks what the keys' own ranges cannot (a kernel's shape): throws JobError naming
-  // `prefix` + the key. Empty: nothing more to check.
-  std::function<void(const std::map<std::string, Value>& params, const std::string& prefix)> check;
+  // Checks what the keys' own ranges cannot (a kernel's shape): throws `place`'s JobError of
+  // the key. Empty: nothing more to check.
+  std::function<void(const std::map<std::string, Value>& params, const KeyPlace& place)> check;
   // Whole-image noises only (white noise filtered, integrated or transformed as a whole frame,
   // on the frame's pixel lattice): the name of the stage that computes a frame's passes
   // (render/stages/stage_list.cpp). Such a noise has no point-by-point form, so `function`,

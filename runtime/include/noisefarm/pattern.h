@@ -94,7 +94,7 @@ struct PatternNode {
   ModulateSpec modulate;                   // a modulation
   ImageSpec image;                         // an image, and a fire's mask
   const MaterialInfo* material = nullptr;  // a material
-  std::map<std::string, Value> params;  // a material's or blend's settings, defaults filled in
+  std::map<std::string, Value> params;     // a material's or blend's settings, defaults filled in
   std::vector<PatternNode> children;
 
   int dimensions() const { return dims; }
@@ -135,15 +135,15 @@ std::vector<KeySpec> commonNoiseKeys();
 std::vector<KeySpec> noiseKeys(const NoiseInfo& noise);
 
 // Builds a spec from validated values of noiseKeys(noise) (missing ones take their defaults)
-// and checks what depends on the noise and dimension. `prefix` names the keys in errors
+// and checks what depends on the noise and dimension. `place` names the keys in errors
 // ("pattern." or "--param "). Throws JobError.
 NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t seed,
-                        const std::map<std::string, Value>& values, const std::string& prefix);
+                        const std::map<std::string, Value>& values, const KeyPlace& place);
 
 // Builds a fractal from validated values of fractalKeys(fractal) (missing ones take their
-// defaults), `prefix` naming the keys in errors. Throws JobError.
+// defaults), `place` naming the keys in errors. Throws JobError.
 FractalSpec makeFractalSpec(const FractalInfo& fractal, std::uint32_t seed,
-                            const std::map<std::string, Value>& values, const std::string& prefix);
+                            const std::map<std::string, Value>& values, const KeyPlace& place);
 
 // The input images of a pattern, in the order they are packed into the one buffer its program
 // reads them from (depth first, children before their parent).

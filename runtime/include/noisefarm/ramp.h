@@ -28,12 +28,12 @@ std::vector<std::string> rampNames();
 
 // The ramp that `name` (a built-in, or "custom" with `stops` as rows [position, r, g, b(, a)])
 // and `interpolation` ("linear" | "smooth") describe, without a background. Throws JobError naming
-// `prefix` + "ramp_stops" for bad stops.
+// "ramp_stops" of `place` for bad stops.
 Ramp makeRamp(const std::string& name, const Matrix& stops, const std::string& interpolation,
-              double period, const std::string& prefix);
+              double period, const KeyPlace& place);
 
 // Checks `rows` as a ramp's background ([] | [[r, g, b]] | [[r, g, b], [r, g, b]], top first)
-// and sets it. Throws JobError naming `prefix` + "background".
-void setBackground(Ramp& ramp, const Matrix& rows, const std::string& prefix);
+// and sets it. Throws JobError naming "background" of `place`.
+void setBackground(Ramp& ramp, const Matrix& rows, const KeyPlace& place);
 
 }  // namespace noisefarm

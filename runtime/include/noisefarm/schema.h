@@ -3,11 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
+
+#include "noisefarm/error.h"
 
 namespace noisefarm {
 
@@ -71,5 +74,18 @@ void checkValue(const KeySpec& spec, const Value& value, const std::string& path
 // "1,2;3,4") as a value of the spec's type and checks it. Throws JobError.
 Value parseValueText(const KeySpec& spec, std::string_view text, const std::string& path,
                      const std::string& where);
+
+// Where a table's keys are, for the errors of whatever checks their values: a key's path is
+// `prefix` + its name ("pattern.noise." + "period"; "--param " + "period") and `where` says
+// where it was written ("job.toml:12", "--set"; empty where unknown, as on a command line), so
+// a check throws its error located at once.
+struct KeyPlace {
+  std::string prefix;
+  std::function<std::string(const std::string& key)> where;
+
+  std::string path(const std::string& key) const { return prefix + key; }
+  // The JobError of `key`: where it was written, its path, `message`.
+  JobError error(const std::string& key, const std::string& message) const;
+};
 
 }  // namespace noisefarm
