@@ -2,9 +2,9 @@
 // signal), else one line of comma-separated values per row, top to bottom.
 #include <fmt/format.h>
 
+#include "core/atomic_file.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
-#include "core/atomic_file.h"
 
 namespace noisefarm {
 

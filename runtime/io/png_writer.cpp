@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/atomic_file.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
-#include "core/atomic_file.h"
 
 namespace noisefarm {
 namespace {
