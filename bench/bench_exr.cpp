@@ -20,7 +20,7 @@ void writeFrame(benchmark::State& state, const std::string& compression, const s
       "[pattern]\ntype = \"white\"\n", "<bench>",
       std::vector<std::string>{"output.compression=" + compression, "output.pixel=" + pixel,
                                "output.zip_level=" + std::to_string(zip_level)});
-  noisefarm::Image image{1920, 1080, 1920, noisefarm::HostFloats(1920 * 1080 * 4)};
+  noisefarm::FrameBuffer image{1920, 1080, 1920, noisefarm::HostFloats(1920 * 1080 * 4)};
   // Smooth content, as noise frames are: compressors behave very differently on random data.
   for (int y = 0; y < 1080; ++y) {
     for (int x = 0; x < 1920; ++x) {

@@ -82,7 +82,7 @@ CoreWork coreWork(const std::vector<noisefarm::Device>& devices, const std::stri
     kernel_cpu[pattern] = processCpuSeconds() - start;
   }
   noisefarm::FrameRenderer renderer(devices.front(), job);
-  const noisefarm::Image image = renderer.render(kFrames / 2);
+  const noisefarm::FrameBuffer image = renderer.render(kFrames / 2);
   Imf::setGlobalThreadCount(0);
   const auto path = std::filesystem::temp_directory_path() / "noisefarm-bench-encode.exr";
   constexpr int kRepeats = 5;
@@ -108,7 +108,7 @@ void sequence(benchmark::State& state, const std::vector<noisefarm::Device>& dev
   std::atomic<double> encode_cpu = 0, bytes = 0;
   noisefarm::SequenceOptions options;
   options.writers = writers;
-  options.write = [&](std::int64_t frame, const noisefarm::Image& image) {
+  options.write = [&](std::int64_t frame, const noisefarm::FrameBuffer& image) {
     const auto path = folder / fmt::format("frame.{:04}.exr", frame);
     const double start = threadCpuSeconds();
     noisefarm::writeExr(path, image, job, frame);

@@ -134,7 +134,7 @@ py::array_t<float> renderImage(const py::object& job_argument, std::int64_t fram
                                const std::optional<std::string>& device) {
   const Job job = makeJob(job_argument, overrides);
   const Device chosen = chooseDevice(device);
-  Image image;
+  FrameBuffer image;
   {
     py::gil_scoped_release unlocked;
     image = FrameRenderer(chosen, job).render(frame);

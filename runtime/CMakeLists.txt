@@ -6,13 +6,14 @@ configure_file(include/noisefarm/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/includ
 add_library(noisefarm_runtime SHARED
   # One folder a layer, each using only the layers before it (docs/architecture.md).
   # core: errors, hashing, typed keys, frame sets, atomic files, host frames
-  core/atomic_file.cpp core/error.cpp core/frame_set.cpp core/hash.cpp core/image.cpp
+  core/atomic_file.cpp core/error.cpp core/frame_set.cpp core/hash.cpp core/frame_buffer.cpp
   core/schema.cpp
   # cl: devices, kernel sources, program cache, FFTs
   cl/device.cpp cl/fault_injection.cpp cl/kernel_sources.cpp cl/program_cache.cpp cl/real_fft.cpp
   cl/status.cpp
   # io: files in and out
-  io/csv_writer.cpp io/exr_writer.cpp io/input_image.cpp io/png_writer.cpp io/video_preview.cpp
+  io/csv_writer.cpp io/exr_writer.cpp io/input_image.cpp io/png_writer.cpp io/temporaries.cpp
+  io/video_preview.cpp
   # registries: what noises, fractals, functions, materials and ramps exist
   registries/convolution_filter.cpp registries/fractal_registry.cpp
   registries/function_registry.cpp registries/material_registry.cpp registries/noise_registry.cpp

@@ -28,8 +28,8 @@ namespace {
 
 // Smooth rows, then from row `noisy_from` on values no compressor shrinks (from 16: ZIP's
 // second chunk, which it then stores as it is).
-Image testImage(int width, int height, int pitch, int noisy_from = 16) {
-  Image image{width, height, pitch, HostFloats(static_cast<std::size_t>(pitch) * height * 4)};
+FrameBuffer testImage(int width, int height, int pitch, int noisy_from = 16) {
+  FrameBuffer image{width, height, pitch, HostFloats(static_cast<std::size_t>(pitch) * height * 4)};
   std::uint32_t state = 1;
   auto noisy = [&state] {
     state = state * 1664525u + 1013904223u;
@@ -66,7 +66,7 @@ TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
   const bool gradients = GENERATE(false, true);
   INFO(pixel << " " << channels << " " << compression << (gradients ? " gradients" : ""));
   test::TempDir dir;
-  Image image = testImage(37, 23, 40);
+  FrameBuffer image = testImage(37, 23, 40);
   if (gradients) {
     image.gradients.resize(image.rgba.size());
     for (std::size_t i = 0; i < image.gradients.size(); ++i) {
@@ -145,7 +145,7 @@ TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
 
 TEST_CASE("output.zip_level trades file size for time, never pixels", "[exr]") {
   test::TempDir dir;
-  const Image image = testImage(256, 128, 256, 128);
+  const FrameBuffer image = testImage(256, 128, 256, 128);
   auto written = [&](int level) {
     const Job job = parseJob("[pattern]\ntype = \"white\"\n", "<test>",
                              std::vector<std::string>{"output.zip_level=" + std::to_string(level)});
@@ -186,7 +186,7 @@ TEST_CASE("ffmpeg reads frames whatever the length of their job's text", "[exr]"
   // one frame a length for 771 lengths in a row, set by the output path's, read by one ffmpeg
   // that stops at the first frame it cannot decode.
   test::TempDir dir;
-  const Image image = testImage(32, 16, 32);
+  const FrameBuffer image = testImage(32, 16, 32);
   for (int extra = 0; extra < 771; ++extra) {
     const Job job = parseJob(
         "[pattern]\ntype = \"white\"\n", "<test>",
@@ -212,7 +212,7 @@ TEST_CASE("a failed write leaves no file under the final name", "[exr]") {
 TEST_CASE("PNG preview: 8-bit sRGB of the colour over black", "[png]") {
   test::TempDir dir;
   const auto path = dir.path() / "preview.png";
-  Image image = testImage(10, 4, 12);
+  FrameBuffer image = testImage(10, 4, 12);
   image.rgba[0] = 0.5f;  // pixel (0, 0) red: linear 0.5 is sRGB 188
   writePng(path, image);
   CHECK(dir.files() == std::vector<std::string>{"preview.png"});
@@ -237,7 +237,7 @@ TEST_CASE("PNG preview: 8-bit sRGB of the colour over black", "[png]") {
 }
 
 TEST_CASE("the preview shoulder keeps values up to 0.8 and rolls HDR off below white", "[png]") {
-  Image image = testImage(4, 1, 4);
+  FrameBuffer image = testImage(4, 1, 4);
   const float values[] = {0.5f, 0.8f, 1.5f, 8.0f};
   for (int x = 0; x < 4; ++x) image.rgba[x * 4] = values[x];
   const std::vector<std::uint8_t> clip = previewRgb(image, {});

@@ -25,7 +25,7 @@ void checkRamp(const std::vector<std::string>& ramp, Expected expected, double p
   overrides.insert(overrides.end(), ramp.begin(), ramp.end());
   const Job job = parseJob(test::baseJobText(), "<test>", overrides);
   FrameRenderer renderer(test::testDevice(), job, {.values = true});
-  const Image image = renderer.render(0);
+  const FrameBuffer image = renderer.render(0);
   const Range display = job.pattern.root.displayRange(job.pattern.footprint(job.output));
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -105,7 +105,7 @@ TEST_CASE("a background shows through the ramp's alpha, top row to bottom row", 
                            std::vector<std::string>{"pattern.type=clouds", "pattern.coverage=0",
                                                     "output.width=8", "output.height=11"});
   const MaterialInfo& clouds = *findMaterial("clouds");
-  const Image image = FrameRenderer(test::testDevice(), sky).render(0);
+  const FrameBuffer image = FrameRenderer(test::testDevice(), sky).render(0);
   for (int y = 0; y < image.height; ++y) {
     const double v = y / 10.0;
     for (int c = 0; c < 3; ++c) {
@@ -121,11 +121,11 @@ TEST_CASE("a background shows through the ramp's alpha, top row to bottom row", 
                                                      "pattern.background=[[0.2, 0.4, 0.6]]",
                                                      "output.width=16", "output.height=8"});
   FrameRenderer shaded(test::testDevice(), fire, {.values = true});
-  const Image over = shaded.render(0);
+  const FrameBuffer over = shaded.render(0);
   const Job bare_job = parseJob(test::baseJobText(), "<test>",
                                 std::vector<std::string>{"pattern.type=fbm", "pattern.ramp=fire",
                                                          "output.width=16", "output.height=8"});
-  const Image bare = FrameRenderer(test::testDevice(), bare_job).render(0);
+  const FrameBuffer bare = FrameRenderer(test::testDevice(), bare_job).render(0);
   for (int y = 0; y < 8; ++y) {
     for (int x = 0; x < 16; ++x) {
       const float* a = bare.pixel(x, y);

@@ -270,12 +270,12 @@ TEST_CASE("patterns with a lane form render the same pixels at every lane width"
     const Job job = parseJob(test::baseJobText(), "<test>", overrides);
     FrameRenderer scalar(test::testDevice(), job, {.values = true, .lanes = 1});
     REQUIRE(scalar.lanes() == 1);
-    const Image expected = scalar.render(3);
+    const FrameBuffer expected = scalar.render(3);
     for (int lanes : widths) {
       CAPTURE(lanes);
       FrameRenderer wide(test::testDevice(), job, {.values = true, .lanes = lanes});
       REQUIRE(wide.lanes() == lanes);
-      const Image image = wide.render(3);
+      const FrameBuffer image = wide.render(3);
       // The same expressions in the same order: the same bits, where a tolerance of a few
       // rounding steps would hide one lane's point taken for another's no better. But through
       // exp and log (worley's smooth-f1), PoCL's 16-lane ones are its vector math library's,

@@ -21,7 +21,7 @@ Job smallJob(std::vector<std::string> overrides) {
   return parseJob(test::baseJobText(), "<test>", overrides);
 }
 
-bool sameBits(const Image& a, const Image& b) {
+bool sameBits(const FrameBuffer& a, const FrameBuffer& b) {
   return a.rgba.size() == b.rgba.size() &&
          std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
 }
@@ -31,7 +31,7 @@ bool sameBits(const Image& a, const Image& b) {
 TEST_CASE("the same job renders identical bits; another seed renders other pixels", "[render]") {
   const Job job = smallJob({});
   FrameRenderer renderer(test::testDevice(), job);
-  const Image first = renderer.render(5);
+  const FrameBuffer first = renderer.render(5);
   CHECK(sameBits(first, renderer.render(5)));
   FrameRenderer fresh(test::testDevice(), job);
   CHECK(sameBits(first, fresh.render(5)));
@@ -45,7 +45,7 @@ TEST_CASE("a rendered pixel is the noise at the pixel's centre in noise space", 
   const Job job = smallJob(
       {"pattern.offset=[3.25, -1.5, 0.75]", "pattern.velocity=[0.5, 0, 1]", "pattern.frequency=6"});
   const std::int64_t frame = 13;
-  const Image image = FrameRenderer(test::testDevice(), job).render(frame);
+  const FrameBuffer image = FrameRenderer(test::testDevice(), job).render(frame);
   const std::array<int, 512> table = reference::perlinPermutation(job.pattern.root.noise.seed);
   const double time = frame / job.output.fps;
   const double scale = job.pattern.frequency / job.output.width;
@@ -68,8 +68,8 @@ TEST_CASE("frames far from the origin keep full precision", "[render]") {
   // one at the origin. Computed naively in float32, |x| ~ 1e6 would leave only 1/16 cell steps.
   const Job near = smallJob({"pattern.offset=[0.3, 0.6, 0.1]"});
   const Job far = smallJob({"pattern.offset=[1024000.3, -1023999.4, 512000.1]"});
-  const Image a = FrameRenderer(test::testDevice(), near).render(1);
-  const Image b = FrameRenderer(test::testDevice(), far).render(1);
+  const FrameBuffer a = FrameRenderer(test::testDevice(), near).render(1);
+  const FrameBuffer b = FrameRenderer(test::testDevice(), far).render(1);
   double worst = 0;
   for (int py = 0; py < a.height; ++py) {
     for (int px = 0; px < a.width; ++px) {
@@ -82,7 +82,7 @@ TEST_CASE("frames far from the origin keep full precision", "[render]") {
 TEST_CASE("derivative channels hold the noise-space gradient of each pixel", "[render]") {
   const Job job = smallJob({"output.derivatives=true", "pattern.type=\"perlin-classic\"",
                             "pattern.dimensions=3", "pattern.offset=[2.5, 1.25, 0.5]"});
-  const Image image = FrameRenderer(test::testDevice(), job).render(0);
+  const FrameBuffer image = FrameRenderer(test::testDevice(), job).render(0);
   REQUIRE(image.gradients.size() == image.rgba.size());
   std::vector<double> points;
   const double scale = job.pattern.frequency / job.output.width;
@@ -111,20 +111,20 @@ TEST_CASE("frames live in the device's host blocks, and a reused frame's memory 
           "[render]") {
   const Job job = smallJob({"output.derivatives=true"});
   FrameRenderer renderer(test::testDevice(), job, {.values = true});
-  Image first = renderer.render(3);
+  FrameBuffer first = renderer.render(3);
   for (const HostFloats* floats : {&first.rgba, &first.gradients, &first.values}) {
     CHECK(floats->owner() != nullptr);
   }
-  const Image copy = first;  // copies are the host's own memory
+  const FrameBuffer copy = first;  // copies are the host's own memory
   CHECK(copy.rgba.owner() == nullptr);
   CHECK(sameBits(copy, first));
 
   // Frame 4 rendered into frame 3's memory is frame 4, every array of it.
   const void* block = first.rgba.keeper().get();
   renderer.submit(4, std::move(first));
-  const Image reused = renderer.finish();
+  const FrameBuffer reused = renderer.finish();
   CHECK(reused.rgba.keeper().get() == block);
-  const Image fresh = FrameRenderer(test::testDevice(), job, {.values = true}).render(4);
+  const FrameBuffer fresh = FrameRenderer(test::testDevice(), job, {.values = true}).render(4);
   CHECK(sameBits(reused, fresh));
   CHECK(std::ranges::equal(reused.gradients, fresh.gradients));
   CHECK(std::ranges::equal(reused.values, fresh.values));

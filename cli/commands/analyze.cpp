@@ -42,7 +42,7 @@ struct Subject {
   std::optional<Job> job;
   std::vector<std::int64_t> frames;  // of the job
   std::vector<std::string> files;    // EXR frames, in order
-  Image first_file;                  // the first of them, read to learn the size
+  FrameBuffer first_file;            // the first of them, read to learn the size
   int width = 0, height = 0;
   bool rows_independent = false;
   bool tileable = true;             // whether a seam measure means anything
@@ -115,7 +115,7 @@ Subject subjectOf(AnalyzeOptions& options) {
 }
 
 // The chosen channel of an EXR frame: luminance (Rec. 709) or one of R, G, B, A.
-std::vector<float> channelOf(const Image& image, const std::string& channel) {
+std::vector<float> channelOf(const FrameBuffer& image, const std::string& channel) {
   std::vector<float> values(static_cast<std::size_t>(image.width) * image.height);
   const int index = channel == "r" ? 0 : channel == "g" ? 1 : channel == "b" ? 2 : 3;
   for (int y = 0; y < image.height; ++y) {
@@ -498,15 +498,15 @@ int analyze(AnalyzeOptions& o, const GlobalOptions& global) {
     FrameRenderer renderer(devices.front(), *subject.job, render_options);
     for (std::int64_t frame : subject.frames) {
       global.trace(fmt::format("rendering frame {}", frame));
-      const Image image = renderer.render(frame);
+      const FrameBuffer image = renderer.render(frame);
       const std::span<const float> values(image.values.data(), image.values.size());
       analyzer.add(values, image.pitch);
     }
   } else {
     for (std::size_t i = 0; i < subject.files.size(); ++i) {
       const std::string& file = subject.files[i];
-      Image read;
-      const Image& image =
+      FrameBuffer read;
+      const FrameBuffer& image =
           i == 0 ? subject.first_file : (read = readExr(file, o.job.limits.max_pixels));
       if (image.width != subject.width || image.height != subject.height) {
         throw JobError("", file,

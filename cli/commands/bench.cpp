@@ -57,7 +57,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 // The device's figures; `last` receives the last frame rendered (for the EXR measurements).
-nlohmann::json benchDevice(const Device& device, const BenchSettings& settings, Image& last) {
+nlohmann::json benchDevice(const Device& device, const BenchSettings& settings, FrameBuffer& last) {
   nlohmann::json result = {{"id", device.info().id}, {"name", device.info().name}};
   nlohmann::json patterns = nlohmann::json::array();
   for (const BenchPattern& pattern : kPatterns) {
@@ -82,7 +82,7 @@ nlohmann::json benchDevice(const Device& device, const BenchSettings& settings, 
 }
 
 // Writing `image` as EXR with each compression the job schema offers, one thread each.
-nlohmann::json benchExr(const BenchSettings& settings, const Image& image) {
+nlohmann::json benchExr(const BenchSettings& settings, const FrameBuffer& image) {
   std::vector<std::string> compressions;
   for (const TableSpec& table : jobSchema()) {
     if (table.name == "output") compressions = table.find("compression")->choices;
@@ -135,7 +135,7 @@ Command addBenchCommand(CLI::App& parent, const GlobalOptions& global) {
         nlohmann::json result = {
             {"width", settings->width}, {"height", settings->height}, {"frames", settings->frames}};
         nlohmann::json device_results = nlohmann::json::array();
-        Image last;
+        FrameBuffer last;
         for (const Device& device : devices) {
           if (!global.quiet && !*json) {
             fmt::print(stderr, "measuring device {} ({})...\n", device.info().id,

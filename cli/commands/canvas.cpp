@@ -1,4 +1,4 @@
-// Canvas: pixels of an Image, drawn one by one.
+// Canvas: pixels of an FrameBuffer, drawn one by one.
 #include "commands/canvas.h"
 
 #include <algorithm>

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "noisefarm/image.h"
+#include "noisefarm/frame_buffer.h"
 
 namespace noisefarm::cli {
 
@@ -16,7 +16,7 @@ class Canvas {
 
   int width() const { return image_.width; }
   int height() const { return image_.height; }
-  const Image& image() const { return image_; }
+  const FrameBuffer& image() const { return image_; }
 
   void put(int x, int y, const Colour& colour);
   // The segment from (x0, y0) to (x1, y1), in enough steps to leave no gaps.
@@ -28,7 +28,7 @@ class Canvas {
   void unclip() { clip(0, 0, width(), height()); }
 
  private:
-  Image image_;
+  FrameBuffer image_;
   std::array<int, 4> clip_{};  // x0, y0, x1, y1
 };
 

@@ -9,11 +9,8 @@
 
 #include <cerrno>
 #include <cstring>
-#include <map>
-#include <set>
 
 #include "noisefarm/error.h"
-#include "noisefarm/output.h"
 
 namespace noisefarm::detail {
 
@@ -68,29 +65,3 @@ void AtomicFile::commit() {
 }
 
 }  // namespace noisefarm::detail
-
-namespace noisefarm {
-
-std::size_t removeStaleTemporaries(std::span<const std::filesystem::path> finals) {
-  // Each folder is listed once, however many frames it holds.
-  std::map<std::filesystem::path, std::set<std::string>> prefixes;
-  for (const std::filesystem::path& final : finals) {
-    prefixes[final.parent_path()].insert("." + final.filename().string() +
-                                         detail::kTemporaryMarker);
-  }
-  std::size_t removed = 0;
-  for (const auto& [folder, names] : prefixes) {
-    std::error_code error;
-    for (const auto& entry : std::filesystem::directory_iterator(
-             folder.empty() ? std::filesystem::path(".") : folder, error)) {
-      const std::string name = entry.path().filename().string();
-      const std::size_t marker = name.find(detail::kTemporaryMarker);
-      if (marker == std::string::npos) continue;
-      const std::string prefix = name.substr(0, marker + std::strlen(detail::kTemporaryMarker));
-      if (names.contains(prefix) && std::filesystem::remove(entry.path(), error)) ++removed;
-    }
-  }
-  return removed;
-}
-
-}  // namespace noisefarm

@@ -8,7 +8,7 @@
 
 namespace noisefarm {
 
-void writeCsv(const std::filesystem::path& path, const Image& image) {
+void writeCsv(const std::filesystem::path& path, const FrameBuffer& image) {
   if (image.values.empty()) {
     throw Error(fmt::format("{}: the frame was rendered without its values", path.string()),
                 ExitCode::kOutputFailure);

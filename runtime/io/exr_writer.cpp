@@ -94,7 +94,7 @@ struct FrameAttributes {
 
 // The file's channels: the colour channels the format asks for (luminance with Rec. 709
 // weights), then, when the image carries gradients, dx, dy, ... for each noise axis.
-std::vector<std::string> channelNames(const ExrFormat& format, const Image& image) {
+std::vector<std::string> channelNames(const ExrFormat& format, const FrameBuffer& image) {
   const Channels channels = format.channels;
   const int gradient_axes = image.gradients.empty() ? 0 : format.gradient_axes;
   std::vector<std::string> names = channels == Channels::kY ? std::vector<std::string>{"Y"}
@@ -133,7 +133,7 @@ void toHalf(const float* in, half* out, std::size_t count) {
 // Row `y` of channel `channel` (an index into channelNames) in the file's pixel type `T`;
 // `floats` holds a row for half output.
 template <class T>
-void channelRow(const Image& image, Channels channels, int channel, int y, T* out,
+void channelRow(const FrameBuffer& image, Channels channels, int channel, int y, T* out,
                 std::vector<float>& floats) {
   float* row = nullptr;
   if constexpr (std::is_same_v<T, half>) {
@@ -172,8 +172,8 @@ class AtomicStream final : public Imf::OStream {
 
 // OpenEXR's OutputFile converts no pixel types: the planes are converted here.
 template <class T>
-void writeWithImf(detail::AtomicFile& file, const FrameAttributes& attributes, const Image& image,
-                  const ExrFormat& format, Imf::Compression compression) {
+void writeWithImf(detail::AtomicFile& file, const FrameAttributes& attributes,
+                  const FrameBuffer& image, const ExrFormat& format, Imf::Compression compression) {
   constexpr Imf::PixelType type = std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT;
   Imf::Header header(image.width, image.height);
   header.compression() = compression;
@@ -306,8 +306,9 @@ class ZipChunkEncoder {
 };
 
 template <class T>
-void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, const Image& image,
-                   const ExrFormat& format, exr_compression_t compression) {
+void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes,
+                   const FrameBuffer& image, const ExrFormat& format,
+                   exr_compression_t compression) {
   constexpr exr_pixel_type_t type = std::is_same_v<T, half> ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT;
   // A chunk holds its lines' channels one after another, each little-endian, as OpenEXR stores
   // them on disk; these are this machine's own bytes.
@@ -400,8 +401,8 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes, 
 
 // Writes the frame through the library that has its compression.
 template <class T>
-void writeFrame(detail::AtomicFile& file, const FrameAttributes& attributes, const Image& image,
-                const ExrFormat& format) {
+void writeFrame(detail::AtomicFile& file, const FrameAttributes& attributes,
+                const FrameBuffer& image, const ExrFormat& format) {
   switch (format.compression) {
     case Compression::kNone:
       return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_NONE);
@@ -420,7 +421,7 @@ void writeFrame(detail::AtomicFile& file, const FrameAttributes& attributes, con
 
 }  // namespace
 
-void writeExr(const std::filesystem::path& path, const Image& image, const ExrFormat& format,
+void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const ExrFormat& format,
               const ExrProvenance& provenance) {
   try {
     const FrameAttributes attributes(format, provenance);
@@ -484,7 +485,7 @@ FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_
   }
 }
 
-Image readExr(const std::filesystem::path& path, std::int64_t max_pixels) {
+FrameBuffer readExr(const std::filesystem::path& path, std::int64_t max_pixels) {
   try {
     Imf::RgbaInputFile input(path.c_str());
     const Imath::Box2i window = input.dataWindow();
@@ -495,7 +496,7 @@ Image readExr(const std::filesystem::path& path, std::int64_t max_pixels) {
                               path.string(), width, height, max_pixels),
                   ExitCode::kOutputFailure);
     }
-    Image image;
+    FrameBuffer image;
     image.width = static_cast<int>(width);
     image.height = static_cast<int>(height);
     image.pitch = image.width;

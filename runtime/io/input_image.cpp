@@ -144,7 +144,7 @@ InputImage readPng(const std::filesystem::path& file, ImageChannel channel, std:
 
 InputImage readExr(const std::filesystem::path& file, ImageChannel channel, std::int64_t max_pixels,
                    const KeyPlace& place, const std::string& key) {
-  Image rgba;
+  FrameBuffer rgba;
   try {
     rgba = noisefarm::readExr(file, max_pixels);
   } catch (const Error& error) {

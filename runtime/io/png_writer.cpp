@@ -28,7 +28,7 @@ float shoulder(float c) {
 
 }  // namespace
 
-std::vector<std::uint8_t> previewRgb(const Image& image, PreviewTone tone) {
+std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, PreviewTone tone) {
   const auto gain = static_cast<float>(std::exp2(tone.exposure));
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
   for (int y = 0; y < image.height; ++y) {
@@ -44,7 +44,7 @@ std::vector<std::uint8_t> previewRgb(const Image& image, PreviewTone tone) {
   return rgb;
 }
 
-void writePng(const std::filesystem::path& path, const Image& image, PreviewTone tone) {
+void writePng(const std::filesystem::path& path, const FrameBuffer& image, PreviewTone tone) {
   const std::vector<std::uint8_t> rgb = previewRgb(image, tone);
   png_image png{};
   png.version = PNG_IMAGE_VERSION;

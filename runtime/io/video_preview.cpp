@@ -119,7 +119,7 @@ VideoPreview::~VideoPreview() {
   std::filesystem::remove(log_, error);
 }
 
-void VideoPreview::addFrame(const Image& image) {
+void VideoPreview::addFrame(const FrameBuffer& image) {
   if (stdin_ < 0) return;
   const std::vector<std::uint8_t> rgb = previewRgb(image, tone_);
   const std::uint8_t* data = rgb.data();

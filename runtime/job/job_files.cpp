@@ -3,7 +3,7 @@
 
 namespace noisefarm {
 
-void writeExr(const std::filesystem::path& path, const Image& image, const Job& job,
+void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const Job& job,
               std::int64_t frame) {
   const OutputSettings& output = job.output;
   writeExr(

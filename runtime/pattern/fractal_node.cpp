@@ -54,8 +54,7 @@ std::string writeFractal(const PatternNode& node, SourceWriter& writer) {
                                       spec.params.at(spec.fractal->params[i].name))
                           : std::string("0.0f"));
   }
-  // The octaves' constants as tables and one loop over them: unrolled, the basis noise's
-  // code would be copied once per octave.
+  // The octaves' constants as tables, which NF_FRACTAL_NODE loops over.
   std::vector<std::string> wholes, lows, scales, cells, fracs, weights;
   for (std::size_t i = 0; i < amplitudes.size(); ++i) {
     const FixedScale scale = fixedScale(std::pow(spec.lacunarity, static_cast<double>(i)));

@@ -2,7 +2,6 @@
 #include "pattern/source_writer.h"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -62,18 +61,6 @@ FixedScale fixedScale(double scale) {
       std::min(std::round((scale - whole) * 4294967296.0), 4294967295.0));
   return {fmt::format("{}u", static_cast<std::uint64_t>(whole)), fmt::format("{}u", low),
           floatLiteral(scale)};
-}
-
-std::string fixedScaleArguments(const std::array<double, 4>& scale) {
-  std::array<std::string, 4> wholes, lows, scales;
-  for (std::size_t axis = 0; axis < 4; ++axis) {
-    const FixedScale fixed = fixedScale(scale[axis]);
-    wholes[axis] = fixed.whole;
-    lows[axis] = fixed.low;
-    scales[axis] = fixed.scale;
-  }
-  return fmt::format("(uint4)({}), (uint4)({}), (float4)({})", fmt::join(wholes, ", "),
-                     fmt::join(lows, ", "), fmt::join(scales, ", "));
 }
 
 std::string SourceWriter::node(const PatternNode& node) { return node.kind->write(node, *this); }

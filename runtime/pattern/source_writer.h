@@ -41,8 +41,6 @@ struct FixedScale {
   std::string whole, low, scale;
 };
 FixedScale fixedScale(double scale);
-// The same per axis, as (uint4)/(float4) vectors: nf_scale_point's whole, low and scale.
-std::string fixedScaleArguments(const std::array<double, 4>& scale);
 
 // An image's texels and placement as the generated code reads them: `point` declares float2 p,
 // the point relative to the image's top-left corner (split, so the image is as precise far from

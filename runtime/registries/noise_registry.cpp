@@ -352,7 +352,7 @@ std::span<const NoiseInfo> noiseRegistry() {
       {
           .name = "colored",
           .summary = "white noise filtered to a 1/f^alpha spectrum: pink, brown (whole image)",
-          .source = "image/colored.cl",
+          .source = "whole_image/colored.cl",
           .dimensions = {1, 2},
           // Unit variance and gaussian: beyond the extremes of 10^6 samples (its test checks).
           .range = fixedRange(-6.0f, 6.0f),
@@ -371,7 +371,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           .name = "spectral",
           .summary = "Fourier spectral synthesis: a random 1/f^beta spectrum, evolving, "
                      "tileable (whole image)",
-          .source = "image/spectral.cl",
+          .source = "whole_image/spectral.cl",
           .dimensions = {1, 2},
           .range = fixedRange(-6.0f, 6.0f),
           .display_range = fixedRange(-3.0f, 3.0f),
@@ -403,7 +403,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           .name = "convolution",
           .summary =
               "white noise on the pixel lattice averaged by a filter, iterated (whole image)",
-          .source = "image/convolution.cl",
+          .source = "whole_image/convolution.cl",
           .dimensions = {2},
           .range = detail::convolutionRange,
           .display_range = detail::convolutionDisplayRange,
@@ -451,7 +451,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           .name = "integral",
           .summary = "the n-th integral of white noise: prefix sums along rows (and columns in "
                      "2D) (whole image)",
-          .source = "image/integral.cl",
+          .source = "whole_image/integral.cl",
           .dimensions = {1, 2},
           // De-trended to unit RMS, beyond the extremes measured over 10^6 samples (its test
           // checks): a 2D sum's variance grows towards the far corner, the more so the higher
@@ -481,7 +481,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           .name = "midpoint",
           .summary = "midpoint displacement (diamond-square) fBm of Hurst exponent H (whole "
                      "image)",
-          .source = "image/midpoint.cl",
+          .source = "whole_image/midpoint.cl",
           .dimensions = {1, 2},
           .range = [](int, const Params& params) { return midpointRange(params, 5.77); },
           .display_range = [](int, const Params& params) { return midpointRange(params, 0.0); },

@@ -13,7 +13,7 @@
 #include "cl/fault_injection.h"
 #include "cl/kernel_sources.h"
 #include "noisefarm/error.h"
-#include "render/stages/image_stage.h"
+#include "render/stages/whole_image_stage.h"
 
 #include "common/domain.h"
 
@@ -153,7 +153,7 @@ struct FrameRenderer::Impl {
     cl::Buffer values;
     cl::Buffer gradients;  // only when the job writes derivatives
     cl::Buffer pixels;     // only when the image's pixels are not written in place
-    Image image;
+    FrameBuffer image;
     HostBlock* pixels_in_place = nullptr;  // the image's block the shading writes, if any
     std::vector<cl::Event> started, shaded, read;
   };
@@ -163,7 +163,7 @@ struct FrameRenderer::Impl {
   void enqueueBand(Slot& slot, std::int64_t frame, int first_row, int rows);
   // Prepares the slot's image for a frame: its arrays in host blocks of the device, and its
   // pixels unmapped for the shading to write when the device shares the host's memory.
-  void prepareImage(Slot& slot, Image reuse);
+  void prepareImage(Slot& slot, FrameBuffer reuse);
 
   Device device;
   Job job;
@@ -171,7 +171,7 @@ struct FrameRenderer::Impl {
   // A pointwise noise is evaluated by `evaluate` at every pixel; a whole-image noise by its
   // stage, followed by `normalize` when asked and `difference` for derivatives.
   cl::Kernel evaluate;
-  std::unique_ptr<detail::ImageStage> image_stage;
+  std::unique_ptr<detail::WholeImageStage> image_stage;
   cl::Kernel normalize;
   cl::Kernel difference;
   cl::Kernel shade;
@@ -251,13 +251,13 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
     }
     if (root.wholeImage()) {
       const NoiseSpec& spec = root.noise;
-      r.image_stage =
-          detail::makeImageStage(spec.noise->stage, {d, program, spec, width, height, r.band_rows});
+      r.image_stage = detail::makeWholeImageStage(spec.noise->stage,
+                                                  {d, program, spec, width, height, r.band_rows});
       if (tile_rows < static_cast<std::size_t>(r.band_rows) && r.image_stage->bands() &&
           !job.output.derivatives) {
         r.band_rows = static_cast<int>(tile_rows);
-        r.image_stage = detail::makeImageStage(spec.noise->stage,
-                                               {d, program, spec, width, height, r.band_rows});
+        r.image_stage = detail::makeWholeImageStage(spec.noise->stage,
+                                                    {d, program, spec, width, height, r.band_rows});
       }
       // Differences need each pixel's neighbours, and most stages the whole frame at once.
       if (r.band_rows < height && (job.output.derivatives || !r.image_stage->bands())) {
@@ -308,7 +308,7 @@ std::chrono::steady_clock::time_point FrameRenderer::firstLaunch() const {
 }
 
 void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_row, int band) {
-  Image& image = slot.image;
+  FrameBuffer& image = slot.image;
   const cl::Buffer& values = slot.values;
   const cl::Buffer& gradients = slot.gradients;
   const cl::Buffer& pixels = slot.pixels_in_place ? slot.pixels_in_place->buffer : slot.pixels;
@@ -382,7 +382,7 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
   slot.read.push_back(read_done);
 }
 
-void FrameRenderer::submit(std::int64_t frame, Image reuse) {
+void FrameRenderer::submit(std::int64_t frame, FrameBuffer reuse) {
   Impl& r = *impl_;
   if (r.pending.size() == r.slots.size()) {
     throw std::logic_error("FrameRenderer::submit: two frames are in flight already");
@@ -402,10 +402,10 @@ void FrameRenderer::submit(std::int64_t frame, Image reuse) {
   r.next_slot = (r.next_slot + 1) % r.slots.size();
 }
 
-void FrameRenderer::Impl::prepareImage(Slot& slot, Image reuse) {
+void FrameRenderer::Impl::prepareImage(Slot& slot, FrameBuffer reuse) {
   Device::Impl& d = device.impl();
   // Memory of a frame already written, when it is this device's: no fresh pages to fault in.
-  Image& image = slot.image;
+  FrameBuffer& image = slot.image;
   image = std::move(reuse);
   image.width = job.output.width;
   image.height = job.output.height;
@@ -422,7 +422,7 @@ void FrameRenderer::Impl::prepareImage(Slot& slot, Image reuse) {
   }
 }
 
-Image FrameRenderer::finish() {
+FrameBuffer FrameRenderer::finish() {
   Impl& r = *impl_;
   if (r.pending.empty()) throw std::logic_error("FrameRenderer::finish: no frame in flight");
   Impl::Slot& slot = r.slots[r.pending.front()];
@@ -445,7 +445,7 @@ Image FrameRenderer::finish() {
       r.timings.read_seconds += eventSeconds(slot.read[band]);
     }
   });
-  Image& image = slot.image;
+  FrameBuffer& image = slot.image;
   if (slot.pixels_in_place != nullptr) {
     // A map may place the block elsewhere in the host's address space.
     HostBlock& block = *slot.pixels_in_place;
@@ -456,7 +456,7 @@ Image FrameRenderer::finish() {
   return std::move(slot.image);
 }
 
-Image FrameRenderer::render(std::int64_t frame) {
+FrameBuffer FrameRenderer::render(std::int64_t frame) {
   submit(frame, {});
   return finish();
 }

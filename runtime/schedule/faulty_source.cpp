@@ -16,7 +16,7 @@ class FaultySource final : public FrameSource {
   FaultySource(std::unique_ptr<FrameSource> source, const Fault& fault)
       : source_(std::move(source)), fault_(fault) {}
 
-  void submit(std::int64_t frame, Image reuse) override {
+  void submit(std::int64_t frame, FrameBuffer reuse) override {
     if (failing_) fail();
     // The frame after the last one delivered never starts: once the frames before it are
     // finished, finish() fails in its place.
@@ -29,10 +29,10 @@ class FaultySource final : public FrameSource {
     ++in_flight_;
   }
 
-  Image finish() override {
+  FrameBuffer finish() override {
     if (in_flight_ == 0) fail();
     --in_flight_;
-    Image image = source_->finish();
+    FrameBuffer image = source_->finish();
     if (fault_.slow > 1) {
       const FrameTimings& timings = source_->lastTimings();
       const double seconds = timings.kernel_seconds + timings.read_seconds;

@@ -66,12 +66,12 @@ SequenceOptions RenderSession::sequenceOptions() const {
   SequenceOptions sequence;
   sequence.render.values = options_.csv;
   if (options_.files) {
-    sequence.write = [this](std::int64_t frame, const Image& image) { write(frame, image); };
+    sequence.write = [this](std::int64_t frame, const FrameBuffer& image) { write(frame, image); };
   }
   return sequence;
 }
 
-void RenderSession::write(std::int64_t frame, const Image& image) const {
+void RenderSession::write(std::int64_t frame, const FrameBuffer& image) const {
   const std::filesystem::path path = job_.output.framePath(frame);
   std::call_once(folder_made_, [&] {
     const std::filesystem::path folder = path.parent_path();

@@ -81,7 +81,7 @@ class FrameQueue {
 
 struct RenderedFrame {
   std::int64_t frame;
-  Image image;
+  FrameBuffer image;
   std::size_t device;  // its index
   Clock::time_point started;
 };
@@ -164,7 +164,7 @@ class Scheduler {
       }
     }
     if (std::none_of(sources_.begin(), sources_.end(),
-                     [](const auto& r) { return r != nullptr; })) {
+                     [](const auto& source) { return source != nullptr; })) {
       std::rethrow_exception(first_error);
     }
     for (std::size_t i = 0; i < devices_.size(); ++i) {
@@ -173,8 +173,8 @@ class Scheduler {
                                   devices_[i].id, stats_.devices[i].failure));
       }
     }
-    working_ = static_cast<std::size_t>(std::count_if(sources_.begin(), sources_.end(),
-                                                      [](const auto& r) { return r != nullptr; }));
+    working_ = static_cast<std::size_t>(std::count_if(
+        sources_.begin(), sources_.end(), [](const auto& source) { return source != nullptr; }));
     std::vector<std::thread> writers;
     writers.reserve(static_cast<std::size_t>(writerCount(options_)));
     for (int i = 0; i < writerCount(options_); ++i) writers.emplace_back([this] { writeFrames(); });
@@ -209,10 +209,10 @@ class Scheduler {
 
  private:
   // A written frame's image for device `device` to read its next frame into, if any.
-  Image recycled(std::size_t device) {
+  FrameBuffer recycled(std::size_t device) {
     std::lock_guard lock(mutex_);
     if (spare_[device].empty()) return {};
-    Image image = std::move(spare_[device].back());
+    FrameBuffer image = std::move(spare_[device].back());
     spare_[device].pop_back();
     return image;
   }
@@ -240,7 +240,7 @@ class Scheduler {
     // Waits for the oldest frame in flight and hands it to the writers; false when stopped.
     auto handOff = [&] {
       const Clock::time_point waiting = Clock::now();
-      Image image = source.finish();
+      FrameBuffer image = source.finish();
       const FrameTimings& timings = source.lastTimings();
       local.busy_seconds += secondsBetween(waiting, Clock::now());
       local.kernel_seconds += timings.kernel_seconds;
@@ -335,7 +335,7 @@ class Scheduler {
   std::size_t working_ = 0;  // devices still rendering
   SequenceStats stats_;
   std::vector<double> seconds_per_frame_;
-  std::vector<std::vector<Image>> spare_;  // per device: written frames' memory, to reuse
+  std::vector<std::vector<FrameBuffer>> spare_;  // per device: written frames' memory, to reuse
   std::exception_ptr error_;
 };
 

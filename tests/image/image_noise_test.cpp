@@ -98,7 +98,7 @@ TEST_CASE("whole-image derivatives are central differences on the pixel lattice"
                            std::vector<std::string>{"pattern.type=spectral", "output.width=40",
                                                     "output.height=30", "output.derivatives=true"});
   FrameRenderer renderer(test::testDevice(), job, {.values = true});
-  const Image image = renderer.render(3);
+  const FrameBuffer image = renderer.render(3);
   for (int y = 1; y < 29; ++y) {
     for (int x = 1; x < 39; ++x) {
       const float* g = image.gradient(x, y);

@@ -31,7 +31,7 @@ Job fireJob(const std::vector<std::string>& overrides) {
   return parseJob(defaultJobText(), "<test>", all);
 }
 
-std::vector<float> valuesOf(const Image& image) {
+std::vector<float> valuesOf(const FrameBuffer& image) {
   std::vector<float> values;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) values.push_back(image.value(x, y));
@@ -81,7 +81,7 @@ TEST_CASE("fire is its flame profile carved by the turbulence", "[pattern][fire]
 TEST_CASE("fire renders the same bits every time", "[pattern][fire]") {
   const Job job = fireJob({});
   FrameRenderer first(test::testDevice(), job), second(test::testDevice(), job);
-  const Image a = first.render(5);
+  const FrameBuffer a = first.render(5);
   CHECK(std::ranges::equal(first.render(5).rgba, a.rgba));
   CHECK(std::ranges::equal(second.render(5).rgba, a.rgba));
 }
@@ -176,7 +176,7 @@ TEST_CASE("fire rises at its speed", "[pattern][fire]") {
 TEST_CASE("fire is premultiplied, HDR in its core, and fades with height", "[pattern][fire]") {
   const Job job = fireJob({});
   FrameRenderer renderer(test::testDevice(), job, {.values = true});
-  const Image image = renderer.render(1);
+  const FrameBuffer image = renderer.render(1);
   bool hdr = false;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -208,7 +208,7 @@ TEST_CASE("a point base is one flame; a line base burns along its width", "[patt
     INFO(base);
     const Job job = fireJob({"pattern.base=" + base, "pattern.width=1"});
     FrameRenderer renderer(test::testDevice(), job, {.values = true});
-    const Image image = renderer.render(1);
+    const FrameBuffer image = renderer.render(1);
     // Along the row just above the base: lit within the width only (0.5 units = 20 pixels
     // from the centre, and a line's rounded ends a quarter height more).
     double inside = 0, outside = 0;

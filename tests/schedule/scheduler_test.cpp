@@ -23,9 +23,9 @@
 using Catch::Matchers::Contains;
 using noisefarm::Error;
 using noisefarm::ExitCode;
+using noisefarm::FrameBuffer;
 using noisefarm::FrameSource;
 using noisefarm::FrameTimings;
-using noisefarm::Image;
 using noisefarm::SequenceDevice;
 using noisefarm::SequenceOptions;
 using noisefarm::SequenceStats;
@@ -46,7 +46,7 @@ class FakeSource final : public FrameSource {
   FakeSource(double seconds, int fail_at, std::shared_ptr<FakeLog> log)
       : seconds_(seconds), fail_at_(fail_at), log_(std::move(log)) {}
 
-  void submit(std::int64_t frame, Image reuse) override {
+  void submit(std::int64_t frame, FrameBuffer reuse) override {
     if (!reuse.rgba.empty() && log_->returned.count(reuse.rgba.data()) > 0) ++log_->reused;
     in_flight_.push_back({frame, std::move(reuse)});
     log_->most_in_flight = std::max(log_->most_in_flight, static_cast<int>(in_flight_.size()));
@@ -55,7 +55,7 @@ class FakeSource final : public FrameSource {
     }
   }
 
-  Image finish() override {
+  FrameBuffer finish() override {
     if (in_flight_.empty()) throw std::logic_error("finish() with no frame in flight");
     std::this_thread::sleep_for(std::chrono::duration<double>(seconds_));
     if (fail_at_ >= 0 && finished_ >= fail_at_) {
@@ -81,7 +81,7 @@ class FakeSource final : public FrameSource {
   int fail_at_;
   int finished_ = 0;
   std::shared_ptr<FakeLog> log_;
-  std::deque<std::pair<std::int64_t, Image>> in_flight_;
+  std::deque<std::pair<std::int64_t, FrameBuffer>> in_flight_;
   FrameTimings timings_;
   std::chrono::steady_clock::time_point first_launch_{};
 };
@@ -109,7 +109,7 @@ class FakeSequence {
                          }});
     }
     options.writers = 2;
-    options.write = [this](std::int64_t frame, const Image& image) {
+    options.write = [this](std::int64_t frame, const FrameBuffer& image) {
       std::lock_guard lock(mutex);
       ++written[frame];
       if (image.rgba[0] != static_cast<float>(frame)) wrong_pixels.push_back(frame);
@@ -172,20 +172,22 @@ TEST_CASE("fake devices share a sequence by speed, each frame written once", "[s
   CHECK(stats.devices[0].id == "fake:0");
   CHECK(stats.devices[0].frames + stats.devices[1].frames == 80);
   CHECK(stats.devices[0].frames > stats.devices[1].frames);
-  CHECK(stats.devices[1].frames >= 1);
   CHECK_FALSE(stats.stopped);
   CHECK(sequence.warnings.empty());
-  for (const auto& log : sequence.logs) {
-    // Two frames in flight: the source renders one while the one before is handed on.
-    CHECK(log->most_in_flight == 2);
-    // Written frames' memory comes back to the source that rendered them.
-    CHECK(log->reused > 0);
-  }
+  // Never more than two frames in flight, and two on the fast device, which takes batches of
+  // several frames: it renders one while the one before is handed on.
+  for (const auto& log : sequence.logs) CHECK(log->most_in_flight <= 2);
+  CHECK(sequence.logs[0]->most_in_flight == 2);
+  // Written frames' memory comes back to the source that rendered them.
+  CHECK(sequence.logs[0]->reused > 0);
 }
 
 TEST_CASE("a fake device that fails mid-sequence leaves; the others render its frames",
           "[scheduler]") {
-  FakeSequence sequence({{.seconds = 0.001}, {.seconds = 0.001, .fail_at = 3}});
+  // The slower one renders its first frame while the failing one takes frames one at a time
+  // (batches stay single frames until every device is measured), so the failing one reaches
+  // its fourth.
+  FakeSequence sequence({{.seconds = 0.004}, {.seconds = 0.0005, .fail_at = 3}});
   const SequenceStats stats = sequence.run(40);
   sequence.checkEveryFrameOnce(40);
   CHECK(stats.devices[1].frames == 3);
@@ -232,7 +234,7 @@ TEST_CASE("when every fake device fails, the sequence fails with exit code 1 and
 
 TEST_CASE("a writer's exception stops the sequence and is rethrown", "[scheduler]") {
   FakeSequence sequence({{.seconds = 0.0005}, {.seconds = 0.0005}});
-  sequence.options.write = [](std::int64_t frame, const Image&) {
+  sequence.options.write = [](std::int64_t frame, const FrameBuffer&) {
     if (frame == 5) throw noisefarm::IoError("out/frame.0005.exr", "No space left on device");
   };
   CHECK_THROWS_AS(sequence.run(200), noisefarm::IoError);

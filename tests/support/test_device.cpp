@@ -82,7 +82,7 @@ std::vector<float> renderValues(int width, int height, const std::vector<std::st
   all.insert(all.end(), overrides.begin(), overrides.end());
   const Job job = parseJob(baseJobText(), "<test>", all);
   FrameRenderer renderer(testDevice(), job, {.values = true});
-  const Image image = renderer.render(frame);
+  const FrameBuffer image = renderer.render(frame);
   std::vector<float> values;
   values.reserve(static_cast<std::size_t>(width) * height);
   for (int y = 0; y < height; ++y) {

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cstdint>
 
-#include "noisefarm/image.h"
+#include "noisefarm/frame_buffer.h"
 
 namespace noisefarm {
 
@@ -25,8 +25,8 @@ class FrameSource {
   virtual ~FrameSource() = default;
   // `reuse`: an image this source returned before and its caller is done with, whose memory the
   // frame may be read into.
-  virtual void submit(std::int64_t frame, Image reuse) = 0;
-  virtual Image finish() = 0;
+  virtual void submit(std::int64_t frame, FrameBuffer reuse) = 0;
+  virtual FrameBuffer finish() = 0;
   virtual const FrameTimings& lastTimings() const = 0;  // the last finished frame's
   // When the first kernel was enqueued (for start-up measurements); epoch if none was.
   virtual std::chrono::steady_clock::time_point firstLaunch() const = 0;

@@ -96,7 +96,7 @@ void checkOutputLocation(const Job& job);
 
 // Writes `image` as frame `frame` of `job`: its pixel type, channels, compression, frame rate,
 // and the job's canonical text and hash as header attributes (io's writeExr). Throws IoError.
-void writeExr(const std::filesystem::path& path, const Image& image, const Job& job,
+void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const Job& job,
               std::int64_t frame);
 
 // io's checkFrame for frame `frame` of `job`.

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "noisefarm/image.h"
+#include "noisefarm/frame_buffer.h"
 
 namespace noisefarm {
 
@@ -46,12 +46,12 @@ struct PreviewTone {
 
 // Writes `image` in `format` with `provenance` (and the capture date, owner and software) as
 // header attributes, under a temporary name renamed into place. Throws IoError.
-void writeExr(const std::filesystem::path& path, const Image& image, const ExrFormat& format,
+void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const ExrFormat& format,
               const ExrProvenance& provenance);
 
 // Reads an EXR file as RGBA (luminance as grey, no alpha as opaque), at most `max_pixels`.
 // Throws Error (exit code 3) saying why it cannot.
-Image readExr(const std::filesystem::path& path, std::int64_t max_pixels = kMaxPixels);
+FrameBuffer readExr(const std::filesystem::path& path, std::int64_t max_pixels = kMaxPixels);
 
 // What a frame's file holds, for --resume: nothing, this frame of this job complete, damage
 // (truncated or unreadable), or another job's or frame's pixels.
@@ -69,10 +69,10 @@ FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_
 
 // The 8-bit sRGB RGB pixels of `image` composited over black (its colour is premultiplied)
 // through `tone`, rows top to bottom: what PNG and video previews show.
-std::vector<std::uint8_t> previewRgb(const Image& image, PreviewTone tone);
+std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, PreviewTone tone);
 
 // Writes previewRgb(image, tone) as a PNG.
-void writePng(const std::filesystem::path& path, const Image& image, PreviewTone tone = {});
+void writePng(const std::filesystem::path& path, const FrameBuffer& image, PreviewTone tone = {});
 
 // MP4 (H.264) and animated GIF previews of a sequence, encoded by ffmpeg from frames given in
 // order, through the PNG preview's tone curve. Each file is written under a temporary name and
@@ -89,7 +89,7 @@ class VideoPreview {
   VideoPreview& operator=(const VideoPreview&) = delete;
 
   bool active() const { return pid_ > 0; }
-  void addFrame(const Image& image);
+  void addFrame(const FrameBuffer& image);
   // Ends the stream, waits for ffmpeg and renames the files into place; returns their paths.
   // Throws IoError with ffmpeg's last message when it failed.
   std::vector<std::filesystem::path> finish();
@@ -105,7 +105,7 @@ class VideoPreview {
 
 // Writes the values of `image` (rendered with RenderOptions::values) as text: "x,value" lines
 // for a one-row frame, else one line of comma-separated values per row. Throws IoError.
-void writeCsv(const std::filesystem::path& path, const Image& image);
+void writeCsv(const std::filesystem::path& path, const FrameBuffer& image);
 
 // Removes what a killed run left of writing `finals`: their temporary files (".<name>.nftmp-*"
 // beside each). Only these paths' own, so that other tasks writing other frames into the same

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "noisefarm/image.h"
+#include "noisefarm/frame_buffer.h"
 #include "noisefarm/job.h"
 #include "noisefarm/sequence.h"
 
@@ -47,7 +47,7 @@ class RenderSession {
   // Writes frame `frame`'s files: the EXR (its folder made with the first frame written, so a
   // job no device can render makes none), the CSV when asked, and the PNG preview of the job's
   // first frame. Called from the writer threads, concurrently.
-  void write(std::int64_t frame, const Image& image) const;
+  void write(std::int64_t frame, const FrameBuffer& image) const;
 
   // The sequence's MP4 and GIF previews, unless partial; stops, leaving no file, once `stopped`
   // turns true.

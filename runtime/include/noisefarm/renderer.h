@@ -9,15 +9,15 @@
 #include <vector>
 
 #include "noisefarm/device.h"
+#include "noisefarm/frame_buffer.h"
 #include "noisefarm/frame_source.h"
-#include "noisefarm/image.h"
 #include "noisefarm/job.h"
 #include "noisefarm/pattern.h"
 
 namespace noisefarm {
 
 struct RenderOptions {
-  bool values = false;  // also read back the pattern's values (Image::values)
+  bool values = false;  // also read back the pattern's values (FrameBuffer::values)
   // Render in bands of at most this many pixels (0: only as the device's allocation limit
   // requires). The result is identical; whole-image noises that need the whole frame at once
   // ignore it.
@@ -37,14 +37,14 @@ class FrameRenderer final : public FrameSource {
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   // Renders `frame` and reads it back; blocks until done.
-  Image render(std::int64_t frame);
+  FrameBuffer render(std::int64_t frame);
 
   // The same in two halves (FrameSource): submit() enqueues a frame's kernels and its
   // non-blocking read-back and returns; finish() waits for the oldest. Beyond two frames in
   // flight submit throws std::logic_error. `reuse` is read into (a fresh 1080p frame's 33 MB
   // cost more to fault in than to render).
-  void submit(std::int64_t frame, Image reuse) override;
-  Image finish() override;
+  void submit(std::int64_t frame, FrameBuffer reuse) override;
+  FrameBuffer finish() override;
   const FrameTimings& lastTimings() const override;
   std::chrono::steady_clock::time_point firstLaunch() const override;
 

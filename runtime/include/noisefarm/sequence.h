@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "noisefarm/device.h"
+#include "noisefarm/frame_buffer.h"
 #include "noisefarm/frame_source.h"
-#include "noisefarm/image.h"
 #include "noisefarm/job.h"
 #include "noisefarm/renderer.h"
 
@@ -53,7 +53,7 @@ struct SequenceOptions {
   int writers = 0;  // writer threads; 0: one per hardware thread, at most 8
   // Called on a writer thread for each frame, concurrently and in any order: encode and write
   // it. Its exceptions stop the sequence and are rethrown by renderSequence.
-  std::function<void(std::int64_t frame, const Image& image)> write;
+  std::function<void(std::int64_t frame, const FrameBuffer& image)> write;
   // Called after `write`, one call at a time (progress).
   std::function<void(const FrameDone&)> done;
   // Called when a device leaves the job, one call at a time.

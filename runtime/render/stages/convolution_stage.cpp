@@ -4,16 +4,16 @@
 #include <algorithm>
 
 #include "registries/convolution_filter.h"
-#include "render/stages/image_stage.h"
+#include "render/stages/whole_image_stage.h"
 
 namespace noisefarm::detail {
 namespace {
 
-constexpr int kTile = 16;  // CONVOLUTION_TILE of kernels/image/convolution.cl
+constexpr int kTile = 16;  // CONVOLUTION_TILE of kernels/whole_image/convolution.cl
 
-class ConvolutionStage final : public ImageStage {
+class ConvolutionStage final : public WholeImageStage {
  public:
-  explicit ConvolutionStage(const ImageStageContext& c)
+  explicit ConvolutionStage(const WholeImageContext& c)
       : device_(c.device), width_(c.width), band_rows_(c.band_rows), seed_(c.spec.seed) {
     const Params& params = c.spec.params;
     const Matrix k = convolutionFilter(params);
@@ -84,7 +84,7 @@ class ConvolutionStage final : public ImageStage {
 
 }  // namespace
 
-std::unique_ptr<ImageStage> makeConvolutionStage(const ImageStageContext& context) {
+std::unique_ptr<WholeImageStage> makeConvolutionStage(const WholeImageContext& context) {
   return std::make_unique<ConvolutionStage>(context);
 }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "cl/real_fft.h"
-#include "render/stages/image_stage.h"
+#include "render/stages/whole_image_stage.h"
 
 namespace noisefarm::detail {
 namespace {
@@ -25,9 +25,9 @@ double powerSum(int width, int rows, bool two_dimensional, double exponent) {
   return sum;
 }
 
-class ColoredStage final : public ImageStage {
+class ColoredStage final : public WholeImageStage {
  public:
-  explicit ColoredStage(const ImageStageContext& c)
+  explicit ColoredStage(const WholeImageContext& c)
       : device_(c.device),
         width_(c.width),
         rows_(c.height),
@@ -74,9 +74,9 @@ class ColoredStage final : public ImageStage {
   cl::Kernel white_, filter_;
 };
 
-class SpectralStage final : public ImageStage {
+class SpectralStage final : public WholeImageStage {
  public:
-  explicit SpectralStage(const ImageStageContext& c)
+  explicit SpectralStage(const WholeImageContext& c)
       : device_(c.device),
         fft_(c.device, c.width, c.height, c.spec.dimensions == 2, /*inverse_only=*/true) {
     const Params& params = c.spec.params;
@@ -120,11 +120,11 @@ class SpectralStage final : public ImageStage {
 
 }  // namespace
 
-std::unique_ptr<ImageStage> makeColoredStage(const ImageStageContext& context) {
+std::unique_ptr<WholeImageStage> makeColoredStage(const WholeImageContext& context) {
   return std::make_unique<ColoredStage>(context);
 }
 
-std::unique_ptr<ImageStage> makeSpectralStage(const ImageStageContext& context) {
+std::unique_ptr<WholeImageStage> makeSpectralStage(const WholeImageContext& context) {
   return std::make_unique<SpectralStage>(context);
 }
 

@@ -2,14 +2,14 @@
 // (rows, and columns in 2D), then optionally the de-trend and RMS passes.
 #include <cmath>
 
-#include "render/stages/image_stage.h"
+#include "render/stages/whole_image_stage.h"
 
 namespace noisefarm::detail {
 namespace {
 
-class IntegralStage final : public ImageStage {
+class IntegralStage final : public WholeImageStage {
  public:
-  explicit IntegralStage(const ImageStageContext& c)
+  explicit IntegralStage(const WholeImageContext& c)
       : device_(c.device),
         width_(c.width),
         height_(c.height),
@@ -101,7 +101,7 @@ class IntegralStage final : public ImageStage {
 
 }  // namespace
 
-std::unique_ptr<ImageStage> makeIntegralStage(const ImageStageContext& context) {
+std::unique_ptr<WholeImageStage> makeIntegralStage(const WholeImageContext& context) {
   return std::make_unique<IntegralStage>(context);
 }
 

@@ -2,7 +2,7 @@
 // midpoint pass (1D) per level, then the crop to the frame.
 #include <cmath>
 
-#include "render/stages/image_stage.h"
+#include "render/stages/whole_image_stage.h"
 
 namespace noisefarm::detail {
 namespace {
@@ -14,9 +14,9 @@ int powerOfTwoAtLeast(int n) {
   return p;
 }
 
-class MidpointStage final : public ImageStage {
+class MidpointStage final : public WholeImageStage {
  public:
-  explicit MidpointStage(const ImageStageContext& c)
+  explicit MidpointStage(const WholeImageContext& c)
       : device_(c.device),
         width_(c.width),
         height_(c.height),
@@ -81,7 +81,7 @@ class MidpointStage final : public ImageStage {
 
 }  // namespace
 
-std::unique_ptr<ImageStage> makeMidpointStage(const ImageStageContext& context) {
+std::unique_ptr<WholeImageStage> makeMidpointStage(const WholeImageContext& context) {
   return std::make_unique<MidpointStage>(context);
 }
 

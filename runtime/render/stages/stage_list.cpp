@@ -3,13 +3,13 @@
 
 #include <stdexcept>
 
-#include "render/stages/image_stage.h"
+#include "render/stages/whole_image_stage.h"
 
 namespace noisefarm::detail {
 
-std::unique_ptr<ImageStage> makeImageStage(std::string_view name,
-                                           const ImageStageContext& context) {
-  using Make = std::unique_ptr<ImageStage> (*)(const ImageStageContext&);
+std::unique_ptr<WholeImageStage> makeWholeImageStage(std::string_view name,
+                                                     const WholeImageContext& context) {
+  using Make = std::unique_ptr<WholeImageStage> (*)(const WholeImageContext&);
   static constexpr std::pair<std::string_view, Make> kStages[] = {
       {"colored", makeColoredStage},   {"convolution", makeConvolutionStage},
       {"integral", makeIntegralStage}, {"midpoint", makeMidpointStage},

@@ -64,7 +64,7 @@ class HostFloats {
   const void* owner_ = nullptr;
 };
 
-struct Image {
+struct FrameBuffer {
  public:
   int width = 0;
   int height = 0;

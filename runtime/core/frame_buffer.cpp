@@ -1,5 +1,5 @@
 // Host float arrays of rendered frames: heap memory or blocks given by a device.
-#include "noisefarm/image.h"
+#include "noisefarm/frame_buffer.h"
 
 #include <utility>
 

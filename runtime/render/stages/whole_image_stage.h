@@ -15,7 +15,7 @@ namespace noisefarm::detail {
 // What a stage is prepared with. `program` is the pattern's program: the noise's kernel file
 // with the frame passes of kernels/frame.cl. `band_rows` < `height` when the frame does not fit
 // the device at once: a stage that bands() prepares for bands of that many rows.
-struct ImageStageContext {
+struct WholeImageContext {
   Device::Impl& device;
   const cl::Program& program;
   const NoiseSpec& spec;
@@ -24,9 +24,9 @@ struct ImageStageContext {
   int band_rows;
 };
 
-class ImageStage {
+class WholeImageStage {
  public:
-  virtual ~ImageStage() = default;
+  virtual ~WholeImageStage() = default;
   // Enqueues the computation of rows [first_row, first_row + rows) of frame `frame` (at `time`
   // seconds) into `values`: width floats a row, rows tightly packed, raw (not normalised). The
   // rows are the whole frame unless the stage bands(). Does not wait for it.
@@ -55,13 +55,14 @@ inline std::size_t roundUp(std::size_t size, std::size_t group) {
 }
 
 // Each stage, prepared for `context` (its own file).
-std::unique_ptr<ImageStage> makeColoredStage(const ImageStageContext& context);
-std::unique_ptr<ImageStage> makeConvolutionStage(const ImageStageContext& context);
-std::unique_ptr<ImageStage> makeIntegralStage(const ImageStageContext& context);
-std::unique_ptr<ImageStage> makeMidpointStage(const ImageStageContext& context);
-std::unique_ptr<ImageStage> makeSpectralStage(const ImageStageContext& context);
+std::unique_ptr<WholeImageStage> makeColoredStage(const WholeImageContext& context);
+std::unique_ptr<WholeImageStage> makeConvolutionStage(const WholeImageContext& context);
+std::unique_ptr<WholeImageStage> makeIntegralStage(const WholeImageContext& context);
+std::unique_ptr<WholeImageStage> makeMidpointStage(const WholeImageContext& context);
+std::unique_ptr<WholeImageStage> makeSpectralStage(const WholeImageContext& context);
 
 // The stage that NoiseInfo::stage names (stage_list.cpp), prepared for `context`.
-std::unique_ptr<ImageStage> makeImageStage(std::string_view name, const ImageStageContext& context);
+std::unique_ptr<WholeImageStage> makeWholeImageStage(std::string_view name,
+                                                     const WholeImageContext& context);
 
 }  // namespace noisefarm::detail
