@@ -259,4 +259,71 @@ JobError KeyPlace::error(const std::string& key, const std::string& message) con
   return JobError(where ? where(key) : "", path(key), message);
 }
 
+namespace keys {
+
+KeySpec number(std::string name, double default_value, double min, double max,
+               std::string summary) {
+  return {.name = std::move(name),
+          .type = ValueType::kNumber,
+          .default_value = default_value,
+          .summary = std::move(summary),
+          .min = min,
+          .max = max};
+}
+
+KeySpec integer(std::string name, std::int64_t default_value, std::int64_t min, std::int64_t max,
+                std::string summary) {
+  return {.name = std::move(name),
+          .type = ValueType::kInteger,
+          .default_value = default_value,
+          .summary = std::move(summary),
+          .min = static_cast<double>(min),
+          .max = static_cast<double>(max)};
+}
+
+KeySpec flag(std::string name, bool default_value, std::string summary) {
+  return {.name = std::move(name),
+          .type = ValueType::kBoolean,
+          .default_value = default_value,
+          .summary = std::move(summary)};
+}
+
+KeySpec choice(std::string name, std::string default_value, std::vector<std::string> choices,
+               std::string summary) {
+  return {.name = std::move(name),
+          .type = ValueType::kString,
+          .default_value = std::move(default_value),
+          .summary = std::move(summary),
+          .choices = std::move(choices)};
+}
+
+KeySpec text(std::string name, std::string summary) {
+  return {.name = std::move(name),
+          .type = ValueType::kString,
+          .default_value = std::string(),
+          .summary = std::move(summary),
+          .required = true};
+}
+
+KeySpec numbers(std::string name, std::vector<double> default_value, double min, double max,
+                std::size_t max_length, std::string summary) {
+  return {.name = std::move(name),
+          .type = ValueType::kNumberList,
+          .default_value = std::move(default_value),
+          .summary = std::move(summary),
+          .min = min,
+          .max = max,
+          .max_length = max_length};
+}
+
+KeySpec integers(std::string name, std::vector<double> default_value, double min, double max,
+                 std::size_t max_length, std::string summary) {
+  KeySpec key =
+      numbers(std::move(name), std::move(default_value), min, max, max_length, std::move(summary));
+  key.type = ValueType::kIntegerList;
+  return key;
+}
+
+}  // namespace keys
+
 }  // namespace noisefarm

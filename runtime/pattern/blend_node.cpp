@@ -14,12 +14,8 @@ using detail::floatLiteral;
 using detail::SourceWriter;
 
 std::vector<KeySpec> blendKeys() {
-  return {{.name = "weight",
-           .type = ValueType::kNumber,
-           .default_value = 0.5,
-           .summary = "w: how much of [.b] the blend is, (1 - w) a + w b",
-           .min = 0.0,
-           .max = 1.0}};
+  return {
+      keys::number("weight", 0.5, 0.0, 1.0, "w: how much of [.b] the blend is, (1 - w) a + w b")};
 }
 
 // (1 - w) of one range plus w of another: where a convex combination of the two lies.

@@ -54,36 +54,15 @@ std::string writeImage(const PatternNode& node, SourceWriter& writer) {
 
 std::vector<KeySpec> imageKeys() {
   return {
-      {.name = "path",
-       .type = ValueType::kString,
-       .default_value = std::string(),
-       .summary = "the PNG or OpenEXR file, relative to the job file's folder",
-       .required = true},
-      {.name = "channel",
-       .type = ValueType::kString,
-       .default_value = std::string("luminance"),
-       .summary = "what the value is: Rec. 709 luminance or one channel, linear light",
-       .choices = imageChannelNames()},
-      {.name = "edge",
-       .type = ValueType::kString,
-       .default_value = std::string("clamp"),
-       .summary = "beyond the image: its edge texels, repeated tiles, or mirrored tiles",
-       .choices = {"clamp", "repeat", "mirror"}},
-      {.name = "size",
-       .type = ValueType::kNumberList,
-       .default_value = std::vector<double>{0, 0},
-       .summary = "the noise-space width and height it covers (width 0: the frame's; height "
-                  "0: the image's aspect)",
-       .min = 0.0,
-       .max = 1e6,
-       .max_length = 2},
-      {.name = "center",
-       .type = ValueType::kNumberList,
-       .default_value = std::vector<double>{0, 0},
-       .summary = "the noise-space point of its centre",
-       .min = -1e9,
-       .max = 1e9,
-       .max_length = 2},
+      keys::text("path", "the PNG or OpenEXR file, relative to the job file's folder"),
+      keys::choice("channel", "luminance", imageChannelNames(),
+                   "what the value is: Rec. 709 luminance or one channel, linear light"),
+      keys::choice("edge", "clamp", {"clamp", "repeat", "mirror"},
+                   "beyond the image: its edge texels, repeated tiles, or mirrored tiles"),
+      keys::numbers("size", {0, 0}, 0.0, 1e6, 2,
+                    "the noise-space width and height it covers (width 0: the frame's; height "
+                    "0: the image's aspect)"),
+      keys::numbers("center", {0, 0}, -1e9, 1e9, 2, "the noise-space point of its centre"),
   };
 }
 

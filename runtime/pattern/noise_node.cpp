@@ -168,18 +168,10 @@ const NodeType& noiseNodeType() {
 
 std::vector<KeySpec> commonNoiseKeys() {
   return {
-      {.name = "period",
-       .type = ValueType::kIntegerList,
-       .default_value = std::vector<double>{0, 0, 0, 0},
-       .summary = "lattice cells after which the noise repeats, per axis (0: never); needs a "
-                  "tileable noise",
-       .min = 0,
-       .max = kMaxPeriod,
-       .max_length = 4},
-      {.name = "normalize",
-       .type = ValueType::kBoolean,
-       .default_value = false,
-       .summary = "map the noise's documented range onto [-1, 1]"},
+      keys::integers("period", {0, 0, 0, 0}, 0, kMaxPeriod, 4,
+                     "lattice cells after which the noise repeats, per axis (0: never); needs a "
+                     "tileable noise"),
+      keys::flag("normalize", false, "map the noise's documented range onto [-1, 1]"),
   };
 }
 

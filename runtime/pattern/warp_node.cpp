@@ -33,25 +33,10 @@ std::string writeWarp(const PatternNode& node, SourceWriter& writer) {
 
 std::vector<KeySpec> warpKeys() {
   return {
-      {.name = "strength",
-       .type = ValueType::kNumberList,
-       .default_value = std::vector<double>{0.5, 0.5, 0.5, 0.5},
-       .summary = "beta: how far the displacement moves the point, per axis (missing axes: 0)",
-       .min = -100.0,
-       .max = 100.0,
-       .max_length = 4},
-      {.name = "scale",
-       .type = ValueType::kNumber,
-       .default_value = 1.0,
-       .summary = "gamma: the displacement is t(scale p)",
-       .min = 1.0 / 16,
-       .max = 16.0},
-      {.name = "depth",
-       .type = ValueType::kInteger,
-       .default_value = std::int64_t{1},
-       .summary = "times the warp is applied: 2 is f(p + t(p + t(p)))",
-       .min = 1,
-       .max = 4},
+      keys::numbers("strength", {0.5, 0.5, 0.5, 0.5}, -100.0, 100.0, 4,
+                    "beta: how far the displacement moves the point, per axis (missing axes: 0)"),
+      keys::number("scale", 1.0, 1.0 / 16, 16.0, "gamma: the displacement is t(scale p)"),
+      keys::integer("depth", 1, 1, 4, "times the warp is applied: 2 is f(p + t(p + t(p)))"),
   };
 }
 

@@ -54,6 +54,23 @@ struct KeySpec {
   std::string allowedText() const;
 };
 
+// Keys declared in a line each, as the node kinds and registries declare theirs; the
+// KeySpec's other fields keep their defaults (a key that needs them is a KeySpec of its own).
+namespace keys {
+KeySpec number(std::string name, double default_value, double min, double max, std::string summary);
+KeySpec integer(std::string name, std::int64_t default_value, std::int64_t min, std::int64_t max,
+                std::string summary);
+KeySpec flag(std::string name, bool default_value, std::string summary);
+KeySpec choice(std::string name, std::string default_value, std::vector<std::string> choices,
+               std::string summary);
+KeySpec text(std::string name, std::string summary);  // required, a string
+// Lists of at most `max_length` numbers (integers) each in [min, max]: per-axis vectors.
+KeySpec numbers(std::string name, std::vector<double> default_value, double min, double max,
+                std::size_t max_length, std::string summary);
+KeySpec integers(std::string name, std::vector<double> default_value, double min, double max,
+                 std::size_t max_length, std::string summary);
+}  // namespace keys
+
 // A TOML table of the job file and the keys it accepts.
 struct TableSpec {
   std::string name;  // e.g. "output"
