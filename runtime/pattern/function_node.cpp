@@ -1,6 +1,5 @@
 // Function nodes: an explicit function of position (kernels/function/functions.cl).
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "pattern/node_type.h"
 #include "pattern/source_writer.h"

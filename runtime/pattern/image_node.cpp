@@ -1,6 +1,5 @@
 // Image nodes: an input image placed in noise space, bilinear between its texel centres.
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 

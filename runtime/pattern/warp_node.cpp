@@ -1,6 +1,5 @@
 // Warp nodes: a source node at a point moved by a displacement node, iterated.
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "pattern/node_type.h"
 #include "pattern/source_writer.h"

@@ -1,7 +1,5 @@
 // renderSequence: a job's frames on devices, each through its FrameRenderer (with the faults
 // a test asks for), and the host memory that takes.
-#include <fmt/format.h>
-
 #include "noisefarm/renderer.h"
 #include "noisefarm/sequence.h"
 #include "schedule/faulty_source.h"
