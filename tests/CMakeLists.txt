@@ -10,6 +10,7 @@ add_executable(noisefarm_tests
   analysis_test.cpp
   isotropy_test.cpp
   cli_test.cpp
+  device_form_test.cpp
   exr_test.cpp
   farm_test.cpp
   job_test.cpp
@@ -65,6 +66,13 @@ add_test(NAME "a single-node Slurm cluster renders a job in array tasks like one
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_cluster_test.sh $<TARGET_FILE:noisefarm>)
 set_tests_properties("a single-node Slurm cluster renders a job in array tasks like one local render"
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS farm)
+
+# The rendering tests again with every device in a discrete GPU's form (NOISEFARM_DEVICE_FORM=gpu:
+# a pixel a work-item, frames read back from device memory), as a GPU renders them, on PoCL.
+add_test(NAME "the rendering tests pass in a discrete GPU's form (NOISEFARM_DEVICE_FORM=gpu)"
+         COMMAND noisefarm_tests "[render],[pattern],[fractal],[fire],[sequence]")
+set_tests_properties("the rendering tests pass in a discrete GPU's form (NOISEFARM_DEVICE_FORM=gpu)"
+                     PROPERTIES ENVIRONMENT NOISEFARM_DEVICE_FORM=gpu LABELS gpu-form)
 
 # A disk that fills up mid-sequence and a read-only one, on tmpfs mounts (skipped, saying why,
 # where the test cannot mount).

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include "cl/device_impl.h"
 #include "cl/fault_injection.h"
@@ -37,6 +38,25 @@ int laneCount(cl_uint preferred) {
   int lanes = 1;
   while (lanes < 16 && static_cast<cl_uint>(lanes) * 2 <= preferred) lanes *= 2;
   return lanes;
+}
+
+// The form of a device's kernels and read-back that $NOISEFARM_DEVICE_FORM gives every device,
+// so that a machine without a GPU runs a GPU's: "auto" (or unset), the device's own; "gpu", a
+// discrete GPU's (a pixel a work-item, frames read back from device memory into pinned host
+// memory); "cpu", a CPU's (16 pixels a work-item). Throws JobError for any other value.
+void applyFormFromEnvironment(DeviceInfo& info) {
+  const char* value = std::getenv("NOISEFARM_DEVICE_FORM");
+  const std::string_view form = value == nullptr ? "auto" : value;
+  if (form == "auto" || form.empty()) return;
+  if (form == "gpu") {
+    info.lanes = 1;
+    info.host_unified_memory = false;
+  } else if (form == "cpu") {
+    info.lanes = 16;
+  } else {
+    throw JobError("", "NOISEFARM_DEVICE_FORM",
+                   fmt::format("must be auto | gpu | cpu, got {:?}", form));
+  }
 }
 
 struct Found {
@@ -84,6 +104,7 @@ std::vector<Found> discover() {
       if (device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) {
         info.lanes = laneCount(device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>());
       }
+      applyFormFromEnvironment(info);
       // Some drivers pad names with spaces or NULs.
       for (std::string* text : {&info.platform, &info.name, &info.vendor, &info.driver_version,
                                 &info.opencl_c_version}) {
@@ -124,6 +145,7 @@ std::string devicesJson(std::span<const DeviceInfo> devices) {
                     {"global_memory_bytes", d.global_memory},
                     {"max_allocation_bytes", d.max_allocation},
                     {"max_work_group_size", d.max_work_group_size},
+                    {"host_unified_memory", d.host_unified_memory},
                     {"lanes", d.lanes}});
   }
   return list.dump(2);

@@ -24,7 +24,8 @@ struct DeviceInfo {
   bool host_unified_memory = false;  // the device's memory is the host's (CPUs, integrated GPUs)
   // Pixels a work-item renders where the pattern allows (kernels/common/lanes.h): a CPU's
   // preferred float vector width (16 with AVX-512 under PoCL), 1 on GPUs, whose work-items are
-  // already lanes of their hardware's vectors.
+  // already lanes of their hardware's vectors. $NOISEFARM_DEVICE_FORM=gpu gives every device a
+  // discrete GPU's form (lanes 1, no unified memory), =cpu a CPU's (16 lanes): for tests.
   int lanes = 1;
 };
 
