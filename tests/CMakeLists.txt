@@ -68,9 +68,10 @@ set_tests_properties("a single-node Slurm cluster renders a job in array tasks l
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS farm)
 
 # The rendering tests again with every device in a discrete GPU's form (NOISEFARM_DEVICE_FORM=gpu:
-# a pixel a work-item, frames read back from device memory), as a GPU renders them, on PoCL.
+# a pixel a work-item, frames read back from device memory), as a GPU renders them, on PoCL
+# (the scheduler's tests, timed, stay in the device's own form).
 add_test(NAME "the rendering tests pass in a discrete GPU's form (NOISEFARM_DEVICE_FORM=gpu)"
-         COMMAND noisefarm_tests "[render],[pattern],[fractal],[fire],[sequence]")
+         COMMAND noisefarm_tests "[render],[pattern],[fractal],[fire]")
 set_tests_properties("the rendering tests pass in a discrete GPU's form (NOISEFARM_DEVICE_FORM=gpu)"
                      PROPERTIES ENVIRONMENT NOISEFARM_DEVICE_FORM=gpu LABELS gpu-form)
 
