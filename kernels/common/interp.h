@@ -7,7 +7,8 @@
 #include "common/lanes.h"
 
 // Fade curves s(t) on [0, 1], s(0) = 0, s(1) = 1, in the order of the registry's `interp`
-// choices (runtime/registries/noise_registry.cpp): the generated code passes these numbers as literals.
+// choices (runtime/registries/noise_registry.cpp): the generated code passes these numbers as
+// literals.
 #define NF_FADE_LINEAR 0
 #define NF_FADE_COSINE 1
 #define NF_FADE_HERMITE 2  // cubic Hermite H1(t) = 3t^2 - 2t^3 (smoothstep)

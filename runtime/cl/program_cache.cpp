@@ -11,9 +11,9 @@
 #include <fstream>
 #include <string_view>
 
+#include "core/atomic_file.h"
 #include "core/hash.h"
 #include "noisefarm/error.h"
-#include "core/atomic_file.h"
 
 namespace noisefarm::detail {
 namespace {
