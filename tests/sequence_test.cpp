@@ -129,6 +129,35 @@ TEST_CASE("a failure at any OpenCL call site takes only that device out of the j
   }
 }
 
+TEST_CASE("a driver that gives no profiling info renders every frame all the same",
+          "[sequence][cli]") {
+  noisefarm::test::TempDir reference, unprofiled;
+  REQUIRE(renderTwelve(reference, {"--device", "0:0"}, {kTwoDevices}).exit_code == 0);
+  const noisefarm::test::CliResult result = renderTwelve(
+      unprofiled, {"--device", "0:0"}, {kTwoDevices, "NOISEFARM_FAULT=0:0:fail-at=profile"});
+  CHECK(result.exit_code == 0);
+  CHECK(result.err.find("WARNING") == std::string::npos);
+  CHECK(unprofiled.files() == frameFiles());
+  checkSameFrames(unprofiled, reference);
+  // No device time to report, rather than a made-up one.
+  const nlohmann::json stats = statsOf(unprofiled);
+  CHECK(stats["devices"][0]["frames"] == 12);
+  CHECK(stats["devices"][0]["kernel_seconds"] == 0.0);
+  // bench times whole frames on the host instead, and says so.
+  const noisefarm::test::CliResult bench = noisefarm::test::runCli(
+      {"bench", "--json", "--frames", "2", "--width", "64", "--height", "36"}, "",
+      unprofiled.path(),
+      {kTwoDevices, "NOISEFARM_FAULT=0:0:fail-at=profile", "TMPDIR=" + unprofiled.path().string()});
+  REQUIRE(bench.exit_code == 0);
+  for (const nlohmann::json& device : nlohmann::json::parse(bench.out)["devices"]) {
+    for (const nlohmann::json& pattern : device["patterns"]) {
+      INFO(device["id"] << " " << pattern.dump());
+      CHECK(pattern["timed"] == (device["id"] == "0:0" ? "host" : "device"));
+      CHECK(pattern["ms_per_frame"].get<double>() > 0);
+    }
+  }
+}
+
 TEST_CASE("when every device fails the job stops with exit code 1, its frames valid",
           "[sequence][cli]") {
   noisefarm::test::TempDir dir;

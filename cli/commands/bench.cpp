@@ -66,13 +66,20 @@ nlohmann::json benchDevice(const Device& device, const BenchSettings& settings, 
     renderer.render(0);  // PoCL compiles the kernel again at its first launch
     const double first_frame = secondsSince(started);
     std::vector<double> seconds;
+    bool profiled = true;
     for (int frame = 1; frame <= settings.frames; ++frame) {
+      const auto rendering = std::chrono::steady_clock::now();
       last = renderer.render(frame);
-      seconds.push_back(renderer.lastTimings().pattern_seconds);
+      // The pattern's kernel by the device's clock; where the driver gives no profiling info,
+      // the whole frame by the host's.
+      const FrameTimings& timings = renderer.lastTimings();
+      seconds.push_back(timings.profiled ? timings.pattern_seconds : secondsSince(rendering));
+      profiled = profiled && timings.profiled;
     }
     const double per_frame = median(seconds);
     patterns.push_back(
         {{"name", pattern.name},
+         {"timed", profiled ? "device" : "host"},
          {"ms_per_frame", per_frame * 1e3},
          {"msamples_per_second", settings.width * settings.height / per_frame * 1e-6},
          {"first_frame_seconds", first_frame}});
@@ -155,12 +162,13 @@ Command addBenchCommand(CLI::App& parent, const GlobalOptions& global) {
           fmt::print("\ndevice {} ({})\n", device["id"].get<std::string>(),
                      device["name"].get<std::string>());
           for (const nlohmann::json& pattern : device["patterns"]) {
+            // Without the driver's profiling info a frame is timed whole, on the host.
             fmt::print(
                 "  {:<18} {:>9.1f} Msamples/s {:>9.2f} ms a frame  (first frame "
-                "{:.2f} s)\n",
+                "{:.2f} s){}\n",
                 pattern["name"].get<std::string>(), pattern["msamples_per_second"].get<double>(),
-                pattern["ms_per_frame"].get<double>(),
-                pattern["first_frame_seconds"].get<double>());
+                pattern["ms_per_frame"].get<double>(), pattern["first_frame_seconds"].get<double>(),
+                pattern["timed"] == "host" ? "  whole frames, timed on the host" : "");
           }
         }
         fmt::print("\nEXR, RGBA half, one thread: ms to encode and write a frame, its size\n");

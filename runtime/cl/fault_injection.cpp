@@ -15,11 +15,10 @@ std::map<std::string, Fault> faultsFromEnvironment() {
   std::map<std::string, Fault> faults;
   const char* text = std::getenv("NOISEFARM_FAULT");
   if (text == nullptr) return faults;
-  const std::map<std::string, FaultSite> sites = {{"build", FaultSite::kBuild},
-                                                  {"allocate", FaultSite::kAllocate},
-                                                  {"enqueue", FaultSite::kEnqueue},
-                                                  {"map", FaultSite::kMap},
-                                                  {"read", FaultSite::kRead}};
+  const std::map<std::string, FaultSite> sites = {
+      {"build", FaultSite::kBuild},     {"allocate", FaultSite::kAllocate},
+      {"enqueue", FaultSite::kEnqueue}, {"map", FaultSite::kMap},
+      {"read", FaultSite::kRead},       {"profile", FaultSite::kProfile}};
   std::stringstream list(text);
   std::string item;
   while (std::getline(list, item, ',')) {
@@ -58,6 +57,8 @@ void injectFault(const std::string& id, FaultSite site) {
       throw cl::Error(CL_MAP_FAILURE, "clEnqueueMapBuffer (injected)");
     case FaultSite::kRead:
       throw cl::Error(CL_EXEC_STATUS_ERROR_FOR_EVENTS_IN_WAIT_LIST, "clWaitForEvents (injected)");
+    case FaultSite::kProfile:
+      throw cl::Error(CL_PROFILING_INFO_NOT_AVAILABLE, "clGetEventProfilingInfo (injected)");
   }
 }
 

@@ -4,7 +4,8 @@
 //   slow=F         device ID renders F times slower (it sleeps F - 1 times each frame's time)
 //   fail-at=SITE   device ID's OpenCL call at SITE fails: build (the program is rejected, with
 //                  a build log), allocate (a buffer), enqueue (a kernel launch), map (a host
-//                  block), read (waiting for a read-back)
+//                  block), read (waiting for a read-back), profile (a frame's timings: the
+//                  driver gives no profiling info, which is not a failure)
 #pragma once
 
 #include <cstdint>
@@ -13,7 +14,7 @@
 
 namespace noisefarm::detail {
 
-enum class FaultSite { kBuild, kAllocate, kEnqueue, kMap, kRead };
+enum class FaultSite { kBuild, kAllocate, kEnqueue, kMap, kRead, kProfile };
 
 struct Fault {
   double slow = 1.0;

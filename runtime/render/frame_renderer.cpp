@@ -136,9 +136,14 @@ void useHostBlock(HostFloats& floats, Device::Impl& device, std::size_t count) {
   if (floats.owner() != &device || floats.size() != count) floats = hostFloats(device, count);
 }
 
-double eventSeconds(const cl::Event& event) {
-  const auto start = event.getProfilingInfo<CL_PROFILING_COMMAND_START>();
-  const auto end = event.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+// Seconds from `from`'s profiling point to `to`'s. Throws cl::Error where the driver gives no
+// profiling info (CL_PROFILING_INFO_NOT_AVAILABLE) or gives an end before its start.
+double profiledSeconds(const cl::Event& from, cl_profiling_info from_point, const cl::Event& to,
+                       cl_profiling_info to_point) {
+  cl_ulong start = 0, end = 0;
+  from.getProfilingInfo(from_point, &start);
+  to.getProfilingInfo(to_point, &end);
+  if (end < start) throw cl::Error(CL_PROFILING_INFO_NOT_AVAILABLE, "clGetEventProfilingInfo");
   return static_cast<double>(end - start) * 1e-9;
 }
 
@@ -431,20 +436,23 @@ FrameBuffer FrameRenderer::finish() {
   cl_util::checked(fmt::format("reading a frame back from device {}", d.info.id), [&] {
     detail::injectFault(d.info.id, detail::FaultSite::kRead);
     cl::WaitForEvents(slot.read);
-    r.timings = {};
-    for (std::size_t band = 0; band < slot.read.size(); ++band) {
-      const auto start = slot.started[band].getProfilingInfo<CL_PROFILING_COMMAND_START>();
-      r.timings.kernel_seconds +=
-          static_cast<double>(slot.shaded[band].getProfilingInfo<CL_PROFILING_COMMAND_END>() -
-                              start) *
-          1e-9;
-      r.timings.pattern_seconds +=
-          static_cast<double>(slot.shaded[band].getProfilingInfo<CL_PROFILING_COMMAND_START>() -
-                              start) *
-          1e-9;
-      r.timings.read_seconds += eventSeconds(slot.read[band]);
-    }
   });
+  // The frame is read back; its timings are a measurement, and a driver without them (some do
+  // not time every command) renders it all the same.
+  r.timings = {};
+  try {
+    detail::injectFault(d.info.id, detail::FaultSite::kProfile);
+    for (std::size_t band = 0; band < slot.read.size(); ++band) {
+      r.timings.kernel_seconds += profiledSeconds(slot.started[band], CL_PROFILING_COMMAND_START,
+                                                  slot.shaded[band], CL_PROFILING_COMMAND_END);
+      r.timings.pattern_seconds += profiledSeconds(slot.started[band], CL_PROFILING_COMMAND_START,
+                                                   slot.shaded[band], CL_PROFILING_COMMAND_START);
+      r.timings.read_seconds += profiledSeconds(slot.read[band], CL_PROFILING_COMMAND_START,
+                                                slot.read[band], CL_PROFILING_COMMAND_END);
+    }
+  } catch (const cl::Error&) {
+    r.timings = {.profiled = false};
+  }
   FrameBuffer& image = slot.image;
   if (slot.pixels_in_place != nullptr) {
     // A map may place the block elsewhere in the host's address space.

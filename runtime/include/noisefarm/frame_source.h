@@ -14,6 +14,9 @@ struct FrameTimings {
   double kernel_seconds = 0;   // from evaluating the pattern to the end of shading
   double pattern_seconds = 0;  // evaluating the pattern alone (what noise libraries compare)
   double read_seconds = 0;
+  // False where the driver gave no profiling info for the frame's commands (the seconds are 0):
+  // the frame is rendered all the same, and whoever times it times it on the host.
+  bool profiled = true;
 };
 
 // Frames rendered in two halves, so that a device renders one frame while the host takes the

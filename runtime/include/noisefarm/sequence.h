@@ -24,7 +24,7 @@ struct DeviceStats {
   std::string id;
   std::size_t frames = 0;
   double busy_seconds = 0;    // rendering (kernels, read-back and waiting on them)
-  double kernel_seconds = 0;  // from profiling events
+  double kernel_seconds = 0;  // from profiling events (0 where the driver gives none)
   double read_seconds = 0;
   double idle_seconds = 0;  // waiting for work or for the writers to take a frame
   std::string failure;      // why it left the job; empty if it did not
@@ -71,7 +71,8 @@ struct SequenceOptions {
 // Fault injection for tests: NOISEFARM_FAULT="ID:fail-after=N" makes device ID throw a
 // CL_OUT_OF_RESOURCES error on its (N+1)th frame; "ID:slow=F" makes it F times slower (it
 // sleeps F - 1 times each frame's render time); "ID:fail-at=build|allocate|enqueue|map|read"
-// fails that OpenCL call; several faults are separated by commas (runtime/cl/fault_injection.h).
+// fails that OpenCL call ("profile": the driver gives no timings, and the frame is rendered all
+// the same); several faults are separated by commas (runtime/cl/fault_injection.h).
 SequenceStats renderSequence(std::span<const Device> devices, const Job& job,
                              std::span<const std::int64_t> frames, const SequenceOptions& options);
 
