@@ -149,7 +149,8 @@ TEST_CASE("a driver that gives no profiling info renders every frame all the sam
       unprofiled.path(),
       {kTwoDevices, "NOISEFARM_FAULT=0:0:fail-at=profile", "TMPDIR=" + unprofiled.path().string()});
   REQUIRE(bench.exit_code == 0);
-  for (const nlohmann::json& device : nlohmann::json::parse(bench.out)["devices"]) {
+  const nlohmann::json measured = nlohmann::json::parse(bench.out);
+  for (const nlohmann::json& device : measured["devices"]) {
     for (const nlohmann::json& pattern : device["patterns"]) {
       INFO(device["id"] << " " << pattern.dump());
       CHECK(pattern["timed"] == (device["id"] == "0:0" ? "host" : "device"));
