@@ -123,7 +123,9 @@ TableSpec patternTable() {
               {.name = "type",
                .type = ValueType::kString,
                .default_value = std::string("perlin-improved"),
-               .summary = "the node: a noise, or a fractal of the noise in its [.noise] table",
+               .summary = "the node: a noise, a fractal of the noise in its [.noise] table, an "
+                          "explicit function, a material, a warp, modulation or blend of its "
+                          "child tables, or an input image",
                .choices = nodeTypeNames(),
                .required = true},
               {.name = "seed",
