@@ -24,13 +24,9 @@ Range blended(Range a, Range b, double weight) {
   return {mix(a.min, b.min), mix(a.max, b.max)};
 }
 
-class BlendNodes final : public NodeType {
+class BlendNodes final : public OneTypeNodeType {
  public:
-  std::vector<std::string> names() const override { return {"blend"}; }
-  const std::string& name(const PatternNode&) const override {
-    static const std::string kName = "blend";
-    return kName;
-  }
+  BlendNodes() : OneTypeNodeType("blend") {}
   std::vector<KeySpec> keys(const std::string&) const override { return blendKeys(); }
   std::vector<ChildSlot> childSlots(const std::string&, const std::string&) const override {
     return {{"a", "fbm"}, {"b", "turbulence"}};
@@ -46,10 +42,6 @@ class BlendNodes final : public NodeType {
   Range displayRange(const PatternNode& node, double footprint) const override {
     return blended(node.children[0].displayRange(footprint),
                    node.children[1].displayRange(footprint), weight(node));
-  }
-  std::vector<PatternKeys> schema() const override {
-    return {{"[pattern] keys of type = \"blend\"" + childTablesText(childSlots("blend", "")),
-             blendKeys()}};
   }
   std::string write(const PatternNode& node, SourceWriter& writer) const override {
     const std::string a = writer.node(node.children[0]);

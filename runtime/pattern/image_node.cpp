@@ -65,13 +65,9 @@ std::vector<KeySpec> imageKeys() {
   };
 }
 
-class ImageNodes final : public NodeType {
+class ImageNodes final : public OneTypeNodeType {
  public:
-  std::vector<std::string> names() const override { return {"image"}; }
-  const std::string& name(const PatternNode&) const override {
-    static const std::string kName = "image";
-    return kName;
-  }
+  ImageNodes() : OneTypeNodeType("image") {}
   std::vector<KeySpec> keys(const std::string&) const override { return imageKeys(); }
   void read(PatternNode& node, const std::string&, std::map<std::string, Value>& values,
             const NodeReading& reading) const override {

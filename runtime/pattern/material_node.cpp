@@ -143,9 +143,7 @@ class MaterialNodes final : public NodeType {
   std::vector<PatternKeys> schema() const override {
     std::vector<PatternKeys> sections;
     for (const MaterialInfo& material : materialRegistry()) {
-      sections.push_back({fmt::format("[pattern] keys of type = \"{}\"{}", material.name,
-                                      childTablesText(childSlots(material.name, ""))),
-                          material.params});
+      sections.push_back({typeKeysTitle(*this, material.name), material.params});
     }
     return sections;
   }

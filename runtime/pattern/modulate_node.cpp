@@ -54,13 +54,9 @@ std::vector<KeySpec> modulateKeys() {
   };
 }
 
-class ModulateNodes final : public NodeType {
+class ModulateNodes final : public OneTypeNodeType {
  public:
-  std::vector<std::string> names() const override { return {"modulate"}; }
-  const std::string& name(const PatternNode&) const override {
-    static const std::string kName = "modulate";
-    return kName;
-  }
+  ModulateNodes() : OneTypeNodeType("modulate") {}
   std::vector<KeySpec> keys(const std::string&) const override { return modulateKeys(); }
   std::vector<ChildSlot> childSlots(const std::string&, const std::string&) const override {
     return {{"turbulence", "turbulence"}};
@@ -74,10 +70,6 @@ class ModulateNodes final : public NodeType {
   }
   Range range(const PatternNode& node, double) const override {
     return node.modulate.function->range;
-  }
-  std::vector<PatternKeys> schema() const override {
-    return {{"[pattern] keys of type = \"modulate\"" + childTablesText(childSlots("modulate", "")),
-             modulateKeys()}};
   }
   std::string write(const PatternNode& node, SourceWriter& writer) const override {
     return writeModulate(node, writer);

@@ -70,9 +70,25 @@ class NodeType {
   virtual std::string write(const PatternNode& node, detail::SourceWriter& writer) const = 0;
 };
 
+// A kind of one type name (warp, modulate, blend, image): its names, its nodes' name and its
+// schema section (typeKeysTitle's, with its keys) follow from that name.
+class OneTypeNodeType : public NodeType {
+ public:
+  explicit OneTypeNodeType(std::string type) : type_(std::move(type)) {}
+  std::vector<std::string> names() const override { return {type_}; }
+  const std::string& name(const PatternNode& /*node*/) const override { return type_; }
+  std::vector<PatternKeys> schema() const override;
+
+ private:
+  std::string type_;
+};
+
 // ": child tables [pattern.source] (default sine) and [pattern.displacement] (default
 // turbulence)": what a schema title says of `slots`.
 std::string childTablesText(const std::vector<ChildSlot>& slots);
+
+// "[pattern] keys of type = \"warp\"" and what it says of the child tables of `kind`'s `type`.
+std::string typeKeysTitle(const NodeType& kind, const std::string& type);
 
 // A list value of up to four numbers as a vector, missing axes `fill`.
 std::array<double, 4> axesOf(const Value& value, double fill);

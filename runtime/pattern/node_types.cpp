@@ -46,6 +46,15 @@ std::string childTablesText(const std::vector<ChildSlot>& slots) {
                      fmt::join(tables, " and "));
 }
 
+std::string typeKeysTitle(const NodeType& kind, const std::string& type) {
+  return fmt::format("[pattern] keys of type = \"{}\"{}", type,
+                     childTablesText(kind.childSlots(type, "")));
+}
+
+std::vector<PatternKeys> OneTypeNodeType::schema() const {
+  return {{typeKeysTitle(*this, type_), keys(type_)}};
+}
+
 std::array<double, 4> axesOf(const Value& value, double fill) {
   std::array<double, 4> result;
   result.fill(fill);

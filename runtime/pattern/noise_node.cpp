@@ -149,8 +149,7 @@ class NoiseNodes final : public NodeType {
     std::vector<PatternKeys> sections;
     for (const NoiseInfo& noise : noiseRegistry()) {
       if (noise.params.empty()) continue;
-      sections.push_back(
-          {fmt::format("[pattern] keys of type = \"{}\"", noise.name), noise.params});
+      sections.push_back({typeKeysTitle(*this, noise.name), noise.params});
     }
     return sections;
   }

@@ -39,13 +39,9 @@ std::vector<KeySpec> warpKeys() {
   };
 }
 
-class WarpNodes final : public NodeType {
+class WarpNodes final : public OneTypeNodeType {
  public:
-  std::vector<std::string> names() const override { return {"warp"}; }
-  const std::string& name(const PatternNode&) const override {
-    static const std::string kName = "warp";
-    return kName;
-  }
+  WarpNodes() : OneTypeNodeType("warp") {}
   std::vector<KeySpec> keys(const std::string&) const override { return warpKeys(); }
   std::vector<ChildSlot> childSlots(const std::string&, const std::string&) const override {
     return {{"source", "sine"}, {"displacement", "turbulence"}};
@@ -61,10 +57,6 @@ class WarpNodes final : public NodeType {
   }
   Range displayRange(const PatternNode& node, double footprint) const override {
     return node.children.front().displayRange(footprint);
-  }
-  std::vector<PatternKeys> schema() const override {
-    return {{"[pattern] keys of type = \"warp\"" + childTablesText(childSlots("warp", "")),
-             warpKeys()}};
   }
   std::string write(const PatternNode& node, SourceWriter& writer) const override {
     return writeWarp(node, writer);
