@@ -10,6 +10,7 @@ add_executable(noisefarm_tests
   analysis_test.cpp
   isotropy_test.cpp
   cli_test.cpp
+  cross_device_test.cpp
   device_form_test.cpp
   exr_test.cpp
   farm_test.cpp
@@ -58,7 +59,14 @@ add_dependencies(noisefarm_tests noisefarm)
 # The sweeps are the longest tests: listed first, they start first.
 catch_discover_tests(noisefarm_tests TEST_SPEC "[sweep]" TEST_LIST noisefarm_sweep_tests
                      PROPERTIES LABELS sweep)
-catch_discover_tests(noisefarm_tests TEST_SPEC "~[sweep]")
+catch_discover_tests(noisefarm_tests TEST_SPEC "~[sweep]~[cross-device]")
+
+# Frames agree across devices: here PoCL's pthread and basic devices, two schedulers' shares of
+# one render (scripts/gpu-check.sh runs the same test beside a GPU's vendor driver).
+add_test(NAME "frames agree across devices, alone and together, within the stated tolerance"
+         COMMAND noisefarm_tests "[cross-device]")
+set_tests_properties("frames agree across devices, alone and together, within the stated tolerance"
+                     PROPERTIES ENVIRONMENT "POCL_DEVICES=pthread basic" LABELS cross-device)
 
 # A real single-node Slurm cluster renders a job's chunks (skipped, saying why, where Slurm
 # cannot run: scripts/setup.sh --ci installs it).

@@ -397,7 +397,7 @@ TEST_CASE("validate accepts the default job and prints it resolved", "[cli][job]
 TEST_CASE("docs/jobs.md shows the schema noisefarm validates against", "[cli][docs]") {
   const test::CliResult schema = runCli({"schema", "--markdown"});
   REQUIRE(schema.exit_code == 0);
-  const std::string docs = test::readFile(std::string(NOISEFARM_SOURCE_DIR) + "/docs/jobs.md");
+  const std::string docs = test::readFile(test::sourceDir() / "docs/jobs.md");
   INFO("regenerate with: noisefarm schema --markdown, into docs/jobs.md");
   CHECK_THAT(docs, Contains(schema.out));
 }
@@ -456,7 +456,7 @@ TEST_CASE("a kernel that does not build is reported with its file:line and optio
   // A copy of the kernels with an error in noise/white.cl, loaded through NOISEFARM_KERNEL_DIR.
   test::TempDir dir;
   const std::filesystem::path kernels = dir.path() / "kernels";
-  std::filesystem::copy(std::string(NOISEFARM_SOURCE_DIR) + "/kernels", kernels,
+  std::filesystem::copy(test::sourceDir() / "kernels", kernels,
                         std::filesystem::copy_options::recursive);
   const std::string text = test::readFile(kernels / "noise" / "white.cl");
   writeText(kernels / "noise" / "white.cl", text + "\nthis is not OpenCL C;\n");
@@ -471,8 +471,7 @@ TEST_CASE("a kernel that does not build is reported with its file:line and optio
 
 TEST_CASE("every example job validates and renders", "[cli][examples]") {
   std::size_t count = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(NOISEFARM_SOURCE_DIR) + "/examples")) {
+  for (const auto& entry : std::filesystem::directory_iterator(test::sourceDir() / "examples")) {
     if (entry.path().extension() != ".toml") continue;
     ++count;
     INFO(entry.path());

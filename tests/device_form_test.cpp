@@ -39,9 +39,9 @@ TEST_CASE("NOISEFARM_DEVICE_FORM gives every device a GPU's or a CPU's form, and
 TEST_CASE("a GPU's form and a CPU's render the same pixels as the device's own", "[cli][render]") {
   // Lane forms (fbm), fire's flow, a warp, and a whole-image noise's stage.
   const std::vector<std::vector<std::string>> jobs = {
-      {NOISEFARM_SOURCE_DIR "/examples/fbm.toml"},
-      {NOISEFARM_SOURCE_DIR "/examples/fire.toml"},
-      {NOISEFARM_SOURCE_DIR "/examples/warp-swirl.toml"},
+      {(noisefarm::test::sourceDir() / "examples/fbm.toml").string()},
+      {(noisefarm::test::sourceDir() / "examples/fire.toml").string()},
+      {(noisefarm::test::sourceDir() / "examples/warp-swirl.toml").string()},
       {"--set", "pattern.type=convolution"}};
   for (const std::vector<std::string>& job : jobs) {
     INFO(job.back());

@@ -146,7 +146,7 @@ TEST_CASE("killed with SIGKILL mid-render, --resume completes the same sequence"
                                            "output.width=320", "--set", "output.height=180"};
   test::TempDir reference, dir;
   REQUIRE(render(reference, frames).exit_code == 0);
-  std::vector<std::string> args = {"-s", "KILL", "1.5", NOISEFARM_EXECUTABLE, "render"};
+  std::vector<std::string> args = {"-s", "KILL", "1.5", test::executablePath(), "render"};
   args.insert(args.end(), kSmall.begin(), kSmall.end());
   args.insert(args.end(), frames.begin(), frames.end());
   const test::CliResult killed =

@@ -127,8 +127,8 @@ TEST_CASE("job files must be UTF-8; inputs that once crashed the parser are job 
   CHECK_THAT(errorOf("\n\n# \xe2\x82"), Contains("job.toml:3"));
   CHECK_NOTHROW(parseJob("# caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x94\xa5\n" + kMinimal, "j"));
   // What the fuzzer found (tests/fuzz/regressions/job/): an error, not a crash.
-  for (const auto& entry : std::filesystem::directory_iterator(
-           std::filesystem::path(NOISEFARM_SOURCE_DIR) / "tests/fuzz/regressions/job")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(test::sourceDir() / "tests/fuzz/regressions/job")) {
     INFO(entry.path());
     std::string canonical;
     try {

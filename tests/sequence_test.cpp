@@ -217,8 +217,8 @@ noisefarm::test::CliResult renderSignalled(const noisefarm::test::TempDir& dir,
       "wait $pid; status=$?; cat log >&2; exit $status",
       ready, signals);
   environment.push_back(kTwoDevices);
-  return noisefarm::test::runProgram("bash", {"-c", script, NOISEFARM_EXECUTABLE}, "", dir.path(),
-                                     environment);
+  return noisefarm::test::runProgram("bash", {"-c", script, noisefarm::test::executablePath()}, "",
+                                     dir.path(), environment);
 }
 
 TEST_CASE("SIGTERM stops a render cleanly: exit 143, every file whole", "[sequence][cli]") {

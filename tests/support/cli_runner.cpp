@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -50,10 +51,20 @@ CliResult runProgram(const std::string& program, const std::vector<std::string>&
   return result;
 }
 
+std::string executablePath() {
+  const char* path = std::getenv("NOISEFARM_TEST_EXECUTABLE");
+  return path != nullptr ? path : NOISEFARM_EXECUTABLE;
+}
+
+std::filesystem::path sourceDir() {
+  const char* path = std::getenv("NOISEFARM_TEST_SOURCE_DIR");
+  return path != nullptr ? path : NOISEFARM_SOURCE_DIR;
+}
+
 CliResult runCli(const std::vector<std::string>& args, const std::string& input,
                  const std::filesystem::path& working_dir,
                  const std::vector<std::string>& environment) {
-  return runProgram(NOISEFARM_EXECUTABLE, args, input, working_dir, environment);
+  return runProgram(executablePath(), args, input, working_dir, environment);
 }
 
 TempDir::TempDir() {

@@ -13,8 +13,14 @@ struct CliResult {
   std::string err;
 };
 
+// Where the suite finds the noisefarm executable and the source tree: the build's paths, or
+// $NOISEFARM_TEST_EXECUTABLE and $NOISEFARM_TEST_SOURCE_DIR, so that a suite built here runs
+// from another checkout too (scripts/gpu-check.sh carries it to a machine with a GPU).
+std::string executablePath();
+std::filesystem::path sourceDir();
+
 // Runs noisefarm with `args` in `working_dir` (default: the current one), feeding `input` on
-// stdin, with `environment` ("NAME=value") added. The executable's path comes from the build.
+// stdin, with `environment` ("NAME=value") added.
 CliResult runCli(const std::vector<std::string>& args, const std::string& input = "",
                  const std::filesystem::path& working_dir = {},
                  const std::vector<std::string>& environment = {});

@@ -1,6 +1,7 @@
 // Golden CSV reading.
 #include "support/golden.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -8,7 +9,11 @@
 namespace noisefarm::test {
 
 GoldenTable readGolden(const std::string& name) {
-  const std::string path = std::string(NOISEFARM_GOLDEN_DIR) + "/" + name;
+  // A suite run from another checkout (NOISEFARM_TEST_SOURCE_DIR) reads that checkout's copies.
+  const char* source_dir = std::getenv("NOISEFARM_TEST_SOURCE_DIR");
+  const std::string path =
+      (source_dir != nullptr ? std::string(source_dir) + "/tests/golden" : NOISEFARM_GOLDEN_DIR) +
+      "/" + name;
   std::ifstream file(path);
   if (!file) throw std::runtime_error("cannot open golden file " + path);
   GoldenTable table;

@@ -12,8 +12,9 @@ struct GoldenTable {
   std::vector<double> values;
 };
 
-// Reads NOISEFARM_GOLDEN_DIR/<name>: a '#' comment line, a header line, then rows
-// "x[,y[,z[,w]]],value". Throws when the file is missing or malformed.
+// Reads NOISEFARM_GOLDEN_DIR/<name> (or $NOISEFARM_TEST_SOURCE_DIR/tests/golden/<name>): a '#'
+// comment line, a header line, then rows "x[,y[,z[,w]]],value". Throws when the file is missing or
+// malformed.
 GoldenTable readGolden(const std::string& name);
 
 }  // namespace noisefarm::test
