@@ -83,6 +83,12 @@ add_test(NAME "the rendering tests pass in a discrete GPU's form (NOISEFARM_DEVI
 set_tests_properties("the rendering tests pass in a discrete GPU's form (NOISEFARM_DEVICE_FORM=gpu)"
                      PROPERTIES ENVIRONMENT NOISEFARM_DEVICE_FORM=gpu LABELS gpu-form)
 
+# The device check's CPU steps, its GPU steps skipped (scripts/gpu-check.sh, docs/performance.md).
+add_test(NAME "scripts/gpu-check.sh stages this build and runs its CPU steps, GPU steps skipped"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/device/gpu_check_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties("scripts/gpu-check.sh stages this build and runs its CPU steps, GPU steps skipped"
+                     PROPERTIES TIMEOUT 300 LABELS device)
+
 # A disk that fills up mid-sequence and a read-only one, on tmpfs mounts (skipped, saying why,
 # where the test cannot mount).
 add_test(NAME "a full disk stops a render with exit code 3, frames whole, and --resume completes it"
