@@ -23,7 +23,7 @@ add_library(noisefarm_runtime SHARED
   pattern/material_node.cpp pattern/modulate_node.cpp pattern/node_types.cpp
   pattern/noise_node.cpp pattern/pattern.cpp pattern/source_writer.cpp pattern/warp_node.cpp
   # job: job files read and checked
-  job/job.cpp job/job_files.cpp job/job_schema.cpp job/pattern_reader.cpp job/toml_values.cpp
+  job/job.cpp job/job_files.cpp job/job_schema.cpp job/pattern_reader.cpp job/toml_bounds.cpp job/toml_values.cpp
   # render: frames on one device
   render/field_analyzer.cpp render/frame_renderer.cpp render/stages/convolution_stage.cpp
   render/stages/fourier_stages.cpp render/stages/integral_stage.cpp

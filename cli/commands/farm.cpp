@@ -9,11 +9,11 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 
 #include "commands/job_options.h"
 #include "noisefarm/error.h"
+#include "noisefarm/output.h"
 #include "noisefarm/version.h"
 
 namespace noisefarm::cli {
@@ -186,15 +186,7 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
           std::fputs(text.c_str(), stdout);
           return 0;
         }
-        {
-          std::ofstream out(script);
-          out << text;
-          out.close();
-          if (!out) throw IoError(script.string(), "cannot write the script");
-        }
-        std::filesystem::permissions(
-            script, std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec,
-            std::filesystem::perm_options::add);
+        writeTextFile(script, text, /*executable=*/true);
         if (!global.quiet) std::printf("script %s\n", script.c_str());
         if (!o.submit) return 0;
         // --parsable prints "ID" or "ID;CLUSTER".

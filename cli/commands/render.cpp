@@ -3,7 +3,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "commands/job_options.h"
 #include "commands/previews.h"
@@ -12,6 +11,7 @@
 #include "commands/stop_signal.h"
 #include "noisefarm/device.h"
 #include "noisefarm/error.h"
+#include "noisefarm/output.h"
 #include "noisefarm/sequence.h"
 
 namespace noisefarm::cli {
@@ -25,6 +25,13 @@ int render(const JobOptions& options, const RenderFlags& flags, const GlobalOpti
                            frames.spec(), job.hash));
   const bool files = flags.output == "files";
   if (flags.resume && !files) throw JobError("", "--resume", "needs --output files");
+  if (!flags.stats_path.empty()) {
+    try {
+      checkReplaceable(flags.stats_path);
+    } catch (const IoError& refused) {
+      throw JobError("", "--stats", refused.what());
+    }
+  }
   if (frames.empty()) {
     if (!global.quiet) {
       std::printf("chunk %s of %zu frames holds none: nothing to render\n",
@@ -67,7 +74,7 @@ int render(const JobOptions& options, const RenderFlags& flags, const GlobalOpti
         stats.wall_seconds,
         std::chrono::duration<double, std::milli>(stats.first_launch - global.started).count()));
   }
-  if (!flags.stats_path.empty()) std::ofstream(flags.stats_path) << statsJson(stats);
+  if (!flags.stats_path.empty()) writeTextFile(flags.stats_path, statsJson(stats));
   session.finish([] { return stopSignal() != 0; });
   if (stopSignal() != 0) return 128 + stopSignal();
   global.trace("done");

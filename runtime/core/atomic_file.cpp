@@ -14,7 +14,21 @@
 
 namespace noisefarm::detail {
 
-AtomicFile::AtomicFile(std::filesystem::path final_path) : final_path_(std::move(final_path)) {
+void checkReplaceable(const std::filesystem::path& path) {
+  struct stat status {};
+  if (::lstat(path.c_str(), &status) != 0 || S_ISREG(status.st_mode)) return;
+  const char* what = S_ISDIR(status.st_mode)    ? "a folder"
+                     : S_ISLNK(status.st_mode)  ? "a symbolic link"
+                     : S_ISFIFO(status.st_mode) ? "a FIFO"
+                     : S_ISSOCK(status.st_mode) ? "a socket"
+                                                : "a device";
+  throw IoError(path.string(),
+                fmt::format("is {}; noisefarm replaces only regular files", what));
+}
+
+AtomicFile::AtomicFile(std::filesystem::path final_path, unsigned mode)
+    : final_path_(std::move(final_path)) {
+  checkReplaceable(final_path_);
   std::string pattern = (final_path_.parent_path() /
                          ("." + final_path_.filename().string() + kTemporaryMarker + "XXXXXX"))
                             .string();
@@ -24,7 +38,7 @@ AtomicFile::AtomicFile(std::filesystem::path final_path) : final_path_(std::move
   // mkstemp creates 0600; frames are meant to be read by others, as with any file we create.
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  ::fchmod(fd_, 0666 & ~mask);
+  ::fchmod(fd_, static_cast<mode_t>(mode) & ~mask);
 }
 
 AtomicFile::~AtomicFile() {
@@ -60,6 +74,7 @@ void AtomicFile::commit() {
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) fail("close failed");
+  checkReplaceable(final_path_);  // again: something may have appeared there meanwhile
   if (::rename(temporary_path_.c_str(), final_path_.c_str()) != 0) fail("rename failed");
   temporary_path_.clear();
 }

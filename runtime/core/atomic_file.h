@@ -11,10 +11,16 @@ namespace noisefarm::detail {
 // The temporary files of a final path share this marker: ".<name>.nftmp-XXXXXX".
 inline constexpr const char* kTemporaryMarker = ".nftmp-";
 
+// Throws IoError when `path` names anything but a regular file (a device, FIFO, socket, folder
+// or symbolic link): outputs replace regular files or nothing, so that a job running as root
+// cannot replace /dev/null or redirect a write through a link.
+void checkReplaceable(const std::filesystem::path& path);
+
 class AtomicFile {
  public:
-  // Creates the temporary file. Throws IoError.
-  explicit AtomicFile(std::filesystem::path final_path);
+  // Creates the temporary file, with `mode` less the umask once committed. Throws IoError,
+  // also when the final path is not replaceable.
+  explicit AtomicFile(std::filesystem::path final_path, unsigned mode = 0666);
   ~AtomicFile();  // removes the temporary file unless committed
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

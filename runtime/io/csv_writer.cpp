@@ -1,5 +1,5 @@
-// The pattern's values as text, for plotting: "x,value" lines for a one-row frame (a 1D
-// signal), else one line of comma-separated values per row, top to bottom.
+// Text outputs: the pattern's values for plotting ("x,value" lines for a one-row frame, a 1D
+// signal; else one line of comma-separated values per row, top to bottom), and whole text files.
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
@@ -35,6 +35,14 @@ void writeCsv(const std::filesystem::path& path, const FrameBuffer& image) {
     }
   }
   flush();
+  file.commit();
+}
+
+void checkReplaceable(const std::filesystem::path& path) { detail::checkReplaceable(path); }
+
+void writeTextFile(const std::filesystem::path& path, std::string_view text, bool executable) {
+  detail::AtomicFile file(path, executable ? 0777 : 0666);
+  file.write(text.data(), text.size());
   file.commit();
 }
 

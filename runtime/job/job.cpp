@@ -3,19 +3,22 @@
 // tree pattern_reader.cpp's.
 #include "noisefarm/job.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include <utility>
 
+#include "core/atomic_file.h"
 #include "core/hash.h"
 #include "job/pattern_reader.h"
+#include "job/toml_bounds.h"
 #include "job/toml_values.h"
 #include "noisefarm/error.h"
 #include "noisefarm/fractal_registry.h"
@@ -60,6 +63,7 @@ void applyOverride(TomlValue& root, const std::string& assignment,
   // The value is a TOML literal; anything that does not parse as one is taken as a bare string,
   // so `--set output.path=out/x.####.exr` needs no shell quoting of quotes.
   TomlValue value;
+  detail::checkTomlBounds("v = " + text, std::string(kOverrideSource));
   try {
     std::istringstream literal("v = " + text);
     value = toml::parse(literal, std::string(kOverrideSource)).at("v");
@@ -236,6 +240,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
              std::span<const std::string> overrides, const std::filesystem::path& folder,
              const JobLimits& limits) {
   checkUtf8(toml_text, source_name);
+  detail::checkTomlBounds(toml_text, source_name);
   TomlValue root;
   try {
     std::istringstream stream{std::string(toml_text)};
@@ -375,13 +380,30 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
 
 Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides,
             const JobLimits& limits) {
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream) {
-    throw JobError("", file.string(), "cannot read the job file (missing or unreadable)");
+  // Opened without blocking (a FIFO would wait for a writer) and checked for a regular file
+  // before anything is read: a device or FIFO could feed it without end.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    throw JobError("", file.string(),
+                   fmt::format("cannot read the job file ({})", std::strerror(errno)));
   }
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return parseJob(text.str(), file.string(), overrides, file.parent_path(), limits);
+  struct stat status {};
+  std::string text;
+  const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
+  if (regular) {
+    text.resize(std::min<std::size_t>(std::size_t(status.st_size), detail::kMaxJobBytes) + 1);
+    std::size_t length = 0;
+    while (length < text.size()) {
+      const ssize_t got = ::read(fd, text.data() + length, text.size() - length);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) break;
+      length += std::size_t(got);
+    }
+    text.resize(length);
+  }
+  ::close(fd);
+  if (!regular) throw JobError("", file.string(), "a job file must be a regular file");
+  return parseJob(text, file.string(), overrides, file.parent_path(), limits);
 }
 
 void checkOutputLocation(const Job& job) {
@@ -407,6 +429,15 @@ void checkOutputLocation(const Job& job) {
   if (std::filesystem::is_directory(first, error)) {
     throw JobError(job.source, "output.path",
                    fmt::format("'{}' is a folder, not a file name", first.string()));
+  }
+  // What the writer would refuse to replace, refused before any device work (and before
+  // --resume would open a FIFO to check it).
+  for (const std::int64_t frame : job.output.frames.frames()) {
+    try {
+      detail::checkReplaceable(job.output.framePath(frame));
+    } catch (const IoError& refused) {
+      throw JobError(job.source, "output.path", refused.what());
+    }
   }
 }
 

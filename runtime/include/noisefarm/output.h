@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -106,6 +107,15 @@ class VideoPreview {
 // Writes the values of `image` (rendered with RenderOptions::values) as text: "x,value" lines
 // for a one-row frame, else one line of comma-separated values per row. Throws IoError.
 void writeCsv(const std::filesystem::path& path, const FrameBuffer& image);
+
+// Throws IoError when `path` holds anything but a regular file (a device, FIFO, socket, folder
+// or symbolic link), which no output of noisefarm replaces.
+void checkReplaceable(const std::filesystem::path& path);
+
+// Writes `text` to `path` whole or not at all (through a temporary), replacing only a regular
+// file; `executable` adds the exec bits the umask allows (a farm script). Throws IoError.
+void writeTextFile(const std::filesystem::path& path, std::string_view text,
+                   bool executable = false);
 
 // Removes what a killed run left of writing `finals`: their temporary files (".<name>.nftmp-*"
 // beside each). Only these paths' own, so that other tasks writing other frames into the same
