@@ -93,7 +93,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& version) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
-    std::fprintf(stderr, "ERROR: %s\nRun `noisefarm --help` for usage.\n", error.what());
+    std::fprintf(stderr, "ERROR: %s\nRun `noisefarm --help` for usage.\n",
+                 noisefarm::printable(error.what()).c_str());
     return static_cast<int>(ExitCode::kBadInput);
   }
 
@@ -103,7 +104,7 @@ int run(int argc, char** argv) {
     }
     return static_cast<int>(ExitCode::kBadInput);
   } catch (const noisefarm::Error& error) {
-    std::fprintf(stderr, "ERROR: %s\n", error.what());
+    std::fprintf(stderr, "ERROR: %s\n", noisefarm::printable(error.what()).c_str());
     return static_cast<int>(error.exitCode());
   }
 }
@@ -115,7 +116,7 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "ERROR: %s\n", error.what());
+    std::fprintf(stderr, "ERROR: %s\n", noisefarm::printable(error.what()).c_str());
   } catch (...) {
     std::fprintf(stderr, "ERROR: unknown failure\n");
   }

@@ -14,6 +14,7 @@ add_executable(noisefarm_tests
   device_form_test.cpp
   exr_test.cpp
   farm_test.cpp
+  hostile_test.cpp
   job_test.cpp
   ramp_test.cpp
   registry_test.cpp

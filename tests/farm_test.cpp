@@ -1,6 +1,9 @@
 // Rendering as farm tasks do, through the CLI: frame ranges and chunks, --resume after damage
 // and after kill -9, the log lines farm software parses, and the Slurm script run task by task
 // (its tasks' commands, without a cluster; tests/farm/slurm_cluster_test.sh runs it on one).
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 #include <catch2/catch.hpp>
 
 #include <fmt/format.h>
@@ -105,6 +108,27 @@ TEST_CASE("bad frame and chunk flags are refused with exit code 2, nothing writt
     CHECK_THAT(result.err, Contains("ERROR: ") && Contains(bad.expected));
     CHECK(dir.files().empty());
   }
+}
+
+TEST_CASE("a second run never removes the temporary file of a run still writing it",
+          "[farm][cli]") {
+  test::TempDir dir;
+  REQUIRE(render(dir, {"--frames", "1-2"}).exit_code == 0);
+  // A live writer's temporary (AtomicFile holds a lock on it while it writes) and a dead one's.
+  const std::filesystem::path live = dir.path() / "out/.n.0002.exr.nftmp-live01";
+  const std::filesystem::path dead = dir.path() / "out/.n.0002.exr.nftmp-dead01";
+  std::ofstream(dead) << "partial";
+  const int fd = ::open(live.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX) == 0);
+  const test::CliResult result = render(dir, {"--frames", "1-2", "--resume"});
+  INFO(result.err);
+  CHECK(result.exit_code == 0);
+  CHECK(std::filesystem::exists(live));
+  CHECK_FALSE(std::filesystem::exists(dead));
+  ::close(fd);  // the writer is gone: the next run cleans up after it
+  REQUIRE(render(dir, {"--frames", "1-2", "--resume"}).exit_code == 0);
+  CHECK_FALSE(std::filesystem::exists(live));
 }
 
 TEST_CASE("resuming keeps whole frames and renders missing, truncated, foreign and stale ones",

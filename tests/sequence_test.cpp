@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "noisefarm/output.h"
@@ -221,20 +222,25 @@ noisefarm::test::CliResult renderSignalled(const noisefarm::test::TempDir& dir,
                                      dir.path(), environment);
 }
 
-TEST_CASE("SIGTERM stops a render cleanly: exit 143, every file whole", "[sequence][cli]") {
-  noisefarm::test::TempDir dir;
-  // Twice at once, as `timeout` and farm schedulers send it (to the process, then its group):
-  // still one clean stop.
-  const noisefarm::test::CliResult result = renderSignalled(
-      dir, "ls out/*.0002.exr >/dev/null 2>&1", "kill -TERM $pid; kill -TERM $pid", {});
-  CHECK(result.exit_code == 143);
-  CHECK_THAT(result.err, Contains("ERROR: stopped by SIGTERM"));
-  const std::vector<std::string> files = dir.files();
-  CHECK(files.size() < 400);
-  for (const std::string& file : files) {
-    INFO(file);
-    CHECK(file.find("nftmp") == std::string::npos);  // no temporary left behind
-    if (file.ends_with(".exr")) CHECK(noisefarm::readExr(dir.path() / file).width == 160);
+TEST_CASE("SIGTERM and SIGHUP stop a render cleanly: exit 143 and 129, every file whole",
+          "[sequence][cli]") {
+  for (const auto& [name, exit_code] : {std::pair{"TERM", 143}, std::pair{"HUP", 129}}) {
+    INFO(name);
+    noisefarm::test::TempDir dir;
+    // Twice at once, as `timeout` and farm schedulers send it (to the process, then its
+    // group): still one clean stop.
+    const noisefarm::test::CliResult result =
+        renderSignalled(dir, "ls out/*.0002.exr >/dev/null 2>&1",
+                        fmt::format("kill -{0} $pid; kill -{0} $pid", name), {});
+    CHECK(result.exit_code == exit_code);
+    CHECK_THAT(result.err, Contains(fmt::format("ERROR: stopped by SIG{}", name)));
+    const std::vector<std::string> files = dir.files();
+    CHECK(files.size() < 400);
+    for (const std::string& file : files) {
+      INFO(file);
+      CHECK(file.find("nftmp") == std::string::npos);  // no temporary left behind
+      if (file.ends_with(".exr")) CHECK(noisefarm::readExr(dir.path() / file).width == 160);
+    }
   }
 }
 

@@ -69,11 +69,12 @@ std::vector<Device> GlobalOptions::openChosenDevices() const {
 }
 
 void GlobalOptions::trace(const std::string& message) const {
-  if (verbose) std::fprintf(stderr, "[%9.1f ms] %s\n", millisecondsSinceStart(), message.c_str());
+  if (verbose)
+    std::fprintf(stderr, "[%9.1f ms] %s\n", millisecondsSinceStart(), printable(message).c_str());
 }
 
 void GlobalOptions::warn(const std::string& message) {
-  std::fprintf(stderr, "WARNING: %s\n", message.c_str());
+  std::fprintf(stderr, "WARNING: %s\n", printable(message).c_str());
 }
 
 }  // namespace noisefarm::cli

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -38,6 +39,26 @@ bool parseFields(std::string_view line, std::vector<double>& fields) {
   }
 }
 
+// A CSV header's line: every field a name ("x", "y_1"), none of them a number's spelling
+// ("inf", "nan", "1e309", "0x10"), so that no line of values is ever taken for one.
+bool isHeader(std::string_view line) {
+  while (true) {
+    const std::size_t comma = line.find(',');
+    std::string_view field = line.substr(0, comma);
+    while (!field.empty() && field.front() == ' ') field.remove_prefix(1);
+    while (!field.empty() && field.back() == ' ') field.remove_suffix(1);
+    if (field.empty() || !std::isalpha(static_cast<unsigned char>(field.front()))) return false;
+    for (const char c : field) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+    }
+    std::string lower(field);
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower == "inf" || lower == "infinity" || lower == "nan") return false;
+    if (comma == std::string_view::npos) return true;
+    line.remove_prefix(comma + 1);
+  }
+}
+
 }  // namespace
 
 std::vector<double> readPoints(std::istream& in, int& dimensions) {
@@ -56,9 +77,10 @@ std::vector<double> readPoints(std::istream& in, int& dimensions) {
     const bool was_first = first;
     first = false;
     if (!numeric) {
-      if (was_first) continue;  // a header such as "x,y,z"
+      if (was_first && isHeader(text)) continue;  // "x,y,z"
       throw JobError(fmt::format("stdin:{}", line_number), "point",
-                     fmt::format("'{}' is not 1 to 4 comma-separated finite numbers", text));
+                     fmt::format("'{}' is not 1 to 4 comma-separated finite numbers",
+                                 printable(text)));
     }
     const int count = static_cast<int>(fields.size());
     if (count > 4) {

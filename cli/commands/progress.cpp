@@ -6,6 +6,8 @@
 
 #include <cstdio>
 
+#include "noisefarm/error.h"
+
 namespace noisefarm::cli {
 
 Progress::Progress(std::size_t total, bool quiet, bool alf)
@@ -20,8 +22,8 @@ void Progress::frameDone(std::int64_t frame, const std::string& device, double s
   const int percent = static_cast<int>(100 * done_ / total_);
   if (!bar_) {
     std::printf("Saved: '%s' (frame %lld, device %s, %.3f s)\nProgress: %d%% (%zu/%zu frames)\n",
-                path.c_str(), static_cast<long long>(frame), device.c_str(), seconds, percent,
-                done_, total_);
+                printable(path.string()).c_str(), static_cast<long long>(frame), device.c_str(),
+                seconds, percent, done_, total_);
     if (alf_) std::printf("ALF_PROGRESS %d%%\n", percent);
     return;
   }

@@ -108,7 +108,7 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
       "\nLogs (stdout not a terminal): per frame \"Saved: '<path>'\" and \"Progress: NN%\" lines;\n"
       "errors start with ERROR: on stderr. Exit codes: 0 every requested frame written, 1 render\n"
       "failure (retry), 2 bad job or arguments (do not retry), 3 output I/O failure (disk full,\n"
-      "permissions), 130/143 interrupted by SIGINT/SIGTERM. See docs/farm.md.");
+      "permissions), 129/130/143 interrupted by SIGHUP/SIGINT/SIGTERM. See docs/farm.md.");
   return {app, [options, flags, &global] { return render(*options, *flags, global); }};
 }
 

@@ -54,7 +54,7 @@ Command addSampleCommand(CLI::App& parent, const GlobalOptions& global) {
                 "also print the analytic gradient: value,d/dx[,d/dy[,d/dz[,d/dw]]]");
   app->footer(
       "\nPrints one value per input point, in input order, with %.9g. Lines starting with '#'\n"
-      "and a non-numeric first line (a CSV header) are skipped. The number of columns is the\n"
+      "and a first line of names (a CSV header: x,y,z) are skipped. The number of columns is the\n"
       "noise's dimension.\n"
       "\nExamples:\n"
       "  echo 0.5,1.25,3 | noisefarm sample --noise perlin-improved\n"

@@ -35,13 +35,17 @@ void onStopSignal(int signal_number) {
 void catchStopSignals() {
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
+  std::signal(SIGHUP, onStopSignal);  // a closed terminal or ssh session: stop as cleanly
 }
 
 int stopSignal() { return g_stop_signal.load(); }
 
 int reportStop(std::size_t rendered, std::size_t total) {
   std::fprintf(stderr, "ERROR: stopped by %s: %zu of %zu frames rendered\n",
-               stopSignal() == SIGINT ? "SIGINT" : "SIGTERM", rendered, total);
+               stopSignal() == SIGINT   ? "SIGINT"
+               : stopSignal() == SIGHUP ? "SIGHUP"
+                                        : "SIGTERM",
+               rendered, total);
   return 128 + stopSignal();
 }
 

@@ -1,11 +1,11 @@
-// SIGINT and SIGTERM as a request to stop a render cleanly.
+// SIGINT, SIGTERM and SIGHUP as a request to stop a render cleanly.
 #pragma once
 
 #include <cstddef>
 
 namespace noisefarm::cli {
 
-// From now on the first SIGINT or SIGTERM stops a render cleanly (the frames rendered are
+// From now on the first SIGINT, SIGTERM or SIGHUP stops a render cleanly (the frames rendered are
 // written, no file is left half-written); one that comes a second or more later ends the
 // process at once.
 void catchStopSignals();

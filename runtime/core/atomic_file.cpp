@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <sys/file.h>
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -22,8 +23,7 @@ void checkReplaceable(const std::filesystem::path& path) {
                      : S_ISFIFO(status.st_mode) ? "a FIFO"
                      : S_ISSOCK(status.st_mode) ? "a socket"
                                                 : "a device";
-  throw IoError(path.string(),
-                fmt::format("is {}; noisefarm replaces only regular files", what));
+  throw IoError(path.string(), fmt::format("is {}; noisefarm replaces only regular files", what));
 }
 
 AtomicFile::AtomicFile(std::filesystem::path final_path, unsigned mode)
@@ -32,9 +32,13 @@ AtomicFile::AtomicFile(std::filesystem::path final_path, unsigned mode)
   std::string pattern = (final_path_.parent_path() /
                          ("." + final_path_.filename().string() + kTemporaryMarker + "XXXXXX"))
                             .string();
-  fd_ = ::mkstemp(pattern.data());
+  fd_ = ::mkostemp(pattern.data(), O_CLOEXEC);  // no child (ffmpeg) holds it, or its lock
   if (fd_ < 0) fail("cannot create a temporary file");
   temporary_path_ = pattern;
+  // Held until the file is renamed into place: it tells another run's clean-up
+  // (removeStaleTemporaries) that this temporary's owner is alive. The kernel drops it when
+  // the process dies, however it dies.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) fail("cannot lock the temporary file");
   // mkstemp creates 0600; frames are meant to be read by others, as with any file we create.
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -71,12 +75,14 @@ void AtomicFile::seek(std::uint64_t position) {
 
 void AtomicFile::commit() {
   if (::fsync(fd_) != 0) fail("fsync failed");
+  checkReplaceable(final_path_);  // again: something may have appeared there meanwhile
+  // Renamed while still open, so still locked: closed first, another run could take it for
+  // stale and remove it.
+  if (::rename(temporary_path_.c_str(), final_path_.c_str()) != 0) fail("rename failed");
+  temporary_path_.clear();
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) fail("close failed");
-  checkReplaceable(final_path_);  // again: something may have appeared there meanwhile
-  if (::rename(temporary_path_.c_str(), final_path_.c_str()) != 0) fail("rename failed");
-  temporary_path_.clear();
 }
 
 }  // namespace noisefarm::detail

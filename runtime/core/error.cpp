@@ -22,4 +22,24 @@ JobError::JobError(const std::string& where, const std::string& key, const std::
 IoError::IoError(const std::string& path, const std::string& what)
     : Error(fmt::format("cannot write '{}': {}", path, what), ExitCode::kOutputFailure) {}
 
+std::string printable(std::string_view text) {
+  std::string escaped;
+  escaped.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      escaped += c;
+    } else if (c == '\n') {
+      escaped += "\\n";
+    } else if (c == '\r') {
+      escaped += "\\r";
+    } else if (c == '\t') {
+      escaped += "\\t";
+    } else {
+      escaped += fmt::format("\\x{:02x}", byte);
+    }
+  }
+  return escaped;
+}
+
 }  // namespace noisefarm

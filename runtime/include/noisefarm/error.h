@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace noisefarm {
 
@@ -58,6 +59,11 @@ class IoError : public Error {
  public:
   IoError(const std::string& path, const std::string& what);
 };
+
+// `text` with its control characters escaped (a newline as \n, ESC as \x1b): what noisefarm
+// prints of a string from a job, a file or the environment, so that none can forge a line of a
+// farm's log ("ERROR: ...", "Progress: ...") or move a terminal's cursor.
+std::string printable(std::string_view text);
 
 // The name of an OpenCL status code, e.g. "CL_OUT_OF_RESOURCES".
 const char* clStatusName(int status);

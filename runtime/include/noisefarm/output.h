@@ -118,8 +118,9 @@ void writeTextFile(const std::filesystem::path& path, std::string_view text,
                    bool executable = false);
 
 // Removes what a killed run left of writing `finals`: their temporary files (".<name>.nftmp-*"
-// beside each). Only these paths' own, so that other tasks writing other frames into the same
-// folder keep theirs. Returns how many were removed.
+// beside each) whose writer is gone (a live one holds a lock on each), so that a second run of
+// the same frames never deletes the first's; and only these paths' own, so that other tasks
+// writing other frames into the same folder keep theirs. Returns how many were removed.
 std::size_t removeStaleTemporaries(std::span<const std::filesystem::path> finals);
 
 // The names of the EXR header attributes noisefarm adds. The job's text may end in extra

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: Apache-2.0
+// Hostile input, through the CLI as a farm runs it: job text past the parser's limits, files
+// that are not regular where a job or an output is expected, sample lines that do not parse,
+// and strings that would forge a log line. Each case exits with its code and a message that
+// names the limit or the file, and leaves nothing behind (docs/reliability.md, "Limits").
+#include <sys/stat.h>
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/cli_runner.h"
+
+using Catch::Matchers::Contains;
+namespace test = noisefarm::test;
+
+namespace {
+
+std::string repeated(const std::string& text, int times) {
+  std::string out;
+  for (int i = 0; i < times; ++i) out += text;
+  return out;
+}
+
+// `validate` and `render` of the job `text`, written to job.toml in a fresh folder: both exit 2
+// with `message` (and file:line), and the folder holds the job alone afterwards.
+void requireRefused(const std::string& text, const std::string& message) {
+  for (const char* command : {"validate", "render"}) {
+    INFO(command);
+    const test::TempDir dir;
+    std::ofstream(dir.path() / "job.toml") << text;
+    const test::CliResult result = test::runCli({command, "job.toml"}, "", dir.path());
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains("ERROR: job.toml:") && Contains(message));
+    CHECK(dir.files() == std::vector<std::string>{"job.toml"});
+  }
+}
+
+constexpr const char* kJobStart = "[pattern]\ntype = \"perlin\"\n";
+
+}  // namespace
+
+TEST_CASE("job text past the parser's limits is refused with the limit named, never parsed",
+          "[cli][hostile]") {
+  // Thousands deep crashed toml11's recursive parser (a stack overflow) before the limits.
+  requireRefused(kJobStart + std::string("offset = ") + repeated("[", 6000) + repeated("]", 6000),
+                 "nest deeper than 32");
+  requireRefused(
+      kJobStart + std::string("offset = ") + repeated("{a = ", 5000) + "1" + repeated("}", 5000),
+      "nest deeper than 32");
+  // The limit itself: 32 levels parse (and fail later, as any wrong value does), 33 do not.
+  const test::TempDir dir;
+  std::ofstream(dir.path() / "job.toml")
+      << kJobStart << "offset = " << repeated("[", 32) << repeated("]", 32) << "\n";
+  const test::CliResult at_limit = test::runCli({"validate", "job.toml"}, "", dir.path());
+  CHECK(at_limit.exit_code == 2);
+  CHECK_THAT(at_limit.err, !Contains("nest deeper"));
+  requireRefused(kJobStart + std::string("offset = ") + repeated("[", 33) + repeated("]", 33),
+                 "nest deeper than 32");
+  // Brackets in strings and comments count for nothing.
+  std::ofstream(dir.path() / "quoted.toml")
+      << kJobStart << "# " << repeated("[", 100) << "\n[output]\npath = \"" << repeated("[", 100)
+      << ".####.exr\"\n";
+  CHECK(test::runCli({"validate", "quoted.toml"}, "", dir.path()).exit_code == 0);
+  // Long arrays parse in quadratic time; a large file takes memory and time.
+  std::string items = "1";
+  for (int i = 0; i < 5000; ++i) items += ",1";
+  requireRefused(kJobStart + std::string("offset = [") + items + "]", "more than 4096 items");
+  requireRefused(std::string(kJobStart) + "# " + std::string(std::size_t{1} << 20, 'x') + "\n",
+                 "more than 1048576 bytes");
+}
+
+TEST_CASE("a --set value past the limits is refused like a job's", "[cli][hostile]") {
+  const test::TempDir dir;
+  const test::CliResult result =
+      test::runCli({"validate", "--set", "pattern.offset=" + repeated("[", 6000)}, "", dir.path());
+  CHECK(result.exit_code == 2);
+  CHECK_THAT(result.err, Contains("ERROR: --set:1: TOML: arrays and inline tables nest deeper"));
+}
+
+TEST_CASE("a job file that is not a regular file is refused before it is read", "[cli][hostile]") {
+  const test::TempDir dir;
+  REQUIRE(::mkfifo((dir.path() / "fifo.toml").c_str(), 0600) == 0);
+  for (const std::string& file : {std::string("/dev/zero"), std::string("fifo.toml")}) {
+    INFO(file);
+    // A FIFO without a writer, read, would block for ever; /dev/zero would fill memory.
+    const test::CliResult result = test::runCli({"validate", file}, "", dir.path());
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains("a job file must be a regular file"));
+  }
+}
+
+TEST_CASE("outputs replace regular files only, and what they cannot replace is refused first",
+          "[cli][hostile]") {
+  const std::vector<std::string> small = {
+      "--set", "output.width=16", "--set", "output.height=8", "--frames",
+      "1-2",   "--preview",       "none"};
+  for (const char* kind : {"link", "fifo"}) {
+    INFO(kind);
+    const test::TempDir dir;
+    const std::filesystem::path frame = dir.path() / "f.0002.exr";
+    if (std::string(kind) == "link") {
+      std::filesystem::create_symlink("/dev/null", frame);
+    } else {
+      REQUIRE(::mkfifo(frame.c_str(), 0600) == 0);
+    }
+    for (const bool resume : {false, true}) {
+      std::vector<std::string> args = {"render", "--set", "output.path=f.####.exr"};
+      args.insert(args.end(), small.begin(), small.end());
+      if (resume) args.emplace_back("--resume");
+      const test::CliResult result = test::runCli(args, "", dir.path());
+      CHECK(result.exit_code == 2);
+      CHECK_THAT(result.err, Contains("f.0002.exr': is a") &&
+                                 Contains("noisefarm replaces only regular files"));
+      CHECK_FALSE(std::filesystem::exists(dir.path() / "f.0001.exr"));  // refused before
+    }
+  }
+  const test::TempDir dir;
+  std::vector<std::string> args = {"render", "--stats", "/dev/null"};
+  args.insert(args.end(), small.begin(), small.end());
+  const test::CliResult stats = test::runCli(args, "", dir.path());
+  CHECK(stats.exit_code == 2);
+  CHECK_THAT(stats.err, Contains("--stats: cannot write '/dev/null': is a device"));
+  CHECK(dir.files().empty());
+}
+
+TEST_CASE("sample reports every line it cannot read, and skips a header of names only",
+          "[cli][hostile]") {
+  for (const std::string& line :
+       {std::string("1e309"), std::string("1e-400"), std::string("0x10"), std::string("1\t2"),
+        std::string("1;2"), std::string("nan"), std::string("inf,1"), std::string("1\0", 2)}) {
+    INFO(line);
+    const test::CliResult result = test::runCli({"sample", "--noise", "perlin"}, line + "\n1\n");
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains("ERROR: stdin:1: point:"));
+    CHECK(result.out.empty());
+  }
+  const test::CliResult header = test::runCli({"sample", "--noise", "perlin"}, "x, y\n0.5,1\n");
+  CHECK(header.exit_code == 0);
+  CHECK(header.out.find('\n') == header.out.size() - 1);  // one value for one point
+}
+
+TEST_CASE("strings from a job are escaped in logs, so that none forges a line", "[cli][hostile]") {
+  const test::TempDir dir;
+  const test::CliResult saved = test::runCli(
+      {"render", "--set", "output.path=a\nERROR: forged\x1b[2K.####.exr", "--set", "output.width=8",
+       "--set", "output.height=4", "--frames", "1", "--preview", "none"},
+      "", dir.path());
+  CHECK(saved.exit_code == 0);
+  CHECK_THAT(saved.out, Contains("Saved: 'a\\nERROR: forged\\x1b[2K.0001.exr'"));
+  CHECK_THAT(saved.out + saved.err, !Contains("\nERROR: forged"));
+  std::ofstream(dir.path() / "job.toml") << kJobStart << "\"x\\nProgress: 100%\\u001b[2K\" = 1\n";
+  const test::CliResult refused = test::runCli({"validate", "job.toml"}, "", dir.path());
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Contains("x\\nProgress: 100%\\x1b[2K"));
+  CHECK_THAT(refused.err, !Contains("\nProgress:"));
+}
