@@ -158,3 +158,31 @@ TEST_CASE("strings from a job are escaped in logs, so that none forges a line", 
   CHECK_THAT(refused.err, Contains("x\\nProgress: 100%\\x1b[2K"));
   CHECK_THAT(refused.err, !Contains("\nProgress:"));
 }
+
+TEST_CASE("cache entries that are FIFOs, links or damaged are never read, and rebuilt",
+          "[cli][hostile]") {
+  const test::TempDir dir;
+  const std::string cache = "NOISEFARM_CACHE_DIR=" + (dir.path() / "cache").string();
+  const std::vector<std::string> args = {
+      "render",    "--set", "output.width=16", "--set", "output.height=8", "--frames", "1",
+      "--preview", "none",  "--output",        "none"};
+  // A program is stored the second time it is built (the first leaves a mark).
+  REQUIRE(test::runCli(args, "", dir.path(), {cache}).exit_code == 0);
+  REQUIRE(test::runCli(args, "", dir.path(), {cache}).exit_code == 0);
+  std::vector<std::filesystem::path> entries;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "cache/programs"))
+    if (entry.path().extension() == ".bin") entries.push_back(entry.path());
+  REQUIRE(!entries.empty());
+  const std::filesystem::path outside = dir.path() / "outside";
+  std::ofstream(outside) << "not the cache's";
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    std::filesystem::remove(entries[i]);
+    if (i % 3 == 0) REQUIRE(::mkfifo(entries[i].c_str(), 0600) == 0);
+    if (i % 3 == 1) std::filesystem::create_symlink(outside, entries[i]);
+    // A header claiming a huge payload: no allocation of that size, just a rebuild.
+    if (i % 3 == 2) std::ofstream(entries[i]) << "noisefarm-program 1\n" << std::string(16, '\xff');
+  }
+  const test::CliResult result = test::runCli(args, "", dir.path(), {cache});
+  CHECK(result.exit_code == 0);
+  CHECK(test::readFile(outside) == "not the cache's");
+}

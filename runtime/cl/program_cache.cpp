@@ -3,12 +3,16 @@
 // an empty KEY.built marks a program built from source once.
 #include "cl/program_cache.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string_view>
 
 #include "core/atomic_file.h"
@@ -97,19 +101,37 @@ std::optional<std::filesystem::path> programCacheFolder() {
 std::optional<std::vector<unsigned char>> loadProgramBinary(std::uint64_t key) {
   const std::optional<std::filesystem::path> folder = programCacheFolder();
   if (!folder) return std::nullopt;
-  std::ifstream in(fileFor(*folder, key), std::ios::binary);
-  std::string magic(kMagic.size(), '\0');
+  // A shared cache is written by others: only a regular file is read (a FIFO would block, a
+  // link could point anywhere), and its header must agree with its size before anything is
+  // allocated.
+  const int fd =
+      ::open(fileFor(*folder, key).c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  std::vector<unsigned char> entry;
+  struct stat status {};
+  if (::fstat(fd, &status) == 0 && S_ISREG(status.st_mode) &&
+      std::uint64_t(status.st_size) <= kMagic.size() + sizeof(Header) + (1ull << 30)) {
+    entry.resize(std::size_t(status.st_size));
+    std::size_t length = 0;
+    while (length < entry.size()) {
+      const ssize_t got = ::read(fd, entry.data() + length, entry.size() - length);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) break;
+      length += std::size_t(got);
+    }
+    entry.resize(length);
+  }
+  ::close(fd);
+  const std::size_t payload_start = kMagic.size() + sizeof(Header);
   Header header;
-  if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kMagic ||
-      !in.read(reinterpret_cast<char*>(&header), sizeof header) || header.size > (1ull << 30)) {
+  if (entry.size() < payload_start ||
+      std::string_view(reinterpret_cast<const char*>(entry.data()), kMagic.size()) != kMagic) {
     return std::nullopt;
   }
-  std::vector<unsigned char> payload(header.size);
-  if (!in.read(reinterpret_cast<char*>(payload.data()),
-               static_cast<std::streamsize>(header.size)) ||
-      in.peek() != std::char_traits<char>::eof() || payloadHash(payload) != header.hash) {
-    return std::nullopt;
-  }
+  std::memcpy(&header, entry.data() + kMagic.size(), sizeof header);
+  if (header.size != entry.size() - payload_start) return std::nullopt;
+  std::vector<unsigned char> payload(entry.begin() + std::ptrdiff_t(payload_start), entry.end());
+  if (payloadHash(payload) != header.hash) return std::nullopt;
   // Its time is when it was last used, for the pruning in storeProgramBinary.
   std::error_code ignored;
   std::filesystem::last_write_time(fileFor(*folder, key),
@@ -127,8 +149,11 @@ bool programBuiltBefore(std::uint64_t key) {
     return true;
   }
   std::filesystem::create_directories(*folder, error);
-  // A mark that cannot be written leaves the program uncached: that only costs time.
-  std::ofstream mark(markFor(*folder, key), std::ios::binary);
+  // A mark that cannot be written leaves the program uncached: that only costs time. Created
+  // new, never through a link (one dangling there could name any file).
+  const int mark = ::open(markFor(*folder, key).c_str(),
+                          O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (mark >= 0) ::close(mark);
   return false;
 }
 
