@@ -183,7 +183,7 @@ run() {
   [[ -x $stage/bin/noisefarm ]] || fail "nothing staged in $stage: run \`$0 prepare\` first"
   local glibc
   glibc=$(getconf GNU_LIBC_VERSION | awk '{print $2}')
-  [[ $(printf '%s\n' 2.36 "$glibc" | sort -V | head -1) == 2.36 ]] ||
+  [[ $(printf '%s\n' 2.36 "$glibc" | sort -V | sed -n 1p) == 2.36 ]] ||
     fail "the binaries were built against glibc 2.36 (Debian 12); this machine has $glibc"
 
   work=$(mktemp -d "${TMPDIR:-/tmp}/noisefarm-gpu-check.XXXXXX")
@@ -200,7 +200,7 @@ run() {
     pocl=$(ls "$root"/usr/lib/x86_64-linux-gnu/libpocl.so.2.*)
     libraries=$stage/lib:$root/usr/lib/x86_64-linux-gnu:$root/usr/lib/llvm-15/lib
   else
-    pocl=$(ldconfig -p | awk '/libpocl\.so\.2 / {print $NF; exit}')
+    pocl=$(ldconfig -p | awk '/libpocl\.so\.2 / {found = $NF} END {print found}')
     [[ -n $pocl ]] || fail "no runtime staged and no PoCL installed here"
     libraries=$stage/lib
   fi
@@ -225,7 +225,7 @@ run() {
 
   {
     echo "commit $(cat "$stage/commit" 2>/dev/null || echo unknown), $(date -u +%FT%TZ)"
-    echo "kernel $(uname -r), glibc $glibc, $(nproc) CPUs: $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
+    echo "kernel $(uname -r), glibc $glibc, $(nproc) CPUs: $(sed -n 's/^model name\s*: //p;T;q' /proc/cpuinfo)"
     command -v nvidia-smi >/dev/null && nvidia-smi --query-gpu=name,driver_version,memory.total \
       --format=csv,noheader
     echo "NVIDIA OpenCL: ${nvidia:-skipped}; PoCL: $pocl"
