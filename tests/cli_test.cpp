@@ -751,7 +751,7 @@ TEST_CASE("built programs are kept in noisefarm's cache; damaged entries are bui
   REQUIRE(entries(".bin").size() == 1);
   const std::filesystem::path entry = entries(".bin").front();
   const std::string stored = test::readFile(entry);
-  CHECK(stored.rfind("noisefarm-program 1\n", 0) == 0);
+  CHECK(stored.rfind("noisefarm-program 2\n", 0) == 0);
   // Served from the cache: the same pixels, the entry untouched.
   CHECK(render({"NOISEFARM_CACHE_DIR=" + cache}) == uncached);
   CHECK(test::readFile(entry) == stored);

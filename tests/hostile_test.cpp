@@ -180,9 +180,51 @@ TEST_CASE("cache entries that are FIFOs, links or damaged are never read, and re
     if (i % 3 == 0) REQUIRE(::mkfifo(entries[i].c_str(), 0600) == 0);
     if (i % 3 == 1) std::filesystem::create_symlink(outside, entries[i]);
     // A header claiming a huge payload: no allocation of that size, just a rebuild.
-    if (i % 3 == 2) std::ofstream(entries[i]) << "noisefarm-program 1\n" << std::string(16, '\xff');
+    if (i % 3 == 2) std::ofstream(entries[i]) << "noisefarm-program 2\n" << std::string(24, '\xff');
   }
   const test::CliResult result = test::runCli(args, "", dir.path(), {cache});
   CHECK(result.exit_code == 0);
   CHECK(test::readFile(outside) == "not the cache's");
+}
+
+TEST_CASE("a cache entry copied over another's, or writable by others, is never used",
+          "[cli][hostile]") {
+  const test::TempDir dir;
+  const std::string cache = "NOISEFARM_CACHE_DIR=" + (dir.path() / "cache").string();
+  auto render = [&](const std::string& type) {
+    const test::CliResult result =
+        test::runCli({"render", "--set", "pattern.type=" + type, "--set", "output.width=16",
+                      "--set", "output.height=8", "--set", "output.pixel=float", "--set",
+                      "output.path=" + type + ".exr", "--frames", "1", "--preview", "none"},
+                     "", dir.path(), {cache, "SOURCE_DATE_EPOCH=0"});
+    REQUIRE(result.exit_code == 0);
+    return test::readFile(dir.path() / (type + ".exr"));
+  };
+  auto entries = [&] {
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "cache/programs"))
+      if (entry.path().extension() == ".bin") files.push_back(entry.path());
+    return files;
+  };
+  const std::string value = render("value");
+  REQUIRE(render("value") == value);  // now stored
+  const std::filesystem::path value_entry = entries().front();
+  const std::string worley = render("worley");
+  REQUIRE(render("worley") == worley);
+  REQUIRE(entries().size() == 2);
+  const std::filesystem::path worley_entry =
+      entries()[0] == value_entry ? entries()[1] : entries()[0];
+  // Worley's program under value's name: its own hash is right, its key is not.
+  std::filesystem::copy_file(worley_entry, value_entry,
+                             std::filesystem::copy_options::overwrite_existing);
+  CHECK(render("value") == value);
+  CHECK(test::readFile(value_entry) != test::readFile(worley_entry));  // replaced
+  // Writable by the group: anyone in it could have put anything there.
+  std::filesystem::copy_file(worley_entry, value_entry,
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::permissions(worley_entry, std::filesystem::perms::group_write,
+                               std::filesystem::perm_options::add);
+  CHECK(render("worley") == worley);
+  CHECK((std::filesystem::status(worley_entry).permissions() &
+         std::filesystem::perms::group_write) == std::filesystem::perms::none);  // replaced
 }

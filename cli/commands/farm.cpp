@@ -84,7 +84,8 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
       ->type_name("T");
   app->add_option("--throttle", options->throttle,
                   "at most this many tasks running at once (--array=1-N%K)")
-      ->type_name("K");
+      ->type_name("K")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 20));
   app->add_option("-o,--script", options->script,
                   "write the script to this file (default: standard output; with --submit, "
                   "noisefarm-<job>.sbatch)")
@@ -116,7 +117,6 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
                          fmt::format("must be an integer in [1, {}] (the job's frames), got {}",
                                      frames, o.chunks));
         }
-        if (o.throttle < 0) throw JobError("", "--throttle", "must be an integer >= 1");
         if (!o.time.empty() &&
             !std::regex_match(o.time, std::regex("[0-9]+|([0-9]+-)?[0-9]+(:[0-9]+){0,2}"))) {
           throw JobError("", "--time",

@@ -105,6 +105,7 @@ std::vector<Found> discover() {
         info.lanes = laneCount(device.getInfo<CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT>());
       }
       applyFormFromEnvironment(info);
+      (void)detail::cacheBytes();  // a bad $NOISEFARM_CACHE_MIB fails here, before any work
       // Some drivers pad names with spaces or NULs.
       for (std::string* text : {&info.platform, &info.name, &info.vendor, &info.driver_version,
                                 &info.opencl_c_version}) {
@@ -273,11 +274,12 @@ cl::Program Device::Impl::program(const std::string& source, const std::string& 
   const std::uint64_t key = detail::fnv1a64(options, detail::fnv1a64(source));
   std::lock_guard lock(programs_mutex_);
   if (auto it = programs_.find(key); it != programs_.end()) return it->second;
-  // On disk the key also names the device and its driver, whose binaries only they read.
-  const std::uint64_t disk_key =
-      detail::fnv1a64(fmt::format("{}\n{}\n{}\n{}", info.platform, info.name, info.driver_version,
-                                  info.opencl_c_version),
-                      key);
+  // On disk the key also names the device and its driver, whose binaries only they read; whole,
+  // so that an entry is checked against all of it.
+  const std::string disk_key =
+      fmt::format("source {:016x}\noptions {}\nplatform {}\ndevice {}\ndriver {}\n{}\n",
+                  detail::fnv1a64(source), options, info.platform, info.name, info.driver_version,
+                  info.opencl_c_version);
   const std::string context_text =
       fmt::format("building the OpenCL program for device {}", info.id);
   auto build = [&](cl::Program program) {

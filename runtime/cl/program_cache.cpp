@@ -1,6 +1,7 @@
-// The program cache's files: KEY.bin holds "noisefarm-program 1\n", the payload's FNV-1a 64 and
-// size, then the payload, so that damage is caught here rather than by a driver handed garbage;
-// an empty KEY.built marks a program built from source once.
+// The program cache's files: HASH.bin (HASH: FNV-1a 64 of the key) holds "noisefarm-program
+// 2\n", the sizes of the key and the payload and the payload's FNV-1a 64, then the key's text and
+// the payload, so that damage, or an entry copied over another's, is caught here rather than by a
+// driver handed the wrong binary; an empty HASH.built marks a program built from source once.
 #include "cl/program_cache.h"
 
 #include <fcntl.h>
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -22,33 +24,59 @@
 namespace noisefarm::detail {
 namespace {
 
-constexpr std::string_view kMagic = "noisefarm-program 1\n";
+constexpr std::string_view kMagic = "noisefarm-program 2\n";
 // Beyond this (or $NOISEFARM_CACHE_MIB), storing an entry removes the least recently used ones
 // (PoCL's own cache grows to about this size over the test suite's 800 programs).
 constexpr std::uintmax_t kDefaultCacheMib = 256;
 
+}  // namespace
+
 std::uintmax_t cacheBytes() {
-  if (const char* mib = std::getenv("NOISEFARM_CACHE_MIB"); mib != nullptr && *mib != '\0') {
-    return std::strtoull(mib, nullptr, 10) << 20;
+  const char* text = std::getenv("NOISEFARM_CACHE_MIB");
+  if (text == nullptr || *text == '\0') return kDefaultCacheMib << 20;
+  std::uintmax_t mib = 0;
+  const std::string_view value = text;
+  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), mib);
+  if (error != std::errc() || end != value.data() + value.size() || mib > (1u << 24)) {
+    throw JobError("", "NOISEFARM_CACHE_MIB",
+                   fmt::format("must be a whole number of MiB in [0, 16777216] (0: no cache), "
+                               "got {:?}",
+                               printable(value)));
   }
-  return kDefaultCacheMib << 20;
+  return mib << 20;
 }
 
+namespace {
+
 struct Header {
-  std::uint64_t hash = 0;
-  std::uint64_t size = 0;
+  std::uint64_t hash = 0;  // the payload's
+  std::uint64_t size = 0;  // the payload's
+  std::uint64_t key_size = 0;
 };
+
+// An entry's key is a few hundred bytes (a hash, options, the device's names); its payload, a
+// driver's binary, a few MiB: a file beyond these is not read.
+constexpr std::uint64_t kMaxKeyBytes = 1 << 16;
+constexpr std::uint64_t kMaxPayloadBytes = std::uint64_t{1} << 30;
 
 std::uint64_t payloadHash(const std::vector<unsigned char>& payload) {
   return fnv1a64(std::string_view(reinterpret_cast<const char*>(payload.data()), payload.size()));
 }
 
-std::filesystem::path fileFor(const std::filesystem::path& folder, std::uint64_t key) {
-  return folder / fmt::format("{:016x}.bin", key);
+std::filesystem::path fileFor(const std::filesystem::path& folder, std::string_view key) {
+  return folder / fmt::format("{:016x}.bin", fnv1a64(key));
 }
 
-std::filesystem::path markFor(const std::filesystem::path& folder, std::uint64_t key) {
-  return folder / fmt::format("{:016x}.built", key);
+std::filesystem::path markFor(const std::filesystem::path& folder, std::string_view key) {
+  return folder / fmt::format("{:016x}.built", fnv1a64(key));
+}
+
+// Whether a cache file may be trusted: a regular file this user (or root) owns that nobody else
+// may write. In a folder others share, anyone can put a file there; it is not handed to the
+// driver (docs/reliability.md: a farm shares a cache by rendering under one account).
+bool trusted(const struct stat& status) {
+  return S_ISREG(status.st_mode) && (status.st_uid == ::geteuid() || status.st_uid == 0) &&
+         (status.st_mode & (S_IWGRP | S_IWOTH)) == 0;
 }
 
 // A mark, empty, still takes a block of the disk; counted so, the marks of programs never built
@@ -98,19 +126,19 @@ std::optional<std::filesystem::path> programCacheFolder() {
 
 }  // namespace
 
-std::optional<std::vector<unsigned char>> loadProgramBinary(std::uint64_t key) {
+std::optional<std::vector<unsigned char>> loadProgramBinary(const std::string& key) {
   const std::optional<std::filesystem::path> folder = programCacheFolder();
   if (!folder) return std::nullopt;
-  // A shared cache is written by others: only a regular file is read (a FIFO would block, a
-  // link could point anywhere), and its header must agree with its size before anything is
-  // allocated.
+  // Only a trusted regular file is read (a FIFO would block, a link could point anywhere), and
+  // its header must agree with its size before anything is allocated.
   const int fd =
       ::open(fileFor(*folder, key).c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return std::nullopt;
   std::vector<unsigned char> entry;
   struct stat status {};
-  if (::fstat(fd, &status) == 0 && S_ISREG(status.st_mode) &&
-      std::uint64_t(status.st_size) <= kMagic.size() + sizeof(Header) + (1ull << 30)) {
+  if (::fstat(fd, &status) == 0 && trusted(status) &&
+      std::uint64_t(status.st_size) <=
+          kMagic.size() + sizeof(Header) + kMaxKeyBytes + kMaxPayloadBytes) {
     entry.resize(std::size_t(status.st_size));
     std::size_t length = 0;
     while (length < entry.size()) {
@@ -122,14 +150,20 @@ std::optional<std::vector<unsigned char>> loadProgramBinary(std::uint64_t key) {
     entry.resize(length);
   }
   ::close(fd);
-  const std::size_t payload_start = kMagic.size() + sizeof(Header);
-  Header header;
-  if (entry.size() < payload_start ||
+  const std::size_t key_start = kMagic.size() + sizeof(Header);
+  if (entry.size() < key_start ||
       std::string_view(reinterpret_cast<const char*>(entry.data()), kMagic.size()) != kMagic) {
     return std::nullopt;
   }
+  Header header;
   std::memcpy(&header, entry.data() + kMagic.size(), sizeof header);
-  if (header.size != entry.size() - payload_start) return std::nullopt;
+  const std::size_t payload_start = key_start + key.size();
+  if (header.key_size != key.size() || entry.size() < payload_start ||
+      header.size != entry.size() - payload_start ||
+      std::string_view(reinterpret_cast<const char*>(entry.data()) + key_start, key.size()) !=
+          key) {
+    return std::nullopt;
+  }
   std::vector<unsigned char> payload(entry.begin() + std::ptrdiff_t(payload_start), entry.end());
   if (payloadHash(payload) != header.hash) return std::nullopt;
   // Its time is when it was last used, for the pruning in storeProgramBinary.
@@ -139,7 +173,7 @@ std::optional<std::vector<unsigned char>> loadProgramBinary(std::uint64_t key) {
   return payload;
 }
 
-bool programBuiltBefore(std::uint64_t key) {
+bool programBuiltBefore(const std::string& key) {
   const std::optional<std::filesystem::path> folder = programCacheFolder();
   if (!folder) return false;
   std::error_code error;
@@ -157,16 +191,18 @@ bool programBuiltBefore(std::uint64_t key) {
   return false;
 }
 
-void storeProgramBinary(std::uint64_t key, const std::vector<unsigned char>& binary) {
+void storeProgramBinary(const std::string& key, const std::vector<unsigned char>& binary) {
   const std::optional<std::filesystem::path> folder = programCacheFolder();
   if (!folder || binary.empty()) return;
   try {
     std::error_code error;
     std::filesystem::create_directories(*folder, error);
-    AtomicFile file(fileFor(*folder, key));
-    const Header header{payloadHash(binary), binary.size()};
+    // Nobody else may write it, whatever the umask: loadProgramBinary trusts no other file.
+    AtomicFile file(fileFor(*folder, key), 0644);
+    const Header header{payloadHash(binary), binary.size(), key.size()};
     file.write(kMagic.data(), kMagic.size());
     file.write(&header, sizeof header);
+    file.write(key.data(), key.size());
     file.write(binary.data(), binary.size());
     file.commit();
   } catch (const IoError&) {

@@ -14,21 +14,27 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace noisefarm::detail {
 
-// The binary stored under `key` (which names the source, options, device and driver), if a
-// whole one is there: a file that is truncated or not what was stored reads as none.
-std::optional<std::vector<unsigned char>> loadProgramBinary(std::uint64_t key);
+// The bytes of the cache's size limit: 256 MiB, or $NOISEFARM_CACHE_MIB (0: nothing kept).
+// Throws JobError when that is not a whole number of MiB.
+std::uintmax_t cacheBytes();
+
+// The binary stored under `key` (the text naming the source, options, platform, device and
+// driver), if a whole one is there under that very key, in a file this user owns and nobody
+// else may write: anything else (truncated, another key's, a FIFO, a link) reads as none.
+std::optional<std::vector<unsigned char>> loadProgramBinary(const std::string& key);
 
 // Whether the program under `key` was built from source before: true the second time on (until
 // its binary is stored), false the first, which leaves the mark that makes it true next time.
-bool programBuiltBefore(std::uint64_t key);
+bool programBuiltBefore(const std::string& key);
 
 // Stores `binary` under `key`, written whole or not at all (temporary file, renamed), then
 // removes its mark and the least recently used entries beyond 256 MiB ($NOISEFARM_CACHE_MIB).
 // A cache that cannot be written (read-only home, full disk) is skipped: it only saves time.
-void storeProgramBinary(std::uint64_t key, const std::vector<unsigned char>& binary);
+void storeProgramBinary(const std::string& key, const std::vector<unsigned char>& binary);
 
 }  // namespace noisefarm::detail
