@@ -10,6 +10,7 @@
 
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/cli_runner.h"
@@ -227,4 +228,26 @@ TEST_CASE("a cache entry copied over another's, or writable by others, is never 
   CHECK(render("worley") == worley);
   CHECK((std::filesystem::status(worley_entry).permissions() &
          std::filesystem::perms::group_write) == std::filesystem::perms::none);  // replaced
+}
+
+TEST_CASE("output names the system would refuse are refused before any folder is made",
+          "[cli][hostile]") {
+  const test::TempDir dir;
+  std::filesystem::create_symlink(dir.path() / "nowhere", dir.path() / "dangling");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"output.path=\"out/a\\u0000b.####.exr\"", "holds a NUL character"},
+      // 255 bytes a name on Linux, the temporary's decoration (14 bytes) included.
+      {"output.path=out/" + std::string(236, 'n') + ".####.exr", "is longer than the 241 bytes"},
+      {"output.path=out/" + std::string(256, 'd') + "/f.####.exr", "is longer than the 255 bytes"},
+      {"output.path=dangling/f.####.exr", "is a link to nothing"}};
+  for (const auto& [assignment, message] : cases) {
+    INFO(assignment);
+    const test::CliResult result =
+        test::runCli({"render", "--set", assignment, "--frames", "1", "--set", "output.width=8",
+                      "--set", "output.height=4", "--preview", "none"},
+                     "", dir.path());
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains(message));
+    CHECK_FALSE(std::filesystem::exists(dir.path() / "out"));
+  }
 }

@@ -407,14 +407,38 @@ Job loadJob(const std::filesystem::path& file, std::span<const std::string> over
 }
 
 void checkOutputLocation(const Job& job) {
+  // What the system would refuse at the first write, refused before any folder is made.
+  if (job.output.path.find('\0') != std::string::npos) {
+    throw JobError(job.source, "output.path", "holds a NUL character");
+  }
   const std::filesystem::path first = job.output.framePath(job.output.frames.frames().front());
   std::filesystem::path folder = std::filesystem::absolute(first).parent_path();
-  // The nearest existing ancestor must be a writable folder: render creates the rest.
+  // The nearest existing ancestor must be a writable folder: render creates the rest. A link
+  // to nothing on the way is no folder to create.
   std::filesystem::path existing = folder;
   std::error_code error;
   while (!std::filesystem::exists(existing, error) && existing.has_parent_path() &&
          existing != existing.parent_path()) {
+    if (std::filesystem::is_symlink(std::filesystem::symlink_status(existing, error))) {
+      throw JobError(job.source, "output.path",
+                     fmt::format("cannot create the folder '{}': '{}' is a link to nothing",
+                                 folder.string(), existing.string()));
+    }
     existing = existing.parent_path();
+  }
+  // Each name within the file system's limit, a frame's with its temporary's decoration
+  // (".NAME.nftmp-XXXXXX", AtomicFile) too.
+  const long name_max = ::pathconf(existing.c_str(), _PC_NAME_MAX);
+  const std::size_t limit = name_max > 0 ? std::size_t(name_max) : 255;
+  const std::size_t decoration = 1 + std::strlen(detail::kTemporaryMarker) + 6;
+  for (const std::filesystem::path& name : std::filesystem::absolute(first)) {
+    const bool file = name == first.filename();
+    if (name.string().size() + (file ? decoration : 0) > limit) {
+      throw JobError(
+          job.source, "output.path",
+          fmt::format("the name '{}' is longer than the {} bytes a name may have{}", name.string(),
+                      limit - (file ? decoration : 0), file ? " with its temporary's suffix" : ""));
+    }
   }
   if (!std::filesystem::is_directory(existing, error)) {
     throw JobError(job.source, "output.path",
