@@ -4,10 +4,12 @@
 // and strings that would forge a log line. Each case exits with its code and a message that
 // names the limit or the file, and leaves nothing behind (docs/reliability.md, "Limits").
 #include <sys/stat.h>
+#include <zlib.h>
 #include <catch2/catch.hpp>
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -249,5 +251,77 @@ TEST_CASE("output names the system would refuse are refused before any folder is
     CHECK(result.exit_code == 2);
     CHECK_THAT(result.err, Contains(message));
     CHECK_FALSE(std::filesystem::exists(dir.path() / "out"));
+  }
+}
+
+namespace {
+
+// A PNG of `width` x `height` 8-bit RGBA whose data is one deflated row: a header that claims
+// what its bytes cannot hold (a decompression bomb's shape).
+std::string claimingPng(std::uint32_t width, std::uint32_t height) {
+  auto big_endian = [](std::uint32_t value) {
+    return std::string{char(value >> 24), char(value >> 16), char(value >> 8), char(value)};
+  };
+  auto chunk = [&](const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    const auto crc =
+        std::uint32_t(::crc32(0, reinterpret_cast<const Bytef*>(body.data()), uInt(body.size())));
+    return big_endian(std::uint32_t(data.size())) + body + big_endian(crc);
+  };
+  const std::string row(1 + 4 * std::size_t{width}, '\0');
+  std::string deflated(::compressBound(uLong(row.size())), '\0');
+  uLongf deflated_size = uLongf(deflated.size());
+  ::compress(reinterpret_cast<Bytef*>(deflated.data()), &deflated_size,
+             reinterpret_cast<const Bytef*>(row.data()), uLong(row.size()));
+  deflated.resize(deflated_size);
+  return std::string("\x89PNG\r\n\x1a\n", 8) +
+         chunk("IHDR", big_endian(width) + big_endian(height) + std::string("\x08\x06\0\0\0", 5)) +
+         chunk("IDAT", deflated) + chunk("IEND", "");
+}
+
+}  // namespace
+
+TEST_CASE("an input image's header claiming more than its file holds is refused unallocated",
+          "[cli][hostile]") {
+  const test::TempDir dir;
+  std::ofstream(dir.path() / "bomb.png", std::ios::binary) << claimingPng(16000, 16000);
+  const test::CliResult result =
+      test::runCli({"validate", "--set", "pattern.type=image", "--set", "pattern.path=bomb.png"},
+                   "", dir.path());
+  CHECK(result.exit_code == 2);
+  CHECK_THAT(result.err, Contains("pattern.path") && Contains("claims 16000x16000 pixels"));
+  // The same shape at its true size reads.
+  std::ofstream(dir.path() / "row.png", std::ios::binary) << claimingPng(64, 1);
+  CHECK(test::runCli({"validate", "--set", "pattern.type=image", "--set", "pattern.path=row.png"},
+                     "", dir.path())
+            .exit_code == 0);
+}
+
+TEST_CASE("the host memory check counts the process's own limits (ulimit -v, ulimit -d)",
+          "[cli][hostile]") {
+#if defined(__SANITIZE_ADDRESS__)
+  WARN("AddressSanitizer reserves terabytes of address space: no ulimit -v here");
+  return;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  WARN("AddressSanitizer reserves terabytes of address space: no ulimit -v here");
+  return;
+#endif
+#endif
+  const test::TempDir dir;
+  for (const char* limit : {"-v 3000000", "-d 3000000"}) {
+    INFO(limit);
+    // 8192 x 8192 frames need about 10 GiB in flight: more than 3 GB allow, whatever is free.
+    const test::CliResult result =
+        test::runProgram("bash",
+                         {"-c",
+                          fmt::format("ulimit {}; exec \"$0\" render --set output.width=8192 --set "
+                                      "output.height=8192 --frames 1 --preview none",
+                                      limit),
+                          test::executablePath()},
+                         "", dir.path());
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains("of host memory in flight, more than the"));
+    CHECK(dir.files().empty());
   }
 }

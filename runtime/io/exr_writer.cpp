@@ -442,7 +442,7 @@ void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const
 }
 
 FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_hash,
-                      std::int64_t frame) {
+                      std::int64_t frame, int width, int height) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) return {FrameState::kMissing, "missing"};
   try {
@@ -460,22 +460,34 @@ FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_
     if (number->value() != frame) {
       return {FrameState::kForeign, fmt::format("frame {}'s pixels", number->value())};
     }
+    const Imath::Box2i window = header.dataWindow();
+    const std::int64_t columns = std::int64_t{window.max.x} - window.min.x + 1;
+    const std::int64_t rows = std::int64_t{window.max.y} - window.min.y + 1;
+    if (columns != width || rows != height) {
+      return {FrameState::kDamaged,
+              fmt::format("{}x{}, not the job's {}x{}", columns, rows, width, height)};
+    }
+    // noisefarm writes at most 9 (RGBA or a value, a gradient's 4): more is not its frame,
+    // and each would take a frame's memory to decode.
+    std::size_t channels = 0;
+    for (auto channel = header.channels().begin(); channel != header.channels().end(); ++channel)
+      ++channels;
+    if (channels > 9) return {FrameState::kForeign, fmt::format("{} channels", channels)};
     if (!input.isComplete()) return {FrameState::kDamaged, "truncated (pixels missing)"};
     // Decode every pixel: a file can hold all its chunks and still be corrupt.
-    const Imath::Box2i window = header.dataWindow();
-    const auto width = static_cast<std::size_t>(std::int64_t{window.max.x} - window.min.x + 1);
-    const auto height = static_cast<std::size_t>(std::int64_t{window.max.y} - window.min.y + 1);
+    const auto plane_width = static_cast<std::size_t>(width);
+    const auto plane_height = static_cast<std::size_t>(height);
     Imf::FrameBuffer frame_buffer;
     std::vector<std::vector<char>> planes;
     for (auto channel = header.channels().begin(); channel != header.channels().end(); ++channel) {
       const std::size_t size = channel.channel().type == Imf::PixelType::HALF ? 2 : 4;
-      char* plane = planes.emplace_back(size * width * height).data();
-      char* origin =
-          plane - (static_cast<std::ptrdiff_t>(window.min.x) +
-                   static_cast<std::ptrdiff_t>(window.min.y) * static_cast<std::ptrdiff_t>(width)) *
-                      static_cast<std::ptrdiff_t>(size);
+      char* plane = planes.emplace_back(size * plane_width * plane_height).data();
+      char* origin = plane - (static_cast<std::ptrdiff_t>(window.min.x) +
+                              static_cast<std::ptrdiff_t>(window.min.y) *
+                                  static_cast<std::ptrdiff_t>(plane_width)) *
+                                 static_cast<std::ptrdiff_t>(size);
       frame_buffer.insert(channel.name(),
-                          Imf::Slice(channel.channel().type, origin, size, size * width));
+                          Imf::Slice(channel.channel().type, origin, size, size * plane_width));
     }
     input.setFrameBuffer(frame_buffer);
     input.readPixels(window.min.y, window.max.y);

@@ -60,8 +60,8 @@ void onPngError(png_structp png, png_const_charp message) {
 
 void onPngWarning(png_structp, png_const_charp) {}
 
-bool readPngCodes(std::FILE* stream, std::int64_t max_pixels, PngCodes& codes,
-                  std::vector<png_bytep>& rows, std::string& error) {
+bool readPngCodes(std::FILE* stream, std::uint64_t file_bytes, std::int64_t max_pixels,
+                  PngCodes& codes, std::vector<png_bytep>& rows, std::string& error) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, onPngError, onPngWarning);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
   if (info == nullptr) {
@@ -80,6 +80,15 @@ bool readPngCodes(std::FILE* stream, std::int64_t max_pixels, PngCodes& codes,
   if (std::int64_t{codes.width} * codes.height > max_pixels) {
     png_destroy_read_struct(&png, &info, nullptr);
     return true;  // the caller reports the size
+  }
+  // Deflate packs at most 1032 bytes into one: a header claiming more rows than its file could
+  // hold is refused before they are allocated (a 200 KB file could otherwise cost gigabytes).
+  const std::uint64_t raw_bytes = std::uint64_t{png_get_rowbytes(png, info) + 1} * codes.height;
+  if (raw_bytes > 1032 * file_bytes + 65536) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    error = fmt::format("its header claims {}x{} pixels, more than its {} bytes can hold",
+                        codes.width, codes.height, file_bytes);
+    return false;
   }
   int intent = 0;
   double gamma = 0;
@@ -117,7 +126,10 @@ InputImage readPng(const std::filesystem::path& file, ImageChannel channel, std:
   PngCodes codes;
   std::vector<png_bytep> rows;
   std::string error;
-  if (stream == nullptr || !readPngCodes(stream.get(), max_pixels, codes, rows, error)) {
+  std::error_code size_error;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(file, size_error);
+  if (stream == nullptr ||
+      !readPngCodes(stream.get(), size_error ? 0 : file_bytes, max_pixels, codes, rows, error)) {
     throw place.error(key, fmt::format("cannot read '{}' as PNG: {}", file.string(),
                                        stream == nullptr ? "cannot open it" : error));
   }

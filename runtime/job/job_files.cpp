@@ -18,7 +18,7 @@ void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const
 }
 
 FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::int64_t frame) {
-  return checkFrame(path, job.hash, frame);
+  return checkFrame(path, job.hash, frame, job.output.width, job.output.height);
 }
 
 }  // namespace noisefarm

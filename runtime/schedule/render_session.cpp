@@ -3,10 +3,14 @@
 #include "noisefarm/render_session.h"
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <fstream>
+#include <string_view>
+#include <utility>
 
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
@@ -18,8 +22,20 @@ std::filesystem::path besideFrame(const std::filesystem::path& frame, const char
   return std::filesystem::path(frame).replace_extension(extension);
 }
 
+// A field of /proc/self/status in bytes ("VmSize:  123 kB"), 0 where unknown.
+std::uint64_t ownStatusBytes(std::string_view field) {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.starts_with(field) && line.size() > field.size() && line[field.size()] == ':') {
+      return std::strtoull(line.c_str() + field.size() + 1, nullptr, 10) * 1024;
+    }
+  }
+  return 0;
+}
+
 // The host memory a job may use: what the kernel says is available, or less where a cgroup
-// (a container, a farm's task) allows less.
+// (a container, a farm's task) allows less, or where this process's own limits (ulimit -v,
+// ulimit -d) leave less room than it already takes. A limit passed would make the driver abort.
 std::uint64_t availableHostBytes() {
   std::uint64_t available = 0;
   std::ifstream meminfo("/proc/meminfo");
@@ -30,6 +46,13 @@ std::uint64_t availableHostBytes() {
   std::string limit;
   if (cgroup >> limit && !limit.empty() && std::isdigit(static_cast<unsigned char>(limit[0]))) {
     available = std::min<std::uint64_t>(available, std::stoull(limit));
+  }
+  for (const auto& [resource, field] :
+       {std::pair{RLIMIT_AS, "VmSize"}, std::pair{RLIMIT_DATA, "VmData"}}) {
+    struct rlimit own {};
+    if (::getrlimit(resource, &own) != 0 || own.rlim_cur == RLIM_INFINITY) continue;
+    const std::uint64_t used = ownStatusBytes(field);
+    available = std::min<std::uint64_t>(available, own.rlim_cur > used ? own.rlim_cur - used : 1);
   }
   return available;
 }

@@ -62,11 +62,12 @@ struct FrameCheck {
   std::string reason;  // why it is not complete, for the log
 };
 
-// Checks the EXR at `path` against frame `frame` of the job whose hash is `job_hash`: its
-// header's job hash and frame number, and every pixel decoded (a truncated file's header alone
-// reads fine).
+// Checks the EXR at `path` against frame `frame` of the job whose hash is `job_hash` and whose
+// frames are width x height: its header's job hash, frame number and size (checked before any
+// pixel is allocated: a header can claim any size), and every pixel decoded (a truncated file's
+// header alone reads fine).
 FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_hash,
-                      std::int64_t frame);
+                      std::int64_t frame, int width, int height);
 
 // The 8-bit sRGB RGB pixels of `image` composited over black (its colour is premultiplied)
 // through `tone`, rows top to bottom: what PNG and video previews show.
