@@ -325,3 +325,22 @@ TEST_CASE("the host memory check counts the process's own limits (ulimit -v, uli
     CHECK(dir.files().empty());
   }
 }
+
+TEST_CASE("settings from the environment and flags are validated, never ignored",
+          "[cli][hostile]") {
+  const test::TempDir dir;
+  for (const char* value : {"abc", "-1", "12x", "99999999999"}) {
+    INFO(value);
+    const test::CliResult result =
+        test::runCli({"render", "--set", "output.width=8", "--set", "output.height=4", "--frames",
+                      "1", "--preview", "none"},
+                     "", dir.path(), {std::string("NOISEFARM_CACHE_MIB=") + value});
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains("NOISEFARM_CACHE_MIB: must be a whole number of MiB"));
+    CHECK(dir.files().empty());
+  }
+  const test::CliResult throttle =
+      test::runCli({"farm", "slurm", "--chunks", "2", "--throttle", "0"}, "", dir.path());
+  CHECK(throttle.exit_code == 2);
+  CHECK_THAT(throttle.err, Contains("--throttle"));
+}
