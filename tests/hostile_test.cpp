@@ -344,3 +344,29 @@ TEST_CASE("settings from the environment and flags are validated, never ignored"
   CHECK(throttle.exit_code == 2);
   CHECK_THAT(throttle.err, Contains("--throttle"));
 }
+
+namespace {
+
+// A job of `levels` warps, each the `slot` (source or displacement) of the one before.
+std::string nestedWarps(int levels, const std::string& slot) {
+  std::string text = "[pattern]\ntype = \"warp\"\n";
+  std::string path = "pattern";
+  for (int level = 1; level <= levels; ++level) {
+    path += "." + slot;
+    text += fmt::format("[{}]\ntype = \"{}\"\n", path, level < levels ? "warp" : "perlin");
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("a pattern's cost is bounded: nested warps and fractals multiply it", "[cli][hostile]") {
+  // Each warp evaluates its displacement three times (once an axis): 20 deep is 10^10 a sample.
+  requireRefused(nestedWarps(20, "displacement"), "nodes a sample");
+  // Deeper than the tables one header may name, whatever the slot.
+  requireRefused(nestedWarps(40, "source"), "nest tables deeper than 32");
+  // Every example is far within it, and so is a chain that costs only its length.
+  const test::TempDir dir;
+  std::ofstream(dir.path() / "chain.toml") << nestedWarps(8, "source");
+  CHECK(test::runCli({"validate", "chain.toml"}, "", dir.path()).exit_code == 0);
+}

@@ -322,6 +322,12 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   std::vector<NodeTable> pattern_tables;
   job.pattern.root = PatternReader(source_name, folder, limits.max_pixels, pattern_tables)
                          .read(pattern_table, "pattern", root_keys, 0, 0);
+  if (const double cost = job.pattern.root.cost(); cost > kMaxPatternCost) {
+    throw JobError(source_name, "pattern",
+                   fmt::format("evaluates {:.3g} nodes a sample (nested warps and fractals "
+                               "multiply their children's), more than {}, the limit",
+                               cost, kMaxPatternCost));
+  }
   // cppcheck-suppress containerOutOfBounds ; read() appends the root's table before any other
   Resolved& pat = pattern_tables.front().values;
   const KeyPlace root_place = {.prefix = "pattern.", .where = [&](const std::string& key) {

@@ -39,7 +39,19 @@ void checkTomlBounds(std::string_view text, const std::string& source) {
                    fmt::format("more than {} bytes (1 MiB), the limit", kMaxJobBytes));
   }
   int line = 1;
-  std::vector<std::size_t> open;  // the separators seen in each open array or inline table
+  auto refuse = [&](const std::string& what) {
+    throw JobError(fmt::format("{}:{}", source, line), "TOML",
+                   fmt::format("{} deeper than {}, the limit", what, kMaxTomlNesting));
+  };
+  struct Open {
+    char bracket;                // '[' an array, '{' an inline table
+    std::size_t separators = 0;  // its commas
+  };
+  std::vector<Open> open;
+  // Where a key is read (a line's start outside brackets, an inline table's start and each
+  // item), and the dots of the dotted key or table header read: each is a table more.
+  bool key = true;
+  int dots = 0;
   // Table headers ([a.b], [[a]]) open at the start of a line; only values' brackets nest.
   bool line_start = true;
   int header_depth = 0;
@@ -48,6 +60,10 @@ void checkTomlBounds(std::string_view text, const std::string& source) {
     if (c == '\n') {
       ++line;
       line_start = true;
+      if (open.empty()) {
+        key = true;
+        dots = 0;
+      }
       continue;
     }
     if (c == '#') {
@@ -68,22 +84,28 @@ void checkTomlBounds(std::string_view text, const std::string& source) {
       header_depth += c == '[' ? 1 : -1;
       continue;
     }
-    if (c == '[' || c == '{') {
-      open.push_back(0);
-      if (open.size() > std::size_t(kMaxTomlNesting)) {
-        throw JobError(fmt::format("{}:{}", source, line), "TOML",
-                       fmt::format("arrays and inline tables nest deeper than {}, the limit",
-                                   kMaxTomlNesting));
-      }
+    if (c == '.' && (key || header_depth > 0)) {
+      if (++dots > kMaxTomlNesting) refuse("dotted keys and table headers nest tables");
+    } else if (c == '=') {
+      key = false;
+      dots = 0;
+    } else if (c == '[' || c == '{') {
+      open.push_back({c});
+      if (open.size() > std::size_t(kMaxTomlNesting)) refuse("arrays and inline tables nest");
+      key = c == '{';
+      dots = 0;
     } else if (c == ']' || c == '}') {
       if (!open.empty()) open.pop_back();
+      key = false;
     } else if (c == ',' && !open.empty()) {
-      if (++open.back() >= kMaxTomlArrayItems) {
+      if (++open.back().separators >= kMaxTomlArrayItems) {
         throw JobError(fmt::format("{}:{}", source, line), "TOML",
                        fmt::format("an array or inline table holds more than {} items, the "
                                    "limit",
                                    kMaxTomlArrayItems));
       }
+      key = open.back().bracket == '{';
+      dots = 0;
     }
   }
 }

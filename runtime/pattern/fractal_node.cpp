@@ -131,6 +131,11 @@ class FractalNodes final : public NodeType {
     return fractal.normalize ? detail::normalizedDisplay(display, ownRange(node, footprint))
                              : display;
   }
+  double childEvaluations(const PatternNode& node, std::size_t /*child*/) const override {
+    // Auto octaves follow the frame: counted at their most.
+    return std::ceil(node.fractal.auto_octaves ? maxOctaves(node.fractal.lacunarity)
+                                               : node.fractal.octaves);
+  }
   bool hasLaneForm(const PatternNode& node) const override {
     return node.children.front().kind->hasLaneForm(node.children.front());
   }

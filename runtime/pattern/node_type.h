@@ -64,6 +64,11 @@ class NodeType {
   virtual bool hasLaneForm(const PatternNode& /*node*/) const { return false; }
   // The lane vectors a work-item evaluates where the pattern is this node alone (1 or 2).
   virtual int laneVectors(const PatternNode& /*node*/) const { return 1; }
+  // How many times the node evaluates its child `child` for one sample (a fractal each octave,
+  // a warp its displacement once per axis and step): what the pattern's cost multiplies by.
+  virtual double childEvaluations(const PatternNode& /*node*/, std::size_t /*child*/) const {
+    return 1;
+  }
   // What `noisefarm schema` (and docs/jobs.md) lists of the kind: its keys under titles.
   virtual std::vector<PatternKeys> schema() const = 0;
   // Writes the node's OpenCL function, its children's first, and returns its name.

@@ -179,6 +179,13 @@ const std::string& PatternNode::type() const { return kind->name(*this); }
 
 Range PatternNode::range(double footprint) const { return kind->range(*this, footprint); }
 
+double PatternNode::cost() const {
+  double total = 1;
+  for (std::size_t i = 0; i < children.size(); ++i)
+    total += kind->childEvaluations(*this, i) * children[i].cost();
+  return total;
+}
+
 Range PatternNode::displayRange(double footprint) const {
   return kind->displayRange(*this, footprint);
 }

@@ -52,6 +52,10 @@ class WarpNodes final : public OneTypeNodeType {
     node.warp.scale = std::get<double>(values.at("scale"));
     node.warp.depth = static_cast<int>(std::get<std::int64_t>(values.at("depth")));
   }
+  double childEvaluations(const PatternNode& node, std::size_t child) const override {
+    return child == 0 ? 1.0
+                      : double(node.warp.depth) * node.dimensions();  // kernels/pattern/warp.h
+  }
   Range range(const PatternNode& node, double footprint) const override {
     return node.children.front().range(footprint);
   }

@@ -104,7 +104,16 @@ struct PatternNode {
   // span `footprint` noise-space units (which auto octaves depend on).
   Range range(double footprint) const;
   Range displayRange(double footprint) const;
+  // The nodes evaluated for one sample, each as often as its parents evaluate it (nested warps
+  // and fractals multiply): what a job's pattern is bounded by (kMaxPatternCost).
+  double cost() const;
 };
+
+// The most node evaluations a pattern may take a sample. The examples take 7 to 38; a 16-octave
+// fractal of a 3D warp by a 16-octave displacement, 848; twenty warps each displacing the next,
+// 10^10. The kernels inline every evaluation, so PoCL's compile time grows with it too (about
+// 0.1 s each): the limit keeps a job within minutes.
+inline constexpr double kMaxPatternCost = 1024;
 
 // The basis of a fractal whose [.noise] table does not say: the hashed perlin, which PoCL
 // vectorises (perlin-improved, the table-exact one, gathers from its table per corner).
