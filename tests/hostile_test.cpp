@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "noisefarm/error.h"
 #include "support/cli_runner.h"
 
 using Catch::Matchers::Contains;
@@ -369,4 +370,17 @@ TEST_CASE("a pattern's cost is bounded: nested warps and fractals multiply it", 
   const test::TempDir dir;
   std::ofstream(dir.path() / "chain.toml") << nestedWarps(8, "source");
   CHECK(test::runCli({"validate", "chain.toml"}, "", dir.path()).exit_code == 0);
+}
+
+TEST_CASE("README, docs/farm.md and docs/reliability.md show the program's exit codes",
+          "[cli][docs]") {
+  const std::string table = noisefarm::exitCodesMarkdown();
+  for (const char* doc : {"README.md", "docs/farm.md", "docs/reliability.md"}) {
+    INFO(doc);
+    CHECK_THAT(test::readFile(test::sourceDir() / doc), Contains(table));
+  }
+  const test::CliResult help = test::runCli({"render", "--help"});
+  CHECK_THAT(help.out, Contains(noisefarm::exitCodesText()));
+  const test::CliResult manual = test::runCli({"manpage"});
+  CHECK_THAT(manual.out, Contains(".SH EXIT STATUS"));
 }

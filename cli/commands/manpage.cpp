@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands/commands.h"
+#include "noisefarm/error.h"
 #include "noisefarm/version.h"
 
 namespace noisefarm::cli {
@@ -80,7 +81,9 @@ std::string manPage(const CLI::App& root) {
   for (const CLI::App* sub : namedSubcommands(root)) {
     writeCommand(out, *sub, sub->get_name());
   }
-  out << ".SH NOTES\n.nf\n"
+  out << ".SH EXIT STATUS\n.nf\n"
+      << roff(exitCodesText()) << ".fi\n"
+      << ".SH NOTES\n.nf\n"
       << roff(root.get_footer()) << "\n.fi\n"
       << ".SH SEE ALSO\nThe documentation under docs/ in the source tree: jobs.md (every job key, "
          "also `noisefarm schema`), patterns.md, noise.md, farm.md, performance.md.\n";

@@ -106,9 +106,8 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
       "  noisefarm render job.toml --output none --stats stats.json   # throughput only\n"
       "  noisefarm render job.toml --frames 1001-1240 --chunk 3/8 --resume   # a farm task\n"
       "\nLogs (stdout not a terminal): per frame \"Saved: '<path>'\" and \"Progress: NN%\" lines;\n"
-      "errors start with ERROR: on stderr. Exit codes: 0 every requested frame written, 1 render\n"
-      "failure (retry), 2 bad job or arguments (do not retry), 3 output I/O failure (disk full,\n"
-      "permissions), 129/130/143 interrupted by SIGHUP/SIGINT/SIGTERM. See docs/farm.md.");
+      "errors start with ERROR: on stderr. Exit codes (docs/farm.md):\n" +
+      exitCodesText());
   return {app, [options, flags, &global] { return render(*options, *flags, global); }};
 }
 

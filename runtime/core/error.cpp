@@ -5,6 +5,43 @@
 
 namespace noisefarm {
 
+std::span<const ExitCodeMeaning> exitCodeMeanings() {
+  static constexpr ExitCodeMeaning kMeanings[] = {
+      {"0", "every requested frame is written (or was, with `--resume`)", "-"},
+      {"1", "render failure: no device could render (an OpenCL error, a device out of memory)",
+       "yes, elsewhere"},
+      {"2",
+       "bad job, arguments, environment or output location, found before any work (the message "
+       "names the key, flag or path)",
+       "no"},
+      {"3",
+       "output failure while writing: disk full, permissions, a file that may not be replaced, "
+       "frames not whole for `preview`",
+       "after fixing the storage"},
+      {"129 / 130 / 143", "stopped by SIGHUP / SIGINT / SIGTERM: every frame written is whole",
+       "yes, `--resume`"},
+  };
+  return kMeanings;
+}
+
+std::string exitCodesMarkdown() {
+  std::string table = "| code | meaning | retry? |\n|---|---|---|\n";
+  for (const ExitCodeMeaning& row : exitCodeMeanings())
+    table += fmt::format("| {} | {} | {} |\n", row.code, row.meaning, row.retry);
+  return table;
+}
+
+std::string exitCodesText() {
+  std::string text;
+  for (const ExitCodeMeaning& row : exitCodeMeanings()) {
+    std::string line = fmt::format("  {:<16}{}", row.code, row.meaning);
+    if (std::string_view(row.retry) != "-") line += fmt::format("; retry: {}", row.retry);
+    std::erase(line, '`');
+    text += line + "\n";
+  }
+  return text;
+}
+
 BuildError::BuildError(const std::string& device, const std::string& options,
                        const std::string& log)
     : Error(fmt::format("the OpenCL program did not build on device {} (options: \"{}\"):\n{}",

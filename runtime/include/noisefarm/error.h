@@ -1,6 +1,7 @@
 // The exceptions the runtime throws; each maps to one of the CLI's documented exit codes.
 #pragma once
 
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -14,6 +15,20 @@ enum class ExitCode : int {
   kBadInput = 2,       // bad arguments or job: retrying cannot help
   kOutputFailure = 3,  // the output could not be written (disk full, permissions)
 };
+
+// What each exit code means and whether a farm should retry: the one table that README.md,
+// docs/farm.md, docs/reliability.md, `render --help` and the manual page show (a test compares
+// them). Signals' codes (128 + the signal) close it.
+struct ExitCodeMeaning {
+  const char* code;  // "0", or "129 / 130 / 143"
+  const char* meaning;
+  const char* retry;
+};
+std::span<const ExitCodeMeaning> exitCodeMeanings();
+// The table in Markdown, as the docs show it.
+std::string exitCodesMarkdown();
+// The table as plain lines ("  2    bad job ... (retry: no)"), for --help and the manual page.
+std::string exitCodesText();
 
 class Error : public std::runtime_error {
  public:
