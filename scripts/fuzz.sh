@@ -27,5 +27,8 @@ run() {
   return "$status"
 }
 
-run fuzz_job tests/fuzz/regressions/job examples
+# Jobs up to 32 KiB, so that mutations reach the parser's limits (33 levels, 4097 items).
+run fuzz_job tests/fuzz/regressions/job examples tests/fuzz/job -dict=tests/fuzz/job.dict \
+  -max_len=32768
 run fuzz_points tests/fuzz/regressions/points tests/fuzz/points
+run fuzz_cache tests/fuzz/regressions/cache tests/fuzz/cache -dict=tests/fuzz/cache.dict
