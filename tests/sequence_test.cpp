@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -244,20 +245,39 @@ TEST_CASE("SIGTERM and SIGHUP stop a render cleanly: exit 143 and 129, every fil
   }
 }
 
-TEST_CASE("a second stop signal a second after the first ends the render at once",
+TEST_CASE("a stop signal ends the render within a second, even while a frame takes hours",
           "[sequence][cli]") {
   noisefarm::test::TempDir dir;
-  // Device 0:1 takes hours a frame, so a clean stop would wait for its first one. The first
-  // signal goes once 0:0 has written a frame and half a second more: 0:1 started its frame then.
+  // Device 0:1 takes hours a frame, so a clean stop would wait for it (as for a kernel build).
+  // The signal goes once 0:0 has written a frame and half a second more: 0:1 started its frame.
+  const auto started = std::chrono::steady_clock::now();
   const noisefarm::test::CliResult result =
       renderSignalled(dir, "ls out/*.exr >/dev/null 2>&1 && sleep 0.5",
-                      // Not gone 5 s after the second signal: killed, and the exit code says so.
-                      "kill -INT $pid; sleep 1.5; kill -INT $pid\n"
-                      "for i in $(seq 50); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done\n"
+                      // Not gone 10 s after the signal: killed, and the exit code says so.
+                      "kill -INT $pid\n"
+                      "for i in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done\n"
                       "kill -KILL $pid 2>/dev/null",
                       {"NOISEFARM_FAULT=0:1:slow=1e7"});
   CHECK(result.exit_code == 130);
-  CHECK_THAT(result.err, !Contains("stopped by SIGINT"));
+  CHECK_THAT(result.err, Contains("ERROR: stopped by SIGINT: ended 1 s later"));
+  CHECK(std::chrono::steady_clock::now() - started < std::chrono::seconds(30));
+  for (const std::string& file : dir.files()) {
+    INFO(file);
+    CHECK(file.find("nftmp") == std::string::npos);
+    if (file.ends_with(".exr")) CHECK(noisefarm::readExr(dir.path() / file).width == 160);
+  }
+}
+
+TEST_CASE("a stop signal during a program build ends the render within a second",
+          "[sequence][cli]") {
+  noisefarm::test::TempDir dir;
+  // No cache, PoCL's own emptied: the first frames wait seconds for their kernels' build.
+  const noisefarm::test::CliResult result = renderSignalled(
+      dir, "sleep 0.3", "kill -TERM $pid",
+      {"NOISEFARM_CACHE_DIR=off", "POCL_CACHE_DIR=" + (dir.path() / "pocl-cache").string()});
+  CHECK(result.exit_code == 143);
+  CHECK_THAT(result.err, Contains("ERROR: stopped by SIGTERM: ended 1 s later"));
+  for (const std::string& file : dir.files()) CHECK(file.find("nftmp") == std::string::npos);
 }
 
 TEST_CASE("a CPU split by --cpu-units into sub-devices shares the frames", "[sequence][cli]") {

@@ -6,8 +6,9 @@
 namespace noisefarm::cli {
 
 // From now on the first SIGINT, SIGTERM or SIGHUP stops a render cleanly (the frames rendered are
-// written, no file is left half-written); one that comes a second or more later ends the
-// process at once.
+// written, no file is left half-written), within a second: past it (a program build, a long
+// frame) the process ends there, its temporaries removed. One that comes a second or more later
+// ends the process at once.
 void catchStopSignals();
 
 // 0 until a stop signal came, then its number.

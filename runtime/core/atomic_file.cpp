@@ -10,10 +10,38 @@
 
 #include <cerrno>
 #include <cstring>
+#include <mutex>
+#include <set>
+#include <string>
 
 #include "noisefarm/error.h"
 
 namespace noisefarm::detail {
+namespace {
+
+std::mutex g_live_mutex;
+std::set<std::string> g_live_temporaries;
+bool g_ending = false;  // removeLiveTemporaries ran: a temporary made after it goes at once
+
+void setLive(const std::filesystem::path& temporary, bool live) {
+  const std::lock_guard lock(g_live_mutex);
+  if (live && g_ending) {
+    ::unlink(temporary.c_str());
+  } else if (live) {
+    g_live_temporaries.insert(temporary.string());
+  } else {
+    g_live_temporaries.erase(temporary.string());
+  }
+}
+
+}  // namespace
+
+void removeLiveTemporaries() {
+  const std::lock_guard lock(g_live_mutex);
+  for (const std::string& temporary : g_live_temporaries) ::unlink(temporary.c_str());
+  g_live_temporaries.clear();
+  g_ending = true;
+}
 
 void checkReplaceable(const std::filesystem::path& path) {
   struct stat status {};
@@ -35,6 +63,7 @@ AtomicFile::AtomicFile(std::filesystem::path final_path, unsigned mode)
   fd_ = ::mkostemp(pattern.data(), O_CLOEXEC);  // no child (ffmpeg) holds it, or its lock
   if (fd_ < 0) fail("cannot create a temporary file");
   temporary_path_ = pattern;
+  setLive(temporary_path_, true);
   // Held until the file is renamed into place: it tells another run's clean-up
   // (removeStaleTemporaries) that this temporary's owner is alive. The kernel drops it when
   // the process dies, however it dies.
@@ -47,7 +76,10 @@ AtomicFile::AtomicFile(std::filesystem::path final_path, unsigned mode)
 
 AtomicFile::~AtomicFile() {
   if (fd_ >= 0) ::close(fd_);
-  if (!temporary_path_.empty()) ::unlink(temporary_path_.c_str());
+  if (!temporary_path_.empty()) {
+    ::unlink(temporary_path_.c_str());
+    setLive(temporary_path_, false);
+  }
 }
 
 void AtomicFile::fail(const char* what) const {
@@ -79,6 +111,7 @@ void AtomicFile::commit() {
   // Renamed while still open, so still locked: closed first, another run could take it for
   // stale and remove it.
   if (::rename(temporary_path_.c_str(), final_path_.c_str()) != 0) fail("rename failed");
+  setLive(temporary_path_, false);
   temporary_path_.clear();
   const int fd = fd_;
   fd_ = -1;

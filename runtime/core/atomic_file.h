@@ -16,6 +16,10 @@ inline constexpr const char* kTemporaryMarker = ".nftmp-";
 // cannot replace /dev/null or redirect a write through a link.
 void checkReplaceable(const std::filesystem::path& path);
 
+// Removes the temporary file of every AtomicFile alive in this process: for a process that must
+// end now (a stop signal's deadline passed), so that it leaves nothing half-written.
+void removeLiveTemporaries();
+
 class AtomicFile {
  public:
   // Creates the temporary file, with `mode` less the umask once committed. Throws IoError,

@@ -53,4 +53,6 @@ std::size_t removeStaleTemporaries(std::span<const std::filesystem::path> finals
   return removed;
 }
 
+void removeLiveTemporaries() { detail::removeLiveTemporaries(); }
+
 }  // namespace noisefarm

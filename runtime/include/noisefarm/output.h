@@ -124,6 +124,11 @@ void writeTextFile(const std::filesystem::path& path, std::string_view text,
 // writing other frames into the same folder keep theirs. Returns how many were removed.
 std::size_t removeStaleTemporaries(std::span<const std::filesystem::path> finals);
 
+// Removes the temporary file of every output this process is writing, and of any it starts
+// writing from now on: for a process about to end at once (a stop's deadline passed), so that it
+// leaves nothing half-written.
+void removeLiveTemporaries();
+
 // The names of the EXR header attributes noisefarm adds. The job's text may end in extra
 // newlines (for ffmpeg 5.1's reader: exr_writer.cpp).
 inline constexpr const char* kJobAttribute = "noisefarm/job";
