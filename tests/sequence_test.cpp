@@ -271,12 +271,32 @@ TEST_CASE("a stop signal ends the render within a second, even while a frame tak
 TEST_CASE("a stop signal during a program build ends the render within a second",
           "[sequence][cli]") {
   noisefarm::test::TempDir dir;
-  // No cache, PoCL's own emptied: the first frames wait seconds for their kernels' build.
-  const noisefarm::test::CliResult result = renderSignalled(
-      dir, "sleep 0.3", "kill -TERM $pid",
+  // Eight warps, each by 16 octaves of turbulence: PoCL takes tens of seconds to build it, with
+  // no cache (PoCL's own emptied).
+  std::string job = "[pattern]\ntype = \"warp\"\n";
+  std::string path = "pattern";  // each warp's, its source the next one
+  for (int level = 1; level <= 8; ++level) {
+    job += fmt::format(
+        "[{0}.displacement]\ntype = \"turbulence\"\noctaves = 16\n"
+        "[{0}.source]\ntype = \"{1}\"\n",
+        path, level < 8 ? "warp" : "perlin");
+    path += ".source";
+  }
+  std::ofstream(dir.path() / "job.toml") << job;
+  const std::string script =
+      "\"$0\" render job.toml --frames 1-4 --set output.width=16 --set output.height=8 2>log &\n"
+      "pid=$!; sleep 0.5; kill -TERM $pid\n"
+      "start=$(date +%s%N); wait $pid; status=$?; end=$(date +%s%N)\n"
+      "cat log >&2; echo \"stopped after $(( (end - start) / 1000000 )) ms\" >&2; exit $status";
+  const noisefarm::test::CliResult result = noisefarm::test::runProgram(
+      "bash", {"-c", script, noisefarm::test::executablePath()}, "", dir.path(),
       {"NOISEFARM_CACHE_DIR=off", "POCL_CACHE_DIR=" + (dir.path() / "pocl-cache").string()});
+  INFO(result.err);
   CHECK(result.exit_code == 143);
   CHECK_THAT(result.err, Contains("ERROR: stopped by SIGTERM: ended 1 s later"));
+  const std::size_t at = result.err.find("stopped after ");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stoi(result.err.substr(at + 14)) < 3000);
   for (const std::string& file : dir.files()) CHECK(file.find("nftmp") == std::string::npos);
 }
 
