@@ -111,10 +111,14 @@ TEST_CASE("outputs replace regular files only, and what they cannot replace is r
     } else {
       REQUIRE(::mkfifo(frame.c_str(), 0600) == 0);
     }
-    for (const bool resume : {false, true}) {
-      std::vector<std::string> args = {"render", "--set", "output.path=f.####.exr"};
+    // Rendering, resuming (which reads frames to check them) and making previews from them.
+    for (const std::string command : {"render", "render --resume", "preview"}) {
+      INFO(command);
+      std::vector<std::string> args = {command.substr(0, command.find(' ')), "--set",
+                                       "output.path=f.####.exr"};
       args.insert(args.end(), small.begin(), small.end());
-      if (resume) args.emplace_back("--resume");
+      if (command.ends_with("--resume")) args.emplace_back("--resume");
+      if (command == "preview") args.erase(args.end() - 2, args.end());  // no --preview none
       const test::CliResult result = test::runCli(args, "", dir.path());
       CHECK(result.exit_code == 2);
       CHECK_THAT(result.err, Contains("f.0002.exr': is a") &&

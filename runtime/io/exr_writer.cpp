@@ -444,7 +444,12 @@ void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const
 FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_hash,
                       std::int64_t frame, int width, int height) {
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) return {FrameState::kMissing, "missing"};
+  const std::filesystem::file_status status = std::filesystem::symlink_status(path, error);
+  if (!std::filesystem::exists(status)) return {FrameState::kMissing, "missing"};
+  // Opened, a FIFO would wait for a writer for ever; a link could lead anywhere.
+  if (!std::filesystem::is_regular_file(status)) {
+    return {FrameState::kDamaged, "not a regular file"};
+  }
   try {
     Imf::InputFile input(path.c_str());
     const Imf::Header& header = input.header();
