@@ -170,6 +170,11 @@ step() {
   ((status == 0)) || echo "   failed ($status), see $name.log" >&2
 }
 
+bench_device() {  # ID: noisefarm bench's JSON, alone in its file (warnings go to the log)
+  "${carried[@]}" "$stage/bin/noisefarm" --device "$1" bench --json "${bench[@]}" \
+    >"$results/bench-${1/:/.}.json"
+}
+
 render_job() {  # NAME DEVICES JOB-ARGS...: one timed render into its own folder, with --stats
   local name=$1 devices=$2
   shift 2
@@ -252,7 +257,7 @@ run() {
     "${spec[@]}"
   step cross-device timeout -k 10 90 "${carried[@]}" "$stage/bin/noisefarm_tests" "[cross-device]" -r compact
   for id in $gpu $cpu; do
-    step "bench-${id/:/.}" "${carried[@]}" "$stage/bin/noisefarm" --device "$id" bench --json "${bench[@]}"
+    step "bench-${id/:/.}" bench_device "$id"
   done
   local kinds=(cpu all)
   [[ -n $gpu ]] && kinds=(gpu cpu all)

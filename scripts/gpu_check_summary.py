@@ -27,7 +27,7 @@ def main(results):
         out.append(f"| {name} | {status} | {seconds} | {tail} |")
 
     out += ["", "## Noise throughput (noisefarm bench; Msamples/s, device time)", ""]
-    for bench in sorted(results.glob("bench-*.log")):
+    for bench in sorted(results.glob("bench-*.json")):
         try:
             report = json.loads(read(bench))
         except json.JSONDecodeError:

@@ -302,7 +302,7 @@ TEST_CASE("an input image's header claiming more than its file holds is refused 
             .exit_code == 0);
 }
 
-TEST_CASE("the host memory check counts the process's own limits (ulimit -v, ulimit -d)",
+TEST_CASE("render's and analyze's memory checks count the process's own limits (ulimit -v, -d)",
           "[cli][hostile]") {
 #if defined(__SANITIZE_ADDRESS__)
   WARN("AddressSanitizer reserves terabytes of address space: no ulimit -v here");
@@ -315,19 +315,18 @@ TEST_CASE("the host memory check counts the process's own limits (ulimit -v, uli
 #endif
   const test::TempDir dir;
   for (const char* limit : {"-v 3000000", "-d 3000000"}) {
-    INFO(limit);
-    // 8192 x 8192 frames need about 10 GiB in flight: more than 3 GB allow, whatever is free.
-    const test::CliResult result =
-        test::runProgram("bash",
-                         {"-c",
-                          fmt::format("ulimit {}; exec \"$0\" render --set output.width=8192 --set "
-                                      "output.height=8192 --frames 1 --preview none",
-                                      limit),
-                          test::executablePath()},
-                         "", dir.path());
-    CHECK(result.exit_code == 2);
-    CHECK_THAT(result.err, Contains("of host memory in flight, more than the"));
-    CHECK(dir.files().empty());
+    for (const char* command : {"render --preview none", "analyze"}) {
+      INFO(limit << ", " << command);
+      // 8192 x 8192 frames need about 10 GiB in flight: more than 3 GB allow, whatever is free.
+      const std::string script = fmt::format(
+          "ulimit {}; exec \"$0\" {} --set output.width=8192 --set output.height=8192 --frames 1",
+          limit, command);
+      const test::CliResult result =
+          test::runProgram("bash", {"-c", script, test::executablePath()}, "", dir.path());
+      CHECK(result.exit_code == 2);
+      CHECK_THAT(result.err, Contains("of host memory in flight, more than the"));
+      CHECK(dir.files().empty());
+    }
   }
 }
 

@@ -17,6 +17,7 @@
 #include "noisefarm/analysis.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
+#include "noisefarm/render_session.h"
 #include "noisefarm/renderer.h"
 
 namespace noisefarm::cli {
@@ -31,6 +32,7 @@ struct AnalyzeOptions {
   std::string noise;
   std::string channel = "y";
   int bins = 64;
+  std::uint64_t max_memory_mib = 0;  // 0: what is available
   std::vector<double> fit;
   std::string format = "table";
   std::string figure = "analysis.png";
@@ -486,6 +488,13 @@ int analyze(AnalyzeOptions& o, const GlobalOptions& global) {
                                fit->at(0), fit->at(1), subject.width, subject.height));
   }
 
+  if (subject.job) {
+    // A frame's values, its colours and the analyzer's spectra: no less than a render's frames
+    // in flight on one device, refused before any if the host has not the memory for them.
+    SequenceOptions sequence;
+    sequence.render.values = true;
+    checkHostMemory(*subject.job, sequence, 1, o.max_memory_mib);
+  }
   const std::vector<Device> devices = global.openChosenDevices();
   AnalysisOptions analysis_options;
   analysis_options.histogram_bins = o.bins;
@@ -563,6 +572,11 @@ Command addAnalyzeCommand(CLI::App& parent, const GlobalOptions& global) {
   app->add_option("--bins", options->bins, "histogram bins, 1 to 4096 (default 64)")
       ->type_name("N")
       ->check(CLI::Range(1, 4096).description(""));
+  app->add_option("--max-memory", options->max_memory_mib,
+                  "host memory a job's frames may take (default: what is available); a job that "
+                  "needs more is refused before rendering")
+      ->type_name("MIB")
+      ->check(CLI::PositiveNumber);
   app->add_option("--fit", options->fit,
                   "the frequencies (cycles per pixel, 0 < LO < HI <= 0.5) to fit the spectrum's "
                   "slope over; default: from the spectrum's peak to 0.25")

@@ -29,7 +29,7 @@ done
 grep -q "^| fbm-8 perlin 3D | [0-9]" "$summary" || fail "no bench figures in the summary"
 grep -q "^| fire-all | 4 |" "$summary" || fail "no render figures in the summary"
 tar -tzf "$dir/out/logs.tar.gz" >"$dir/listing" || fail "logs.tar.gz unreadable"
-for file in devices.json machine.txt bench-0.0.log fire-all.stats.json tests.log; do
+for file in devices.json machine.txt bench-0.0.json fire-all.stats.json tests.log; do
   grep -q "^\./$file$" "$dir/listing" || fail "$file missing from logs.tar.gz"
 done
 echo "gpu-check's CPU steps pass"
