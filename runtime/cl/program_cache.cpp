@@ -10,7 +10,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
@@ -18,6 +17,7 @@
 #include <string_view>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/hash.h"
 #include "noisefarm/error.h"
 
@@ -134,25 +134,16 @@ std::optional<std::vector<unsigned char>> loadProgramBinary(const std::string& k
   const int fd =
       ::open(fileFor(*folder, key).c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return std::nullopt;
-  std::vector<unsigned char> entry;
+  std::string entry;
   struct stat status {};
   if (::fstat(fd, &status) == 0 && trusted(status) &&
       std::uint64_t(status.st_size) <=
           kMagic.size() + sizeof(Header) + kMaxKeyBytes + kMaxPayloadBytes) {
-    entry.resize(std::size_t(status.st_size));
-    std::size_t length = 0;
-    while (length < entry.size()) {
-      const ssize_t got = ::read(fd, entry.data() + length, entry.size() - length);
-      if (got < 0 && errno == EINTR) continue;
-      if (got <= 0) break;
-      length += std::size_t(got);
-    }
-    entry.resize(length);
+    entry = readUpTo(fd, std::size_t(status.st_size));
   }
   ::close(fd);
   const std::size_t key_start = kMagic.size() + sizeof(Header);
-  if (entry.size() < key_start ||
-      std::string_view(reinterpret_cast<const char*>(entry.data()), kMagic.size()) != kMagic) {
+  if (entry.size() < key_start || std::string_view(entry).substr(0, kMagic.size()) != kMagic) {
     return std::nullopt;
   }
   Header header;
@@ -160,8 +151,7 @@ std::optional<std::vector<unsigned char>> loadProgramBinary(const std::string& k
   const std::size_t payload_start = key_start + key.size();
   if (header.key_size != key.size() || entry.size() < payload_start ||
       header.size != entry.size() - payload_start ||
-      std::string_view(reinterpret_cast<const char*>(entry.data()) + key_start, key.size()) !=
-          key) {
+      std::string_view(entry).substr(key_start, key.size()) != key) {
     return std::nullopt;
   }
   std::vector<unsigned char> payload(entry.begin() + std::ptrdiff_t(payload_start), entry.end());

@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/hash.h"
 #include "job/pattern_reader.h"
 #include "job/toml_bounds.h"
@@ -396,16 +397,10 @@ Job loadJob(const std::filesystem::path& file, std::span<const std::string> over
   struct stat status {};
   std::string text;
   const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
+  // One byte past the limit, so that checkTomlBounds sees a file beyond it.
   if (regular) {
-    text.resize(std::min<std::size_t>(std::size_t(status.st_size), detail::kMaxJobBytes) + 1);
-    std::size_t length = 0;
-    while (length < text.size()) {
-      const ssize_t got = ::read(fd, text.data() + length, text.size() - length);
-      if (got < 0 && errno == EINTR) continue;
-      if (got <= 0) break;
-      length += std::size_t(got);
-    }
-    text.resize(length);
+    text = detail::readUpTo(
+        fd, std::min<std::size_t>(std::size_t(status.st_size), detail::kMaxJobBytes) + 1);
   }
   ::close(fd);
   if (!regular) throw JobError("", file.string(), "a job file must be a regular file");
