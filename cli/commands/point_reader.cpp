@@ -78,9 +78,9 @@ std::vector<double> readPoints(std::istream& in, int& dimensions) {
     first = false;
     if (!numeric) {
       if (was_first && isHeader(text)) continue;  // "x,y,z"
-      throw JobError(fmt::format("stdin:{}", line_number), "point",
-                     fmt::format("'{}' is not 1 to 4 comma-separated finite numbers",
-                                 printable(text)));
+      throw JobError(
+          fmt::format("stdin:{}", line_number), "point",
+          fmt::format("'{}' is not 1 to 4 comma-separated finite numbers", printable(text)));
     }
     const int count = static_cast<int>(fields.size());
     if (count > 4) {

@@ -19,8 +19,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string key = "source 0\noptions -cl-std=CL1.2\nplatform fuzz\n";
   static const std::filesystem::path entry = [] {
-    const std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                         fmt::format("noisefarm-fuzz-cache-{}", ::getpid());
+    const std::filesystem::path folder =
+        std::filesystem::temp_directory_path() / fmt::format("noisefarm-fuzz-cache-{}", ::getpid());
     std::filesystem::create_directories(folder / "programs");
     ::setenv("NOISEFARM_CACHE_DIR", folder.c_str(), 1);
     return folder / "programs" / fmt::format("{:016x}.bin", noisefarm::detail::fnv1a64(key));
