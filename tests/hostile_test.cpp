@@ -17,6 +17,7 @@
 
 #include "noisefarm/error.h"
 #include "support/cli_runner.h"
+#include "support/test_images.h"
 
 using Catch::Matchers::Contains;
 namespace test = noisefarm::test;
@@ -386,4 +387,39 @@ TEST_CASE("README, docs/farm.md and docs/reliability.md show the program's exit 
   CHECK_THAT(help.out, Contains(noisefarm::exitCodesText()));
   const test::CliResult manual = test::runCli({"manpage"});
   CHECK_THAT(manual.out, Contains(".SH EXIT STATUS"));
+}
+
+TEST_CASE("an input image's file name cannot inject code into the OpenCL program",
+          "[cli][hostile]") {
+  const test::TempDir dir;
+  // A legal file name that, written raw into the generated source's comment, would end it.
+  const std::string name = "a\n#error injected through a file name\n.png";
+  REQUIRE(test::writeTestPng(dir.path() / name, 2, 2, PNG_FORMAT_GRAY, {0, 64, 128, 255}));
+  for (const char* type : {"image", "fire"}) {
+    INFO(type);
+    const std::string key = std::string(type) == "image" ? "pattern.path" : "pattern.mask";
+    std::vector<std::string> args = {"render",
+                                     "--set",
+                                     std::string("pattern.type=") + type,
+                                     "--set",
+                                     key +
+                                         "=\"a\\n#error injected through a file "
+                                         "name\\n.png\"",
+                                     "--frames",
+                                     "1",
+                                     "--set",
+                                     "output.width=8",
+                                     "--set",
+                                     "output.height=4",
+                                     "--preview",
+                                     "none",
+                                     "--output",
+                                     "none"};
+    if (std::string(type) == "fire") {
+      args.insert(args.begin() + 3, {"--set", "pattern.base=mask"});
+    }
+    const test::CliResult result = test::runCli(args, "", dir.path());
+    CHECK(result.exit_code == 0);
+    CHECK_THAT(result.err, !Contains("injected"));
+  }
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "noisefarm/error.h"
 #include "pattern/node_type.h"
 #include "pattern/source_writer.h"
 
@@ -38,6 +39,7 @@ std::string writeImage(const PatternNode& node, SourceWriter& writer) {
   const ImagePlacement at = writer.placement(node.image);
   std::string name = writer.newFunctionName();
   writer.define(fmt::format(
+      // The path escaped: a newline in a file name would end the comment.
       "// {}: the image '{}' ({} x {})\n"
       "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
       "{}"
@@ -46,8 +48,8 @@ std::string writeImage(const PatternNode& node, SourceWriter& writer) {
       "  *gradient = (float4)(slope.x * {}, slope.y * {}, 0.0f, 0.0f);\n"
       "  return v;\n"
       "}}\n",
-      node.path, data.path, data.width, data.height, name, at.point, at.texels, at.su, at.sv, at.su,
-      at.sv));
+      node.path, printable(data.path), data.width, data.height, name, at.point, at.texels, at.su,
+      at.sv, at.su, at.sv));
   return name;
 }
 

@@ -76,6 +76,7 @@ std::string writeFireMask(const PatternNode& node, const std::string& child, Sou
   constexpr int kTaps = 32;
   const double step = std::get<double>(node.params.at("height")) / kTaps;
   writer.define(fmt::format(
+      // The path escaped: a newline in a file name would end the comment.
       "// {}: fire from the mask '{}' ({} x {})\n"
       "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
       "  float4 gt;\n"
@@ -85,8 +86,9 @@ std::string writeFireMask(const PatternNode& node, const std::string& child, Sou
       "  float s = nf_fire_mask_profile({}, p, {}, {}, {}, {}, &ds);\n"
       "  return nf_material_fire_mask(s, ds, t, gt, {}, gradient);\n"
       "}}\n",
-      node.path, data.path, data.width, data.height, name, child, at.point, at.texels, at.su, at.sv,
-      kTaps, floatLiteral(step), floatLiteral(std::get<double>(node.params.at("strength")))));
+      node.path, printable(data.path), data.width, data.height, name, child, at.point, at.texels,
+      at.su, at.sv, kTaps, floatLiteral(step),
+      floatLiteral(std::get<double>(node.params.at("strength")))));
   return name;
 }
 
