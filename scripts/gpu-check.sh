@@ -48,6 +48,11 @@ fail() {
   exit 1
 }
 
+# The loader's cache, also where /sbin is not on the PATH (a user's shell on Debian).
+loader_cache() {
+  "$(command -v ldconfig || echo /sbin/ldconfig)" -p 2>/dev/null
+}
+
 # --- prepare ---------------------------------------------------------------------------------
 
 # The Debian packages that hold the libraries the given ELF files load, C and C++ runtimes left
@@ -134,7 +139,7 @@ prepare() {
   fi
   local tree_bytes stage_bytes
   tree_bytes=$(git -C "$repo" ls-files -z | (cd "$repo" && xargs -0 stat -c %s 2>/dev/null) |
-    paste -sd+ | bc)
+    awk '{total += $1} END {print total + 0}')
   stage_bytes=$(du -sb "$stage" | cut -f1)
   local carried=0
   [[ -f $stage/packages.txt ]] && carried=$(wc -l <"$stage/packages.txt")
@@ -149,7 +154,7 @@ prepare() {
 # container toolkit put it.
 find_nvidia_opencl() {
   local candidate
-  for candidate in $(ldconfig -p 2>/dev/null | awk '/libnvidia-opencl\.so\.1/ {print $NF}') \
+  for candidate in $(loader_cache | awk '/libnvidia-opencl\.so\.1/ {print $NF}') \
     /usr/lib/x86_64-linux-gnu/libnvidia-opencl.so.1 /usr/local/nvidia/lib64/libnvidia-opencl.so.1 \
     /usr/local/nvidia/lib/libnvidia-opencl.so.1 /usr/lib64/libnvidia-opencl.so.1 \
     /usr/lib/libnvidia-opencl.so.1; do
@@ -205,7 +210,7 @@ run() {
     pocl=$(ls "$root"/usr/lib/x86_64-linux-gnu/libpocl.so.2.*)
     libraries=$stage/lib:$root/usr/lib/x86_64-linux-gnu:$root/usr/lib/llvm-15/lib
   else
-    pocl=$(ldconfig -p | awk '/libpocl\.so\.2 / {found = $NF} END {print found}')
+    pocl=$(loader_cache | awk '/libpocl\.so\.2 / {found = $NF} END {print found}')
     [[ -n $pocl ]] || fail "no runtime staged and no PoCL installed here"
     libraries=$stage/lib
   fi
