@@ -242,9 +242,13 @@ run() {
   } >"$results/machine.txt" 2>&1
   "${carried[@]}" "$stage/bin/noisefarm" devices | tee "$results/devices.txt"
   "${carried[@]}" "$stage/bin/noisefarm" devices --json >"$results/devices.json"
-  local gpu cpu
-  gpu=$(python3 -c 'import json,sys; print(next((d["id"] for d in json.load(sys.stdin) if d["type"] == "gpu"), ""))' <"$results/devices.json")
-  cpu=$(python3 -c 'import json,sys; print(next((d["id"] for d in json.load(sys.stdin) if d["type"] == "cpu"), ""))' <"$results/devices.json")
+  local gpu cpu  # the first device of each type, "" where there is none
+  read -r gpu cpu < <(python3 -c 'import json, sys
+devices = json.load(sys.stdin)
+print(*(next((d["id"] for d in devices if d["type"] == t), "-") for t in ("gpu", "cpu")))' \
+    <"$results/devices.json")
+  [[ $gpu == - ]] && gpu=""
+  [[ $cpu == - ]] && cpu=""
   [[ -n $cpu ]] || fail "PoCL's CPU device did not load (devices.txt)"
   $skip_gpu || [[ -n $gpu ]] || fail "the NVIDIA driver loaded no GPU device (devices.txt)"
 

@@ -19,6 +19,15 @@
 #include "support/cli_runner.h"
 #include "support/test_images.h"
 
+// GCC says so by a macro, clang by a feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define NOISEFARM_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define NOISEFARM_TEST_ASAN 1
+#endif
+#endif
+
 using Catch::Matchers::Contains;
 namespace test = noisefarm::test;
 
@@ -305,14 +314,9 @@ TEST_CASE("an input image's header claiming more than its file holds is refused 
 
 TEST_CASE("render's and analyze's memory checks count the process's own limits (ulimit -v, -d)",
           "[cli][hostile]") {
-#if defined(__SANITIZE_ADDRESS__)
+#ifdef NOISEFARM_TEST_ASAN
   WARN("AddressSanitizer reserves terabytes of address space: no ulimit -v here");
   return;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  WARN("AddressSanitizer reserves terabytes of address space: no ulimit -v here");
-  return;
-#endif
 #endif
   const test::TempDir dir;
   for (const char* limit : {"-v 3000000", "-d 3000000"}) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// A single pass over TOML text that tracks only what the limits need: the brackets and braces
-// of values (outside strings and comments), the depth they reach and the items each holds.
+// A single pass over TOML text that tracks only what the limits need (outside strings and
+// comments): the brackets and braces of values, the depth they reach and the items each holds,
+// and the dots of each dotted key and table header.
 #include "job/toml_bounds.h"
 
 #include <fmt/format.h>

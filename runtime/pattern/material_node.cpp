@@ -141,6 +141,11 @@ class MaterialNodes final : public NodeType {
     for (const KeySpec& key : node.material->params) node.params[key.name] = values.at(key.name);
     if (values.contains("mask")) node.image = readMask(values, reading);
   }
+  // A looping flow crossfades two copies of its field (kernels/pattern/flow.h).
+  double childEvaluations(const PatternNode& node, std::size_t /*child*/) const override {
+    const MaterialInfo& material = *node.material;
+    return material.flow && material.flow(node.params).loop > 0 ? 2 : 1;
+  }
   Range range(const PatternNode& node, double) const override { return node.material->range; }
   std::vector<PatternKeys> schema() const override {
     std::vector<PatternKeys> sections;
