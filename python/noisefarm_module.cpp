@@ -166,9 +166,9 @@ py::object render(const py::object& job_argument,
     }
   }
   checkOutputLocation(job);
-  const RenderSession session(
-      job, todo,
-      {.partial = todo != all, .warn = [](const std::string& message) { warn(message); }});
+  RenderSession session(job, todo, {.partial = todo != all, .warn = [](const std::string& message) {
+                                      warn(message);
+                                    }});
   SequenceOptions options = session.sequenceOptions();
   // The callback's own exception stops the render and is raised once it has stopped.
   std::atomic<bool> stop = false;
@@ -192,6 +192,7 @@ py::object render(const py::object& job_argument,
     py::gil_scoped_release unlocked;
     const std::vector<Device> devices = openedDevices();
     checkHostMemory(job, options, devices.size(), 0);
+    session.claimFrames();
     stats = renderSequence(devices, job, session.frames(), options);
     if (!callback_error) session.finish([] { return false; });
   }

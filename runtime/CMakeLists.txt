@@ -5,9 +5,9 @@ configure_file(include/noisefarm/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/includ
 
 add_library(noisefarm_runtime SHARED
   # One folder a layer, each using only the layers before it (docs/architecture.md).
-  # core: errors, hashing, typed keys, frame sets, atomic files, host frames
+  # core: errors, hashing, typed keys, frame sets, atomic files, frame locks, host frames
   core/atomic_file.cpp core/bounded_read.cpp core/error.cpp core/frame_set.cpp core/hash.cpp
-  core/frame_buffer.cpp
+  core/frame_buffer.cpp core/frame_lock.cpp
   core/schema.cpp
   # cl: devices, kernel sources, program cache, FFTs
   cl/device.cpp cl/fault_injection.cpp cl/kernel_sources.cpp cl/program_cache.cpp cl/real_fft.cpp

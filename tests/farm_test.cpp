@@ -1,6 +1,7 @@
 // Rendering as farm tasks do, through the CLI: frame ranges and chunks, --resume after damage
 // and after kill -9, the log lines farm software parses, and the Slurm script run task by task
-// (its tasks' commands, without a cluster; tests/farm/slurm_cluster_test.sh runs it on one).
+// (its tasks' commands, without a cluster; tests/farm/slurm_cluster_test.sh runs it on one), and
+// runs of the same frames kept apart.
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "noisefarm/frame_set.h"
 #include "noisefarm/output.h"
 #include "support/cli_runner.h"
 
@@ -131,6 +133,88 @@ TEST_CASE("a second run never removes the temporary file of a run still writing 
   CHECK_FALSE(std::filesystem::exists(live));
 }
 
+// Holds frames `first`..`last` of out/n.####.exr in `dir` as a live run does (an
+// open-file-description lock on their bytes of out/.n.nflock) until the object goes.
+class FramesHeld {
+ public:
+  FramesHeld(const test::TempDir& dir, std::int64_t first, std::int64_t last)
+      : fd_(::open((dir.path() / "out/.n.nflock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    REQUIRE(fd_ >= 0);
+    struct flock lock {};
+    lock.l_type = F_WRLCK;
+    lock.l_whence = SEEK_SET;
+    lock.l_start = first + kMaxFrameNumber;  // the byte of frame 0 is kMaxFrameNumber's
+    lock.l_len = last - first + 1;
+    REQUIRE(::fcntl(fd_, F_OFD_SETLK, &lock) == 0);
+  }
+  ~FramesHeld() { ::close(fd_); }
+  FramesHeld(const FramesHeld&) = delete;
+  FramesHeld& operator=(const FramesHeld&) = delete;
+
+ private:
+  int fd_;
+};
+
+TEST_CASE("frames another run is rendering are refused with exit code 3, other frames not",
+          "[farm][cli]") {
+  test::TempDir dir;
+  std::filesystem::create_directory(dir.path() / "out");
+  {
+    const FramesHeld held(dir, 3, 4);
+    for (const auto& frames : {"1-6", "4", "4-9"}) {
+      INFO(frames);
+      const test::CliResult refused = render(dir, {"--frames", frames, "--resume"});
+      CHECK(refused.exit_code == 3);
+      CHECK_THAT(refused.err, Contains("being rendered by another run") &&
+                                  Contains("out/.n.nflock") && Contains("ERROR:"));
+      CHECK(dir.files() == std::vector<std::string>{"out/.n.nflock"});  // nothing rendered
+    }
+    CHECK_THAT(render(dir, {"--frames", "1-6"}).err, Contains("frames 3-4 are"));
+    CHECK_THAT(render(dir, {"--frames", "2,4"}).err, Contains("frame 4 is"));
+    // Other frames of the sequence are another chunk's: rendered while the run holds its own.
+    const test::CliResult chunk = render(dir, {"--frames", "1-2,5-6"});
+    INFO(chunk.err);
+    CHECK(chunk.exit_code == 0);
+    CHECK(std::filesystem::exists(dir.path() / "out/.n.nflock"));  // still the other run's
+  }
+  // The other run gone (however it went, its lock with it): its frames are free, and the last
+  // run to end removes the lock file.
+  const test::CliResult resumed = render(dir, {"--frames", "1-6", "--resume"});
+  INFO(resumed.err);
+  CHECK(resumed.exit_code == 0);
+  CHECK(dir.files() == std::vector<std::string>{frameName(1), frameName(2), frameName(3),
+                                                frameName(4), frameName(5), frameName(6)});
+}
+
+TEST_CASE("a retry started while the first run still renders is refused, the first unharmed",
+          "[farm][cli]") {
+  const std::vector<std::string> frames = {"--frames",         "1-20",  "--set",
+                                           "output.width=320", "--set", "output.height=180"};
+  test::TempDir reference, dir;
+  REQUIRE(render(reference, frames).exit_code == 0);
+  // The first run, slowed, in the background; the retry once it has written a frame.
+  std::string command = "\"$0\" render";
+  for (const std::vector<std::string>* args : {&kSmall, &frames}) {
+    for (const std::string& arg : *args) command += " '" + arg + "'";
+  }
+  const std::string script = "NOISEFARM_FAULT=0:0:slow=100 " + command +
+                             " 2>first.log & pid=$!\n"
+                             "until ls out/*.exr >/dev/null 2>&1; do sleep 0.05; done\n" +
+                             command +
+                             " --resume 2>retry.log; echo \"retry $?\"\n"
+                             "wait $pid; echo \"first $?\"";
+  const test::CliResult result =
+      test::runProgram("bash", {"-c", script, test::executablePath()}, "", dir.path());
+  INFO(result.out << test::readFile(dir.path() / "first.log")
+                  << test::readFile(dir.path() / "retry.log"));
+  CHECK_THAT(result.out, Contains("retry 3") && Contains("first 0"));
+  CHECK_THAT(test::readFile(dir.path() / "retry.log"), Contains("being rendered by another run"));
+  std::filesystem::remove(dir.path() / "first.log");
+  std::filesystem::remove(dir.path() / "retry.log");
+  CHECK(dir.files() == reference.files());
+  CHECK(sameFrames(dir, reference, range(1, 20)));
+}
+
 TEST_CASE("resuming keeps whole frames and renders missing, truncated, foreign and stale ones",
           "[farm][cli]") {
   test::TempDir reference, dir;
@@ -180,9 +264,7 @@ TEST_CASE("killed with SIGKILL mid-render, --resume completes the same sequence"
   CHECK(left.size() < 30);
   for (const std::string& file : left) {
     INFO(file);
-    if (file.find("nftmp") == std::string::npos) {  // a frame under its final name is whole
-      CHECK_NOTHROW(readExr(dir.path() / file));
-    }
+    if (file.ends_with(".exr")) CHECK_NOTHROW(readExr(dir.path() / file));  // a frame is whole
   }
   std::vector<std::string> resume = frames;
   resume.push_back("--resume");

@@ -112,10 +112,13 @@ TEST_CASE("outputs replace regular files only, and what they cannot replace is r
   const std::vector<std::string> small = {
       "--set", "output.width=16", "--set", "output.height=8", "--frames",
       "1-2",   "--preview",       "none"};
-  for (const char* kind : {"link", "fifo"}) {
-    INFO(kind);
+  // A frame's name, and that of the file whose locks claim the frames for a run.
+  for (const auto& [kind, name] :
+       {std::pair{"link", "f.0002.exr"}, std::pair{"fifo", "f.0002.exr"},
+        std::pair{"link", ".f.nflock"}, std::pair{"fifo", ".f.nflock"}}) {
+    INFO(kind << ' ' << name);
     const test::TempDir dir;
-    const std::filesystem::path frame = dir.path() / "f.0002.exr";
+    const std::filesystem::path frame = dir.path() / name;
     if (std::string(kind) == "link") {
       std::filesystem::create_symlink("/dev/null", frame);
     } else {
@@ -131,7 +134,7 @@ TEST_CASE("outputs replace regular files only, and what they cannot replace is r
       if (command == "preview") args.erase(args.end() - 2, args.end());  // no --preview none
       const test::CliResult result = test::runCli(args, "", dir.path());
       CHECK(result.exit_code == 2);
-      CHECK_THAT(result.err, Contains("f.0002.exr': is a") &&
+      CHECK_THAT(result.err, Contains(fmt::format("{}': is a", name)) &&
                                  Contains("noisefarm replaces only regular files"));
       CHECK_FALSE(std::filesystem::exists(dir.path() / "f.0001.exr"));  // refused before
     }

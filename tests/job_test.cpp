@@ -89,6 +89,8 @@ TEST_CASE("every bad key is reported with file:line, the key and the allowed val
       {"[output]\nframes = \"1-x\"\n" + kMinimal, "output.frames"},
       {"[output]\nframes = \"1-9\"\npath = \"out/a.exr\"\n" + kMinimal, "output.path: renders 9"},
       {"[output]\npath = \"out/a.####.png\"\n" + kMinimal, "output.path: must end in .exr"},
+      {"[output]\npath = \"out/####/a.exr\"\n" + kMinimal,
+       "output.path: has its frame placeholder in a folder's name"},
       {"[output]\ncompression = \"lzw\"\n" + kMinimal, "none | zip | zips | piz | dwaa | dwab"},
       {"[output]\npixel = \"double\"\n" + kMinimal, "output.pixel: must be half | float"},
       {"[output]\nchannels = \"rg\"\n" + kMinimal, "output.channels: must be y | rgb | rgba"},

@@ -39,11 +39,11 @@ int render(const JobOptions& options, const RenderFlags& flags, const GlobalOpti
     }
     return 0;
   }
-  const RenderSession session(job, frames.frames(),
-                              sessionReporting(global, {.files = files,
-                                                        .csv = flags.csv,
-                                                        .resume = flags.resume,
-                                                        .partial = !flags.chunk_text.empty()}));
+  RenderSession session(job, frames.frames(),
+                        sessionReporting(global, {.files = files,
+                                                  .csv = flags.csv,
+                                                  .resume = flags.resume,
+                                                  .partial = !flags.chunk_text.empty()}));
   global.trace(fmt::format("{} temporary file(s) of a killed run removed", session.staleRemoved()));
   const std::vector<std::int64_t>& todo = session.frames();
   if (flags.resume && !global.quiet) {
@@ -57,6 +57,7 @@ int render(const JobOptions& options, const RenderFlags& flags, const GlobalOpti
       todo.empty() ? std::vector<Device>{} : global.openChosenDevices();
   global.trace(fmt::format("{} device(s) opened", devices.size()));
   checkHostMemory(job, sequence, devices.size(), flags.max_memory_mib);
+  session.claimFrames();
   Progress progress(todo.size(), global.quiet, flags.alf_progress);
   sequence.done = [&](const FrameDone& done) {
     progress.frameDone(done.frame, done.device, done.seconds,

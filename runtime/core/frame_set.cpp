@@ -11,8 +11,6 @@
 namespace noisefarm {
 namespace {
 
-constexpr std::int64_t kMaxFrameNumber = 999'999'999;
-
 std::string_view trim(std::string_view text) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
   while (!text.empty() && text.back() == ' ') text.remove_suffix(1);

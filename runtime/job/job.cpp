@@ -155,6 +155,14 @@ void checkPath(const OutputSettings& output, const std::string& where) {
                                "%04d, e.g. out/noise.####.exr",
                                output.frames.size(), output.path));
   }
+  // One folder holds a sequence's frames and what goes with them (previews, the frames' lock).
+  if (placeholder.position != std::string::npos &&
+      output.path.find('/', placeholder.position) != std::string::npos) {
+    throw JobError(where, "output.path",
+                   fmt::format("has its frame placeholder in a folder's name: '{}'; put it in "
+                               "the file's name, e.g. out/noise.####.exr",
+                               output.path));
+  }
   std::filesystem::path file(output.path);
   if (file.extension() != ".exr") {
     throw JobError(where, "output.path", fmt::format("must end in .exr, got '{}'", output.path));
@@ -235,6 +243,11 @@ std::filesystem::path OutputSettings::sequencePath(const std::string& extension)
     stem.erase(start, placeholder.position + placeholder.length - start);
   }
   return std::filesystem::path(stem).replace_extension(extension);
+}
+
+std::filesystem::path OutputSettings::lockPath() const {
+  const std::filesystem::path sequence = sequencePath(".nflock");
+  return sequence.parent_path() / ("." + sequence.filename().string());
 }
 
 Job parseJob(std::string_view toml_text, const std::string& source_name,
@@ -456,13 +469,14 @@ void checkOutputLocation(const Job& job) {
                    fmt::format("'{}' is a folder, not a file name", first.string()));
   }
   // What the writer would refuse to replace, refused before any device work (and before
-  // --resume would open a FIFO to check it).
-  for (const std::int64_t frame : job.output.frames.frames()) {
-    try {
+  // --resume would open a FIFO to check it); the frames' lock is opened as a regular file only.
+  try {
+    for (const std::int64_t frame : job.output.frames.frames()) {
       detail::checkReplaceable(job.output.framePath(frame));
-    } catch (const IoError& refused) {
-      throw JobError(job.source, "output.path", refused.what());
     }
+    detail::checkReplaceable(job.output.lockPath());
+  } catch (const IoError& refused) {
+    throw JobError(job.source, "output.path", refused.what());
   }
 }
 

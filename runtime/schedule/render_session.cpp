@@ -12,6 +12,7 @@
 #include <string_view>
 #include <utility>
 
+#include "core/frame_lock.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
 
@@ -85,6 +86,24 @@ RenderSession::RenderSession(const Job& job, std::span<const std::int64_t> frame
   skipped_ = frames.size() - frames_.size();
 }
 
+RenderSession::~RenderSession() = default;
+
+void RenderSession::claimFrames() {
+  if (!options_.files || frames_.empty()) return;
+  const std::filesystem::path folder = job_.output.framePath(frames_.front()).parent_path();
+  std::error_code error;
+  if (!folder.empty() && !std::filesystem::create_directories(folder, error) && error) {
+    throw IoError(folder.string(), error.message());
+  }
+  lock_ = std::make_unique<detail::FrameLock>(job_.output.lockPath(), frames_);
+  if (lock_->unsupported() && options_.warn) {
+    options_.warn(
+        fmt::format("the file system of '{}' has no locks: nothing keeps another run "
+                    "of these frames from rendering them at the same time",
+                    printable(folder.string())));
+  }
+}
+
 SequenceOptions RenderSession::sequenceOptions() const {
   SequenceOptions sequence;
   sequence.render.values = options_.csv;
@@ -96,13 +115,6 @@ SequenceOptions RenderSession::sequenceOptions() const {
 
 void RenderSession::write(std::int64_t frame, const FrameBuffer& image) const {
   const std::filesystem::path path = job_.output.framePath(frame);
-  std::call_once(folder_made_, [&] {
-    const std::filesystem::path folder = path.parent_path();
-    std::error_code error;
-    if (!folder.empty() && !std::filesystem::create_directories(folder, error) && error) {
-      throw IoError(folder.string(), error.message());
-    }
-  });
   writeExr(path, image, job_, frame);
   if (options_.csv) writeCsv(besideFrame(path, ".csv"), image);
   if (frame == job_.output.frames.frames().front() && job_.preview.png) {

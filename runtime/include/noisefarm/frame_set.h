@@ -12,6 +12,8 @@ namespace noisefarm {
 // Refuse specs that expand to more frames than this: a typo such as "1-1000000000" would
 // otherwise allocate gigabytes before any error could be reported.
 inline constexpr std::int64_t kMaxFrames = 1'000'000;
+// Frame numbers lie in [-kMaxFrameNumber, kMaxFrameNumber]: nine digits and a sign.
+inline constexpr std::int64_t kMaxFrameNumber = 999'999'999;
 
 // A chunk "I/N" of a farm's job: the I-th (1-based) of N.
 struct ChunkSpec {

@@ -42,6 +42,9 @@ struct OutputSettings {
   // A file about the whole sequence: the path without its placeholder and with `extension`
   // (out/fire.####.exr: out/fire.mp4).
   std::filesystem::path sequencePath(const std::string& extension) const;
+  // The hidden file beside the frames whose locks claim them for the run rendering them
+  // (out/fire.####.exr: out/.fire.nflock); removed by the last run to end.
+  std::filesystem::path lockPath() const;
 };
 
 struct PreviewSettings {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <mutex>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -16,6 +16,9 @@
 #include "noisefarm/sequence.h"
 
 namespace noisefarm {
+namespace detail {
+class FrameLock;
+}
 
 struct SessionOptions {
   bool files = true;    // false: render and read back only (measuring); nothing is touched
@@ -35,18 +38,27 @@ class RenderSession {
   // Plans `frames` (some of `job`'s): removes what a killed run left of writing their files and,
   // with options.resume, leaves out those already written whole by this job.
   RenderSession(const Job& job, std::span<const std::int64_t> frames, SessionOptions options);
+  ~RenderSession();  // releases the frames claimed
+  RenderSession(const RenderSession&) = delete;
+  RenderSession& operator=(const RenderSession&) = delete;
 
   const std::vector<std::int64_t>& frames() const { return frames_; }  // to render, in order
   std::size_t skipped() const { return skipped_; }             // already written whole (resume)
   std::size_t staleRemoved() const { return stale_removed_; }  // a killed run's temporaries
 
+  // With files, makes the output folder and claims the frames to render from any other run, on
+  // this host or another sharing the folder, until the session ends: a second run of the same
+  // frames is refused (Error, exit code 3) while the first lives, so that neither writes over
+  // the other's frames. Called once every other refusal has passed (devices, memory), so that a
+  // refused job makes no folder.
+  void claimFrames();
+
   // SequenceOptions for rendering the session's frames: its render options and, with files,
   // write() as what writes each frame. The session must outlive them.
   SequenceOptions sequenceOptions() const;
 
-  // Writes frame `frame`'s files: the EXR (its folder made with the first frame written, so a
-  // job no device can render makes none), the CSV when asked, and the PNG preview of the job's
-  // first frame. Called from the writer threads, concurrently.
+  // Writes frame `frame`'s files (after claimFrames): the EXR, the CSV when asked, and the PNG
+  // preview of the job's first frame. Called from the writer threads, concurrently.
   void write(std::int64_t frame, const FrameBuffer& image) const;
 
   // The sequence's MP4 and GIF previews, unless partial; stops, leaving no file, once `stopped`
@@ -59,7 +71,7 @@ class RenderSession {
   std::vector<std::int64_t> frames_;
   std::size_t skipped_ = 0;
   std::size_t stale_removed_ = 0;
-  mutable std::once_flag folder_made_;
+  std::unique_ptr<detail::FrameLock> lock_;
 };
 
 // Writes the job's MP4 and GIF previews (those it asks for, of 2 frames or more) from its EXR
