@@ -29,6 +29,7 @@
 #endif
 
 using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 namespace test = noisefarm::test;
 
 namespace {
@@ -267,9 +268,13 @@ TEST_CASE("output names the system would refuse are refused before any folder is
                       "--set", "output.height=4", "--preview", "none"},
                      "", dir.path());
     CHECK(result.exit_code == 2);
-    CHECK_THAT(result.err, Contains(message));
+    CHECK_THAT(result.err, StartsWith("ERROR: --set: output.path: ") && Contains(message));
     CHECK_FALSE(std::filesystem::exists(dir.path() / "out"));
   }
+  std::ofstream(dir.path() / "job.toml")
+      << "[output]\npath = \"dangling/f.####.exr\"\n[pattern]\ntype = \"perlin\"\n";
+  CHECK_THAT(test::runCli({"render", "job.toml"}, "", dir.path()).err,
+             Contains("ERROR: job.toml:2: output.path: cannot create the folder"));
 }
 
 namespace {

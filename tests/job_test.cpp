@@ -60,6 +60,7 @@ TEST_CASE("overrides from --set get the same validation", "[job]") {
   CHECK_THAT(errorOf(kMinimal, {"output.widht=5"}), Contains("output.widht: unknown key"));
   CHECK_THAT(errorOf(kMinimal, {"outptu.width=5"}), Contains("unknown table"));
   CHECK_THAT(errorOf(kMinimal, {"width"}), Contains("expected table.key=value"));
+  CHECK_THAT(errorOf(kMinimal, {"pattern.type=image"}), Contains("--set: pattern.path: missing"));
 }
 
 TEST_CASE("the hash names what a frame shows, not where it goes", "[job]") {
@@ -105,6 +106,16 @@ TEST_CASE("every bad key is reported with file:line, the key and the allowed val
       {kMinimal + "period = [4, -1]\n", "pattern.period"},
       {kMinimal + "dimensions = 2\nperiod = [4, 4, 4]\n", "pattern.period: 3 entries for 2D"},
       {kMinimal + "seed = -1\n", "job.toml:3: pattern.seed: must be an integer in [0, 4294967295]"},
+      // Numbers the parser cannot hold are shown as written, not as it saturates them.
+      {kMinimal + "seed = 99999999999999999999\n",
+       "job.toml:3: pattern.seed: must be an integer in [0, 4294967295], got 99999999999999999999, "
+       "beyond what a 64-bit integer holds"},
+      {kMinimal + "seed = -9_223_372_036_854_775_809\n", "got -9_223_372_036_854_775_809, beyond"},
+      {kMinimal + "frequency = 1e999\n", "got 1e999, beyond what a double holds"},
+      {kMinimal + "offset = [0, -1e999]\n", "pattern.offset: must be a list"},
+      {kMinimal + "seed = 0x7fffffffffffffff\n", "got 9223372036854775807"},  // held exactly
+      // A key a type needs, missing, is blamed on the type's line.
+      {"[output]\nfps = 24\n[pattern]\ntype = \"image\"\n", "job.toml:4: pattern.path: missing"},
       {kMinimal + "frequency = 0\n", "pattern.frequency"},
       {kMinimal + "offset = [1, 2, 3, 4, 5]\n", "pattern.offset: must be a list of at most 4"},
       {kMinimal + "offset = [1, \"a\"]\n", "pattern.offset"},

@@ -297,6 +297,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   job.source = source_name;
   const Resolved& out = values["output"];
   job.output.path = std::get<std::string>(out.at("path"));
+  job.output.path_where = where("output", "path");
   job.output.width = static_cast<int>(std::get<std::int64_t>(out.at("width")));
   job.output.height = static_cast<int>(std::get<std::int64_t>(out.at("height")));
   job.output.frames = FrameSet::parse(std::get<std::string>(out.at("frames")));
@@ -423,7 +424,7 @@ Job loadJob(const std::filesystem::path& file, std::span<const std::string> over
 void checkOutputLocation(const Job& job) {
   // What the system would refuse at the first write, refused before any folder is made.
   if (job.output.path.find('\0') != std::string::npos) {
-    throw JobError(job.source, "output.path", "holds a NUL character");
+    throw JobError(job.output.path_where, "output.path", "holds a NUL character");
   }
   const std::filesystem::path first = job.output.framePath(job.output.frames.frames().front());
   std::filesystem::path folder = std::filesystem::absolute(first).parent_path();
@@ -434,7 +435,7 @@ void checkOutputLocation(const Job& job) {
   while (!std::filesystem::exists(existing, error) && existing.has_parent_path() &&
          existing != existing.parent_path()) {
     if (std::filesystem::is_symlink(std::filesystem::symlink_status(existing, error))) {
-      throw JobError(job.source, "output.path",
+      throw JobError(job.output.path_where, "output.path",
                      fmt::format("cannot create the folder '{}': '{}' is a link to nothing",
                                  folder.string(), existing.string()));
     }
@@ -449,23 +450,23 @@ void checkOutputLocation(const Job& job) {
     const bool file = name == first.filename();
     if (name.string().size() + (file ? decoration : 0) > limit) {
       throw JobError(
-          job.source, "output.path",
+          job.output.path_where, "output.path",
           fmt::format("the name '{}' is longer than the {} bytes a name may have{}", name.string(),
                       limit - (file ? decoration : 0), file ? " with its temporary's suffix" : ""));
     }
   }
   if (!std::filesystem::is_directory(existing, error)) {
-    throw JobError(job.source, "output.path",
+    throw JobError(job.output.path_where, "output.path",
                    fmt::format("cannot create the folder '{}': '{}' is not a folder",
                                folder.string(), existing.string()));
   }
   if (::access(existing.c_str(), W_OK | X_OK) != 0) {
-    throw JobError(job.source, "output.path",
+    throw JobError(job.output.path_where, "output.path",
                    fmt::format("the folder '{}' is not writable ({})", existing.string(),
                                std::strerror(errno)));
   }
   if (std::filesystem::is_directory(first, error)) {
-    throw JobError(job.source, "output.path",
+    throw JobError(job.output.path_where, "output.path",
                    fmt::format("'{}' is a folder, not a file name", first.string()));
   }
   // What the writer would refuse to replace, refused before any device work (and before
@@ -476,7 +477,7 @@ void checkOutputLocation(const Job& job) {
     }
     detail::checkReplaceable(job.output.lockPath());
   } catch (const IoError& refused) {
-    throw JobError(job.source, "output.path", refused.what());
+    throw JobError(job.output.path_where, "output.path", refused.what());
   }
 }
 

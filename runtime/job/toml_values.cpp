@@ -4,21 +4,75 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 
 #include "noisefarm/error.h"
 
 namespace noisefarm::detail {
 namespace {
 
+// A value's text as written, where the parser kept it; empty where not.
+std::string literalOf(const TomlValue& value) {
+  const toml::source_location location = value.location();
+  const std::string& line = location.line_str();
+  if (location.column() == 0 || location.column() - 1 + location.region() > line.size()) return "";
+  return line.substr(location.column() - 1, location.region());
+}
+
 std::string typeName(const TomlValue& value) {
-  if (value.is_integer()) return fmt::format("the integer {}", value.as_integer());
-  if (value.is_floating()) return fmt::format("the number {}", value.as_floating());
+  const std::string literal = literalOf(value);
+  if (value.is_integer()) {
+    return "the integer " + (literal.empty() ? fmt::format("{}", value.as_integer()) : literal);
+  }
+  if (value.is_floating()) {
+    return "the number " + (literal.empty() ? fmt::format("{}", value.as_floating()) : literal);
+  }
   if (value.is_string()) return fmt::format("the string \"{}\"", value.as_string().str);
   if (value.is_boolean()) return value.as_boolean() ? "true" : "false";
   if (value.is_array()) return "an array";
   if (value.is_table()) return "a table";
   return "a date or time";
+}
+
+// The parser saturates a number beyond what it can hold (99999999999999999999 reads as
+// 2^63 - 1, 1e999 as the largest double): such a value is refused with its own text, not the
+// saturated one. Told apart from one written at the limit by its text.
+bool saturated(const TomlValue& value) {
+  std::string digits;
+  for (const char c : literalOf(value)) {
+    if (c != '_') digits += c;
+  }
+  if (value.is_integer()) {
+    const std::int64_t number = value.as_integer();
+    if (number != std::numeric_limits<std::int64_t>::max() &&
+        number != std::numeric_limits<std::int64_t>::min()) {
+      return false;
+    }
+    const bool negative = digits.starts_with('-');
+    if (negative || digits.starts_with('+')) digits.erase(0, 1);
+    int base = 10;
+    if (digits.size() > 2 && digits[0] == '0' &&
+        std::isalpha(static_cast<unsigned char>(digits[1]))) {
+      base = digits[1] == 'x' ? 16 : digits[1] == 'o' ? 8 : 2;
+      digits.erase(0, 2);
+    }
+    if (negative) digits.insert(0, "-");
+    std::int64_t parsed = 0;
+    return std::from_chars(digits.data(), digits.data() + digits.size(), parsed, base).ec ==
+           std::errc::result_out_of_range;
+  }
+  if (!value.is_floating() ||
+      std::fabs(value.as_floating()) != std::numeric_limits<double>::max()) {
+    return false;
+  }
+  errno = 0;
+  std::strtod(digits.c_str(), nullptr);
+  return errno == ERANGE;
 }
 
 double toNumber(const TomlValue& value) {
@@ -46,10 +100,19 @@ Value convert(const KeySpec& spec, const TomlValue& value, const std::string& pa
     throw JobError(where, path,
                    fmt::format("must be {}, got {}", spec.allowedText(), typeName(value)));
   };
+  auto checkHeld = [&](const TomlValue& number) {
+    if (saturated(number)) {
+      throw JobError(
+          where, path,
+          fmt::format("must be {}, got {}, beyond what a {} holds", spec.allowedText(),
+                      literalOf(number), number.is_integer() ? "64-bit integer" : "double"));
+    }
+  };
   Value result;
   switch (spec.type) {
     case ValueType::kInteger:
       if (!value.is_integer()) return wrongType();
+      checkHeld(value);
       result = static_cast<std::int64_t>(value.as_integer());
       break;
     case ValueType::kNumber:
@@ -58,6 +121,7 @@ Value convert(const KeySpec& spec, const TomlValue& value, const std::string& pa
         break;
       }
       if (!value.is_integer() && !value.is_floating()) return wrongType();
+      checkHeld(value);
       result = toNumber(value);
       break;
     case ValueType::kBoolean:
@@ -70,6 +134,7 @@ Value convert(const KeySpec& spec, const TomlValue& value, const std::string& pa
       break;
     case ValueType::kFrames:
       if (value.is_integer()) {
+        checkHeld(value);
         result = fmt::format("{}", value.as_integer());
       } else if (value.is_string()) {
         result = value.as_string().str;
@@ -84,6 +149,7 @@ Value convert(const KeySpec& spec, const TomlValue& value, const std::string& pa
       for (const TomlValue& element : value.as_array()) {
         const bool integer_only = spec.type == ValueType::kIntegerList;
         if (!element.is_integer() && (integer_only || !element.is_floating())) return wrongType();
+        checkHeld(element);
         list.push_back(toNumber(element));
       }
       result = std::move(list);
@@ -105,6 +171,7 @@ Value convert(const KeySpec& spec, const TomlValue& value, const std::string& pa
                            fmt::format("must be {}; row {}, column {} is {}", spec.allowedText(),
                                        matrix.size(), numbers.size() + 1, typeName(element)));
           }
+          checkHeld(element);
           numbers.push_back(toNumber(element));
         }
       }
@@ -161,7 +228,9 @@ Resolved resolveTable(const TableSpec& spec, const TomlValue* table, const std::
   for (const KeySpec& key : spec.keys) {
     if (resolved.contains(key.name)) continue;
     if (key.required) {
-      throw JobError(where, spec.name + "." + key.name,
+      // Blamed on what asks for it: the table's type, where it was written (a --set too).
+      const bool typed = table != nullptr && table->contains("type");
+      throw JobError(typed ? whereOf(table->at("type")) : where, spec.name + "." + key.name,
                      fmt::format("missing; must be {}", key.allowedText()));
     }
     resolved[key.name] = key.default_value;

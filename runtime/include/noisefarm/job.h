@@ -25,7 +25,8 @@ struct JobLimits {
 };
 
 struct OutputSettings {
-  std::string path;  // "out/noise.####.exr": #### or %04d is the frame number
+  std::string path;        // "out/noise.####.exr": #### or %04d is the frame number
+  std::string path_where;  // where path was written ("job.toml:4", "--set"), for its errors
   int width = 0;
   int height = 0;
   FrameSet frames;
