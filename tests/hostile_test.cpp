@@ -4,6 +4,7 @@
 // and strings that would forge a log line. Each case exits with its code and a message that
 // names the limit or the file, and leaves nothing behind (docs/reliability.md, "Limits").
 #include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 #include <catch2/catch.hpp>
 
@@ -147,6 +148,48 @@ TEST_CASE("outputs replace regular files only, and what they cannot replace is r
   CHECK(stats.exit_code == 2);
   CHECK_THAT(stats.err, Contains("--stats: cannot write '/dev/null': is a device"));
   CHECK(dir.files().empty());
+}
+
+TEST_CASE("video previews are written into files noisefarm makes, never through a name",
+          "[cli][hostile]") {
+  const test::TempDir dir;
+  // A stand-in for ffmpeg that tells what it was given: its log (stderr) and the files it is
+  // to write, which must exist already (made exclusively, under names no one can guess).
+  std::ofstream(dir.path() / "ffmpeg") << "#!/bin/sh\n"
+                                          "for last; do :; done\n"
+                                          "readlink /proc/$$/fd/2 > given.txt\n"
+                                          "stat -c %F \"$last\" >> given.txt\n"
+                                          "echo \"$last\" >> given.txt\n"
+                                          "cat > /dev/null; echo 'no encoder' >&2; exit 1\n";
+  std::filesystem::permissions(dir.path() / "ffmpeg", std::filesystem::perms::owner_all);
+  const std::vector<std::string> job = {"render",
+                                        "--frames",
+                                        "1-2",
+                                        "--set",
+                                        "output.width=16",
+                                        "--set",
+                                        "output.height=8",
+                                        "--set",
+                                        "output.path=v.####.exr",
+                                        "--preview",
+                                        "gif"};
+  const test::CliResult failed =
+      test::runCli(job, "", dir.path(), {"NOISEFARM_FFMPEG=" + (dir.path() / "ffmpeg").string()});
+  CHECK(failed.exit_code == 3);
+  CHECK_THAT(failed.err, Contains("v.gif': ffmpeg failed: no encoder"));
+  const std::string given = test::readFile(dir.path() / "given.txt");
+  INFO(given);
+  CHECK_THAT(given, Contains("/noisefarm-ffmpeg-") && Contains("regular empty file") &&
+                        Contains("\n.v.gif.nftmp-"));
+  CHECK_THAT(given, !Contains(fmt::format("noisefarm-ffmpeg-{}", ::getpid())));
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "v.gif"));
+  for (const std::string& file : dir.files()) CHECK(file.find("nftmp") == std::string::npos);
+  // A link at a preview's name is refused before any work, as a frame's is.
+  std::filesystem::create_symlink("/dev/null", dir.path() / "v.gif");
+  const test::CliResult linked = test::runCli(job, "", dir.path());
+  CHECK(linked.exit_code == 2);
+  CHECK_THAT(linked.err, Contains("v.gif': is a symbolic link"));
+  CHECK(std::filesystem::is_symlink(dir.path() / "v.gif"));
 }
 
 TEST_CASE("sample reports every line it cannot read, and skips a header of names only",

@@ -36,6 +36,8 @@ class AtomicFile {
   void commit();
 
   const std::filesystem::path& finalPath() const { return final_path_; }
+  // For a child process that writes the file by name (ffmpeg): its file, made by this one.
+  const std::filesystem::path& temporaryPath() const { return temporary_path_; }
 
  private:
   [[noreturn]] void fail(const char* what) const;

@@ -112,7 +112,7 @@ FrameLock::FrameLock(std::filesystem::path path, std::span<const std::int64_t> f
                                     : fmt::format("frames {}-{} are", busy->first, busy->second);
       throw Error(fmt::format("{} being rendered by another run (locked in '{}'): wait for it to "
                               "end, then render again (with --resume, only what it left)",
-                              which, printable(path_.string())),
+                              which, path_.string()),
                   ExitCode::kOutputFailure);
     }
     if (busy) std::this_thread::sleep_for(std::chrono::milliseconds(5));

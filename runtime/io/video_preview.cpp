@@ -22,11 +22,6 @@ extern char** environ;
 namespace noisefarm {
 namespace {
 
-std::filesystem::path temporaryFor(const std::filesystem::path& final_path) {
-  return final_path.parent_path() / fmt::format(".{}{}ffmpeg-{}", final_path.filename().string(),
-                                                detail::kTemporaryMarker, getpid());
-}
-
 std::string lastLine(const std::filesystem::path& log) {
   std::ifstream stream(log);
   std::string line, last;
@@ -54,14 +49,16 @@ VideoPreview::VideoPreview(int width, int height, double fps, const std::filesys
                                    "-r",       fmt::format("{}", fps),
                                    "-i",       "-"};
   std::string graph = "[0:v]split=2[video][gif];";
+  // Each file's temporary made here, exclusively and under a name no one can guess, then opened
+  // by ffmpeg: it never writes through a link someone left at a name.
   if (!mp4.empty()) {
-    outputs_.push_back(mp4);
+    outputs_.push_back(std::make_unique<detail::AtomicFile>(mp4));
     graph += "[video]pad=ceil(iw/2)*2:ceil(ih/2)*2[mp4];";
   } else {
     graph += "[video]nullsink;";
   }
   if (!gif.empty()) {
-    outputs_.push_back(gif);
+    outputs_.push_back(std::make_unique<detail::AtomicFile>(gif));
     graph +=
         "[gif]scale='min(480,iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=full[p];"
         "[b][p]paletteuse=dither=sierra2_4a[out_gif]";
@@ -69,26 +66,32 @@ VideoPreview::VideoPreview(int width, int height, double fps, const std::filesys
     graph += "[gif]nullsink";
   }
   args.insert(args.end(), {"-filter_complex", graph});
-  for (const std::filesystem::path& file : outputs_) {
-    temporaries_.push_back(temporaryFor(file));
-    if (file.extension() == ".mp4") {
+  for (const auto& file : outputs_) {
+    if (file->finalPath().extension() == ".mp4") {
       args.insert(args.end(), {"-map", "[mp4]", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf",
                                "18", "-movflags", "+faststart", "-f", "mp4"});
     } else {
       args.insert(args.end(), {"-map", "[out_gif]", "-loop", "0", "-f", "gif"});
     }
-    args.push_back(temporaries_.back().string());
+    args.push_back(file->temporaryPath().string());
   }
-  log_ = std::filesystem::temp_directory_path() / fmt::format("noisefarm-ffmpeg-{}.log", getpid());
-
+  // ffmpeg's messages, in a file of its own (not one at a name someone could have linked).
+  std::string log = (std::filesystem::temp_directory_path() / "noisefarm-ffmpeg-XXXXXX").string();
+  const int log_fd = ::mkostemp(log.data(), O_CLOEXEC);
+  if (log_fd < 0) {
+    throw IoError(log, fmt::format("cannot create ffmpeg's log: {}", std::strerror(errno)));
+  }
+  log_ = log;
   int pipe_fds[2];
-  if (pipe(pipe_fds) != 0) throw IoError(outputs_.front().string(), std::strerror(errno));
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) {
+    ::close(log_fd);
+    throw IoError(outputs_.front()->finalPath().string(), std::strerror(errno));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, pipe_fds[0], 0);
-  posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, 2);
   std::vector<char*> argv;
   argv.reserve(args.size() + 1);
   for (std::string& arg : args) argv.push_back(arg.data());
@@ -96,11 +99,13 @@ VideoPreview::VideoPreview(int width, int height, double fps, const std::filesys
   const int status = posix_spawnp(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   close(pipe_fds[0]);
+  ::close(log_fd);
   if (status != 0) {  // not installed: no video previews
     close(pipe_fds[1]);
     pid_ = -1;
     outputs_.clear();
-    temporaries_.clear();
+    std::error_code error;
+    std::filesystem::remove(log_, error);
     return;
   }
   stdin_ = pipe_fds[1];
@@ -113,11 +118,8 @@ VideoPreview::~VideoPreview() {
   int status = 0;
   waitpid(pid_, &status, 0);
   std::error_code error;
-  for (const std::filesystem::path& temporary : temporaries_) {
-    std::filesystem::remove(temporary, error);
-  }
   std::filesystem::remove(log_, error);
-}
+}  // the temporaries go with outputs_
 
 void VideoPreview::addFrame(const FrameBuffer& image) {
   if (stdin_ < 0) return;
@@ -145,21 +147,18 @@ std::vector<std::filesystem::path> VideoPreview::finish() {
   while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
   pid_ = -1;
+  const std::string reason = WIFEXITED(status) && WEXITSTATUS(status) == 0 ? "" : lastLine(log_);
   std::error_code error;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    const std::string reason = lastLine(log_);
-    for (const std::filesystem::path& temporary : temporaries_) {
-      std::filesystem::remove(temporary, error);
-    }
-    std::filesystem::remove(log_, error);
-    throw IoError(outputs_.front().string(), "ffmpeg failed: " + reason);
-  }
   std::filesystem::remove(log_, error);
-  for (std::size_t i = 0; i < outputs_.size(); ++i) {
-    std::filesystem::rename(temporaries_[i], outputs_[i], error);
-    if (error) throw IoError(outputs_[i].string(), error.message());
+  if (!reason.empty()) {
+    throw IoError(outputs_.front()->finalPath().string(), "ffmpeg failed: " + reason);
   }
-  return outputs_;
+  std::vector<std::filesystem::path> written;
+  for (const auto& file : outputs_) {
+    file->commit();
+    written.push_back(file->finalPath());
+  }
+  return written;
 }
 
 }  // namespace noisefarm

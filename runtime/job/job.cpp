@@ -470,12 +470,17 @@ void checkOutputLocation(const Job& job) {
                    fmt::format("'{}' is a folder, not a file name", first.string()));
   }
   // What the writer would refuse to replace, refused before any device work (and before
-  // --resume would open a FIFO to check it); the frames' lock is opened as a regular file only.
+  // --resume would open a FIFO to check it), previews and the frames' lock too.
   try {
     for (const std::int64_t frame : job.output.frames.frames()) {
       detail::checkReplaceable(job.output.framePath(frame));
     }
     detail::checkReplaceable(job.output.lockPath());
+    if (job.preview.png) {
+      detail::checkReplaceable(std::filesystem::path(first).replace_extension(".png"));
+    }
+    if (job.preview.mp4) detail::checkReplaceable(job.output.sequencePath(".mp4"));
+    if (job.preview.gif) detail::checkReplaceable(job.output.sequencePath(".gif"));
   } catch (const IoError& refused) {
     throw JobError(job.output.path_where, "output.path", refused.what());
   }

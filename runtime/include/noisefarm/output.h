@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -14,6 +15,9 @@
 #include "noisefarm/frame_buffer.h"
 
 namespace noisefarm {
+namespace detail {
+class AtomicFile;
+}
 
 enum class PixelType { kHalf, kFloat };
 enum class Channels { kY, kRgb, kRgba };
@@ -98,8 +102,7 @@ class VideoPreview {
 
  private:
   PreviewTone tone_;
-  std::vector<std::filesystem::path> outputs_;
-  std::vector<std::filesystem::path> temporaries_;
+  std::vector<std::unique_ptr<detail::AtomicFile>> outputs_;  // ffmpeg writes their temporaries
   std::filesystem::path log_;
   int pid_ = -1;
   int stdin_ = -1;
