@@ -97,15 +97,31 @@ TEST_CASE("a --set value past the limits is refused like a job's", "[cli][hostil
   CHECK_THAT(result.err, Contains("ERROR: --set:1: TOML: arrays and inline tables nest deeper"));
 }
 
-TEST_CASE("a job file that is not a regular file is refused before it is read", "[cli][hostile]") {
+TEST_CASE("a file to read that is not a regular file is refused before it is read",
+          "[cli][hostile]") {
   const test::TempDir dir;
-  REQUIRE(::mkfifo((dir.path() / "fifo.toml").c_str(), 0600) == 0);
-  for (const std::string& file : {std::string("/dev/zero"), std::string("fifo.toml")}) {
+  for (const char* fifo : {"fifo.toml", "fifo.exr", "fifo.csv", "fifo.png"}) {
+    REQUIRE(::mkfifo((dir.path() / fifo).c_str(), 0600) == 0);
+  }
+  // A FIFO without a writer, read, would block for ever; /dev/zero would fill memory.
+  for (const std::string file : {"/dev/zero", "fifo.toml"}) {
     INFO(file);
-    // A FIFO without a writer, read, would block for ever; /dev/zero would fill memory.
     const test::CliResult result = test::runCli({"validate", file}, "", dir.path());
     CHECK(result.exit_code == 2);
-    CHECK_THAT(result.err, Contains("a job file must be a regular file"));
+    CHECK_THAT(result.err, Contains("a job file must be a regular file: this one is a"));
+  }
+  // A frame to analyze, a signal to plot, an input image.
+  const std::vector<std::pair<std::vector<std::string>, std::string>> readers = {
+      {{"analyze", "fifo.exr"}, "'fifo.exr' as OpenEXR: is a FIFO"},
+      {{"plot", "fifo.csv"}, "fifo.csv: the file is a FIFO"},
+      {{"plot", "/dev/zero"}, "/dev/zero: the file is a device"},
+      {{"validate", "--set", "pattern.type=image", "--set", "pattern.path=fifo.png"},
+       "'fifo.png' is not a regular file"}};
+  for (const auto& [args, message] : readers) {
+    INFO(args.front() << ' ' << args.back());
+    const test::CliResult result = test::runCli(args, "", dir.path());
+    CHECK(result.exit_code != 0);
+    CHECK_THAT(result.err, Contains(message));
   }
 }
 

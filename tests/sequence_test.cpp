@@ -70,8 +70,10 @@ void checkSameFrames(const noisefarm::test::TempDir& dir,
 TEST_CASE("two devices share a sequence; the faster renders more", "[sequence][cli]") {
   noisefarm::test::TempDir single, shared;
   REQUIRE(renderTwelve(single, {"--device", "0:0"}, {kTwoDevices}).exit_code == 0);
+  // Slowed well past what sharing two cores among two devices can blur (at 4x, one run in ten
+  // on a loaded machine split the frames 6:6).
   const noisefarm::test::CliResult result =
-      renderTwelve(shared, {}, {kTwoDevices, "NOISEFARM_FAULT=0:1:slow=4"});
+      renderTwelve(shared, {}, {kTwoDevices, "NOISEFARM_FAULT=0:1:slow=20"});
   INFO(result.err);
   REQUIRE(result.exit_code == 0);
   CHECK(shared.files() == frameFiles());

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "commands/canvas.h"
@@ -20,8 +19,8 @@ using Signal = std::vector<std::pair<double, double>>;
 
 // The (x, value) rows of a CSV with an "x,value" header. Throws JobError naming the file.
 Signal readSignal(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw JobError("", path, "cannot read the CSV file");
+  // 2^16 samples, the widest frame, of two numbers in %.9g are about 1.6 MB.
+  std::istringstream in(readTextFile(path, std::size_t{16} << 20));
   std::string line;
   if (!std::getline(in, line) || line.rfind("x,value", 0) != 0) {
     throw JobError("", path, "must start with the header x,value (render --csv of a 1-row frame)");

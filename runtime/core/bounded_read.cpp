@@ -1,12 +1,39 @@
 // SPDX-License-Identifier: Apache-2.0
-// A read loop with a bound, retried on signals.
+// Opening files to read as regular files only, and a read loop with a bound, retried on signals.
 #include "core/bounded_read.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <sys/stat.h>
+
 #include <cerrno>
+#include <cstring>
 
 namespace noisefarm::detail {
+
+RegularFile::RegularFile(const std::filesystem::path& path)
+    : fd_(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)) {
+  struct stat status {};
+  if (fd_ < 0 || ::fstat(fd_, &status) != 0) {
+    problem_ = std::string("cannot be opened (") + std::strerror(errno) + ")";
+  } else if (!S_ISREG(status.st_mode)) {
+    irregular_ = true;
+    problem_ = S_ISDIR(status.st_mode)    ? "is a folder"
+               : S_ISFIFO(status.st_mode) ? "is a FIFO"
+               : S_ISSOCK(status.st_mode) ? "is a socket"
+                                          : "is a device";
+  } else {
+    size_ = static_cast<std::uint64_t>(status.st_size);
+    return;
+  }
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+RegularFile::~RegularFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
 
 std::string readUpTo(int fd, std::size_t max_bytes) {
   std::string bytes(max_bytes, '\0');

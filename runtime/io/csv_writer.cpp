@@ -1,8 +1,10 @@
 // Text outputs: the pattern's values for plotting ("x,value" lines for a one-row frame, a 1D
-// signal; else one line of comma-separated values per row, top to bottom), and whole text files.
+// signal; else one line of comma-separated values per row, top to bottom), and whole text files
+// written and read.
 #include <fmt/format.h>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
 
@@ -44,6 +46,24 @@ void writeTextFile(const std::filesystem::path& path, std::string_view text, boo
   detail::AtomicFile file(path, executable ? 0777 : 0666);
   file.write(text.data(), text.size());
   file.commit();
+}
+
+std::string readTextFile(const std::filesystem::path& path, std::size_t max_bytes) {
+  const detail::RegularFile file(path);
+  if (!file.ok()) {
+    throw JobError("", path.string(), fmt::format("the file {}", file.problem()));
+  }
+  if (file.size() > max_bytes) {
+    throw JobError("", path.string(),
+                   fmt::format("holds {} bytes, more than the {} it may", file.size(), max_bytes));
+  }
+  // One byte past the limit: a file that grew since is refused too.
+  std::string text = detail::readUpTo(file.fd(), max_bytes + 1);
+  if (text.size() > max_bytes) {
+    throw JobError("", path.string(),
+                   fmt::format("holds more than the {} bytes it may", max_bytes));
+  }
+  return text;
 }
 
 }  // namespace noisefarm

@@ -1,4 +1,4 @@
-// OpenEXR output and frames read back (for the video previews). Uncompressed, ZIP and ZIPS
+// OpenEXR output, and frames read back (previews, --resume, analyze). Uncompressed, ZIP and ZIPS
 // frames are written through OpenEXRCore's chunk writer, ZIP's chunks deflated by libdeflate
 // (1.7-1.8x zlib's speed at OpenEXR's default level, for files no larger: docs/performance.md,
 // "EXR encoding through libdeflate"); PIZ and DWA through OpenEXR's general interface, whose
@@ -25,8 +25,11 @@
 #include <immintrin.h>
 #endif
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <cstdlib>
 #include <ctime>
 #include <exception>
@@ -34,11 +37,13 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string_view>
 #include <type_traits>
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
 #include "noisefarm/version.h"
@@ -419,6 +424,41 @@ void writeFrame(detail::AtomicFile& file, const FrameAttributes& attributes,
   }
 }
 
+// ---- Reading frames back ----
+
+// A frame OpenEXR reads only once it is known to be a regular file (RegularFile): a FIFO at a
+// frame's name would otherwise hold the reader for ever.
+class RegularFileStream final : public Imf::IStream {
+ public:
+  explicit RegularFileStream(const std::filesystem::path& path)
+      : Imf::IStream(path.c_str()), file_(path) {
+    if (!file_.ok()) throw std::runtime_error(file_.problem());
+  }
+
+  bool read(char c[], int n) override {
+    const auto wanted = static_cast<std::size_t>(n);
+    std::size_t done = 0;
+    while (done < wanted) {
+      const ssize_t got =
+          ::pread(file_.fd(), c + done, wanted - done, static_cast<off_t>(position_ + done));
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) {
+        throw std::runtime_error(
+            fmt::format("early end of file: read {} of {} bytes", done, wanted));
+      }
+      done += static_cast<std::size_t>(got);
+    }
+    position_ += wanted;
+    return position_ < file_.size();
+  }
+  std::uint64_t tellg() override { return position_; }
+  void seekg(std::uint64_t position) override { position_ = position; }
+
+ private:
+  detail::RegularFile file_;
+  std::uint64_t position_ = 0;
+};
+
 }  // namespace
 
 void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const ExrFormat& format,
@@ -451,7 +491,8 @@ FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_
     return {FrameState::kDamaged, "not a regular file"};
   }
   try {
-    Imf::InputFile input(path.c_str());
+    RegularFileStream stream(path);
+    Imf::InputFile input(stream);
     const Imf::Header& header = input.header();
     const auto* hash = header.findTypedAttribute<Imf::StringAttribute>(kJobHashAttribute);
     const auto* number = header.findTypedAttribute<Imf::IntAttribute>(kFrameAttribute);
@@ -504,7 +545,8 @@ FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_
 
 FrameBuffer readExr(const std::filesystem::path& path, std::int64_t max_pixels) {
   try {
-    Imf::RgbaInputFile input(path.c_str());
+    RegularFileStream stream(path);
+    Imf::RgbaInputFile input(stream);
     const Imath::Box2i window = input.dataWindow();
     const std::int64_t width = std::int64_t{window.max.x} - window.min.x + 1;
     const std::int64_t height = std::int64_t{window.max.y} - window.min.y + 1;

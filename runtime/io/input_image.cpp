@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 #include <png.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "core/bounded_read.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
 
@@ -121,17 +123,16 @@ double pngToLinear(double code, double file_gamma) {
 
 InputImage readPng(const std::filesystem::path& file, ImageChannel channel, std::int64_t max_pixels,
                    const KeyPlace& place, const std::string& key) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> stream(std::fopen(file.c_str(), "rb"),
-                                                         std::fclose);
+  const detail::RegularFile regular(file);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> stream(
+      regular.ok() ? ::fdopen(::dup(regular.fd()), "rb") : nullptr, std::fclose);
   PngCodes codes;
   std::vector<png_bytep> rows;
   std::string error;
-  std::error_code size_error;
-  const std::uintmax_t file_bytes = std::filesystem::file_size(file, size_error);
   if (stream == nullptr ||
-      !readPngCodes(stream.get(), size_error ? 0 : file_bytes, max_pixels, codes, rows, error)) {
+      !readPngCodes(stream.get(), regular.size(), max_pixels, codes, rows, error)) {
     throw place.error(key, fmt::format("cannot read '{}' as PNG: {}", file.string(),
-                                       stream == nullptr ? "cannot open it" : error));
+                                       stream == nullptr ? regular.problem() : error));
   }
   checkSize(codes.width, codes.height, max_pixels, file, place, key);
   InputImage image;

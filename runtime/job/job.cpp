@@ -3,9 +3,7 @@
 // tree pattern_reader.cpp's.
 #include "noisefarm/job.h"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -401,23 +399,17 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
 
 Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides,
             const JobLimits& limits) {
-  // Opened without blocking (a FIFO would wait for a writer) and checked for a regular file
-  // before anything is read: a device or FIFO could feed it without end.
-  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) {
-    throw JobError("", file.string(),
-                   fmt::format("cannot read the job file ({})", std::strerror(errno)));
+  const detail::RegularFile job_file(file);
+  if (!job_file.ok()) {
+    throw JobError(
+        "", file.string(),
+        job_file.irregular()
+            ? fmt::format("a job file must be a regular file: this one {}", job_file.problem())
+            : fmt::format("the job file {}", job_file.problem()));
   }
-  struct stat status {};
-  std::string text;
-  const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
   // One byte past the limit, so that checkTomlBounds sees a file beyond it.
-  if (regular) {
-    text = detail::readUpTo(
-        fd, std::min<std::size_t>(std::size_t(status.st_size), detail::kMaxJobBytes) + 1);
-  }
-  ::close(fd);
-  if (!regular) throw JobError("", file.string(), "a job file must be a regular file");
+  const std::string text = detail::readUpTo(
+      job_file.fd(), std::min<std::size_t>(job_file.size(), detail::kMaxJobBytes) + 1);
   return parseJob(text, file.string(), overrides, file.parent_path(), limits);
 }
 

@@ -121,6 +121,10 @@ void checkReplaceable(const std::filesystem::path& path);
 void writeTextFile(const std::filesystem::path& path, std::string_view text,
                    bool executable = false);
 
+// The bytes of the regular file at `path`, at most `max_bytes`: a FIFO, device or folder is
+// refused before a byte is read, a larger file refused whole. Throws JobError naming the file.
+std::string readTextFile(const std::filesystem::path& path, std::size_t max_bytes);
+
 // Removes what a killed run left of writing `finals`: their temporary files (".<name>.nftmp-*"
 // beside each) whose writer is gone (a live one holds a lock on each), so that a second run of
 // the same frames never deletes the first's; and only these paths' own, so that other tasks
