@@ -329,6 +329,69 @@ TEST_CASE("farm slurm writes an array script whose tasks render the sequence chu
   }
 }
 
+namespace {
+
+// The value of the first `#SBATCH --NAME=` directive of `script`, read as sbatch reads one (an
+// independent reading of Slurm's _get_argument): a backslash takes the next character as it
+// is, quotes (' or ") group, white space or an unquoted '#' ends it.
+std::string directive(const std::string& script, const std::string& name) {
+  const std::string start = "#SBATCH --" + name + "=";
+  std::size_t at = script.find(start);
+  REQUIRE(at != std::string::npos);
+  std::string value;
+  char quote = 0;
+  for (at += start.size(); at < script.size() && script[at] != '\n'; ++at) {
+    const char c = script[at];
+    if (c == '\\' && at + 1 < script.size()) {
+      value += script[++at];
+    } else if (quote != 0 && c == quote) {
+      quote = 0;
+    } else if (quote == 0 && (c == '\'' || c == '"')) {
+      quote = c;
+    } else if (quote == 0 && (c == ' ' || c == '\t' || c == '#')) {
+      break;
+    } else {
+      value += c;
+    }
+  }
+  return value;
+}
+
+}  // namespace
+
+TEST_CASE("a farm script carries any folder and job name safely, and refuses line breaks",
+          "[farm][cli]") {
+  test::TempDir dir;
+  // A folder and a job file whose names hold what shells and sbatch take for syntax.
+  const std::filesystem::path folder = dir.path() / "shot 12 #a'b\"c\\d";
+  std::filesystem::create_directory(folder);
+  const std::string job = "fire $(touch PWNED) 'x'.toml";
+  std::ofstream(folder / job) << "[output]\nwidth = 16\nheight = 8\nframes = \"1-2\"\n"
+                                 "path = \"out/f.####.exr\"\n[pattern]\ntype = \"perlin\"\n";
+  const test::CliResult written =
+      test::runCli({"farm", "slurm", job, "--chunks", "2", "-o", "job.sbatch"}, "", folder);
+  INFO(written.err);
+  REQUIRE(written.exit_code == 0);
+  const std::string script = test::readFile(folder / "job.sbatch");
+  INFO(script);
+  CHECK(directive(script, "chdir") == folder.string());
+  const test::CliResult ran =
+      test::runProgram("bash", {"job.sbatch"}, "", folder, {"SLURM_ARRAY_TASK_ID=2"});
+  INFO(ran.err);
+  CHECK(ran.exit_code == 0);
+  CHECK(std::filesystem::exists(folder / "out/f.0002.exr"));
+  CHECK_FALSE(std::filesystem::exists(folder / "PWNED"));
+  // A line break would end the comment or directive it is in, the rest run as a command.
+  for (const std::string& bad : {std::string("output.path=o\ntouch PWNED; :/f.####.exr"),
+                                 std::string("output.path=o\r/f.####.exr")}) {
+    const test::CliResult refused = test::runCli(
+        {"farm", "slurm", job, "--chunks", "2", "-o", "bad.sbatch", "--set", bad}, "", folder);
+    CHECK(refused.exit_code == 2);
+    CHECK_THAT(refused.err, Contains("holds a control character"));
+    CHECK_FALSE(std::filesystem::exists(folder / "bad.sbatch"));
+  }
+}
+
 TEST_CASE("preview makes a sequence's videos once every frame is whole, else exit code 3",
           "[farm][cli]") {
   test::TempDir dir;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <regex>
@@ -26,6 +27,17 @@ std::string shellQuoted(const std::string& text) {
   std::string quoted = "'";
   for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return quoted + "'";
+}
+
+// `text` as the value of an #SBATCH directive: sbatch ends one at white space or a '#' and
+// takes quotes and backslashes as shell-like quoting, so each of those is escaped.
+std::string directiveValue(const std::string& text) {
+  std::string escaped;
+  for (const char c : text) {
+    if (std::strchr(" \t'\"\\#", c) != nullptr) escaped += '\\';
+    escaped += c;
+  }
+  return escaped;
 }
 
 std::string commandLine(const std::vector<std::string>& words) {
@@ -156,6 +168,19 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
         const bool videos = frames >= 2 && (job.preview.mp4 || job.preview.gif);
 
         const std::string directory = std::filesystem::current_path().string();
+        // A line break in a word would end the comment or directive it is in, and the rest of
+        // the line would run as a command on every node: refused, as any control character.
+        std::vector<std::string> words = render;
+        words.push_back(directory);
+        for (const std::string& word : words) {
+          if (std::any_of(word.begin(), word.end(), [](char c) {
+                return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+              })) {
+            throw JobError("", fmt::format("'{}'", printable(word)),
+                           "holds a control character, which a script cannot carry safely "
+                           "(it could end a line and start a command)");
+          }
+        }
         std::string text = "#!/bin/bash\n";
         text += fmt::format("# noisefarm {}: {} frames ({}) in {} chunks, one per array task.\n",
                             kVersion, frames, job.output.frames.spec(), o.chunks);
@@ -171,7 +196,7 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
                             o.throttle > 0 ? fmt::format("%{}", o.throttle) : "");
         if (!o.partition.empty()) text += fmt::format("#SBATCH --partition={}\n", o.partition);
         if (!o.time.empty()) text += fmt::format("#SBATCH --time={}\n", o.time);
-        text += fmt::format("#SBATCH --chdir={}\n", directory);
+        text += fmt::format("#SBATCH --chdir={}\n", directiveValue(directory));
         text += "#SBATCH --output=%x-%A_%a.log\n";
         text += "set -euo pipefail\n";
         // Exit codes go to Slurm as they are: 1 retryable, 2 never, 3 the output's fault.
