@@ -224,6 +224,22 @@ TEST_CASE("sample reports every line it cannot read, and skips a header of names
   CHECK(header.out.find('\n') == header.out.size() - 1);  // one value for one point
 }
 
+TEST_CASE("sample's input is bounded: a line's length and the points' count", "[cli][hostile]") {
+  // A line without end (`tr '\0' 1 < /dev/zero` would be one) is refused at its limit, quoted
+  // only in part.
+  const test::CliResult long_line =
+      test::runCli({"sample", "--noise", "perlin"}, "0.5\n" + std::string(1 << 20, '1'));
+  CHECK(long_line.exit_code == 2);
+  CHECK_THAT(long_line.err, Contains("ERROR: stdin:2: point: '111") &&
+                                Contains("...' is longer than the 4096 bytes"));
+  CHECK(long_line.err.size() < 300);
+  std::string points;
+  for (int point = 0; point <= 1 << 24; ++point) points += "0\n";
+  const test::CliResult many = test::runCli({"sample", "--noise", "white"}, points);
+  CHECK(many.exit_code == 2);
+  CHECK_THAT(many.err, Contains("stdin:16777217: point: more than 16777216 points"));
+}
+
 TEST_CASE("strings from a job are escaped in logs, so that none forges a line", "[cli][hostile]") {
   const test::TempDir dir;
   const test::CliResult saved = test::runCli(

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <string_view>
 
 #include "noisefarm/error.h"
 
@@ -59,17 +60,43 @@ bool isHeader(std::string_view line) {
   }
 }
 
+// Reads the next line of `in` into `line`, stopping one byte past kMaxLineBytes (an error: the
+// rest is not read). False at the end of the input.
+bool readLine(std::istream& in, std::string& line) {
+  line.clear();
+  std::streambuf& buffer = *in.rdbuf();
+  bool any = false;
+  for (int c = buffer.sbumpc(); c != std::char_traits<char>::eof(); c = buffer.sbumpc()) {
+    any = true;
+    if (c == '\n') return true;
+    line += static_cast<char>(c);
+    if (line.size() > kMaxLineBytes) return true;
+  }
+  return any;
+}
+
+// What an error shows of a line: its start, escaped.
+std::string excerpt(std::string_view text) {
+  constexpr std::size_t kShown = 80;
+  return printable(text.substr(0, kShown)) + (text.size() > kShown ? "..." : "");
+}
+
 }  // namespace
 
 std::vector<double> readPoints(std::istream& in, int& dimensions) {
   std::vector<double> coordinates;
   std::vector<double> fields;
   std::string line;
-  int line_number = 0;
+  std::int64_t line_number = 0;
   bool first = true;
   dimensions = 0;
-  while (std::getline(in, line)) {
+  while (readLine(in, line)) {
     ++line_number;
+    if (line.size() > kMaxLineBytes) {
+      throw JobError(fmt::format("stdin:{}", line_number), "point",
+                     fmt::format("'{}' is longer than the {} bytes a point's line may have",
+                                 excerpt(line), kMaxLineBytes));
+    }
     std::string_view text = line;
     while (!text.empty() && (text.back() == '\r' || text.back() == ' ')) text.remove_suffix(1);
     if (text.empty() || text.front() == '#') continue;
@@ -80,7 +107,7 @@ std::vector<double> readPoints(std::istream& in, int& dimensions) {
       if (was_first && isHeader(text)) continue;  // "x,y,z"
       throw JobError(
           fmt::format("stdin:{}", line_number), "point",
-          fmt::format("'{}' is not 1 to 4 comma-separated finite numbers", printable(text)));
+          fmt::format("'{}' is not 1 to 4 comma-separated finite numbers", excerpt(text)));
     }
     const int count = static_cast<int>(fields.size());
     if (count > 4) {
@@ -91,6 +118,10 @@ std::vector<double> readPoints(std::istream& in, int& dimensions) {
     if (count != dimensions) {
       throw JobError(fmt::format("stdin:{}", line_number), "point",
                      fmt::format("{} coordinates, but earlier points have {}", count, dimensions));
+    }
+    if (std::int64_t(coordinates.size() / std::size_t(dimensions)) >= kMaxPoints) {
+      throw JobError(fmt::format("stdin:{}", line_number), "point",
+                     fmt::format("more than {} points: sample them in parts", kMaxPoints));
     }
     coordinates.insert(coordinates.end(), fields.begin(), fields.end());
   }

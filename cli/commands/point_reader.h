@@ -1,6 +1,8 @@
 // Points for `noisefarm sample`, read from text as users and scripts write them.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <istream>
 #include <vector>
 
@@ -12,5 +14,10 @@ namespace noisefarm::cli {
 // coordinates as the first; sets `dimensions` to that number (0 when there is no point).
 // Throws JobError naming the line.
 std::vector<double> readPoints(std::istream& in, int& dimensions);
+
+// What readPoints takes, so that no input can grow its memory without bound: a line of four
+// numbers is under a hundred bytes; 2^24 points of four doubles are 512 MiB.
+inline constexpr std::size_t kMaxLineBytes = 4096;
+inline constexpr std::int64_t kMaxPoints = std::int64_t{1} << 24;
 
 }  // namespace noisefarm::cli
