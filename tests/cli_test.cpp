@@ -246,6 +246,35 @@ TEST_CASE("render chooses previews by --preview; without ffmpeg there are no vid
                                                   "job.toml"});
 }
 
+TEST_CASE("previews show data as data: grey ramps without the sRGB curve, colours with it",
+          "[cli][render]") {
+  // A signed noise's values centre on the middle of the display range: mid grey as data.
+  const auto meanCode = [](const std::vector<std::string>& settings) {
+    test::TempDir dir;
+    std::vector<std::string> args = {
+        "render",    "examples/fbm.toml",
+        "--frames",  "1",
+        "--preview", "png",
+        "--set",     "output.width=256",
+        "--set",     "output.height=128",
+        "--set",     "output.path=" + (dir.path() / "f.####.exr").string()};
+    for (const std::string& setting : settings) args.insert(args.end(), {"--set", setting});
+    const test::CliResult result = runCli(args, "", test::sourceDir());
+    INFO(result.err);
+    REQUIRE(result.exit_code == 0);
+    const Png png = readPng(dir.path() / "f.0001.png");
+    REQUIRE(!png.rgb.empty());
+    double sum = 0;
+    for (const std::uint8_t code : png.rgb) sum += code;
+    return sum / static_cast<double>(png.rgb.size());
+  };
+  const double data = meanCode({"pattern.ramp=grey"});
+  CHECK(data == Approx(128).margin(20));
+  // Through sRGB (asked for, or by a colour ramp), the same values are brighter: 0.5 is 188.
+  CHECK(meanCode({"pattern.ramp=grey", "preview.transfer=srgb"}) > data + 35);
+  CHECK(meanCode({"pattern.ramp=marble"}) > data + 20);
+}
+
 TEST_CASE("render --frames and --set override the job", "[cli][render]") {
   test::TempDir dir;
   writeText(dir.path() / "job.toml", kSmallJob);

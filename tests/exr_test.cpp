@@ -236,6 +236,17 @@ TEST_CASE("PNG preview: 8-bit sRGB of the colour over black", "[png]") {
   CHECK(pixels[0] == 137);
 }
 
+TEST_CASE("a data preview maps values to codes linearly: 0.5 is 128, not sRGB's 188", "[png]") {
+  FrameBuffer image = testImage(3, 1, 4);
+  const float values[] = {0.5f, 0.25f, 1.5f};
+  for (int x = 0; x < 3; ++x) image.rgba[x * 4] = values[x];
+  const std::vector<std::uint8_t> data = previewRgb(image, {.srgb = false});
+  CHECK(data[0] == 128);  // round(0.5 * 255)
+  CHECK(data[3] == 64);
+  CHECK(data[6] == 255);
+  CHECK(previewRgb(image, {})[0] == 188);
+}
+
 TEST_CASE("the preview shoulder keeps values up to 0.8 and rolls HDR off below white", "[png]") {
   FrameBuffer image = testImage(4, 1, 4);
   const float values[] = {0.5f, 0.8f, 1.5f, 8.0f};

@@ -1,4 +1,4 @@
-// 8-bit sRGB previews (the tone curve all previews share) and PNGs of them through libpng's
+// 8-bit previews (the tone curve and transfer all previews share) and PNGs of them through libpng's
 // simplified API, written into an AtomicFile.
 #include <png.h>
 
@@ -12,9 +12,11 @@
 namespace noisefarm {
 namespace {
 
-std::uint8_t toSrgb8(float linear) {
-  const float c = std::clamp(linear, 0.0f, 1.0f);
-  const float encoded = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+std::uint8_t toCode8(float value, bool srgb) {
+  const float c = std::clamp(value, 0.0f, 1.0f);
+  const float encoded = !srgb             ? c
+                        : c <= 0.0031308f ? 12.92f * c
+                                          : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
   return static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
 }
 
@@ -37,7 +39,7 @@ std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, PreviewTone tone)
       std::uint8_t* out = &rgb[(static_cast<std::size_t>(y) * image.width + x) * 3];
       for (int c = 0; c < 3; ++c) {
         const float exposed = p[c] * gain;
-        out[c] = toSrgb8(tone.shoulder ? shoulder(exposed) : exposed);
+        out[c] = toCode8(tone.shoulder ? shoulder(exposed) : exposed, tone.srgb);
       }
     }
   }

@@ -374,6 +374,8 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
       (tonemap == "auto" && std::any_of(stops.begin(), stops.end(), [](const RampStop& stop) {
          return stop.rgba[0] > 1 || stop.rgba[1] > 1 || stop.rgba[2] > 1;
        }));
+  const std::string transfer = std::get<std::string>(preview.at("transfer"));
+  job.preview.tone.srgb = transfer == "srgb" || (transfer == "auto" && !job.pattern.ramp.data);
 
   // The tables in the schema's order, the pattern's tree where [pattern] is.
   std::vector<NodeTable> all;

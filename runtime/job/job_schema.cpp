@@ -211,7 +211,7 @@ TableSpec previewTable() {
               {.name = "png",
                .type = ValueType::kBoolean,
                .default_value = true,
-               .summary = "write an 8-bit sRGB PNG of the first frame next to the EXR files",
+               .summary = "write an 8-bit PNG of the first frame next to the EXR files",
                .affects_image = false},
               {.name = "mp4",
                .type = ValueType::kBoolean,
@@ -228,7 +228,7 @@ TableSpec previewTable() {
               {.name = "exposure",
                .type = ValueType::kNumber,
                .default_value = 0.0,
-               .summary = "stops of exposure applied to previews before the sRGB transfer",
+               .summary = "stops of exposure applied to previews before their transfer",
                .min = -20.0,
                .max = 20.0,
                .affects_image = false},
@@ -239,6 +239,14 @@ TableSpec previewTable() {
                           "smoothly above 0.8 (shoulder); auto: shoulder when the ramp has "
                           "HDR colours",
                .choices = {"auto", "clip", "shoulder"},
+               .affects_image = false},
+              {.name = "transfer",
+               .type = ValueType::kString,
+               .default_value = std::string("auto"),
+               .summary = "how previews encode values: srgb (colours, as a display shows "
+                          "scene-linear light) or linear (data: a value of 0.5 is code 128); "
+                          "auto: linear for the grey ramp, srgb for every colour ramp",
+               .choices = {"auto", "srgb", "linear"},
                .affects_image = false},
           }};
 }

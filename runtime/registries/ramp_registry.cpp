@@ -10,7 +10,8 @@
 namespace noisefarm {
 namespace {
 
-// Linear-light RGB(A), premultiplied (what EXR holds; the PNG preview applies the sRGB curve).
+// Linear-light RGB(A), premultiplied (what EXR holds; previews of colour ramps apply the sRGB
+// curve, of grey none).
 const std::map<std::string, Matrix>& builtInRamps() {
   static const std::map<std::string, Matrix> kRamps = {
       {"grey", {{0, 0, 0, 0}, {1, 1, 1, 1}}},
@@ -71,6 +72,7 @@ Ramp makeRamp(const std::string& name, const Matrix& stops, const std::string& i
   Ramp ramp;
   ramp.smooth = interpolation == "smooth";
   ramp.period = period;
+  ramp.data = name == "grey";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::vector<double>& row = rows[i];
     if (i > 0 && row[0] < rows[i - 1][0]) {

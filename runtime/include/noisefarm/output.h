@@ -1,4 +1,4 @@
-// Writing frames: OpenEXR through the general interface, 8-bit sRGB PNG, MP4 and GIF previews,
+// Writing frames: OpenEXR through the general interface, 8-bit PNG, MP4 and GIF previews,
 // and CSV values, each to a temporary file in the destination folder renamed into place, so a
 // crash never leaves a truncated frame under its final name.
 #pragma once
@@ -42,11 +42,14 @@ struct ExrProvenance {
   std::int64_t frame = 0;
 };
 
-// How previews map linear light to 8-bit sRGB: `exposure` stops, then values above 1 clipped
-// or, with `shoulder`, rolled off smoothly from 0.8 (HDR highlights keep their gradations).
+// How previews map values to 8-bit codes: `exposure` stops, then values above 1 clipped or,
+// with `shoulder`, rolled off smoothly from 0.8 (HDR highlights keep their gradations), then
+// the sRGB curve (colours: scene-linear light as a display shows it) or none (data: value 0.5 is
+// code 128).
 struct PreviewTone {
   double exposure = 0.0;
   bool shoulder = false;
+  bool srgb = true;
 };
 
 // Writes `image` in `format` with `provenance` (and the capture date, owner and software) as
@@ -73,7 +76,7 @@ struct FrameCheck {
 FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_hash,
                       std::int64_t frame, int width, int height);
 
-// The 8-bit sRGB RGB pixels of `image` composited over black (its colour is premultiplied)
+// The 8-bit RGB pixels of `image` composited over black (its colour is premultiplied)
 // through `tone`, rows top to bottom: what PNG and video previews show.
 std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, PreviewTone tone);
 

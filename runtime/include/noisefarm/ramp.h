@@ -18,6 +18,9 @@ struct Ramp {
   std::vector<RampStop> stops;  // at least two, the first at 0 and the last at 1
   bool smooth = false;          // smoothstep between stops instead of straight lines
   double period = 0;  // > 0: the ramp runs there and back every `period` of the value (rings)
+  // Data, not colours (the grey ramp): a preview shows its values as codes, linearly, so that
+  // the middle of the display range is mid grey; colour ramps' previews go through sRGB.
+  bool data = false;
   // What the ramp's colours are composited over (premultiplied `over`): nothing (transparent),
   // one linear RGB colour, or a gradient from the frame's top row to its bottom row.
   std::vector<std::array<double, 3>> background;
