@@ -132,6 +132,63 @@ TEST_CASE("over 1e6 random points up to |x| = 1e6, every noise is finite and in 
   }
 }
 
+namespace {
+
+// Every combination of every enumerated parameter's choices (worley's output with its metric),
+// the numeric parameters at their defaults.
+std::vector<std::map<std::string, std::string>> everyChoice(const NoiseInfo& noise) {
+  std::vector<std::map<std::string, std::string>> combinations = {{}};
+  for (const KeySpec& param : noise.params) {
+    if (param.choices.empty()) continue;
+    std::vector<std::map<std::string, std::string>> more;
+    for (const auto& combination : combinations) {
+      for (const std::string& choice : param.choices) {
+        auto with = combination;
+        with[param.name] = choice;
+        more.push_back(std::move(with));
+      }
+    }
+    combinations = std::move(more);
+  }
+  return combinations;
+}
+
+}  // namespace
+
+TEST_CASE("at every parameter's extremes, every noise's values and gradients are finite",
+          "[sweep][registry]") {
+  for (const NoiseInfo& noise : noiseRegistry()) {
+    if (noise.wholeImage()) continue;
+    for (int dims : noise.dimensions) {
+      const std::vector<double> points = test::randomPoints(4000, dims, -40.0, 40.0, 31);
+      for (const auto& choices : everyChoice(noise)) {
+        // The numeric parameters all at their least, then all at their greatest values (each
+        // a program to build: one at a time for every choice would take minutes).
+        std::vector<std::map<std::string, std::string>> extremes = {choices, choices};
+        for (const KeySpec& param : noise.params) {
+          if (!param.choices.empty() || !param.min || !param.max) continue;
+          for (const int end : {0, 1}) {
+            const double bound = end == 0 ? *param.min : *param.max;
+            extremes[end][param.name] = param.type == ValueType::kInteger
+                                            ? std::to_string(static_cast<std::int64_t>(bound))
+                                            : fmt::format("{}", bound);
+          }
+        }
+        for (const auto& params : extremes) {
+          const Case c{&noise, dims, params};
+          INFO(c.name());
+          std::vector<float> gradients;
+          const std::vector<float> values = c.sample(points, 9, &gradients);
+          CHECK(
+              std::all_of(values.begin(), values.end(), [](float v) { return std::isfinite(v); }));
+          CHECK(std::all_of(gradients.begin(), gradients.end(),
+                            [](float g) { return std::isfinite(g); }));
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("every noise is stationary: the same mean and variance everywhere, 0 when symmetric",
           "[sweep][registry]") {
   for (const Case& c : everyCase()) {

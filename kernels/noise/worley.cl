@@ -6,7 +6,8 @@
 // and second-nearest feature; f2-f1; cell-id, a stable random value in [-1, 1] of the nearest
 // feature's cell; edge, the distance to the nearest Voronoi border (the bisector of the nearest
 // feature and another, exact for the euclidean metric; (f2 - f1) / 2 for the others);
-// smooth-f1 = -s log sum exp(-d_i / s), a smooth minimum. Metrics: euclidean,
+// smooth-f1 = -s log sum exp(-d_i / s), a smooth minimum (summed relative to f1, so finite at
+// every smoothness). Metrics: euclidean,
 // euclidean-squared, manhattan, chebyshev, minkowski with exponent p.
 // Exact at any jitter: cells are visited ring by ring around the point's cell, and a ring is
 // skipped once its nearest possible distance (ring - 1, as every metric is at least the
@@ -63,16 +64,19 @@ NF_INLINE nf_lf worley_distance(nf_lf dx, nf_lf dy, nf_lf dz, int metric, float 
     return m;
   }
   if (metric == WORLEY_MINKOWSKI) {
-    nf_lf px = pow(ax, (nf_lf)(p)), py = pow(ay, (nf_lf)(p)), pz = pow(az, (nf_lf)(p));
-    nf_lf sum = px + py + pz;
-    nf_li empty = sum <= 0.0f;
-    nf_lf r = pow(sum, (nf_lf)(1.0f / p));
-    // d/dx (sum)^(1/p) = (sum)^(1/p - 1) |x|^(p - 1) sign(x)
-    const nf_lf tiny = (nf_lf)(1e-30f);
-    *gx = NF_LANE_SELECT(r / sum * px / NF_FMAX(ax, tiny) * sx, zero, empty);
-    *gy = NF_LANE_SELECT(r / sum * py / NF_FMAX(ay, tiny) * sy, zero, empty);
-    *gz = NF_LANE_SELECT(r / sum * pz / NF_FMAX(az, tiny) * sz, zero, empty);
-    return NF_LANE_SELECT(r, zero, empty);
+    // Relative to the largest component m: r = m t^(1/p) with t = sum (a / m)^p in [1, 3], and
+    // dr/dx = sign(x) (|x| / r)^(p - 1), both bounded, where |x|^p itself under- or overflows
+    // for large p (NaN gradients near feature points at p = 32).
+    nf_lf m = NF_FMAX(ax, NF_FMAX(ay, az));
+    nf_li empty = m <= 0.0f;
+    nf_lf safe = NF_LANE_SELECT(m, (nf_lf)(1.0f), empty);
+    nf_lf qx = ax / safe, qy = ay / safe, qz = az / safe;
+    nf_lf root = pow(pow(qx, (nf_lf)(p)) + pow(qy, (nf_lf)(p)) + pow(qz, (nf_lf)(p)),
+                     (nf_lf)(1.0f / p));
+    *gx = NF_LANE_SELECT(sx * pow(qx / root, (nf_lf)(p - 1.0f)), zero, empty);
+    *gy = NF_LANE_SELECT(sy * pow(qy / root, (nf_lf)(p - 1.0f)), zero, empty);
+    *gz = NF_LANE_SELECT(sz * pow(qz / root, (nf_lf)(p - 1.0f)), zero, empty);
+    return NF_LANE_SELECT(m * root, zero, empty);
   }
   nf_lf r = sqrt(dx * dx + dy * dy + dz * dz);
   nf_li positive = r > 0.0f;
@@ -222,11 +226,17 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, flo
           nf_lf d =
               worley_distance(fx - x, fy - y, fz - z, cell_metric, exponent, &dgx, &dgy, &dgz);
           if (output == WORLEY_SMOOTH_F1) {
-            nf_lf w = NF_LANE_SELECT(zero, exp(-d / smoothness), takes);
-            smooth += w;
-            sgx += w * dgx;
-            sgy += w * dgy;
-            sgz += w * dgz;
+            // Log-sum-exp relative to the nearest distance so far: each weight is at most 1 and
+            // the nearest's is 1, so the sum neither underflows to 0 (+inf at s = 0.005) nor
+            // overflows; the sums so far are rescaled when a nearer feature comes.
+            nf_li nearer = takes & (d < f1);
+            nf_lf reference = NF_LANE_SELECT(f1, d, nearer);
+            nf_lf rescale = NF_LANE_SELECT((nf_lf)(1.0f), exp((reference - f1) / smoothness), nearer);
+            nf_lf w = NF_LANE_SELECT(zero, exp((reference - d) / smoothness), takes);
+            smooth = smooth * rescale + w;
+            sgx = sgx * rescale + w * dgx;
+            sgy = sgy * rescale + w * dgy;
+            sgz = sgz * rescale + w * dgz;
           }
           nf_li nearest = takes & (d < f1);
           nf_li second = takes & (nearest == 0) & (d < f2);
@@ -280,10 +290,10 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, flo
     return nf_lane_hash_to_signed(nf_lane_hash_u32(h1 ^ 0x9e3779b9u));
   }
   if (output == WORLEY_SMOOTH_F1) {
-    *gx = sgx / smooth;
+    *gx = sgx / smooth;  // smooth >= 1: the nearest feature's weight
     *gy = sgy / smooth;
     *gz = sgz / smooth;
-    return -smoothness * log(smooth);
+    return f1 - smoothness * log(smooth);
   }
   // edge
   if (metric != WORLEY_EUCLIDEAN) {
