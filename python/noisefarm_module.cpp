@@ -194,6 +194,7 @@ py::object render(const py::object& job_argument,
     checkHostMemory(job, options, devices.size(), 0);
     session.claimFrames();
     stats = renderSequence(devices, job, session.frames(), options);
+    stats.out_of_range = session.outOfRange();
     if (!callback_error) session.finish([] { return false; });
   }
   if (callback_error) throw std::move(*callback_error);

@@ -534,6 +534,41 @@ TEST_CASE("render writes derivative channels when the job asks", "[cli][render]"
   CHECK_THAT(header.out, !Contains("dw,"));
 }
 
+TEST_CASE("values a half cannot hold are clamped, said in a warning and counted in --stats",
+          "[cli][render]") {
+  test::TempDir dir;
+  // A steep fBm's derivatives (gain 2, lacunarity 3.5, 16 octaves) pass 65504 everywhere.
+  const test::CliResult result = runCli({"render",
+                                         "--set",
+                                         "pattern.type=fbm",
+                                         "--set",
+                                         "pattern.gain=2",
+                                         "--set",
+                                         "pattern.lacunarity=3.5",
+                                         "--set",
+                                         "pattern.octaves=16",
+                                         "--set",
+                                         "output.derivatives=true",
+                                         "--set",
+                                         "output.width=32",
+                                         "--set",
+                                         "output.height=16",
+                                         "--frames",
+                                         "1",
+                                         "--preview",
+                                         "none",
+                                         "--stats",
+                                         "stats.json"},
+                                        "", dir.path());
+  INFO(result.err);
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.err, Contains("WARNING: frame 1: ") &&
+                             Contains("value(s) beyond what half holds stored as +-65504"));
+  const nlohmann::json stats = nlohmann::json::parse(test::readFile(dir.path() / "stats.json"));
+  CHECK(stats["out_of_range"]["clamped"].get<std::uint64_t>() > 0);
+  CHECK(stats["out_of_range"]["nan"].get<std::uint64_t>() == 0);
+}
+
 TEST_CASE("plot draws render --csv signals into a PNG; bad CSV exits with 2", "[cli][plot]") {
   test::TempDir dir;
   writeText(dir.path() / "a.csv", "x,value\n0,0.5\n1,-0.25\n2,1\n");

@@ -11,8 +11,11 @@
 #include <fmt/format.h>
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -234,6 +237,60 @@ TEST_CASE("PNG preview: 8-bit sRGB of the colour over black", "[png]") {
   again.format = PNG_FORMAT_RGB;
   REQUIRE(png_image_finish_read(&again, nullptr, pixels.data(), 0, nullptr));
   CHECK(pixels[0] == 137);
+}
+
+TEST_CASE("an EXR never holds inf or NaN: beyond the pixel type clamped, NaN as 0, counted",
+          "[exr]") {
+  const float inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  // Colour and gradient values a render can reach: an HDR background of 1e5, a derivative of a
+  // steep fBm, an overflow, and a NaN.
+  const std::vector<float> values = {1e5f, -7e4f, 65504.0f, inf, -inf, nan, 0.5f, 3e38f};
+  FrameBuffer image{2, 1, 2, HostFloats(8)};
+  image.gradients = HostFloats(8);
+  for (std::size_t i = 0; i < 8; ++i) image.rgba[i] = image.gradients[i] = values[i];
+  for (const std::string pixel : {"half", "float"}) {
+    for (const std::string compression : {"none", "zip", "piz"}) {
+      INFO(pixel << ' ' << compression);
+      const test::TempDir dir;
+      const std::filesystem::path path = dir.path() / "f.exr";
+      Job job = jobWith(pixel, "rgba", compression);
+      job.output.derivatives = true;
+      const OutOfRange held = writeExr(path, image, job, 1);
+      Imf::InputFile file(path.c_str());
+      Imf::FrameBuffer frame_buffer;
+      std::map<std::string, std::vector<float>> planes;
+      for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+        planes[it.name()].resize(2);
+        frame_buffer.insert(
+            it.name(), Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes[it.name()].data()),
+                                  sizeof(float), sizeof(float) * 2));
+      }
+      file.setFrameBuffer(frame_buffer);
+      file.readPixels(0, 0);
+      const float largest = pixel == "half" ? 65504.0f : std::numeric_limits<float>::max();
+      const char* order[] = {"R", "G", "B", "A"};
+      for (int x = 0; x < 2; ++x) {
+        for (int c = 0; c < 4; ++c) {
+          const float written = values[std::size_t(x) * 4 + c];
+          const float expected = std::isnan(written)            ? 0.0f
+                                 : std::fabs(written) > largest ? std::copysign(largest, written)
+                                                                : written;
+          for (const std::string& channel : {std::string(order[c]), std::string("d") + "xyzw"[c]}) {
+            if (!planes.contains(channel)) continue;  // white noise is 3D: no dw
+            INFO(channel << " at " << x);
+            const float read = planes[channel][std::size_t(x)];
+            CHECK(std::isfinite(read));
+            CHECK(read == (pixel == "half" ? float(half(expected)) : expected));
+          }
+        }
+      }
+      // Beyond: the colour's inf and -inf, and the gradients' -inf (dx, dy, dz of each pixel);
+      // in half also 1e5, -7e4 and 3e38 of the colour and 1e5, -7e4 of the gradients.
+      CHECK(held.not_a_number == 2);
+      CHECK(held.clamped == (pixel == "half" ? 8u : 3u));
+    }
+  }
 }
 
 TEST_CASE("a data preview maps values to codes linearly: 0.5 is 128, not sRGB's 188", "[png]") {

@@ -66,8 +66,9 @@ int render(const JobOptions& options, const RenderFlags& flags, const GlobalOpti
   sequence.warn = GlobalOptions::warn;
   sequence.stop = [] { return stopSignal() != 0; };
   catchStopSignals();
-  const SequenceStats stats =
+  SequenceStats stats =
       todo.empty() ? SequenceStats{} : renderSequence(devices, job, todo, sequence);
+  stats.out_of_range = session.outOfRange();
   if (stats.stopped || stopSignal() != 0) return reportStop(stats.frames(), todo.size());
   if (!todo.empty()) {
     global.trace(fmt::format(

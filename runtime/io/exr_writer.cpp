@@ -30,10 +30,12 @@
 #include <algorithm>
 #include <bit>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -135,11 +137,28 @@ void toHalf(const float* in, half* out, std::size_t count) {
   for (std::size_t i = 0; i < count; ++i) out[i] = half(in[i]);
 }
 
-// Row `y` of channel `channel` (an index into channelNames) in the file's pixel type `T`;
-// `floats` holds a row for half output.
+// Holds `row` in what pixel type `T` can store: NaN written as 0, values beyond the largest
+// finite one (65504 for half) clamped to it, both counted.
+template <class T>
+void holdInPixelType(float* row, int width, OutOfRange& out_of_range) {
+  constexpr float kLargest = std::is_same_v<T, half> ? 65504.0f : std::numeric_limits<float>::max();
+  for (int x = 0; x < width; ++x) {
+    const float value = row[x];
+    if (std::isnan(value)) {
+      row[x] = 0.0f;
+      ++out_of_range.not_a_number;
+    } else if (std::fabs(value) > kLargest) {
+      row[x] = std::copysign(kLargest, value);
+      ++out_of_range.clamped;
+    }
+  }
+}
+
+// Row `y` of channel `channel` (an index into channelNames) in the file's pixel type `T`, held
+// in it; `floats` holds a row for half output.
 template <class T>
 void channelRow(const FrameBuffer& image, Channels channels, int channel, int y, T* out,
-                std::vector<float>& floats) {
+                std::vector<float>& floats, OutOfRange& out_of_range) {
   float* row = nullptr;
   if constexpr (std::is_same_v<T, half>) {
     floats.resize(static_cast<std::size_t>(image.width));
@@ -158,6 +177,7 @@ void channelRow(const FrameBuffer& image, Channels channels, int channel, int y,
   } else {
     for (int x = 0; x < image.width; ++x) row[x] = image.pixel(x, y)[channel];
   }
+  holdInPixelType<T>(row, image.width, out_of_range);
   if constexpr (std::is_same_v<T, half>) toHalf(row, out, floats.size());
 }
 
@@ -178,7 +198,8 @@ class AtomicStream final : public Imf::OStream {
 // OpenEXR's OutputFile converts no pixel types: the planes are converted here.
 template <class T>
 void writeWithImf(detail::AtomicFile& file, const FrameAttributes& attributes,
-                  const FrameBuffer& image, const ExrFormat& format, Imf::Compression compression) {
+                  const FrameBuffer& image, const ExrFormat& format, Imf::Compression compression,
+                  OutOfRange& out_of_range) {
   constexpr Imf::PixelType type = std::is_same_v<T, half> ? Imf::HALF : Imf::FLOAT;
   Imf::Header header(image.width, image.height);
   header.compression() = compression;
@@ -198,7 +219,7 @@ void writeWithImf(detail::AtomicFile& file, const FrameAttributes& attributes,
     T* origin = data.data() + c * plane;
     for (int y = 0; y < image.height; ++y) {
       channelRow(image, format.channels, static_cast<int>(c), y,
-                 origin + static_cast<std::size_t>(y) * image.width, floats);
+                 origin + static_cast<std::size_t>(y) * image.width, floats, out_of_range);
     }
     header.channels().insert(names[c], Imf::Channel(type));
     frame_buffer.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(origin), sizeof(T),
@@ -312,8 +333,8 @@ class ZipChunkEncoder {
 
 template <class T>
 void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes,
-                   const FrameBuffer& image, const ExrFormat& format,
-                   exr_compression_t compression) {
+                   const FrameBuffer& image, const ExrFormat& format, exr_compression_t compression,
+                   OutOfRange& out_of_range) {
   constexpr exr_pixel_type_t type = std::is_same_v<T, half> ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT;
   // A chunk holds its lines' channels one after another, each little-endian, as OpenEXR stores
   // them on disk; these are this machine's own bytes.
@@ -391,7 +412,7 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes,
     T* out = packed.data();
     for (int y = first; y < last; ++y) {
       for (const int channel : order) {
-        channelRow(image, format.channels, channel, y, out, floats);
+        channelRow(image, format.channels, channel, y, out, floats, out_of_range);
         out += width;
       }
     }
@@ -407,20 +428,20 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes,
 // Writes the frame through the library that has its compression.
 template <class T>
 void writeFrame(detail::AtomicFile& file, const FrameAttributes& attributes,
-                const FrameBuffer& image, const ExrFormat& format) {
+                const FrameBuffer& image, const ExrFormat& format, OutOfRange& out_of_range) {
   switch (format.compression) {
     case Compression::kNone:
-      return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_NONE);
+      return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_NONE, out_of_range);
     case Compression::kZip:
-      return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_ZIP);
+      return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_ZIP, out_of_range);
     case Compression::kZips:
-      return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_ZIPS);
+      return writeWithCore<T>(file, attributes, image, format, EXR_COMPRESSION_ZIPS, out_of_range);
     case Compression::kPiz:
-      return writeWithImf<T>(file, attributes, image, format, Imf::PIZ_COMPRESSION);
+      return writeWithImf<T>(file, attributes, image, format, Imf::PIZ_COMPRESSION, out_of_range);
     case Compression::kDwaa:
-      return writeWithImf<T>(file, attributes, image, format, Imf::DWAA_COMPRESSION);
+      return writeWithImf<T>(file, attributes, image, format, Imf::DWAA_COMPRESSION, out_of_range);
     case Compression::kDwab:
-      return writeWithImf<T>(file, attributes, image, format, Imf::DWAB_COMPRESSION);
+      return writeWithImf<T>(file, attributes, image, format, Imf::DWAB_COMPRESSION, out_of_range);
   }
 }
 
@@ -461,17 +482,19 @@ class RegularFileStream final : public Imf::IStream {
 
 }  // namespace
 
-void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const ExrFormat& format,
-              const ExrProvenance& provenance) {
+OutOfRange writeExr(const std::filesystem::path& path, const FrameBuffer& image,
+                    const ExrFormat& format, const ExrProvenance& provenance) {
   try {
     const FrameAttributes attributes(format, provenance);
     detail::AtomicFile file(path);
+    OutOfRange out_of_range;
     if (format.pixel == PixelType::kHalf) {
-      writeFrame<half>(file, attributes, image, format);
+      writeFrame<half>(file, attributes, image, format, out_of_range);
     } else {
-      writeFrame<float>(file, attributes, image, format);
+      writeFrame<float>(file, attributes, image, format, out_of_range);
     }
     file.commit();
+    return out_of_range;
   } catch (const IoError&) {
     throw;
   } catch (const std::exception& error) {

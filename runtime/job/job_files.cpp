@@ -3,10 +3,10 @@
 
 namespace noisefarm {
 
-void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const Job& job,
-              std::int64_t frame) {
+OutOfRange writeExr(const std::filesystem::path& path, const FrameBuffer& image, const Job& job,
+                    std::int64_t frame) {
   const OutputSettings& output = job.output;
-  writeExr(
+  return writeExr(
       path, image,
       {.pixel = output.pixel,
        .channels = output.channels,

@@ -90,7 +90,8 @@ TableSpec outputTable() {
           {.name = "pixel",
            .type = ValueType::kString,
            .default_value = std::string("half"),
-           .summary = "EXR pixel type",
+           .summary = "EXR pixel type; a value beyond what it holds (65504 for half) is stored "
+                      "clamped to it, a NaN as 0, either with a warning and counted in --stats",
            .choices = {"half", "float"}},
           {.name = "channels",
            .type = ValueType::kString,

@@ -115,7 +115,18 @@ SequenceOptions RenderSession::sequenceOptions() const {
 
 void RenderSession::write(std::int64_t frame, const FrameBuffer& image) const {
   const std::filesystem::path path = job_.output.framePath(frame);
-  writeExr(path, image, job_, frame);
+  const OutOfRange held = writeExr(path, image, job_, frame);
+  if (held.any()) {
+    clamped_ += held.clamped;
+    not_a_number_ += held.not_a_number;
+    if (options_.warn) {
+      const bool half = job_.output.pixel == PixelType::kHalf;
+      options_.warn(fmt::format(
+          "frame {}: {} value(s) beyond what {} holds stored as {}, {} NaN stored as 0{}", frame,
+          held.clamped, half ? "half" : "float", half ? "+-65504" : "+-3.4e38", held.not_a_number,
+          half && held.clamped > 0 ? " (output.pixel = \"float\" holds them)" : ""));
+    }
+  }
   if (options_.csv) writeCsv(besideFrame(path, ".csv"), image);
   if (frame == job_.output.frames.frames().front() && job_.preview.png) {
     writePng(besideFrame(path, ".png"), image, job_.preview.tone);

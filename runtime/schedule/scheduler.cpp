@@ -379,6 +379,8 @@ std::string statsJson(const SequenceStats& stats) {
     if (!device.failure.empty()) entry["failure"] = device.failure;
     json["devices"].push_back(entry);
   }
+  json["out_of_range"] = {{"clamped", stats.out_of_range.clamped},
+                          {"nan", stats.out_of_range.not_a_number}};
   return json.dump(2) + "\n";
 }
 

@@ -99,9 +99,10 @@ Job loadJob(const std::filesystem::path& file, std::span<const std::string> over
 void checkOutputLocation(const Job& job);
 
 // Writes `image` as frame `frame` of `job`: its pixel type, channels, compression, frame rate,
-// and the job's canonical text and hash as header attributes (io's writeExr). Throws IoError.
-void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const Job& job,
-              std::int64_t frame);
+// and the job's canonical text and hash as header attributes (io's writeExr); returns what it
+// held in range. Throws IoError.
+OutOfRange writeExr(const std::filesystem::path& path, const FrameBuffer& image, const Job& job,
+                    std::int64_t frame);
 
 // io's checkFrame for frame `frame` of `job`.
 FrameCheck checkFrame(const std::filesystem::path& path, const Job& job, std::int64_t frame);

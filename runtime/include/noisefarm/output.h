@@ -52,10 +52,20 @@ struct PreviewTone {
   bool srgb = true;
 };
 
+// What a frame's file could not hold as rendered: values beyond the pixel type's largest
+// finite one (65504 for half: a derivative channel of a steep fBm, a background of 1e5), stored
+// clamped to it, and NaNs, stored as 0. An EXR never holds inf or NaN.
+struct OutOfRange {
+  std::uint64_t clamped = 0;
+  std::uint64_t not_a_number = 0;
+  bool any() const { return clamped + not_a_number > 0; }
+};
+
 // Writes `image` in `format` with `provenance` (and the capture date, owner and software) as
-// header attributes, under a temporary name renamed into place. Throws IoError.
-void writeExr(const std::filesystem::path& path, const FrameBuffer& image, const ExrFormat& format,
-              const ExrProvenance& provenance);
+// header attributes, under a temporary name renamed into place; returns what it held in range.
+// Throws IoError.
+OutOfRange writeExr(const std::filesystem::path& path, const FrameBuffer& image,
+                    const ExrFormat& format, const ExrProvenance& provenance);
 
 // Reads an EXR file as RGBA (luminance as grey, no alpha as opaque), at most `max_pixels`.
 // Throws Error (exit code 3) saying why it cannot.

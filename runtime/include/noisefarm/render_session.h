@@ -3,6 +3,7 @@
 // whole skipped), each rendered frame written, and the sequence's previews made at the end.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -45,6 +46,8 @@ class RenderSession {
   const std::vector<std::int64_t>& frames() const { return frames_; }  // to render, in order
   std::size_t skipped() const { return skipped_; }             // already written whole (resume)
   std::size_t staleRemoved() const { return stale_removed_; }  // a killed run's temporaries
+  // What the frames written so far could not hold (clamped values, NaNs), summed.
+  OutOfRange outOfRange() const { return {clamped_.load(), not_a_number_.load()}; }
 
   // With files, makes the output folder and claims the frames to render from any other run, on
   // this host or another sharing the folder, until the session ends: a second run of the same
@@ -58,7 +61,8 @@ class RenderSession {
   SequenceOptions sequenceOptions() const;
 
   // Writes frame `frame`'s files (after claimFrames): the EXR, the CSV when asked, and the PNG
-  // preview of the job's first frame. Called from the writer threads, concurrently.
+  // preview of the job's first frame; warns of what the EXR could not hold. Called from the
+  // writer threads, concurrently.
   void write(std::int64_t frame, const FrameBuffer& image) const;
 
   // The sequence's MP4 and GIF previews, unless partial; stops, leaving no file, once `stopped`
@@ -72,6 +76,8 @@ class RenderSession {
   std::size_t skipped_ = 0;
   std::size_t stale_removed_ = 0;
   std::unique_ptr<detail::FrameLock> lock_;
+  mutable std::atomic<std::uint64_t> clamped_ = 0;
+  mutable std::atomic<std::uint64_t> not_a_number_ = 0;
 };
 
 // Writes the job's MP4 and GIF previews (those it asks for, of 2 frames or more) from its EXR

@@ -37,6 +37,8 @@ struct SequenceStats {
   double wall_seconds = 0;
   // When the first kernel was enqueued, on any device (for start-up measurements).
   std::chrono::steady_clock::time_point first_launch{};
+  // What the written frames could not hold (RenderSession::outOfRange, for statsJson).
+  OutOfRange out_of_range;
 
   std::size_t frames() const;  // rendered, on every device
 };
