@@ -46,12 +46,11 @@ noisefarm::Job sequenceJob(const std::string& pattern, const std::string& compre
   std::vector<std::string> overrides = {"output.width=1920", "output.height=1080",
                                         "output.compression=" + compression};
   if (pattern != "fire") {
-    overrides.push_back("pattern.type=" + pattern);
-    overrides.push_back("pattern.dimensions=3");  // moving in 3D, not the 4D its drift implies
+    // Drifting and evolving in 3D, as the fire does.
+    overrides.insert(overrides.end(), {"pattern.type=" + pattern, "pattern.dimensions=3",
+                                       "pattern.velocity=[0.25, 0.0, 0.5]"});
   }
-  return noisefarm::parseJob(
-      pattern == "fire" ? noisefarm::defaultJobText() : noisefarm::defaultJobWithoutPattern(),
-      "<bench>", overrides);
+  return noisefarm::parseJob(noisefarm::defaultJobFor(overrides), "<bench>", overrides);
 }
 
 std::vector<std::int64_t> sequenceFrames() {

@@ -79,17 +79,14 @@ void flatten(const py::dict& tables, const std::string& prefix, std::vector<std:
 }
 
 // A job from a job file (str or os.PathLike) or from a dict of tables over the built-in
-// default job (over the default job of any pattern type when it sets [pattern] type), as
+// default job (over the schema's defaults alone when it sets [pattern] type), as
 // `noisefarm render [JOB] --set ...` makes it.
 Job makeJob(const py::object& job, const std::vector<std::string>& overrides) {
   if (py::isinstance<py::dict>(job) || job.is_none()) {
     std::vector<std::string> all;
     if (!job.is_none()) flatten(job.cast<py::dict>(), "", all);
     all.insert(all.end(), overrides.begin(), overrides.end());
-    const bool own_type = std::any_of(all.begin(), all.end(), [](const std::string& set) {
-      return set.starts_with("pattern.type=");
-    });
-    return parseJob(own_type ? defaultJobWithoutPattern() : defaultJobText(), "<python>", all);
+    return parseJob(defaultJobFor(all), "<python>", all);
   }
   const std::filesystem::path path =
       py::module_::import("os").attr("fspath")(job).cast<std::string>();

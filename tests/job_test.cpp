@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "noisefarm/error.h"
 #include "noisefarm/job.h"
@@ -61,6 +64,70 @@ TEST_CASE("overrides from --set get the same validation", "[job]") {
   CHECK_THAT(errorOf(kMinimal, {"outptu.width=5"}), Contains("unknown table"));
   CHECK_THAT(errorOf(kMinimal, {"width"}), Contains("expected table.key=value"));
   CHECK_THAT(errorOf(kMinimal, {"pattern.type=image"}), Contains("--set: pattern.path: missing"));
+}
+
+namespace {
+
+std::vector<std::string> split(std::string_view text, std::string_view separator) {
+  std::vector<std::string> parts;
+  for (std::size_t at = 0;;) {
+    const std::size_t next = text.find(separator, at);
+    parts.emplace_back(text.substr(at, next - at));
+    if (next == std::string_view::npos) return parts;
+    at = next + separator.size();
+  }
+}
+
+// The sections of docs/jobs.md whose headings name pattern type `type` (`type = "fire"`, or
+// among `(type = fbm | turbulence)`), and the [pattern] table's.
+std::string sectionsFor(const std::string& docs, const std::string& type) {
+  std::string sections;
+  for (std::size_t start = docs.find("\n## "); start != std::string::npos;) {
+    const std::size_t next = docs.find("\n## ", start + 1);
+    const std::string section = docs.substr(start, next - start);
+    const std::string heading = section.substr(0, section.find('\n', 1));
+    const std::size_t list = heading.find("(type = ");
+    std::vector<std::string> listed;
+    if (list != std::string::npos) {
+      const std::size_t end = heading.find(')', list);
+      listed = split(heading.substr(list + 8, end - list - 8), " | ");
+    }
+    if (heading.starts_with("\n## [pattern]: ") ||
+        heading.find("type = \"" + type + "\"") != std::string::npos ||
+        std::find(listed.begin(), listed.end(), type) != listed.end()) {
+      sections += section;
+    }
+    start = next;
+  }
+  return sections;
+}
+
+}  // namespace
+
+TEST_CASE("every key each pattern type takes is in docs/jobs.md, under the type or for all",
+          "[job][docs]") {
+  const std::string docs = test::readFile(test::sourceDir() / "docs/jobs.md");
+  REQUIRE(!docs.empty());
+  // What the reader takes, from its own errors: the types an unknown type is told, and the
+  // keys an unknown key is told.
+  const std::string types = errorOf("[pattern]\ntype = \"none-such\"\n");
+  std::string listed = types.substr(types.find("must be ") + 8);
+  listed = listed.substr(0, listed.find(", got"));
+  const std::vector<std::string> names = split(listed, " | ");
+  REQUIRE(names.size() > 30);
+  for (const std::string& type : names) {
+    const std::string error = errorOf("[pattern]\ntype = \"" + type + "\"\nnone_such = 1\n");
+    const std::size_t from = error.find("takes ");
+    INFO(error);
+    REQUIRE(from != std::string::npos);
+    std::string keys = error.substr(from + 6);
+    keys = keys.substr(0, keys.find(" and ["));
+    const std::string sections = sectionsFor(docs, type);
+    for (const std::string& key : split(keys, " | ")) {
+      INFO(type << ": " << key);
+      CHECK(sections.find("| `" + key + "` |") != std::string::npos);
+    }
+  }
 }
 
 TEST_CASE("the hash names what a frame shows, not where it goes", "[job]") {

@@ -96,8 +96,12 @@ Subject subjectOf(AnalyzeOptions& options) {
   }
   if (!options.inputs.empty()) options.job.file = options.inputs.front();
   if (!options.noise.empty()) {
-    options.job.overrides.insert(options.job.overrides.begin(),
-                                 fmt::format("pattern.type=\"{}\"", options.noise));
+    // Two frames of the noise drifting slowly, so that frame to frame measures its coherence;
+    // the user's --set come after, and win.
+    options.job.overrides.insert(
+        options.job.overrides.begin(),
+        {fmt::format("pattern.type=\"{}\"", options.noise), "output.frames=\"1-2\"",
+         "pattern.seed=1", "pattern.velocity=[0.25, 0.0, 0.5]"});
   }
   Job job = options.job.load(/*for_writing=*/false);
   const std::vector<std::int64_t>& all = job.output.frames.frames();
@@ -554,8 +558,8 @@ Command addAnalyzeCommand(CLI::App& parent, const GlobalOptions& global) {
                   "built-in default job")
       ->type_name("JOB.toml|FRAME.exr...");
   app->add_option("--noise", options->noise,
-                  "analyse this pattern type with the default job's settings (= --set "
-                  "pattern.type=NAME)")
+                  "analyse this pattern type: --set pattern.type=NAME over frames 1-2 of seed 1 "
+                  "drifting by velocity [0.25, 0, 0.5] a second (--set overrides them)")
       ->type_name("NAME");
   addSetOption(*app, options->job.overrides);
   app->add_option("--frames", options->job.frames,

@@ -107,12 +107,7 @@ Job JobOptions::load(bool for_writing) const {
     if (for_writing) checkOutputLocation(job);
     return job;
   }
-  // Another pattern type than the default's fire starts from a pattern of its own.
-  const bool own_type = std::any_of(overrides.begin(), overrides.end(), [](const std::string& set) {
-    return set.starts_with("pattern.type=");
-  });
-  Job job = parseJob(own_type ? defaultJobWithoutPattern() : defaultJobText(), "<built-in default>",
-                     all, {}, limits);
+  Job job = parseJob(defaultJobFor(all), "<built-in default>", all, {}, limits);
   if (for_writing) checkOutputLocation(job);
   return job;
 }

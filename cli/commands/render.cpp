@@ -93,8 +93,10 @@ Command addRenderCommand(CLI::App& parent, const GlobalOptions& global) {
   flags->addTo(*app);
   app->footer(
       "\nWithout a job file, renders the built-in default job, 48 looping frames of fire, to\n"
-      "./out/ (see `noisefarm validate --print`); with --set pattern.type=TYPE, 48 frames of\n"
-      "TYPE drifting instead. Every key is validated before any device work or file is created.\n"
+      "./out/ (see `noisefarm validate --print`); with --set pattern.type=TYPE, the job of a\n"
+      "file naming only that type instead: every key at the schema's default (`noisefarm\n"
+      "schema`), one frame to out/noise.0001.exr. Every key is validated before any device work\n"
+      "or file is created.\n"
       "Frames are shared among all the devices chosen (--device, --devices), in batches sized\n"
       "to each one's speed, while writer threads encode earlier frames.\n"
       "\nExamples:\n"

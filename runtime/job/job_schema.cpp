@@ -2,13 +2,15 @@
 // and the built-in default job.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "noisefarm/job.h"
 #include "pattern/node_type.h"
 
 namespace noisefarm {
 namespace {
 
-// The built-in default job's frames, shared by its two forms.
+// The built-in default job's frames.
 constexpr std::string_view kDefaultFrames = R"(width = 960
 height = 540
 frames = "1-48"
@@ -27,14 +29,6 @@ loop = 48
 
 [pattern.turbulence]
 octaves = "auto"
-)";
-
-// What `--set pattern.type=...` on the default job starts from: the pattern drifts and evolves.
-constexpr std::string_view kDefaultPattern = R"(
-[pattern]
-seed = 1
-frequency = 4.0
-velocity = [0.25, 0.0, 0.5]
 )";
 
 // What a pattern node's `type` may be: every kind's names.
@@ -264,10 +258,11 @@ std::string_view defaultJobText() {
   return kText;
 }
 
-std::string_view defaultJobWithoutPattern() {
-  static const std::string kText =
-      fmt::format("[output]\npath = \"out/noise.####.exr\"\n{}{}", kDefaultFrames, kDefaultPattern);
-  return kText;
+std::string_view defaultJobFor(std::span<const std::string> overrides) {
+  const bool own_type = std::any_of(overrides.begin(), overrides.end(), [](const std::string& set) {
+    return set.starts_with("pattern.type=");
+  });
+  return own_type ? std::string_view() : defaultJobText();
 }
 
 }  // namespace noisefarm

@@ -146,7 +146,10 @@ class NoiseNodes final : public NodeType {
   }
   int laneVectors(const PatternNode& node) const override { return node.noise.noise->lane_vectors; }
   std::vector<PatternKeys> schema() const override {
-    std::vector<PatternKeys> sections;
+    // The keys every noise takes once, then each noise's own.
+    std::vector<PatternKeys> sections = {
+        {fmt::format("[pattern] keys of every noise (type = {})", noiseNamesText()),
+         commonNoiseKeys()}};
     for (const NoiseInfo& noise : noiseRegistry()) {
       if (noise.params.empty()) continue;
       sections.push_back({typeKeysTitle(*this, noise.name), noise.params});
@@ -165,11 +168,26 @@ const NodeType& noiseNodeType() {
   return kType;
 }
 
+namespace {
+
+// The noises that can tile, as `period` names them.
+std::string tileableNames() {
+  std::string names;
+  for (const NoiseInfo& noise : noiseRegistry()) {
+    if (noise.tileable) names += (names.empty() ? "" : " | ") + noise.name;
+  }
+  return names;
+}
+
+}  // namespace
+
 std::vector<KeySpec> commonNoiseKeys() {
   return {
       keys::integers("period", {0, 0, 0, 0}, 0, kMaxPeriod, 4,
-                     "lattice cells after which the noise repeats, per axis (0: never); needs a "
-                     "tileable noise"),
+                     "lattice cells after which the noise repeats, per axis x, y, z, w (0, or an "
+                     "axis left out: never), at most one entry a dimension; a period in z with a "
+                     "velocity along z loops the animation; the noises that tile: " +
+                         tileableNames()),
       keys::flag("normalize", false, "map the noise's documented range onto [-1, 1]"),
   };
 }
@@ -212,10 +230,8 @@ NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t se
   const bool periodic =
       std::any_of(spec.period.begin(), spec.period.end(), [](int p) { return p; });
   if (periodic && !noise.tileable) {
-    throw place.error("period",
-                      fmt::format("{} noise cannot tile; the tileable noises are those listed with "
-                                  "'tileable' in `noisefarm schema`",
-                                  noise.name));
+    throw place.error("period", fmt::format("{} noise cannot tile; the noises that tile: {}",
+                                            noise.name, tileableNames()));
   }
   if (periodic && static_cast<int>(period.size()) > dimensions) {
     throw place.error("period", fmt::format("{} entries for {}D noise", period.size(), dimensions));

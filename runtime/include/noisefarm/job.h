@@ -81,10 +81,10 @@ std::vector<TableSpec> jobSchema();
 // The TOML text of the built-in default job (looping fire).
 std::string_view defaultJobText();
 
-// The default job for a pattern type of the user's (`--set pattern.type=...` without a job
-// file): its frames, written to out/noise.####.exr, with [pattern] keys every type takes (seed,
-// frequency, a drifting velocity) but no type.
-std::string_view defaultJobWithoutPattern();
+// What a job without a file starts from, before `overrides`: the built-in default job, unless
+// they set pattern.type, whose job then starts from the schema's defaults alone (nothing of the
+// fire's: seed 0, one frame, no motion), as a job file naming only that type would.
+std::string_view defaultJobFor(std::span<const std::string> overrides);
 
 // Parses, overrides (each "table.key=value", the value a TOML literal or a bare string) and
 // validates, reading the pattern's input images (their paths relative to `folder`). Throws
