@@ -86,9 +86,10 @@ for ramp in grey fire clouds sky marble wood terrain; do
     --set pattern.octaves=6 --set pattern.normalize=true --set pattern.ramp="\"$ramp\"" \
     --set pattern.velocity=[0,0,0]
 done
-# The gradient examples/warp-image.toml warps: the identity function, as an input image.
+# The gradient examples/warp-image.toml warps: the identity function, as an input image,
+# encoded as sRGB (as input PNGs are decoded) so that it reads back as the identity.
 "$noisefarm" --quiet render --frames 1 --set pattern.type=identity --set output.width=256 \
-  --set output.height=144 --set output.path="$work/gradient.exr"
+  --set output.height=144 --set output.path="$work/gradient.exr" --set preview.transfer=srgb
 cp "$work/gradient.png" examples/images/gradient.png
 for example in modulate-wood-rings modulate-wood-grain modulate-marble-bands modulate-marble-veins \
                warp-swirl warp-image; do
