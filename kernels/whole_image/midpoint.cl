@@ -1,10 +1,17 @@
-// Midpoint displacement (diamond-square) fBm. The frame is cropped from a grid of cells of 2^k
-// pixels (the next power of two at least the frame's shorter side) whose corners are gaussian
-// white noise; each level halves the step s, setting every new point to the mean of its
-// neighbours at distance h = s/2 plus gaussian noise of deviation (h / cell)^H, the scaling of
-// fBm increments with Hurst exponent H. The noise of grid
-// point (x, y) in frame t is white noise at cell (x, y, t), so a result depends only on the
-// seed. 1D (every row its own signal) has only the midpoint step.
+// Midpoint displacement (diamond-square) fBm, by successive random additions (R. Voss, "Random
+// fractal forgeries", 1985). The frame is cropped from a grid of cells of 2^k pixels (the next
+// power of two at least the frame's shorter side) whose corners are gaussian white noise. Each
+// level halves the step s: the diamond step sets the squares' centres to the mean of their
+// corners, then every point of the finer (diagonal) lattice, old and new, gets gaussian noise of
+// deviation k (h sqrt2 / cell)^H, h = s / 2; the square step sets the edges' midpoints to the
+// mean of their neighbours, then every point of the lattice of spacing h gets k (h / cell)^H.
+// Each sub-step shrinks the spacing by sqrt2, so k = sqrt(1 - 2^(H - 1)) keeps the variance of
+// increments growing as distance^(2H), the scaling of fBm with Hurst exponent H; displacing
+// only the new points (the classic scheme) leaves them too rough at high H (structure-function
+// slope 1.4 at H = 0.8, against 2H = 1.6). 1D (every row its own signal) halves the spacing a
+// step: its midpoint step, then k = sqrt(1 - 2^(2H - 2)) for every point. The noise of grid
+// point (x, y) in frame t is white noise at cell (x, y, t) for the corners and (x, y, t, step)
+// for each step's addition, so a result depends only on the seed.
 #include "noise/white.cl"
 
 #define MIDPOINT_GAUSSIAN 1
@@ -23,22 +30,19 @@ __kernel void midpoint_corners(__global float* grid, int grid_width, int cell_x,
 }
 
 // The diamond step at `step`: the centre of each square of corners. One work-item a centre.
-__kernel void midpoint_diamond(__global float* grid, int grid_width, int step, float deviation,
-                               int frame, uint seed) {
+__kernel void midpoint_diamond(__global float* grid, int grid_width, int step) {
   int reach = step / 2;
   int x = (int)get_global_id(0) * step + reach, y = (int)get_global_id(1) * step + reach;
-  float mean =
+  grid[y * grid_width + x] =
       0.25f *
       (grid[(y - reach) * grid_width + x - reach] + grid[(y - reach) * grid_width + x + reach] +
        grid[(y + reach) * grid_width + x - reach] + grid[(y + reach) * grid_width + x + reach]);
-  grid[y * grid_width + x] = mean + deviation * midpoint_random(x, y, frame, seed);
 }
 
 // The square step at `step`: the midpoints of the squares' edges, from the up to four points at
 // distance step/2 along the axes (three on the grid's border). Work-item (i, j) covers the
 // points (i reach, j reach) with i + j odd, in a grid of (2n + 1) x (2m + 1) reach steps.
-__kernel void midpoint_square(__global float* grid, int grid_width, int grid_height, int step,
-                              float deviation, int frame, uint seed) {
+__kernel void midpoint_square(__global float* grid, int grid_width, int grid_height, int step) {
   int reach = step / 2;
   int j = (int)get_global_id(1);
   int i = 2 * (int)get_global_id(0) + 1 - (j & 1);
@@ -62,16 +66,27 @@ __kernel void midpoint_square(__global float* grid, int grid_width, int grid_hei
     sum += grid[(y + reach) * grid_width + x];
     ++count;
   }
-  grid[y * grid_width + x] = sum / (float)count + deviation * midpoint_random(x, y, frame, seed);
+  grid[y * grid_width + x] = sum / (float)count;
 }
 
 // 1D: every row's midpoints at `step`. Row y of the grid is the frame's row y.
-__kernel void midpoint_line(__global float* grid, int grid_width, int step, float deviation,
-                            int frame, uint seed) {
+__kernel void midpoint_line(__global float* grid, int grid_width, int step) {
   int reach = step / 2;
   int x = (int)get_global_id(0) * step + reach, y = (int)get_global_id(1);
-  float mean = 0.5f * (grid[y * grid_width + x - reach] + grid[y * grid_width + x + reach]);
-  grid[y * grid_width + x] = mean + deviation * midpoint_random(x, y, frame, seed);
+  grid[y * grid_width + x] =
+      0.5f * (grid[y * grid_width + x - reach] + grid[y * grid_width + x + reach]);
+}
+
+// The random addition of sub-step `substep` to every point (i spacing_x, j spacing_y) of the
+// lattice, or with `diagonal` to those with i + j even. One work-item a point of the lattice.
+__kernel void midpoint_add(__global float* grid, int grid_width, int spacing_x, int spacing_y,
+                           int diagonal, float deviation, int substep, int frame, uint seed) {
+  int i = (int)get_global_id(0), j = (int)get_global_id(1);
+  if (diagonal && ((i + j) & 1)) return;
+  int x = i * spacing_x, y = j * spacing_y;
+  float4 unused;
+  grid[y * grid_width + x] += deviation * white4((int4)(x, y, frame, substep), (float4)(0.0f), seed,
+                                                 (int4)(0), MIDPOINT_GAUSSIAN, &unused);
 }
 
 // The frame: the grid's top-left width x height pixels.

@@ -17,16 +17,28 @@ namespace {
 
 using Params = std::map<std::string, Value>;
 
-// Each point is a convex combination of earlier points plus its own draw, of deviation 2^-lH at
-// level l (the corners are level 0): a bound is the sum of the largest draws of all levels. The
-// display range is three deviations of a point, whose variance is at most the levels' variances
-// summed times the 0.45 that averaging passes on (over frames of 960 x 540 the measured
-// deviation is 0.6 to 0.9 of that, for H from 0.05 to 1). With `largest_white` the bound of one
-// gaussian draw: a bound; with 0: three deviations.
-Range midpointRange(const Params& params, double largest_white) {
-  const double ratio = std::pow(2.0, -std::get<double>(params.at("hurst")));
-  const double bound = largest_white > 0 ? largest_white / (1.0 - ratio)
-                                         : 3.0 * std::sqrt(0.45 / (1.0 - ratio * ratio));
+// Each point is a convex combination of earlier points (the means) plus the draws added to it,
+// one a sub-step of deviation k 2^-(sH/2) at sub-step s (kernels/whole_image/midpoint.cl): a
+// bound is the largest gaussian (`largest_white`) times the corner's 1 and every sub-step's
+// deviation summed. A mean's variance is at most its neighbours', so a point's is at most the
+// sub-steps' variances summed; the display range is three deviations of that times the share
+// measured (over frames of 960 x 540, H from 0.05 to 0.95). With `largest_white` 0: the
+// display range.
+Range midpointRange(int dimensions, const Params& params, double largest_white) {
+  const double hurst = std::get<double>(params.at("hurst"));
+  // The sub-steps' deviations as a geometric series from 1 (the corners): 2D halves the
+  // spacing's area a sub-step, 1D its length.
+  const double ratio = dimensions == 2 ? std::pow(2.0, -hurst / 2.0) : std::pow(2.0, -hurst);
+  const double k = dimensions == 2 ? std::sqrt(1.0 - std::pow(2.0, hurst - 1.0))
+                                   : std::sqrt(1.0 - std::pow(2.0, 2.0 * hurst - 2.0));
+  // Sub-step s >= 1 deviates k ratio^s; sums of ratio^s and ratio^2s from s = 1.
+  const double deviations = 1.0 + k * ratio / (1.0 - ratio);
+  const double variances = 1.0 + k * k * ratio * ratio / (1.0 - ratio * ratio);
+  // Measured deviation over the bound's: 2D 0.32-0.41, 1D 0.62-0.82 (the corners of a 2D
+  // frame's one or two cells are few, and a mean of them varies less than one).
+  const double share = dimensions == 2 ? 0.4 : 0.8;
+  const double bound =
+      largest_white > 0 ? largest_white * deviations : 3.0 * share * std::sqrt(variances);
   return {static_cast<float>(-bound), static_cast<float>(bound)};
 }
 
@@ -483,8 +495,12 @@ std::span<const NoiseInfo> noiseRegistry() {
                      "image)",
           .source = "whole_image/midpoint.cl",
           .dimensions = {1, 2},
-          .range = [](int, const Params& params) { return midpointRange(params, 5.77); },
-          .display_range = [](int, const Params& params) { return midpointRange(params, 0.0); },
+          .range = [](int dimensions,
+                      const Params& params) { return midpointRange(dimensions, params, 5.77); },
+          .display_range =
+              [](int dimensions, const Params& params) {
+                return midpointRange(dimensions, params, 0.0);
+              },
           .tileable = false,
           .params = {{.name = "hurst",
                       .type = ValueType::kNumber,
