@@ -10,6 +10,7 @@
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "noisefarm/noise_registry.h"
@@ -421,6 +422,29 @@ TEST_CASE("validate accepts the default job and prints it resolved", "[cli][job]
   const test::CliResult summary = runCli({"validate"});
   CHECK(summary.exit_code == 0);
   CHECK_THAT(summary.out, Contains("valid"));
+}
+
+TEST_CASE("README's validate example prints what noisefarm prints, its job hash too",
+          "[cli][docs]") {
+  const test::CliResult validated =
+      runCli({"validate", "examples/perlin.toml"}, "", test::sourceDir());
+  REQUIRE(validated.exit_code == 0);
+  INFO("README.md shows `noisefarm validate examples/perlin.toml` printing:\n" << validated.out);
+  CHECK_THAT(test::readFile(test::sourceDir() / "README.md"), Contains(validated.out));
+}
+
+TEST_CASE("every example job the help and README name exists", "[cli][docs]") {
+  const test::CliResult manual = runCli({"manpage"});
+  REQUIRE(manual.exit_code == 0);
+  const std::string text = manual.out + test::readFile(test::sourceDir() / "README.md");
+  const std::regex example(R"(examples/[A-Za-z0-9_.-]+\.toml)");
+  int named = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), example);
+       it != std::sregex_iterator(); ++it, ++named) {
+    INFO(it->str());
+    CHECK(std::filesystem::is_regular_file(test::sourceDir() / it->str()));
+  }
+  CHECK(named > 5);
 }
 
 TEST_CASE("docs/jobs.md shows the schema noisefarm validates against", "[cli][docs]") {

@@ -602,7 +602,7 @@ Command addAnalyzeCommand(CLI::App& parent, const GlobalOptions& global) {
       "whole-image noises (and for EXR files): about 1 where a frame tiles.\n"
       "\nExamples:\n"
       "  noisefarm analyze --noise perlin --set output.width=512 --set output.height=512\n"
-      "  noisefarm analyze examples/marble.toml -o marble-analysis.png\n"
+      "  noisefarm analyze examples/marble-light.toml -o marble-analysis.png\n"
       "  noisefarm analyze --noise colored --set pattern.alpha=2 --json | jq .spectrum.slope\n"
       "  noisefarm analyze out/fire/fire.*.exr --channel r --figure none");
   return {app, [options, &global] { return analyze(*options, global); }};

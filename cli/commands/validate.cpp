@@ -1,6 +1,9 @@
 // `noisefarm validate`: checks a job completely, without touching a device or a file.
 #include <fmt/format.h>
 
+#include <sstream>
+#include <string>
+
 #include "commands/job_options.h"
 #include "noisefarm/renderer.h"
 
@@ -18,6 +21,7 @@ Command addValidateCommand(CLI::App& parent, const GlobalOptions& global) {
   app->footer(
       "\nExamples:\n"
       "  noisefarm validate examples/perlin.toml\n"
+      "  noisefarm -v validate examples/fbm.toml  # also the tree as compiled: auto octaves\n"
       "  noisefarm validate --print              # the built-in default job, fully resolved\n"
       "  noisefarm validate --print-source --set pattern.type=perlin-improved   # its OpenCL C");
   return {app, [options, print, print_source, &global] {
@@ -27,9 +31,18 @@ Command addValidateCommand(CLI::App& parent, const GlobalOptions& global) {
             } else if (*print) {
               fmt::print("{}", job.canonical);
             } else if (!global.quiet) {
-              fmt::print("{}: valid: {} frames of {}x{} {}, job hash {}\n", job.source,
-                         job.output.frames.size(), job.output.width, job.output.height,
+              const std::size_t frames = job.output.frames.size();
+              fmt::print("{}: valid: {} frame{} of {}x{} {}, job hash {}\n", job.source, frames,
+                         frames == 1 ? "" : "s", job.output.width, job.output.height,
                          job.pattern.root.type(), job.hash);
+            }
+            if (global.verbose && !*print_source) {
+              // The tree as it is compiled, one line a node (the program's own comments on
+              // them): what "auto" octaves came to at this frame's size, what a flow loops.
+              std::istringstream source(renderProgramSource(job));
+              for (std::string line; std::getline(source, line);) {
+                if (line.starts_with("// pattern")) global.trace(line.substr(3));
+              }
             }
             return 0;
           }};

@@ -4,10 +4,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "noisefarm/error.h"
+#include "noisefarm/noise_registry.h"
 
 namespace noisefarm::detail {
 namespace {
@@ -115,7 +117,22 @@ Range convolutionDisplayRange(int, const Params& params) {
 }
 
 void checkConvolution(const Params& params, const KeyPlace& place) {
-  if (std::get<std::string>(params.at("filter")) != "custom") return;
+  const auto& filter = std::get<std::string>(params.at("filter"));
+  // A key of another filter than the one chosen would be ignored: refused instead (one left at
+  // its default cannot be told from one not given).
+  const NoiseInfo& convolution = *findNoise("convolution");
+  const auto refuseUnless = [&](const std::string& key, const char* wanted) {
+    const auto spec = std::find_if(convolution.params.begin(), convolution.params.end(),
+                                   [&](const KeySpec& param) { return param.name == key; });
+    if (filter != wanted && params.at(key) != spec->default_value) {
+      throw place.error(
+          key, fmt::format("applies only to filter = \"{}\" (filter is \"{}\")", wanted, filter));
+    }
+  };
+  refuseUnless("sigma", "gaussian");
+  refuseUnless("weights", "custom");
+  refuseUnless("normalize_weights", "custom");
+  if (filter != "custom") return;
   const auto& k = std::get<Matrix>(params.at("weights"));
   if (k.size() % 2 == 0 || k[0].size() % 2 == 0) {
     throw place.error("weights",
