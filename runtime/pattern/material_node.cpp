@@ -1,5 +1,5 @@
 // Material nodes (marble, wood, clouds, fire): a registry material's shaping of its child,
-// fire's flow (the child's drift, crossfaded into a loop) and its mask.
+// fire's flow (the child's drift, blended into a loop) and its mask.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -141,10 +141,10 @@ class MaterialNodes final : public NodeType {
     for (const KeySpec& key : node.material->params) node.params[key.name] = values.at(key.name);
     if (values.contains("mask")) node.image = readMask(values, reading);
   }
-  // A looping flow crossfades two copies of its field (kernels/pattern/flow.h).
+  // A looping flow blends three copies of its field (kernels/pattern/flow.h).
   double childEvaluations(const PatternNode& node, std::size_t /*child*/) const override {
     const MaterialInfo& material = *node.material;
-    return material.flow && material.flow(node.params).loop > 0 ? 2 : 1;
+    return material.flow && material.flow(node.params).loop > 0 ? 3 : 1;
   }
   Range range(const PatternNode& node, double) const override { return node.material->range; }
   std::vector<PatternKeys> schema() const override {

@@ -139,6 +139,52 @@ TEST_CASE("fire with loop = N repeats every N frames without a jump", "[pattern]
   CHECK(valuesOf(open.render(kLoop)) != valuesOf(open.render(0)));
 }
 
+namespace {
+
+// The mean edge detail of frame `frame`'s luminance, |dL/dx| + |dL/dy| a pixel: what an artist
+// sees as sharp or soft flames.
+double edgeDetail(const FrameBuffer& image) {
+  const auto luminance = [&](int x, int y) {
+    const float* p = image.pixel(x, y);
+    return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+  };
+  double sum = 0;
+  for (int y = 0; y + 1 < image.height; ++y) {
+    for (int x = 0; x + 1 < image.width; ++x) {
+      sum += std::fabs(luminance(x + 1, y) - luminance(x, y)) +
+             std::fabs(luminance(x, y + 1) - luminance(x, y));
+    }
+  }
+  return sum / ((image.width - 1.0) * (image.height - 1.0));
+}
+
+// The largest over the smallest edge detail of frames 1 to `loop` of `job`.
+double detailSwing(const Job& job, int loop) {
+  FrameRenderer renderer(test::testDevice(), job, {});
+  std::vector<double> details;
+  for (int frame = 1; frame <= loop; ++frame) details.push_back(edgeDetail(renderer.render(frame)));
+  const auto [least, most] = std::minmax_element(details.begin(), details.end());
+  return *most / *least;
+}
+
+}  // namespace
+
+TEST_CASE("looping fire and clouds keep their detail through the loop", "[pattern][fire]") {
+  // The default job's fire at a quarter of its size (1.49 with two copies crossfaded), and
+  // examples/clouds.toml's clouds.
+  CHECK(detailSwing(parseJob(defaultJobText(), "<test>",
+                             std::vector<std::string>{"output.width=240", "output.height=135"}),
+                    48) <= 1.15);
+  const std::string clouds = test::readFile(test::sourceDir() / "examples/clouds.toml");
+  // At 16 times its frequency, so that a frame holds enough clouds for its detail not to
+  // follow the few that drift in and out: at its own, 2.5 cells across, the detail swings once
+  // a loop with them (1.35 at 1280 x 720), however the loop is made.
+  CHECK(detailSwing(parseJob(clouds, "clouds.toml",
+                             std::vector<std::string>{"output.width=320", "output.height=180",
+                                                      "pattern.frequency=40"}),
+                    96) <= 1.15);
+}
+
 TEST_CASE("fire rises at its speed", "[pattern][fire]") {
   // 2 units a second at 24 fps and 40 pixels a unit: 4 frames rise 13.3 pixels.
   const Job job = fireJob({"pattern.loop=0", "pattern.speed=2", "pattern.evolution=0.2"});

@@ -17,8 +17,8 @@ namespace noisefarm {
 
 // How an animated material moves its child field: the child is evaluated at
 // scale * (p - drift t), p the material's point and t seconds, and with `loop` > 0 it repeats
-// every `loop` frames (two phases of the drift crossfaded, each restarting where its weight is
-// zero).
+// every `loop` frames (three phases of the drift blended, each restarting where its weight is
+// zero: kernels/pattern/flow.h).
 struct MaterialFlow {
   std::array<double, 4> scale{1, 1, 1, 1};
   std::array<double, 4> drift{};  // noise-space units a second, per axis
