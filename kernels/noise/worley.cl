@@ -71,8 +71,8 @@ NF_INLINE nf_lf worley_distance(nf_lf dx, nf_lf dy, nf_lf dz, int metric, float 
     nf_li empty = m <= 0.0f;
     nf_lf safe = NF_LANE_SELECT(m, (nf_lf)(1.0f), empty);
     nf_lf qx = ax / safe, qy = ay / safe, qz = az / safe;
-    nf_lf root = pow(pow(qx, (nf_lf)(p)) + pow(qy, (nf_lf)(p)) + pow(qz, (nf_lf)(p)),
-                     (nf_lf)(1.0f / p));
+    nf_lf root =
+        pow(pow(qx, (nf_lf)(p)) + pow(qy, (nf_lf)(p)) + pow(qz, (nf_lf)(p)), (nf_lf)(1.0f / p));
     *gx = NF_LANE_SELECT(sx * pow(qx / root, (nf_lf)(p - 1.0f)), zero, empty);
     *gy = NF_LANE_SELECT(sy * pow(qy / root, (nf_lf)(p - 1.0f)), zero, empty);
     *gz = NF_LANE_SELECT(sz * pow(qz / root, (nf_lf)(p - 1.0f)), zero, empty);
@@ -231,7 +231,8 @@ NF_INLINE nf_lf worley_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf fx, flo
             // overflows; the sums so far are rescaled when a nearer feature comes.
             nf_li nearer = takes & (d < f1);
             nf_lf reference = NF_LANE_SELECT(f1, d, nearer);
-            nf_lf rescale = NF_LANE_SELECT((nf_lf)(1.0f), exp((reference - f1) / smoothness), nearer);
+            nf_lf rescale =
+                NF_LANE_SELECT((nf_lf)(1.0f), exp((reference - f1) / smoothness), nearer);
             nf_lf w = NF_LANE_SELECT(zero, exp((reference - d) / smoothness), takes);
             smooth = smooth * rescale + w;
             sgx = sgx * rescale + w * dgx;
