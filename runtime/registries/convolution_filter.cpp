@@ -126,7 +126,7 @@ void checkConvolution(const Params& params, const KeyPlace& place) {
                                    [&](const KeySpec& param) { return param.name == key; });
     if (filter != wanted && params.at(key) != spec->default_value) {
       throw place.error(
-          key, fmt::format("applies only to filter = \"{}\" (filter is \"{}\")", wanted, filter));
+          key, fmt::format(R"(applies only to filter = "{}" (filter is "{}"))", wanted, filter));
     }
   };
   refuseUnless("sigma", "gaussian");

@@ -61,7 +61,7 @@ class MidpointStage final : public WholeImageStage {
     // Successive random additions (kernels/whole_image/midpoint.cl): each sub-step's deviation
     // is k times its spacing relative to the cell, to the power H.
     const auto rows_of = [](int extent, int spacing) {
-      return static_cast<std::size_t>((extent - 1) / spacing + 1);
+      return static_cast<std::size_t>((extent - 1) / spacing) + 1;
     };
     cl_int substep = 0;
     for (int step = cell_; step >= 2; step /= 2) {
