@@ -14,6 +14,7 @@
 #include <set>
 #include <string>
 
+#include "core/bounded_read.h"
 #include "noisefarm/error.h"
 
 namespace noisefarm::detail {
@@ -46,12 +47,8 @@ void removeLiveTemporaries() {
 void checkReplaceable(const std::filesystem::path& path) {
   struct stat status {};
   if (::lstat(path.c_str(), &status) != 0 || S_ISREG(status.st_mode)) return;
-  const char* what = S_ISDIR(status.st_mode)    ? "a folder"
-                     : S_ISLNK(status.st_mode)  ? "a symbolic link"
-                     : S_ISFIFO(status.st_mode) ? "a FIFO"
-                     : S_ISSOCK(status.st_mode) ? "a socket"
-                                                : "a device";
-  throw IoError(path.string(), fmt::format("is {}; noisefarm replaces only regular files", what));
+  throw IoError(path.string(), fmt::format("is {}; noisefarm replaces only regular files",
+                                           irregularKind(status.st_mode)));
 }
 
 AtomicFile::AtomicFile(std::filesystem::path final_path, unsigned mode)

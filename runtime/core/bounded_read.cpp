@@ -12,6 +12,14 @@
 
 namespace noisefarm::detail {
 
+const char* irregularKind(unsigned mode) {
+  return S_ISDIR(mode)    ? "a folder"
+         : S_ISLNK(mode)  ? "a symbolic link"
+         : S_ISFIFO(mode) ? "a FIFO"
+         : S_ISSOCK(mode) ? "a socket"
+                          : "a device";
+}
+
 RegularFile::RegularFile(const std::filesystem::path& path)
     : fd_(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)) {
   struct stat status {};
@@ -19,10 +27,7 @@ RegularFile::RegularFile(const std::filesystem::path& path)
     problem_ = std::string("cannot be opened (") + std::strerror(errno) + ")";
   } else if (!S_ISREG(status.st_mode)) {
     irregular_ = true;
-    problem_ = S_ISDIR(status.st_mode)    ? "is a folder"
-               : S_ISFIFO(status.st_mode) ? "is a FIFO"
-               : S_ISSOCK(status.st_mode) ? "is a socket"
-                                          : "is a device";
+    problem_ = std::string("is ") + irregularKind(status.st_mode);
   } else {
     size_ = static_cast<std::uint64_t>(status.st_size);
     return;

@@ -11,6 +11,10 @@
 
 namespace noisefarm::detail {
 
+// What a file that is not a regular one is, as messages name it: "a folder", "a FIFO",
+// "a socket", "a symbolic link" (seen without following it) or "a device".
+const char* irregularKind(unsigned mode);
+
 // A regular file open for reading, closed with the object. Opened without blocking (a FIFO
 // opened for reading waits for a writer for ever) and checked before a byte is read: a device
 // or a FIFO could feed a reader without end.

@@ -85,16 +85,16 @@ FrameLock::FrameLock(std::filesystem::path path, std::span<const std::int64_t> f
     }
     std::optional<std::pair<std::int64_t, std::int64_t>> busy;
     for (const auto& [first, last] : runs) {
-      struct flock lock = lockOf(F_WRLCK, byteOf(first), byteOf(last) - byteOf(first) + 1);
+      const struct flock wanted = lockOf(F_WRLCK, byteOf(first), byteOf(last) - byteOf(first) + 1);
+      struct flock lock = wanted;
       if (::fcntl(fd, F_OFD_SETLK, &lock) == 0) continue;
       if (lockingUnsupported(errno)) {
         ::close(fd);
         return;
       }
-      struct flock holder = lockOf(F_WRLCK, byteOf(first), byteOf(last) - byteOf(first) + 1);
-      if (::fcntl(fd, F_OFD_GETLK, &holder) != 0 || holder.l_type == F_UNLCK) {
-        holder = lockOf(F_WRLCK, byteOf(first), byteOf(last) - byteOf(first) + 1);
-      }
+      // Which of them another run holds (all, where it let go meanwhile).
+      struct flock holder = wanted;
+      if (::fcntl(fd, F_OFD_GETLK, &holder) != 0 || holder.l_type == F_UNLCK) holder = wanted;
       const std::int64_t held_first = holder.l_start - kMaxFrameNumber;
       const std::int64_t held_last =
           holder.l_len == 0 ? last : holder.l_start + holder.l_len - 1 - kMaxFrameNumber;
