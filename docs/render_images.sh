@@ -35,7 +35,7 @@ render white-gaussian examples/white.toml --set pattern.frequency=40 \
   --set 'pattern.distribution="gaussian"' --set pattern.normalize=true
 
 # The interpolation schemes of value noise, side by side (2D, as in the lecture).
-for interp in linear cosine hermite quintic catmull-rom composed; do
+for interp in linear cosine hermite quintic catmull-rom composed wiener; do
   render "value-$interp" --set 'pattern.type="value"' --set pattern.dimensions=2 \
     --set pattern.frequency=8 --set pattern.seed=3 --set pattern.interp="\"$interp\""
 done
@@ -101,6 +101,12 @@ render pattern-blend --set 'pattern.type="blend"' --set pattern.weight=0.45 --se
 for example in marble-light marble-strong wood clouds; do
   render "pattern-$example" "examples/$example.toml"
 done
+# Whole-image noises as children: turbulence over coloured noise, and the lecture's averaged
+# turbulence warping the gradient.
+render pattern-turbulence-colored --set 'pattern.type="turbulence"' --set pattern.dimensions=2 \
+  --set pattern.seed=3 --set pattern.octaves=5 --set pattern.normalize=true \
+  --set 'pattern.noise.type="colored"' --set pattern.noise.alpha=1.5 --set pattern.noise.field_width=80
+render pattern-warp-averaged examples/averaged-turbulence.toml
 
 # Animations: an example's whole sequence as the GIF preview noisefarm writes, and its first
 # frame as a still.
@@ -120,6 +126,7 @@ animate fire examples/fire.toml 320 180
 animate fire-mask examples/fire-mask.toml 320 180
 animate fire-point examples/fire-point.toml 180 320
 animate clouds examples/clouds.toml 320 180
+animate fbm-loop examples/fbm-loop.toml 320 180
 
 # The lecture's 1D example: identity perturbed by 1D turbulence at two strengths, plotted.
 "$noisefarm" --quiet render examples/turbulence-1d.toml --csv --set output.path="$work/t1.exr"

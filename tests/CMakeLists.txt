@@ -25,6 +25,7 @@ add_executable(noisefarm_tests
   image/convolution_test.cpp
   pattern/blend_test.cpp
   pattern/composition_test.cpp
+  pattern/field_test.cpp
   pattern/fire_test.cpp
   pattern/image_source_test.cpp
   image/fourier_noise_test.cpp

@@ -36,7 +36,7 @@ double anisotropy(const std::string& name, const std::map<std::string, std::stri
 
 }  // namespace
 
-TEST_CASE("radially filtered and simplex noise are more isotropic than value noise",
+TEST_CASE("radially filtered, simplex and 2D perlin noise are more isotropic than value noise",
           "[sweep][isotropy]") {
   std::map<std::string, double> ratio;
   for (const NoiseInfo& noise : noiseRegistry()) {
@@ -49,4 +49,7 @@ TEST_CASE("radially filtered and simplex noise are more isotropic than value noi
   CHECK(value > 0.05);  // the measure sees value noise's axis-aligned look
   CHECK(std::fabs(ratio.at("lattice-convolution") - 1) < value);
   CHECK(std::fabs(ratio.at("simplex") - 1) < value);
+  // perlin's 2D octagon gradients (1.05), where the cube edges on z = 0 gave it 1.25 and give
+  // perlin-improved, Perlin's own 2D, 1.12.
+  CHECK(std::fabs(ratio.at("perlin") - 1) < 0.07);
 }

@@ -82,6 +82,44 @@ NF_INLINE nf_lf nf_cube_edge_line_dot(nf_lu h, nf_lf x, nf_cube_edge_line line) 
 }
 #endif
 
+// Eight unit gradients in the plane at multiples of 45 degrees, by (h >> 28) & 7: the axes and
+// the diagonals alike long and alike often, where the cube edges on z = 0 (what 3D noise shows
+// on a slice) are four axis vectors each twice and four diagonals sqrt(2) long, whose
+// axis-aligned streaks 2D noise showed (axis/diagonal power 1.25).
+#if NF_LANES == 16
+#define NF_OCTAGON_S 0.70710678f
+#define NF_OCTAGON_X                                                                   \
+  ((float16)(1, NF_OCTAGON_S, 0, -NF_OCTAGON_S, -1, -NF_OCTAGON_S, 0, NF_OCTAGON_S, 1, \
+             NF_OCTAGON_S, 0, -NF_OCTAGON_S, -1, -NF_OCTAGON_S, 0, NF_OCTAGON_S))
+#define NF_OCTAGON_Y                                                                   \
+  ((float16)(0, NF_OCTAGON_S, 1, NF_OCTAGON_S, 0, -NF_OCTAGON_S, -1, -NF_OCTAGON_S, 0, \
+             NF_OCTAGON_S, 1, NF_OCTAGON_S, 0, -NF_OCTAGON_S, -1, -NF_OCTAGON_S))
+
+NF_INLINE void nf_octagon_components(nf_lu h, nf_lf* gx, nf_lf* gy) {
+  const float16 x = NF_OCTAGON_X, y = NF_OCTAGON_Y;
+  const nf_lu i = h >> 28;
+  *gx = NF_LANE_PICK(float, x, i);
+  *gy = NF_LANE_PICK(float, y, i);
+}
+#else
+NF_INLINE void nf_octagon_components(nf_lu h, nf_lf* gx, nf_lf* gy) {
+  const nf_lu k = (h >> 28) & 7u;  // direction k: angle k * 45 degrees
+  const nf_lu quarter = k >> 1;
+  const nf_lf zero = (nf_lf)(0.0f), s = (nf_lf)(0.70710678f);
+  // Diagonals (odd k): x positive in quarters 0 and 3, y in 0 and 1.
+  nf_lf dx = NF_LANE_SELECT(-s, s, (quarter == 0u) | (quarter == 3u));
+  nf_lf dy = NF_LANE_SELECT(-s, s, quarter < 2u);
+  // Axes (even k): +x, +y, -x, -y.
+  nf_lf ax = NF_LANE_SELECT(NF_LANE_SELECT(zero, (nf_lf)(-1.0f), quarter == 2u), (nf_lf)(1.0f),
+                            quarter == 0u);
+  nf_lf ay = NF_LANE_SELECT(NF_LANE_SELECT(zero, (nf_lf)(-1.0f), quarter == 3u), (nf_lf)(1.0f),
+                            quarter == 1u);
+  const nf_li diagonal = (k & 1u) != 0u;
+  *gx = NF_LANE_SELECT(ax, dx, diagonal);
+  *gy = NF_LANE_SELECT(ay, dy, diagonal);
+}
+#endif
+
 #if NF_LANES == 1
 NF_INLINE float3 nf_cube_edge_gradient(uint h) {
   float gx, gy, gz;

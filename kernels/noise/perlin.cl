@@ -3,12 +3,14 @@
 // table, with its analytic gradient.
 //
 // Each lattice corner picks its gradient by the top bits of its corner hash h (common/hash.h):
-// 3D the 12 cube-edge gradients by h >> 28, as his grad() (12..15 repeat four of them); 2D the
-// 3D noise on z = 0 (its four corners there); 4D the 32 tesseract edges by h >> 27; 1D
+// 3D the 12 cube-edge gradients by h >> 28, as his grad() (12..15 repeat four of them); 2D eight
+// unit vectors at multiples of 45 degrees by h >> 28 (common/gradient.h: his 3D set on z = 0
+// streaks along the axes); 4D the 32 tesseract edges by h >> 27; 1D
 // +-(1 + ((h >> 28) & 7)) / 4, negative when bit 31 is set.
 // Unlike perlin-improved: no table lookups, which PoCL cannot vectorise (a gather per corner and
 // axis), and no period of 256 cells (the hash repeats after 2^32); the values are not his.
-// Range: that of perlin-improved (the same gradients and fade).
+// Range: that of perlin-improved (the same gradients and fade) but in 2D, +-sqrt(2)/2 (unit
+// gradients: at most the four corners' sqrt(2)/2 at a cell's centre).
 #include "common/gradient.h"
 #include "common/hash.h"
 #include "common/interp.h"
@@ -61,18 +63,36 @@ NF_INLINE uint perlin_axis_uniform(int cell, int period, uint axis_key) {
   return (uint)nf_wrap(cell, period) * axis_key;
 }
 
-// The 2D noise, the 3D one on z = 0 (its four corners there).
+// A 2D corner's octagon gradient dotted with the offset (x, y) from it, and the gradient.
+NF_INLINE nf_lf perlin2_corner(nf_lu h, nf_lf x, float y, nf_lf* gx, nf_lf* gy) {
+  nf_octagon_components(h, gx, gy);
+  return *gx * x + *gy * y;
+}
+
+// The line of corners x0 and x0 + 1 at offset (x, y) from the first, blended along x.
+NF_INLINE nf_lf perlin2_line(nf_lu hx0, nf_lu hx1, uint hy, nf_lf x, float y, nf_lf sx, nf_lf dsx,
+                             nf_lf* gx, nf_lf* gy) {
+  nf_lf gz = (nf_lf)(0.0f), bx, by, bz = (nf_lf)(0.0f);
+  nf_lf a = perlin2_corner((hx0 ^ hy) * NF_CORNER_MIX, x, y, gx, gy);
+  nf_lf b = perlin2_corner((hx1 ^ hy) * NF_CORNER_MIX, x - 1.0f, y, &bx, &by);
+  return nf_lerp_gradient(a, b, sx, dsx, 0, gx, gy, &gz, bx, by, bz);
+}
+
+// The 2D noise: the corners' hashes as the 3D noise's on its z = 0 plane.
 NF_INLINE nf_lf perlin2_lanes(nf_li cell_x, int cell_y, nf_lf x, float y, uint seed, int period_x,
                               int period_y, nf_lf* gx, nf_lf* gy) {
-  nf_lf dsx, gz;
+  nf_lf dsx, cx, cy, gz = (nf_lf)(0.0f), cz = (nf_lf)(0.0f);
   float dsy;
   nf_lf sx = nf_fade(NF_FADE_QUINTIC, x, &dsx);
   float sy = nf_fade_uniform(NF_FADE_QUINTIC, y, &dsy);
-  return perlin_square(perlin_axis(cell_x, period_x, NF_CORNER_X),
-                       perlin_axis(cell_x + 1, period_x, NF_CORNER_X),
-                       perlin_axis_uniform(cell_y, period_y, NF_CORNER_Y),
-                       perlin_axis_uniform(cell_y + 1, period_y, NF_CORNER_Y), nf_hash_u32(seed), x,
-                       y, 0.0f, sx, dsx, sy, dsy, gx, gy, &gz);
+  const nf_lu hx0 = perlin_axis(cell_x, period_x, NF_CORNER_X);
+  const nf_lu hx1 = perlin_axis(cell_x + 1, period_x, NF_CORNER_X);
+  const uint seed_hash = nf_hash_u32(seed);
+  const uint hy0 = perlin_axis_uniform(cell_y, period_y, NF_CORNER_Y) ^ seed_hash;
+  const uint hy1 = perlin_axis_uniform(cell_y + 1, period_y, NF_CORNER_Y) ^ seed_hash;
+  nf_lf ab = perlin2_line(hx0, hx1, hy0, x, y, sx, dsx, gx, gy);
+  nf_lf cd = perlin2_line(hx0, hx1, hy1, x, y - 1.0f, sx, dsx, &cx, &cy);
+  return nf_lerp_gradient(ab, cd, (nf_lf)(sy), (nf_lf)(dsy), 1, gx, gy, &gz, cx, cy, cz);
 }
 
 NF_INLINE nf_lf perlin3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, float y, float z,

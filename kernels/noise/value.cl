@@ -5,15 +5,19 @@
 // quintic (6t^5 - 15t^4 + 10t^3), blended over the 2^N corners; catmull-rom (the C1 cubic
 // through 4 values per axis) and composed (the lecture's (1 - t) q0(t) + t q1(t) of the
 // quadratics q0 through values -1, 0, 1 and q1 through 0, 1, 2: algebraically Catmull-Rom
-// again, evaluated from its own construction), over 4^N values.
-// Range: [-1, 1] for the 2^N-corner blends; [-1.25^N, 1.25^N] for the two cubics (their
-// weights' absolute sum peaks at 1.25 per axis at t = 0.5).
+// again, evaluated from its own construction) and wiener (the cubic Hermite spline whose slope
+// at each lattice point is the Wiener, least-squares, estimate from its neighbours' values for a
+// process of autocorrelation exp(-d^2 / 2): a (p1 - p-1), a = e^-1/2 / (1 - e^-2) = 0.7015,
+// where Catmull-Rom's is 1/2), over 4^N values.
+// Range: [-1, 1] for the 2^N-corner blends; [-(1 + a/2)^N, (1 + a/2)^N] for the cubics, a = 1/2
+// for the first two (their weights' absolute sum peaks at 1 + a/2 per axis at t = 0.5).
 #include "common/hash.h"
 #include "common/interp.h"
 #include "common/lattice.h"
 
 #define VALUE_CATMULL_ROM 4
 #define VALUE_COMPOSED 5
+#define VALUE_WIENER 6
 
 // The weights of the values at lattice offsets -1, 0, 1, 2 and their derivatives.
 NF_INLINE void value_cubic_weights(int interp, nf_lf t, nf_lf* w, nf_lf* dw) {
@@ -26,6 +30,25 @@ NF_INLINE void value_cubic_weights(int interp, nf_lf t, nf_lf* w, nf_lf* dw) {
     dw[1] = 0.5f * t * (-10.0f + 9.0f * t);
     dw[2] = 0.5f * (1.0f + t * (8.0f - 9.0f * t));
     dw[3] = 0.5f * t * (3.0f * t - 2.0f);
+    return;
+  }
+  if (interp == VALUE_WIENER) {
+    // Slopes m0 = a (p1 - p-1), m1 = a (p2 - p0) in h00 p0 + h10 m0 + h01 p1 + h11 m1. The
+    // estimate of f'(0) from f(-1), f(0), f(1) with autocorrelation R(d) = exp(-d^2 / 2) solves
+    // R a = cov(f'(0), f(k)) = k R(1): by symmetry (p1 - p-1) a, a = R(1) / (1 - R(2)).
+    const float a = exp(-0.5f) / (1.0f - exp(-2.0f));
+    nf_lf h00 = 1.0f + t * t * (2.0f * t - 3.0f), h10 = t * (1.0f + t * (t - 2.0f));
+    nf_lf h01 = t * t * (3.0f - 2.0f * t), h11 = t * t * (t - 1.0f);
+    nf_lf d00 = 6.0f * t * (t - 1.0f), d10 = 1.0f + t * (3.0f * t - 4.0f);
+    nf_lf d01 = 6.0f * t * (1.0f - t), d11 = t * (3.0f * t - 2.0f);
+    w[0] = -a * h10;
+    w[1] = h00 - a * h11;
+    w[2] = h01 + a * h10;
+    w[3] = a * h11;
+    dw[0] = -a * d10;
+    dw[1] = d00 - a * d11;
+    dw[2] = d01 + a * d10;
+    dw[3] = a * d11;
     return;
   }
   // Lagrange weights of q0 (nodes -1, 0, 1) and q1 (nodes 0, 1, 2), blended by 1 - t and t.

@@ -7,14 +7,17 @@
 
 #define CONVOLUTION_TILE 16
 
-// White noise of frame `frame` over a width x height window whose first pixel is (x0, y0).
+// White noise of frame `frame` over a width x height window whose first pixel is (x0, y0),
+// repeating every `period` pixels along an axis where that is not 0 (a field that tiles: its
+// halo wraps, so the filtered field is periodic too).
 __kernel void convolution_white(__global float* out, int width, int height, int x0, int y0,
-                                int frame, uint seed, int distribution) {
+                                int frame, uint seed, int distribution, int period_x,
+                                int period_y) {
   int i = (int)get_global_id(0), j = (int)get_global_id(1);
   if (i >= width || j >= height) return;
   float3 unused;
-  out[j * width + i] =
-      white3((int3)(x0 + i, y0 + j, frame), (float3)(0.0f), seed, (int3)(0), distribution, &unused);
+  out[j * width + i] = white3((int3)(x0 + i, y0 + j, frame), (float3)(0.0f), seed,
+                              (int3)(period_x, period_y, 0), distribution, &unused);
 }
 
 // One pass: dst (dst_width x dst_height) from src ((dst_width + 2 rx) x (dst_height + 2 ry)):

@@ -355,9 +355,29 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   setBackground(job.pattern.ramp, std::get<Matrix>(pat.at("background")), root_place);
 
   job.pattern.frequency = std::get<double>(pat.at("frequency"));
-  detail::placeImages(job.pattern.root, job.pattern.frequency);
+  detail::placeImages(job.pattern.root, job.pattern.frequency, job.output.width, job.output.height,
+                      limits.max_pixels, source_name);
   job.pattern.offset = axesOf(pat.at("offset"), 0.0);
   job.pattern.velocity = axesOf(pat.at("velocity"), 0.0);
+  if (!job.pattern.root.params.contains("loop")) {
+    job.pattern.loop = static_cast<int>(std::get<std::int64_t>(pat.at("loop")));
+    const auto& v = job.pattern.velocity;
+    if (job.pattern.loop > 0 && std::all_of(v.begin(), v.end(), [](double c) { return c == 0; })) {
+      throw root_place.error("loop",
+                             "a loop repeats the pattern's motion, and its velocity is 0: "
+                             "give one, e.g. velocity = [0, 0, 0.5] to evolve it");
+    }
+    if (job.pattern.loop > 0 && job.pattern.root.wholeImage()) {
+      throw root_place.error("loop", fmt::format("{} noise at the root is computed frame by frame "
+                                                 "on the pixel lattice, which a loop does not move",
+                                                 job.pattern.root.type()));
+    }
+    if (job.pattern.loop > 0 && 3 * job.pattern.root.cost() > kMaxPatternCost) {
+      throw root_place.error("loop", fmt::format("evaluates the pattern three times, {:.3g} nodes "
+                                                 "a sample, more than {}, the limit",
+                                                 3 * job.pattern.root.cost(), kMaxPatternCost));
+    }
+  }
   // Missing axes are zero: canonicalise, so [1, 2] and [1, 2, 0, 0] are the same job.
   pat["offset"] = std::vector<double>(job.pattern.offset.begin(), job.pattern.offset.end());
   pat["velocity"] = std::vector<double>(job.pattern.velocity.begin(), job.pattern.velocity.end());

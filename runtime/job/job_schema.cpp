@@ -142,8 +142,9 @@ TableSpec patternTable() {
               {.name = "frequency",
                .type = ValueType::kNumber,
                .default_value = 4.0,
-               .summary = "lattice cells across the frame's width (whole-image noises ignore "
-                          "frequency, offset and velocity: a pixel is their cell)",
+               .summary = "lattice cells across the frame's width (a whole-image noise at the "
+                          "root ignores frequency, offset and velocity: a pixel is its cell; "
+                          "below the root its field spans the frame at this frequency)",
                .min = 1e-6,
                .max = 1e6},
               {.name = "offset",
@@ -160,6 +161,15 @@ TableSpec patternTable() {
                .min = -1e6,
                .max = 1e6,
                .max_length = 4},
+              {.name = "loop",
+               .type = ValueType::kInteger,
+               .default_value = std::int64_t{0},
+               .summary = "frames after which the animation repeats exactly (frame loop is "
+                          "frame 0), every frame as detailed: three copies of the pattern, each "
+                          "moving with velocity a loop's length and restarting unseen, blended; "
+                          "needs a velocity; 0: no loop (fire and clouds take their own loop)",
+               .min = 0,
+               .max = 1e6},
               {.name = "ramp",
                .type = ValueType::kString,
                .default_value = std::string("grey"),

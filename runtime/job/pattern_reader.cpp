@@ -4,6 +4,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
 #include "noisefarm/error.h"
 #include "pattern/node_type.h"
 
@@ -31,13 +35,16 @@ PatternNode PatternReader::read(const TomlValue* table, const std::string& path,
   spec.keys[0].required = root;
   spec.keys[0].default_value = type;
   spec.keys[1].default_value = parent_seed;
-  if (root) {
-    for (const KeySpec& key : root_keys.keys) {
-      if (key.name != "type" && key.name != "seed") spec.keys.push_back(key);
-    }
-  }
   const NodeType& kind = *findNodeType(type);
   const std::vector<KeySpec> own = kind.keys(type);
+  if (root) {
+    // A key of the type's own (a material's loop) stands for the root's of that name.
+    for (const KeySpec& key : root_keys.keys) {
+      const bool taken = std::any_of(own.begin(), own.end(),
+                                     [&](const KeySpec& mine) { return mine.name == key.name; });
+      if (key.name != "type" && key.name != "seed" && !taken) spec.keys.push_back(key);
+    }
+  }
   spec.keys.insert(spec.keys.end(), own.begin(), own.end());
   const std::vector<ChildSlot> slots = kind.childSlots(type, default_basis);
   std::vector<std::string> children;
@@ -59,12 +66,6 @@ PatternNode PatternReader::read(const TomlValue* table, const std::string& path,
         table != nullptr && table->contains(slot.name) ? &table->at(slot.name) : nullptr;
     node.children.push_back(read(child, child_path, root_keys, seed, dimensions, slot.default_type,
                                  slot.default_basis));
-    if (node.children.back().wholeImage()) {
-      throw JobError(childWhere(child), child_path + ".type",
-                     fmt::format("{} is a whole-image noise; a {} needs a pointwise node, "
-                                 "evaluated at any point",
-                                 node.children.back().noise.noise->name, type));
-    }
   }
   kind.read(node, type, values,
             {.path = path,
@@ -98,12 +99,33 @@ const NoiseInfo* PatternReader::leafNoise(const TomlValue* table, const std::str
   return nullptr;
 }
 
-std::string PatternReader::childWhere(const TomlValue* child) const {
-  return child != nullptr && child->contains("type") ? whereOf(child->at("type")) : source_;
-}
-
-void placeImages(PatternNode& node, double frame_width) {
-  for (PatternNode& child : node.children) placeImages(child, frame_width);
+void placeImages(PatternNode& node, double frame_width, int width, int height,
+                 std::int64_t max_pixels, const std::string& source) {
+  for (PatternNode& child : node.children) {
+    placeImages(child, frame_width, width, height, max_pixels, source);
+  }
+  if (node.wholeImage() && node.path != "pattern") {
+    // A child whole-image noise: its field, the frame's pixel lattice laid over the frame's
+    // noise-space extent, centred on the origin. Its texels are computed on the device.
+    auto field = std::make_shared<InputImage>();
+    field->path = node.noise.noise->name + " noise's field";
+    field->width = node.noise.field_width > 0 ? node.noise.field_width : width;
+    field->height = node.noise.field_width > 0
+                        ? std::max(1, static_cast<int>(std::lround(
+                                          static_cast<double>(field->width) * height / width)))
+                        : height;
+    if (std::int64_t{field->width} * field->height > max_pixels) {
+      throw JobError(source, node.path + ".field_width",
+                     fmt::format("a field of {} x {} texels, more than the {} a frame may have "
+                                 "(--max-pixels)",
+                                 field->width, field->height, max_pixels));
+    }
+    node.image.data = std::move(field);
+    node.image.edge =
+        node.noise.noise->field_tiles ? ImageSpec::Edge::kRepeat : ImageSpec::Edge::kMirror;
+    node.image.size = {frame_width, frame_width * height / width};
+    return;
+  }
   if (node.image.data == nullptr) return;
   std::array<double, 2>& size = node.image.size;
   if (size[0] == 0) size[0] = frame_width;

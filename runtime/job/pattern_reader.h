@@ -44,8 +44,6 @@ class PatternReader {
                                     const std::string& default_basis = "");
 
  private:
-  std::string childWhere(const TomlValue* child) const;
-
   std::string source_;
   std::filesystem::path folder_;  // what input images' paths are relative to
   std::int64_t max_pixels_;       // of an input image
@@ -53,7 +51,10 @@ class PatternReader {
 };
 
 // Gives images without a size the frame's width (`frame_width` noise-space units) and their own
-// aspect.
-void placeImages(PatternNode& node, double frame_width);
+// aspect, and whole-image noises below the root their fields over the frame's extent: width x
+// height texels (the frame's pixels) unless their field_width says.
+// Throws JobError (naming `source`) for a field of more than `max_pixels` texels.
+void placeImages(PatternNode& node, double frame_width, int width, int height,
+                 std::int64_t max_pixels, const std::string& source);
 
 }  // namespace noisefarm::detail

@@ -10,6 +10,8 @@
 namespace noisefarm {
 namespace {
 
+using detail::Affine;
+using detail::floatLiteral;
 using detail::ImagePlacement;
 using detail::SourceWriter;
 
@@ -35,22 +37,8 @@ ImageSpec readImageNode(const std::map<std::string, Value>& values, const NodeRe
 
 // Bilinear texels at the point's place in the image.
 std::string writeImage(const PatternNode& node, SourceWriter& writer) {
-  const InputImage& data = *node.image.data;
-  const ImagePlacement at = writer.placement(node.image);
-  std::string name = writer.newFunctionName();
-  writer.define(fmt::format(
-      // The path escaped: a newline in a file name would end the comment.
-      "// {}: the image '{}' ({} x {})\n"
-      "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
-      "{}"
-      "  float2 slope;\n"
-      "  float v = nf_image_bilinear({}, p.x * {} - 0.5f, p.y * {} - 0.5f, &slope);\n"
-      "  *gradient = (float4)(slope.x * {}, slope.y * {}, 0.0f, 0.0f);\n"
-      "  return v;\n"
-      "}}\n",
-      node.path, printable(data.path), data.width, data.height, name, at.point, at.texels, at.su,
-      at.sv, at.su, at.sv));
-  return name;
+  return writeImageSampler(node, fmt::format("the image '{}'", printable(node.image.data->path)),
+                           {}, writer);
 }
 
 std::vector<KeySpec> imageKeys() {
@@ -87,6 +75,26 @@ class ImageNodes final : public OneTypeNodeType {
 };
 
 }  // namespace
+
+std::string writeImageSampler(const PatternNode& node, const std::string& what,
+                              const Affine& normal, SourceWriter& writer) {
+  const InputImage& data = *node.image.data;
+  const ImagePlacement at = writer.placement(node.image);
+  std::string name = writer.newFunctionName();
+  writer.define(fmt::format(
+      // `what` escaped by the caller: a newline in a file name would end the comment.
+      "// {}: {} ({} x {})\n"
+      "NF_INLINE float {}(int4 cell, float4 frac, float4* gradient, nf_context ctx) {{\n"
+      "{}"
+      "  float2 slope;\n"
+      "  float v = nf_image_bilinear({}, p.x * {} - 0.5f, p.y * {} - 0.5f, &slope);\n"
+      "  *gradient = (float4)(slope.x * {}, slope.y * {}, 0.0f, 0.0f) * {};\n"
+      "  return (v + {}) * {};\n"
+      "}}\n",
+      node.path, what, data.width, data.height, name, at.point, at.texels, at.su, at.sv, at.su,
+      at.sv, floatLiteral(normal.scale), floatLiteral(normal.shift), floatLiteral(normal.scale)));
+  return name;
+}
 
 const NodeType& imageNodeType() {
   static const ImageNodes kType;

@@ -41,11 +41,10 @@ ImageSpec readMask(const std::map<std::string, Value>& values, const NodeReading
   return spec;
 }
 
-// An animated material's child at q = scale (p - drift t), looping when asked
-// (kernels/pattern/flow.h).
-std::string writeFlow(const PatternNode& child, const MaterialFlow& flow, const std::string& path,
+}  // namespace
+
+std::string writeFlow(const std::string& field, const MaterialFlow& flow, const std::string& path,
                       SourceWriter& writer) {
-  const std::string field = writer.scaledChild(child, std::max(flow.scale[0], flow.scale[1]));
   std::string name = writer.newFunctionName();
   writer.include("pattern/flow.h");
   std::array<std::string, 4> wholes, lows, scales, drifts;
@@ -67,6 +66,8 @@ std::string writeFlow(const PatternNode& child, const MaterialFlow& flow, const 
                               : fmt::format("NF_DRIFT_NODE({})\n", arguments));
   return name;
 }
+
+namespace {
 
 // Fire rising from the mask's profile (kernels/material/materials.cl).
 std::string writeFireMask(const PatternNode& node, const std::string& child, SourceWriter& writer) {
@@ -94,9 +95,14 @@ std::string writeFireMask(const PatternNode& node, const std::string& child, Sou
 
 std::string writeMaterial(const PatternNode& node, SourceWriter& writer) {
   const MaterialInfo& info = *node.material;
-  const std::string child =
-      info.flow ? writeFlow(node.children[0], info.flow(node.params), node.path, writer)
-                : writer.node(node.children[0]);
+  std::string child;
+  if (info.flow) {
+    const MaterialFlow flow = info.flow(node.params);
+    child = writeFlow(writer.scaledChild(node.children[0], std::max(flow.scale[0], flow.scale[1])),
+                      flow, node.path, writer);
+  } else {
+    child = writer.node(node.children[0]);
+  }
   writer.include("common/point.h");
   writer.include("material/materials.cl");
   if (node.image.data != nullptr) return writeFireMask(node, child, writer);

@@ -19,6 +19,7 @@ namespace noisefarm {
 
 namespace detail {
 class SourceWriter;
+struct Affine;
 }  // namespace detail
 
 // What reading a node from its table needs beyond the table's values.
@@ -94,6 +95,18 @@ std::string childTablesText(const std::vector<ChildSlot>& slots);
 
 // "[pattern] keys of type = \"warp\"" and what it says of the child tables of `kind`'s `type`.
 std::string typeKeysTitle(const NodeType& kind, const std::string& type);
+
+// The function that samples `node.image` (an input image, or a whole-image noise's field)
+// bilinearly at its point, mapping its values v to (v + shift) scale; `what` names it in the
+// comment above (printable: a newline would end the comment).
+std::string writeImageSampler(const PatternNode& node, const std::string& what,
+                              const detail::Affine& normal, detail::SourceWriter& writer);
+
+// The function of `field` (a written node's function) moving by `flow`, q = scale (p - drift t),
+// looping when asked (kernels/pattern/flow.h): an animated material's child, or a looping
+// pattern's root. `path` names it in the comment above.
+std::string writeFlow(const std::string& field, const MaterialFlow& flow, const std::string& path,
+                      detail::SourceWriter& writer);
 
 // A list value of up to four numbers as a vector, missing axes `fill`.
 std::array<double, 4> axesOf(const Value& value, double fill);

@@ -22,6 +22,7 @@ using detail::swizzle;
 using detail::vectorType;
 
 constexpr int kMaxPeriod = 1 << 24;
+constexpr int kMinFieldWidth = 4, kMaxFieldWidth = 1 << 16;
 
 // The name of the noise's seeded permutation table, defined here.
 std::string permutation(const NoiseSpec& spec, const std::string& name, SourceWriter& writer) {
@@ -109,6 +110,17 @@ std::string writeNoise(const NoiseSpec& spec, SourceWriter& writer) {
   return name;
 }
 
+// A whole-image noise below the root: its field (computed into the pattern's texels by its
+// stage before each frame's pointwise pass), sampled bilinearly; its kernel file brings the
+// stage's kernels into the program.
+std::string writeField(const PatternNode& node, SourceWriter& writer) {
+  const NoiseSpec& spec = node.noise;
+  writer.include(spec.noise->source);
+  return writeImageSampler(
+      node, fmt::format("{} noise's field, seed {}", spec.noise->name, spec.seed),
+      normalization(spec.normalize, spec.noise->range(spec.dimensions, spec.params)), writer);
+}
+
 class NoiseNodes final : public NodeType {
  public:
   std::vector<std::string> names() const override {
@@ -124,14 +136,27 @@ class NoiseNodes final : public NodeType {
   void read(PatternNode& node, const std::string& type, std::map<std::string, Value>& values,
             const NodeReading& reading) const override {
     const NoiseInfo& noise = *findNoise(type);
-    if (!noise.supports(reading.dimensions)) {
-      const bool root = reading.path == "pattern";
+    const bool root = reading.path == "pattern";
+    // Below the root, a whole-image noise is a 2D field its parent samples at (x, y).
+    const bool field = noise.wholeImage() && !root;
+    if (field ? reading.dimensions == 1 : !noise.supports(reading.dimensions)) {
       throw JobError(reading.type_where, "pattern.dimensions",
-                     fmt::format("{} noise{} has dimensions {}, got {}", noise.name,
-                                 root ? "" : fmt::format(" ([{}])", reading.path),
-                                 noise.dimensionsText(), reading.dimensions));
+                     field ? fmt::format("{} noise ([{}]) below the root is a 2D field, sampled "
+                                         "at (x, y): the pattern must have 2 to 4 dimensions, "
+                                         "got 1",
+                                         noise.name, reading.path)
+                           : fmt::format("{} noise{} has dimensions {}, got {}", noise.name,
+                                         root ? "" : fmt::format(" ([{}])", reading.path),
+                                         noise.dimensionsText(), reading.dimensions));
     }
-    node.noise = makeNoiseSpec(noise, reading.dimensions, reading.seed, values, reading.place);
+    node.noise =
+        makeNoiseSpec(noise, field ? 2 : reading.dimensions, reading.seed, values, reading.place);
+    if (root && node.noise.field_width != 0) {
+      throw reading.place.error("field_width",
+                                fmt::format("{} noise at the root is computed on the frame's "
+                                            "pixels; a field's width applies below the root",
+                                            noise.name));
+    }
     const auto& period = node.noise.period;
     values["period"] = std::vector<double>(period.begin(), period.end());
   }
@@ -150,6 +175,13 @@ class NoiseNodes final : public NodeType {
     std::vector<PatternKeys> sections = {
         {fmt::format("[pattern] keys of every noise (type = {})", noiseNamesText()),
          commonNoiseKeys()}};
+    std::string whole_image;
+    for (const NoiseInfo& noise : noiseRegistry()) {
+      if (noise.wholeImage()) whole_image += (whole_image.empty() ? "" : " | ") + noise.name;
+    }
+    sections.push_back(
+        {fmt::format("[pattern] keys of every whole-image noise (type = {})", whole_image),
+         wholeImageKeys()});
     for (const NoiseInfo& noise : noiseRegistry()) {
       if (noise.params.empty()) continue;
       sections.push_back({typeKeysTitle(*this, noise.name), noise.params});
@@ -157,6 +189,7 @@ class NoiseNodes final : public NodeType {
     return sections;
   }
   std::string write(const PatternNode& node, SourceWriter& writer) const override {
+    if (node.wholeImage()) return writeField(node, writer);
     return writeNoise(node.noise, writer);
   }
 };
@@ -192,8 +225,19 @@ std::vector<KeySpec> commonNoiseKeys() {
   };
 }
 
+std::vector<KeySpec> wholeImageKeys() {
+  return {keys::integer("field_width", 0, 0, kMaxFieldWidth,
+                        "below the root: the texels across its field (0: one a pixel of the "
+                        "frame; fewer make its features larger, read bilinearly; at least 4), "
+                        "its height as the frame's aspect; at the root 0")};
+}
+
 std::vector<KeySpec> noiseKeys(const NoiseInfo& noise) {
   std::vector<KeySpec> keys = commonNoiseKeys();
+  if (noise.wholeImage()) {
+    const std::vector<KeySpec> field = wholeImageKeys();
+    keys.insert(keys.end(), field.begin(), field.end());
+  }
   keys.insert(keys.end(), noise.params.begin(), noise.params.end());
   return keys;
 }
@@ -237,6 +281,13 @@ NoiseSpec makeNoiseSpec(const NoiseInfo& noise, int dimensions, std::uint32_t se
     throw place.error("period", fmt::format("{} entries for {}D noise", period.size(), dimensions));
   }
   spec.normalize = std::get<bool>(value(common[1]));
+  if (noise.wholeImage()) {
+    spec.field_width = static_cast<int>(std::get<std::int64_t>(value(wholeImageKeys()[0])));
+    if (spec.field_width > 0 && spec.field_width < kMinFieldWidth) {
+      throw place.error("field_width", fmt::format("must be 0 or at least {}, got {}",
+                                                   kMinFieldWidth, spec.field_width));
+    }
+  }
   if (noise.check) noise.check(spec.params, place);
   return spec;
 }

@@ -85,7 +85,7 @@ ImagePlacement SourceWriter::placement(const ImageSpec& spec) {
   std::size_t offset = 0;
   auto packed = images_.begin();
   for (; packed != images_.end() && *packed != &data; ++packed) {
-    offset += (*packed)->texels.size();
+    offset += static_cast<std::size_t>((*packed)->width) * (*packed)->height;
   }
   if (packed == images_.end()) images_.push_back(&data);
   std::array<std::int64_t, 2> corner_cell;

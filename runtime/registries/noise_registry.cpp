@@ -55,14 +55,21 @@ Range improvedPerlinRange(int dims, const Params&) {
   return kByDimension[dims];
 }
 
+// Perlin with a hashed lattice: perlin-improved's but in 2D, whose unit octagon gradients
+// reach at most sqrt(2)/2 (the four corners' at a cell's centre).
+Range hashedPerlinRange(int dims, const Params& params) {
+  return dims == 2 ? Range{-0.7072f, 0.7072f} : improvedPerlinRange(dims, params);
+}
+
 // The interpolation schemes of value noise, in the order of kernels/common/interp.h's
 // NF_FADE_* and kernels/noise/value.cl's VALUE_* numbers.
 KeySpec interpKey() {
-  return {.name = "interp",
-          .type = ValueType::kString,
-          .default_value = std::string("hermite"),
-          .summary = "interpolation across a cell: 2^N-corner blends, or cubics through 4^N values",
-          .choices = {"linear", "cosine", "hermite", "quintic", "catmull-rom", "composed"}};
+  return {
+      .name = "interp",
+      .type = ValueType::kString,
+      .default_value = std::string("hermite"),
+      .summary = "interpolation across a cell: 2^N-corner blends, or cubics through 4^N values",
+      .choices = {"linear", "cosine", "hermite", "quintic", "catmull-rom", "composed", "wiener"}};
 }
 
 // Bounds of worley noise. Each metric is at most the distance in the norm of the offset: to
@@ -110,9 +117,14 @@ Range spotDisplayRange(int dims, const Params& params) {
   return {-deviations, deviations};
 }
 
-bool cubicInterp(const Params& params) {
+// The bound of value noise's interpolation per axis: the largest absolute sum of its weights,
+// 1 + a/2 at t = 1/2 for the cubics of slope a (p1 - p-1) at lattice points (kernels/noise/
+// value.cl: Catmull-Rom's a = 1/2, Wiener's e^-1/2 / (1 - e^-2)).
+double valueAxisBound(const Params& params) {
   const auto& interp = std::get<std::string>(params.at("interp"));
-  return interp == "catmull-rom" || interp == "composed";
+  if (interp == "catmull-rom" || interp == "composed") return 1.25;
+  if (interp == "wiener") return 1 + 0.5 * std::exp(-0.5) / (1 - std::exp(-2.0));
+  return 1;
 }
 
 }  // namespace
@@ -140,13 +152,13 @@ std::span<const NoiseInfo> noiseRegistry() {
       },
       {
           .name = "value",
-          .summary = "random values at lattice points, interpolated (6 schemes)",
+          .summary = "random values at lattice points, interpolated (7 schemes)",
           .source = "noise/value.cl",
           .function = "value",
           .dimensions = {1, 2, 3, 4},
           .range =
               [](int dims, const Params& params) {
-                const float bound = cubicInterp(params) ? std::pow(1.25f, float(dims)) : 1.0f;
+                const auto bound = static_cast<float>(std::pow(valueAxisBound(params), dims));
                 return Range{-bound, bound};
               },
           .lane_dimensions = {2, 3},
@@ -170,7 +182,7 @@ std::span<const NoiseInfo> noiseRegistry() {
           .dimensions = {1, 2, 3, 4},
           // 10^6 random points: 1D -1.000..1.000, 2D -0.991..0.982, 3D -0.979..0.988, 4D
           // -1.066..1.088.
-          .range = improvedPerlinRange,
+          .range = hashedPerlinRange,
           .lane_dimensions = {2, 3},
           .lane_vectors = 2,
       },
@@ -378,6 +390,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                       .min = 0.0,
                       .max = 3.0}},
           .stage = "colored",
+          .field_tiles = true,
       },
       {
           .name = "spectral",
@@ -410,6 +423,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                       .min = 0.0,
                       .max = 2.0}},
           .stage = "spectral",
+          .field_tiles = true,
       },
       {
           .name = "convolution",
@@ -458,6 +472,7 @@ std::span<const NoiseInfo> noiseRegistry() {
                       .choices = {"uniform", "gaussian"}}},
           .check = detail::checkConvolution,
           .stage = "convolution",
+          .field_tiles = true,
       },
       {
           .name = "integral",

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <deque>
@@ -34,47 +35,59 @@ void splitCoordinate(double x, cl_int& cell, cl_float& frac) {
 }
 
 std::string programSource(const PatternNode& root, double footprint, const Ramp* ramp,
-                          int lanes = 1) {
-  return detail::resolveIncludes(generatePatternSource(root, footprint, ramp, lanes), "<pattern>");
+                          int lanes = 1, const PatternLoop& loop = {}) {
+  return detail::resolveIncludes(generatePatternSource(root, footprint, ramp, lanes, loop),
+                                 "<pattern>");
 }
+
+// What the job's program loops by.
+PatternLoop loopOf(const Job& job) { return {job.pattern.loop, job.pattern.velocity}; }
 
 // `entry`: the one of render.cl's pointwise entry points the program is for (NF_RENDER,
 // NF_RENDER_GRADIENT, NF_SAMPLE or NF_SAMPLE_GRADIENT). Each holds its own inlined copy of the
 // pattern, and PoCL parses the whole program's bitcode at every build, its cache's included.
 // `lanes` > 1: the program over lanes, whose one entry point is nf_render.
 cl::Program buildPattern(Device::Impl& device, const PatternNode& root, double footprint,
-                         const char* entry, const Ramp* ramp = nullptr, int lanes = 1) {
-  return device.program(programSource(root, footprint, ramp, lanes),
+                         const char* entry, const Ramp* ramp = nullptr, int lanes = 1,
+                         const PatternLoop& loop = {}) {
+  return device.program(programSource(root, footprint, ramp, lanes, loop),
                         fmt::format("{} -D NF_ENTRY={}", kBuildOptions, entry));
 }
 
-// The texels of the pattern's input images one after another, as its program reads them.
+// The texels of the pattern's input images and fields one after another, as its program reads
+// them: the fields' zeros until their stages write them.
 cl::Buffer imageBuffer(Device::Impl& device, const PatternNode& root) {
   std::vector<float> texels;
   for (const InputImage* image : patternImages(root)) {
-    texels.insert(texels.end(), image->texels.begin(), image->texels.end());
+    if (image->texels.empty()) {
+      texels.resize(texels.size() + static_cast<std::size_t>(image->width) * image->height);
+    } else {
+      texels.insert(texels.end(), image->texels.begin(), image->texels.end());
+    }
   }
   if (texels.empty()) texels.push_back(0.0f);  // OpenCL has no empty buffers
   const std::size_t bytes = texels.size() * sizeof(float);
   if (bytes > device.info.max_allocation) {
-    throw Error(fmt::format("the pattern's input images need {} MiB, more than device {} "
-                            "allocates at once ({} MiB): use smaller images",
+    throw Error(fmt::format("the pattern's input images and whole-image fields need {} MiB, more "
+                            "than device {} allocates at once ({} MiB): use smaller images or "
+                            "frames",
                             (bytes + (1 << 20) - 1) >> 20, device.info.id,
                             device.info.max_allocation >> 20),
                 ExitCode::kRenderFailure);
   }
-  return device.buffer(CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, "the input images",
-                       texels.data());
+  const cl_mem_flags access = patternFields(root).empty() ? CL_MEM_READ_ONLY : CL_MEM_READ_WRITE;
+  return device.buffer(access | CL_MEM_COPY_HOST_PTR, bytes, "the input images", texels.data());
 }
 
 // The noise-space placement of a frame's pixels at `time`. Pixel (px, py) lies at origin +
 // (px + 0.5) step_x + (py + 0.5) step_y; noise-space y points up, so that what rises in noise
-// space rises on screen.
+// space rises on screen. A looping pattern moves itself (its program's root).
 nf_domain frameDomain(const Job& job, double time) {
   const double scale = job.pattern.frequency / job.output.width;
+  const double moved = job.pattern.loop > 0 ? 0.0 : time;
   std::array<double, 4> origin{};
   for (int axis = 0; axis < 4; ++axis) {
-    origin[axis] = job.pattern.offset[axis] + job.pattern.velocity[axis] * time;
+    origin[axis] = job.pattern.offset[axis] + job.pattern.velocity[axis] * moved;
   }
   origin[0] -= 0.5 * job.output.width * scale;
   origin[1] += 0.5 * job.output.height * scale;
@@ -94,6 +107,19 @@ cl_uint setDomainArgs(cl::Kernel& kernel, cl_uint arg, const nf_domain& domain) 
     for (const cl_float c : vector->s) kernel.setArg(arg++, c);
   }
   return arg;
+}
+
+// The loop `field` is in below `node`: the innermost looping flow's above it, else `outer`.
+// Negative: `field` is not below `node`.
+int fieldLoop(const PatternNode& node, const PatternNode& field, int outer) {
+  if (&node == &field) return outer;
+  const int loop =
+      node.material != nullptr && node.material->flow ? node.material->flow(node.params).loop : 0;
+  for (const PatternNode& child : node.children) {
+    const int found = fieldLoop(child, field, loop > 0 ? loop : outer);
+    if (found >= 0) return found;
+  }
+  return -1;
 }
 
 // A buffer the host can map (CL_MEM_ALLOC_HOST_PTR: pinned memory on a discrete GPU, which
@@ -163,9 +189,23 @@ struct FrameRenderer::Impl {
     std::vector<cl::Event> started, shaded, read;
   };
 
+  // A whole-image noise below the root: its stage, the buffer it computes the field into, and
+  // where the field's texels lie in `images`.
+  struct Field {
+    std::unique_ptr<detail::WholeImageStage> stage;
+    cl::Buffer values;
+    int width = 0, height = 0;
+    std::size_t offset = 0;  // floats
+    int loop = 0;            // frames it repeats after, as the loop it is in; 0: none
+  };
+
   // Enqueues rows [first_row, first_row + rows) of frame `frame` into the slot's buffers and
   // their non-blocking read-back into its image.
   void enqueueBand(Slot& slot, std::int64_t frame, int first_row, int rows);
+  // Prepares the stages of the pattern's fields, each for its whole field at once.
+  void prepareFields(const cl::Program& program);
+  // Enqueues the computation of every field for frame `frame` and its copy into `images`.
+  void enqueueFields(std::int64_t frame, double time);
   // Prepares the slot's image for a frame: its arrays in host blocks of the device, and its
   // pixels unmapped for the shading to write when the device shares the host's memory.
   void prepareImage(Slot& slot, FrameBuffer reuse);
@@ -186,11 +226,12 @@ struct FrameRenderer::Impl {
   std::array<Slot, 2> slots;
   std::deque<std::size_t> pending;  // slots submitted and not yet finished, oldest first
   std::size_t next_slot = 0;
-  cl::Buffer images;  // what the pattern reads (patternImages())
-  int pitch = 0;      // floats from one row to the next (pointwise rows are padded)
-  int rows = 0;       // the frame's rows, padded to the work-group height
-  int band_rows = 0;  // rows a band holds, a multiple of the work-group height
-  Range display;      // the values shading maps onto the ramp
+  cl::Buffer images;          // what the pattern reads (patternImages())
+  std::vector<Field> fields;  // patternFields()
+  int pitch = 0;              // floats from one row to the next (pointwise rows are padded)
+  int rows = 0;               // the frame's rows, padded to the work-group height
+  int band_rows = 0;          // rows a band holds, a multiple of the work-group height
+  Range display;              // the values shading maps onto the ramp
   // The device shares the host's memory: shading writes the frame's pixels into the host
   // block itself, and read-back is a map (no copy).
   bool shade_in_place = false;
@@ -208,13 +249,13 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
   Device::Impl& d = r.device.impl();
   const PatternNode& root = job.pattern.root;
   const int width = job.output.width, height = job.output.height;
-  if (!root.wholeImage() && !job.output.derivatives) {
+  if (!root.wholeImage() && !job.output.derivatives && job.pattern.loop == 0) {
     r.lanes = patternLanes(root, options.lanes > 0 ? options.lanes : d.info.lanes);
     r.item_pixels = r.lanes > 1 ? r.lanes * patternLaneVectors(root) : 1;
   }
   cl::Program program = buildPattern(d, root, job.pattern.footprint(job.output),
                                      job.output.derivatives ? "NF_RENDER_GRADIENT" : "NF_RENDER",
-                                     &job.pattern.ramp, r.lanes);
+                                     &job.pattern.ramp, r.lanes, loopOf(job));
   cl_util::checked(fmt::format("preparing to render on device {}", d.info.id), [&] {
     std::size_t local_x = 1, local_y = 1;  // pixels
     if (!root.wholeImage()) {
@@ -275,7 +316,10 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
       r.difference = cl::Kernel(program, "nf_difference_frame");
     }
     r.shade = cl::Kernel(program, "nf_shade_frame");
-    if (!root.wholeImage()) r.images = imageBuffer(d, root);
+    if (!root.wholeImage()) {
+      r.images = imageBuffer(d, root);
+      r.prepareFields(program);
+    }
     r.display = (r.image_stage ? r.image_stage->displayRange() : std::nullopt)
                     .value_or(root.displayRange(job.pattern.footprint(job.output)));
     const std::size_t band_pixels = static_cast<std::size_t>(r.pitch) * r.band_rows;
@@ -299,7 +343,8 @@ FrameRenderer::FrameRenderer(Device device, const Job& job, RenderOptions option
 FrameRenderer::~FrameRenderer() = default;
 
 std::string renderProgramSource(const Job& job) {
-  return programSource(job.pattern.root, job.pattern.footprint(job.output), &job.pattern.ramp);
+  return programSource(job.pattern.root, job.pattern.footprint(job.output), &job.pattern.ramp, 1,
+                       loopOf(job));
 }
 
 const Device& FrameRenderer::device() const { return impl_->device; }
@@ -310,6 +355,45 @@ int FrameRenderer::lanes() const { return impl_->lanes; }
 
 std::chrono::steady_clock::time_point FrameRenderer::firstLaunch() const {
   return impl_->first_launch;
+}
+
+void FrameRenderer::Impl::prepareFields(const cl::Program& program) {
+  Device::Impl& d = device.impl();
+  std::size_t offset = 0;
+  const std::vector<const PatternNode*> nodes = patternFields(job.pattern.root);
+  for (const InputImage* image : patternImages(job.pattern.root)) {
+    const auto node = std::find_if(nodes.begin(), nodes.end(), [&](const PatternNode* field) {
+      return field->image.data.get() == image;
+    });
+    const int width = image->width, height = image->height;
+    if (node != nodes.end()) {
+      const NoiseSpec& spec = (*node)->noise;
+      const std::size_t bytes = static_cast<std::size_t>(width) * height * sizeof(cl_float);
+      d.checkAllocation(
+          bytes, fmt::format("the field of {} noise ([{}])", spec.noise->name, (*node)->path),
+          width, height);
+      fields.push_back(
+          {detail::makeWholeImageStage(spec.noise->stage, {d, program, spec, width, height, height,
+                                                           spec.noise->field_tiles}),
+           d.buffer(CL_MEM_READ_WRITE, bytes, "a whole-image noise's field"), width, height, offset,
+           fieldLoop(job.pattern.root, **node, job.pattern.loop)});
+    }
+    offset += static_cast<std::size_t>(width) * height;
+  }
+}
+
+void FrameRenderer::Impl::enqueueFields(std::int64_t frame, double time) {
+  const cl::CommandQueue& queue = device.impl().queue;
+  for (Field& field : fields) {
+    // Inside a loop, frame loop + k is frame k for the field too.
+    const std::int64_t own = field.loop > 0 ? frame % field.loop : frame;
+    field.stage->enqueue(field.values, own,
+                         field.loop > 0 ? static_cast<double>(own) / job.output.fps : time, 0,
+                         field.height);
+    queue.enqueueCopyBuffer(
+        field.values, images, 0, field.offset * sizeof(cl_float),
+        static_cast<std::size_t>(field.width) * field.height * sizeof(cl_float));
+  }
 }
 
 void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_row, int band) {
@@ -335,6 +419,13 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
       d.queue.enqueueNDRangeKernel(difference, cl::NullRange, grid, local);
     }
   } else {
+    // The fields once a frame, before its first band; the queue runs in order, so the next
+    // frame's fields wait for this frame's bands.
+    const bool fields_first = first_row == 0 && !fields.empty();
+    if (fields_first) {
+      d.queue.enqueueMarkerWithWaitList(nullptr, &started);
+      enqueueFields(frame, time);
+    }
     cl_uint arg = 0;
     evaluate.setArg(arg++, values);
     if (job.output.derivatives) evaluate.setArg(arg++, gradients);
@@ -348,7 +439,7 @@ void FrameRenderer::Impl::enqueueBand(Slot& slot, std::int64_t frame, int first_
     d.queue.enqueueNDRangeKernel(
         evaluate, cl::NullRange,
         cl::NDRange(static_cast<std::size_t>(pitch / item_pixels), static_cast<std::size_t>(band)),
-        evaluate_local, nullptr, &started);
+        evaluate_local, nullptr, fields_first ? nullptr : &started);
   }
   if (first_launch == std::chrono::steady_clock::time_point{}) {
     first_launch = std::chrono::steady_clock::now();
@@ -479,6 +570,12 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
                    fmt::format("{} is a whole-image noise, computed for whole frames only: render "
                                "it (noisefarm render --set pattern.type={})",
                                root.type(), root.type()));
+  }
+  if (const std::vector<const PatternNode*> fields = patternFields(root); !fields.empty()) {
+    throw JobError("", fields[0]->path + ".type",
+                   fmt::format("{} is a whole-image noise, a field computed for whole frames "
+                               "only: render the pattern instead of sampling it",
+                               fields[0]->type()));
   }
   const auto dims = static_cast<std::size_t>(root.dimensions());
   const std::size_t count = coordinates.size() / dims;

@@ -176,8 +176,6 @@ TEST_CASE("fractal errors name the node's path", "[fractal][job]") {
              Contains("pattern.octaves") && Contains("auto"));
   CHECK_THAT(error({"pattern.type=fbm", "pattern.lacunarity=16", "pattern.octaves=10"}),
              Contains("pattern.octaves") && Contains("at most 8"));
-  CHECK_THAT(error({"pattern.type=fbm", "pattern.noise.type=\"colored\""}),
-             Contains("pattern.noise.type") && Contains("whole-image"));
   CHECK_THAT(
       error({"pattern.type=turbulence", "pattern.noise.type=\"simplex\"", "pattern.dimensions=1"}),
       Contains("pattern.dimensions") && Contains("[pattern.noise]"));

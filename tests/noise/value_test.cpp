@@ -10,8 +10,8 @@ using namespace noisefarm;
 
 namespace {
 
-const std::vector<std::string> kInterps = {"linear",  "cosine",      "hermite",
-                                           "quintic", "catmull-rom", "composed"};
+const std::vector<std::string> kInterps = {"linear",      "cosine",   "hermite", "quintic",
+                                           "catmull-rom", "composed", "wiener"};
 
 std::vector<float> value(const std::vector<double>& points, int dims, const std::string& interp,
                          std::vector<float>* gradients = nullptr, std::uint32_t seed = 3) {
@@ -114,5 +114,20 @@ TEST_CASE("composed interpolation is the Catmull-Rom cubic", "[value]") {
   const std::vector<float> catmull_rom = value(points, 3, "catmull-rom");
   for (std::size_t i = 0; i < composed.size(); ++i) {
     REQUIRE(std::fabs(composed[i] - catmull_rom[i]) < 1e-6);
+  }
+}
+
+TEST_CASE("wiener interpolation's slope at a lattice point is the Wiener estimate", "[value]") {
+  // For autocorrelation R(d) = exp(-d^2 / 2), the least-squares estimate of f'(k) from f(k - 1),
+  // f(k), f(k + 1) is R(1) / (1 - R(2)) (f(k + 1) - f(k - 1)): 0.7015 against Catmull-Rom's 1/2.
+  const double a = std::exp(-0.5) / (1 - std::exp(-2.0));
+  std::vector<double> lattice, points;
+  for (int k = -40; k <= 40; ++k) lattice.push_back(k);
+  for (int k = -39; k <= 39; ++k) points.push_back(k);
+  const std::vector<float> white = test::sample("white", 1, lattice, 3);
+  std::vector<float> slopes;
+  value(points, 1, "wiener", &slopes);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    CHECK(slopes[i] == Approx(a * (white[i + 2] - white[i])).margin(1e-5));
   }
 }

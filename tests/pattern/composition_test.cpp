@@ -196,8 +196,10 @@ TEST_CASE("composition errors name the node's path", "[pattern][job]") {
   const auto error = test::jobErrorOf;
   CHECK_THAT(error({"pattern.type=modulate", "pattern.function=\"cosine\""}),
              Contains("pattern.function") && Contains("radial-xz"));
-  CHECK_THAT(error({"pattern.type=warp", "pattern.source.type=\"spectral\""}),
-             Contains("pattern.source.type") && Contains("whole-image"));
+  // A whole-image noise below the root (a field) names its keys by their paths too.
+  CHECK_THAT(
+      error({"pattern.type=warp", "pattern.source.type=\"spectral\"", "pattern.source.beta=9"}),
+      Contains("pattern.source.beta"));
   CHECK_THAT(error({"pattern.type=warp", "pattern.strength=[1, 2, 3, 4, 5]"}),
              Contains("pattern.strength"));
   CHECK_THAT(error({"pattern.type=warp", "pattern.displacement.octaves=0"}),

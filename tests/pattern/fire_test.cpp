@@ -185,6 +185,36 @@ TEST_CASE("looping fire and clouds keep their detail through the loop", "[patter
                     96) <= 1.15);
 }
 
+TEST_CASE("any animated pattern loops with pattern.loop, as detailed in every frame",
+          "[pattern][fire][loop]") {
+  // fBm drifting and evolving, looped every 24 frames by the fire's flow around the root.
+  const Job job =
+      parseJob(test::baseJobText(), "<test>",
+               std::vector<std::string>{"output.width=240", "output.height=135", "pattern.type=fbm",
+                                        "pattern.frequency=12", "pattern.velocity=[0.3, 0, 0.5]",
+                                        "pattern.loop=24"});
+  FrameRenderer renderer(test::testDevice(), job, {.values = true});
+  const std::vector<float> first = valuesOf(renderer.render(1));
+  CHECK(valuesOf(renderer.render(25)) == first);
+  CHECK(valuesOf(renderer.render(13)) != first);
+  CHECK(detailSwing(job, 24) <= 1.15);
+  // It moves with the velocity: frame 1 of the loop is where the unlooped pattern is at some
+  // time, not still.
+  CHECK(valuesOf(renderer.render(2)) != first);
+
+  CHECK_THAT(test::jobErrorOf({"pattern.loop=24", "pattern.velocity=[0]"}),
+             Contains("pattern.loop") && Contains("velocity"));
+  CHECK_THAT(test::jobErrorOf({"pattern.loop=24", "pattern.type=\"colored\""}),
+             Contains("pattern.loop") && Contains("pixel lattice"));
+  // Three copies cost three times: 353 nodes a sample pass alone, not looped.
+  const std::vector<std::string> costly = {"pattern.type=fbm", "pattern.octaves=8",
+                                           "pattern.noise.type=\"warp\"", "pattern.noise.depth=2"};
+  CHECK(test::jobErrorOf(costly).empty());
+  std::vector<std::string> looped = costly;
+  looped.insert(looped.end(), {"pattern.loop=24"});
+  CHECK_THAT(test::jobErrorOf(looped), Contains("pattern.loop") && Contains("three times"));
+}
+
 TEST_CASE("fire rises at its speed", "[pattern][fire]") {
   // 2 units a second at 24 fps and 40 pixels a unit: 4 frames rise 13.3 pixels.
   const Job job = fireJob({"pattern.loop=0", "pattern.speed=2", "pattern.evolution=0.2"});

@@ -17,7 +17,9 @@ struct InputImage {
   std::string path;  // as written in the job, for messages
   int width = 0;
   int height = 0;
-  std::vector<float> texels;  // width * height, row 0 at the top
+  // width * height, row 0 at the top; empty for a whole-image noise's field, whose texels are
+  // computed on the device for every frame (patternFields in pattern.h)
+  std::vector<float> texels;
 
   float texel(int x, int y) const { return texels[static_cast<std::size_t>(y) * width + x]; }
 };

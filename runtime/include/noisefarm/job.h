@@ -60,6 +60,7 @@ struct PatternSettings {
   double frequency = 4.0;            // lattice cells across the frame's width
   std::array<double, 4> offset{};    // noise-space position of the frame's centre at time 0
   std::array<double, 4> velocity{};  // noise-space units per second
+  int loop = 0;                      // frames the motion repeats after; 0: none (fire: its own)
   Ramp ramp;                         // how the display range is coloured
 
   // Noise-space units a pixel of `output` spans: what auto octaves follow.

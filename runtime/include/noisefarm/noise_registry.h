@@ -55,6 +55,10 @@ struct NoiseInfo {
   // (render/stages/stage_list.cpp). Such a noise has no point-by-point form, so `function`,
   // `sample` and `period` do not apply to it.
   std::string stage;
+  // Whole-image noises only: whether as a child, a field laid over noise space, it repeats
+  // across its edges without seams (those made by FFTs, whose frames tile, and convolution's,
+  // whose white noise then repeats with the field); the others' fields are mirrored there.
+  bool field_tiles = false;
 
   bool wholeImage() const { return !stage.empty(); }
 

@@ -27,6 +27,7 @@ struct NoiseSpec {
   std::uint32_t seed = 0;
   std::array<int, 4> period{};          // per axis; 0: not periodic
   bool normalize = false;               // map the documented range onto [-1, 1]
+  int field_width = 0;                  // a whole-image child's texels across; 0: the frame's
   std::map<std::string, Value> params;  // every parameter of the noise, defaults filled in
 
   // The documented range of the output, after normalisation.
@@ -92,7 +93,7 @@ struct PatternNode {
   const FunctionInfo* function = nullptr;  // a function
   WarpSpec warp;                           // a warp
   ModulateSpec modulate;                   // a modulation
-  ImageSpec image;                         // an image, and a fire's mask
+  ImageSpec image;                         // an image, a fire's mask, a whole-image child's field
   const MaterialInfo* material = nullptr;  // a material
   std::map<std::string, Value> params;     // a material's or blend's settings, defaults filled in
   std::vector<PatternNode> children;
@@ -140,7 +141,10 @@ std::vector<PatternKeys> patternKeys();
 // The keys every noise takes besides its own parameters (`period`, `normalize`).
 std::vector<KeySpec> commonNoiseKeys();
 
-// The common keys followed by the noise's own.
+// The keys whole-image noises take besides those (`field_width`).
+std::vector<KeySpec> wholeImageKeys();
+
+// The common keys (and a whole-image noise's) followed by the noise's own.
 std::vector<KeySpec> noiseKeys(const NoiseInfo& noise);
 
 // Builds a spec from validated values of noiseKeys(noise) (missing ones take their defaults)
@@ -157,6 +161,11 @@ FractalSpec makeFractalSpec(const FractalInfo& fractal, std::uint32_t seed,
 // The input images of a pattern, in the order they are packed into the one buffer its program
 // reads them from (depth first, children before their parent).
 std::vector<const InputImage*> patternImages(const PatternNode& root);
+
+// The whole-image noises below the root, each once, in the order patternImages holds their
+// fields (ImageSpec::data, whose texels their stages compute on the device before each frame's
+// pointwise pass). A pattern with any can only be rendered in frames, not sampled at points.
+std::vector<const PatternNode*> patternFields(const PatternNode& root);
 
 // The node of a basis noise alone.
 PatternNode noiseNode(const NoiseSpec& spec);
@@ -176,8 +185,15 @@ NoiseSpec parseNoiseSpec(const std::string& name, int dimensions, std::uint32_t 
 // `ramp`: what nf_shade colours with (none: grey).
 // `lanes` > 1: the program of the renderer's value pass, NF_LANES = lanes pixels a work-item
 // (kernels/common/lanes.h); only for patterns whose patternLanes is that.
+// `loop` > 0: the root moves with `velocity` (noise-space units a second) and repeats every
+// `loop` frames, three copies blended (PatternSettings::loop); the frame's points stay put.
+struct PatternLoop {
+  int loop = 0;
+  std::array<double, 4> velocity{};
+};
 std::string generatePatternSource(const PatternNode& root, double footprint,
-                                  const Ramp* ramp = nullptr, int lanes = 1);
+                                  const Ramp* ramp = nullptr, int lanes = 1,
+                                  const PatternLoop& loop = {});
 
 // The pixels a work-item of the value pass evaluates on a device that takes `device_lanes` of
 // them (DeviceInfo::lanes): those when every node of the pattern has a lane form (noises in

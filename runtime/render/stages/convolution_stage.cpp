@@ -1,6 +1,7 @@
 // Convolution noise's stage: white noise with a halo, then `iterations` local-memory filter
 // passes ping-ponging between two scratch buffers, the last one into the frame. The white noise
-// is defined everywhere, so any band of rows is computed exactly from its own halo.
+// is defined everywhere, so any band of rows is computed exactly from its own halo; as a field
+// that tiles it repeats with the field, and so does the filtered field.
 #include <algorithm>
 
 #include "registries/convolution_filter.h"
@@ -14,7 +15,12 @@ constexpr int kTile = 16;  // CONVOLUTION_TILE of kernels/whole_image/convolutio
 class ConvolutionStage final : public WholeImageStage {
  public:
   explicit ConvolutionStage(const WholeImageContext& c)
-      : device_(c.device), width_(c.width), band_rows_(c.band_rows), seed_(c.spec.seed) {
+      : device_(c.device),
+        width_(c.width),
+        band_rows_(c.band_rows),
+        seed_(c.spec.seed),
+        period_x_(c.tiles ? c.width : 0),
+        period_y_(c.tiles ? c.height : 0) {
     const Params& params = c.spec.params;
     const Matrix k = convolutionFilter(params);
     radius_x_ = static_cast<int>(k[0].size() / 2);
@@ -49,7 +55,7 @@ class ConvolutionStage final : public WholeImageStage {
     const int halo_x = passes_ * radius_x_, halo_y = passes_ * radius_y_;
     const int window_width = width_ + 2 * halo_x, window_height = rows + 2 * halo_y;
     setArgs(white_, scratch_[0], window_width, window_height, -halo_x, first_row - halo_y,
-            static_cast<cl_int>(frame), seed_, distribution_);
+            static_cast<cl_int>(frame), seed_, distribution_, period_x_, period_y_);
     device_.queue.enqueueNDRangeKernel(white_, cl::NullRange, grid(window_width, window_height),
                                        cl::NDRange(kTile, kTile));
     const std::size_t tile_floats =
@@ -75,6 +81,7 @@ class ConvolutionStage final : public WholeImageStage {
   Device::Impl& device_;
   int width_, band_rows_;
   cl_uint seed_;
+  cl_int period_x_, period_y_;  // of its white noise; 0: none
   int radius_x_ = 0, radius_y_ = 0, passes_ = 1;
   cl_int distribution_ = 0;
   cl::Buffer weights_;

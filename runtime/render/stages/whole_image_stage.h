@@ -14,7 +14,9 @@ namespace noisefarm::detail {
 
 // What a stage is prepared with. `program` is the pattern's program: the noise's kernel file
 // with the frame passes of kernels/frame.cl. `band_rows` < `height` when the frame does not fit
-// the device at once: a stage that bands() prepares for bands of that many rows.
+// the device at once: a stage that bands() prepares for bands of that many rows. `tiles`: a
+// field whose noise's NoiseInfo::field_tiles says it repeats across its edges, which a stage
+// whose frames do not by themselves (convolution) makes them do.
 struct WholeImageContext {
   Device::Impl& device;
   const cl::Program& program;
@@ -22,6 +24,7 @@ struct WholeImageContext {
   int width;
   int height;
   int band_rows;
+  bool tiles = false;
 };
 
 class WholeImageStage {
