@@ -45,6 +45,8 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(libdeflate REQUIRED IMPORTED_TARGET libdeflate)
+# The figures of `plot` and `analyze`: their lines, axes and text (the command-line tool only).
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
 find_file(NOISEFARM_CLHPP CL/opencl.hpp REQUIRED)
 if(NOISEFARM_BUILD_PYTHON)

@@ -22,7 +22,7 @@ add_executable(noisefarm
   commands/validate.cpp)
 target_include_directories(noisefarm PRIVATE .)
 target_link_libraries(noisefarm PRIVATE noisefarm::runtime noisefarm_strict_warnings CLI11::CLI11
-                      fmt::fmt nlohmann_json::nlohmann_json)
+                      fmt::fmt nlohmann_json::nlohmann_json PkgConfig::Cairo)
 
 # noisefarm(1) and the bash completion script, made by the built program from its own command
 # line definition (`noisefarm manpage`, `noisefarm completion bash`); cmake/Install.cmake

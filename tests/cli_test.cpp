@@ -50,6 +50,23 @@ Png readPng(const std::filesystem::path& path) {
   return result;
 }
 
+// The runs of consecutive rows y0 <= y < y1 with ink (a channel below 160) in columns
+// x0 <= x < x1: the lines of text, or of ticks, a margin holds.
+int inkRuns(const Png& png, int x0, int x1, int y0, int y1) {
+  int runs = 0;
+  bool previous = false;
+  for (int y = y0; y < y1; ++y) {
+    bool ink = false;
+    for (int x = x0; x < x1 && !ink; ++x) {
+      for (int c = 0; c < 3; ++c)
+        ink = ink || png.rgb[(static_cast<std::size_t>(y) * png.width + x) * 3 + c] < 160;
+    }
+    runs += ink && !previous;
+    previous = ink;
+  }
+  return runs;
+}
+
 void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
@@ -609,6 +626,17 @@ TEST_CASE("plot draws render --csv signals into a PNG; bad CSV exits with 2", "[
   CHECK(ink > 200);
   CHECK(ink < static_cast<long>(png.rgb.size()) / 10);
 
+  // Axes: the value ticks' labels are lines of text in the left margin (the signals stay right
+  // of the axis), the x ticks' a line below it, and the legend a line of text for each file.
+  const test::CliResult large =
+      runCli({"plot", "a.csv", "b.csv", "-o", "large.png", "--width", "640", "--height", "400"}, "",
+             dir.path());
+  REQUIRE(large.exit_code == 0);
+  const Png axes = readPng(dir.path() / "large.png");
+  CHECK(inkRuns(axes, 24, 56, 46, 358) >= 3);    // tick labels, each a run of rows
+  CHECK(inkRuns(axes, 70, 620, 366, 382) == 1);  // the x ticks' labels, one line
+  CHECK(inkRuns(axes, 100, 300, 0, 40) == 2);    // the legend: a.csv and b.csv
+
   writeText(dir.path() / "bad.csv", "x,value\n0,zero\n");
   const test::CliResult bad = runCli({"plot", "bad.csv", "-o", "q.png"}, "", dir.path());
   CHECK(bad.exit_code == 2);
@@ -734,8 +762,14 @@ TEST_CASE("analyze measures a job's frames or EXR files, as a table, JSON or Mar
   CHECK(a["spectrum"]["slope"].is_number());
   CHECK(a["histogram"]["counts"].size() == 64);
   const Png figure = readPng(dir.path() / "a.png");
-  CHECK(figure.width == 848);
-  CHECK(figure.height == 648);
+  CHECK(figure.width == 968);
+  CHECK(figure.height == 748);
+  // Each panel has a title above it and ticks with labels left of and below it: the histogram's
+  // (top right, its data area at x 548..948, y 30..330) fraction ticks, a line of text each.
+  CHECK(inkRuns(figure, 506, 540, 34, 336) >= 4);
+  CHECK(inkRuns(figure, 548, 948, 0, 26) == 1);     // its title
+  CHECK(inkRuns(figure, 548, 948, 336, 352) == 1);  // its value ticks' labels
+  CHECK(inkRuns(figure, 64, 464, 380, 400) == 1);   // the 2D spectrum's title
 
   const test::CliResult table = runCli({"analyze", "job.toml", "--frames", "1-3", "--bins", "8",
                                         "--fit", "0.05,0.5", "--figure", "none"},

@@ -1,11 +1,13 @@
 // `noisefarm analyze`: measures a job's pattern (a noise, a fractal, a material) or rendered EXR
-// frames, prints the figures as a table, JSON or a Markdown row, and draws them into a PNG.
+// frames, prints the figures as a table, JSON or a Markdown row, and draws them into a PNG with
+// axes, ticks and legends.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -278,13 +280,19 @@ void printTable(const Subject& subject, const Analysis& a) {
 
 // ---- The figure -----------------------------------------------------------------------------
 
-constexpr int kPanelWidth = 400, kPanelHeight = 300, kGap = 16;
+// Each panel's data area, with room for its title above, tick labels left and below, and its
+// axis label below those.
+constexpr int kPanelWidth = 400, kPanelHeight = 300;
+constexpr int kLeft = 64, kTop = 30, kRight = 20, kBottom = 44;
 constexpr Colour kInk = {0.02f, 0.05f, 0.25f}, kFit = {0.7f, 0.04f, 0.02f};
-constexpr Colour kGrid = {0.75f, 0.75f, 0.75f}, kBand = {1.0f, 0.93f, 0.7f};
-constexpr Colour kPanel = {0.96f, 0.96f, 0.96f};
+constexpr Colour kGrid = {0.82f, 0.82f, 0.82f}, kBand = {1.0f, 0.93f, 0.7f};
+constexpr Colour kPanel = {0.96f, 0.96f, 0.96f}, kAxis = {0.3f, 0.3f, 0.3f};
+constexpr Colour kLabel = {0.03f, 0.03f, 0.03f};
 
 struct Panel {
-  int x, y;  // top-left corner on the canvas
+  int x, y;  // the data area's top-left corner on the canvas
+  int right() const { return x + kPanelWidth; }
+  int bottom() const { return y + kPanelHeight; }
 };
 
 float grey(double t) {  // t in [0, 1] shown evenly spaced in 8-bit sRGB
@@ -292,8 +300,76 @@ float grey(double t) {  // t in [0, 1] shown evenly spaced in 8-bit sRGB
   return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
 }
 
+// One axis of a panel: where a value lies along it, its ticks and labels, and its name.
+struct Axis {
+  double lo, hi;
+  bool log = false;  // decades: lo and hi are log10 of the ends
+  std::string label;
+};
+
+// A tick's label on a log axis: 10^k as a plain number where short, else 1e-05.
+std::string decadeLabel(double exponent) {
+  const int k = static_cast<int>(std::lround(exponent));
+  if (k >= -3 && k <= 4) return fmt::format("{:g}", std::pow(10.0, k));
+  return fmt::format("1e{}", k);
+}
+
+// The ticks of `axis` (decades on a log axis, about `count` round numbers otherwise) with their
+// labels, at positions lo..hi of the axis' own values (log10 of them on a log axis).
+std::vector<std::pair<double, std::string>> axisTicks(const Axis& axis, int count) {
+  std::vector<std::pair<double, std::string>> result;
+  if (axis.log) {
+    for (double k = std::ceil(axis.lo - 1e-9); k <= axis.hi + 1e-9; ++k) {
+      result.emplace_back(k, decadeLabel(k));
+    }
+    return result;
+  }
+  const std::vector<double> at = ticks(axis.lo, axis.hi, count);
+  const double step = at.size() > 1 ? at[1] - at[0] : 1.0;
+  for (const double v : at) result.emplace_back(v, tickLabel(v, step));
+  return result;
+}
+
+// The panel's title, its frame, and the ticks, labels and grid lines of its x and y axes.
+void drawAxes(Canvas& canvas, Panel panel, const std::string& title, const Axis& x, const Axis& y,
+              bool grid) {
+  canvas.text(panel.x, panel.y - 10, title, Canvas::Anchor::kLeft, 12, {0.0f, 0.0f, 0.0f});
+  for (const auto& [at, label] : axisTicks(x, 5)) {
+    const double column = panel.x + (at - x.lo) / (x.hi - x.lo) * (kPanelWidth - 1);
+    if (grid) canvas.line(column, panel.y, column, panel.bottom() - 1, kGrid);
+    canvas.line(column, panel.bottom(), column, panel.bottom() + 4, kAxis);
+    canvas.text(column, panel.bottom() + 17, label, Canvas::Anchor::kCentre, 11, kLabel);
+  }
+  for (const auto& [at, label] : axisTicks(y, 5)) {
+    const double row = panel.y + (y.hi - at) / (y.hi - y.lo) * (kPanelHeight - 1);
+    if (grid) canvas.line(panel.x, row, panel.right() - 1, row, kGrid);
+    canvas.line(panel.x - 5, row, panel.x - 1, row, kAxis);
+    canvas.text(panel.x - 8, row + 4, label, Canvas::Anchor::kRight, 11, kLabel);
+  }
+  canvas.frame(panel.x - 1, panel.y - 1, panel.right() + 1, panel.bottom() + 1, kAxis);
+  canvas.text(panel.x + kPanelWidth / 2.0, panel.bottom() + 36, x.label, Canvas::Anchor::kCentre,
+              12, kLabel);
+  canvas.text(panel.x - 48, panel.y + kPanelHeight / 2.0, y.label, Canvas::Anchor::kCentre, 12,
+              kAxis, true);
+}
+
+// A legend's entries in the panel's top right corner: a swatch drawn by `swatch` at (x, y)
+// and its text.
+void drawLegend(
+    Canvas& canvas, Panel panel,
+    const std::vector<std::pair<std::function<void(double, double)>, std::string>>& entries) {
+  const double x = panel.right() - 150;
+  canvas.fill(x - 6, panel.y + 4, panel.right() - 4,
+              panel.y + 10 + 16.0 * static_cast<double>(entries.size()), {1.0f, 1.0f, 1.0f});
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const double y = panel.y + 18 + 16.0 * static_cast<double>(i);
+    entries[i].first(x, y - 4);
+    canvas.text(x + 26, y, entries[i].second, Canvas::Anchor::kLeft, 11, {0.0f, 0.0f, 0.0f});
+  }
+}
+
 // The values of the first frame, min..max as black..white, fitted into the panel (box
-// filtered where it shrinks).
+// filtered where it shrinks), with pixel axes.
 void drawFrame(Canvas& canvas, Panel panel, const Analysis& a) {
   const std::vector<float>& frame = a.first_frame;
   const int width = a.width, height = a.height;
@@ -303,6 +379,8 @@ void drawFrame(Canvas& canvas, Panel panel, const Analysis& a) {
   const int w = std::max(1, static_cast<int>(width * scale)),
             h = std::max(1, static_cast<int>(height * scale));
   const int ox = panel.x + (kPanelWidth - w) / 2, oy = panel.y + (kPanelHeight - h) / 2;
+  canvas.fill(panel.x, panel.y, panel.right(), panel.bottom(), kPanel);
+  canvas.clip(panel.x, panel.y, panel.right(), panel.bottom());
   for (int py = 0; py < h; ++py) {
     const int y0 = py * height / h, y1 = std::max(y0 + 1, (py + 1) * height / h);
     for (int px = 0; px < w; ++px) {
@@ -322,54 +400,81 @@ void drawFrame(Canvas& canvas, Panel panel, const Analysis& a) {
       canvas.put(ox + px, oy + py, {g, g, g});
     }
   }
+  canvas.unclip();
+  canvas.text(
+      panel.x, panel.y - 10,
+      fmt::format("first frame, {} x {}: {:.4g} black .. {:.4g} white", width, height, lo, hi),
+      Canvas::Anchor::kLeft, 12, {0.0f, 0.0f, 0.0f});
+  for (const auto& [at, label] : axisTicks({0, static_cast<double>(width)}, 4)) {
+    const double column = ox + at * scale;
+    canvas.line(column, oy + h, column, oy + h + 4, kAxis);
+    canvas.text(column, oy + h + 17, label, Canvas::Anchor::kCentre, 11, kLabel);
+  }
+  for (const auto& [at, label] : axisTicks({0, static_cast<double>(height)}, 4)) {
+    const double row = oy + at * scale;
+    canvas.line(ox - 5, row, ox - 1, row, kAxis);
+    canvas.text(ox - 8, row + 4, label, Canvas::Anchor::kRight, 11, kLabel);
+  }
+  canvas.frame(ox - 1, oy - 1, ox + w + 1, oy + h + 1, kAxis);
+  canvas.text(panel.x + kPanelWidth / 2.0, panel.bottom() + 36, "x (pixels)",
+              Canvas::Anchor::kCentre, 12, kLabel);
 }
 
 void drawHistogram(Canvas& canvas, Panel panel, const Analysis& a) {
-  canvas.fill(panel.x, panel.y, panel.x + kPanelWidth, panel.y + kPanelHeight, kPanel);
+  canvas.fill(panel.x, panel.y, panel.right(), panel.bottom(), kPanel);
   const std::vector<std::int64_t>& counts = a.histogram.counts;
   const double top = static_cast<double>(*std::max_element(counts.begin(), counts.end()));
+  const double samples = std::max<double>(1, static_cast<double>(a.samples));
   const int bins = static_cast<int>(counts.size());
+  const double lo = a.histogram.min, hi = a.histogram.max > lo ? a.histogram.max : lo + 1;
+  // Bars as the fraction of values in each bin, the tallest near the top.
+  const double fraction_top = top / samples * 1.05;
+  drawAxes(canvas, panel, fmt::format("histogram of values, {} bins; mean {:.4g}", bins, a.mean),
+           {lo, hi, false, "value"}, {0, fraction_top, false, "fraction of values"}, true);
+  canvas.clip(panel.x, panel.y, panel.right(), panel.bottom());
   for (int b = 0; b < bins; ++b) {
-    const int x0 = panel.x + b * kPanelWidth / bins, x1 = panel.x + (b + 1) * kPanelWidth / bins;
-    const int bar =
-        static_cast<int>(std::lround(static_cast<double>(counts[b]) / top * (kPanelHeight - 8)));
-    canvas.fill(x0, panel.y + kPanelHeight - bar, std::max(x0 + 1, x1 - 1), panel.y + kPanelHeight,
-                kInk);
+    const double x0 = panel.x + static_cast<double>(b) * kPanelWidth / bins;
+    const double x1 = panel.x + static_cast<double>(b + 1) * kPanelWidth / bins;
+    const double bar = static_cast<double>(counts[b]) / samples / fraction_top * kPanelHeight;
+    canvas.fill(x0, panel.bottom() - bar, std::max(x0 + 1, x1 - 1), panel.bottom(), kInk);
   }
-  auto column = [&](double v) {
-    return panel.x + (v - a.histogram.min) / (a.histogram.max - a.histogram.min) * kPanelWidth;
-  };
-  if (a.histogram.max > a.histogram.min) {
-    canvas.line(column(a.mean), panel.y, column(a.mean), panel.y + kPanelHeight - 1, kFit);
-    if (a.histogram.min < 0 && a.histogram.max > 0) {
-      canvas.line(column(0), panel.y, column(0), panel.y + kPanelHeight - 1, kGrid);
-    }
-  }
+  auto column = [&](double v) { return panel.x + (v - lo) / (hi - lo) * kPanelWidth; };
+  canvas.line(column(a.mean), panel.y, column(a.mean), panel.bottom() - 1, kFit, 1.5);
+  drawLegend(
+      canvas, panel,
+      {{[&](double x, double y) { canvas.fill(x, y - 4, x + 18, y + 4, kInk); }, "values in a bin"},
+       {[&](double x, double y) { canvas.line(x + 9, y - 6, x + 9, y + 6, kFit, 1.5); }, "mean"}});
+  canvas.unclip();
 }
 
 // The 2D density on a log scale over 6 decades below its largest, zero frequency at the
 // centre; for independent rows, the first row drawn as a signal instead.
 void drawDensity(Canvas& canvas, Panel panel, const Analysis& a) {
   const std::vector<float>& frame = a.first_frame;
-  canvas.fill(panel.x, panel.y, panel.x + kPanelWidth, panel.y + kPanelHeight, kPanel);
+  canvas.fill(panel.x, panel.y, panel.right(), panel.bottom(), kPanel);
   if (a.density_2d.empty()) {
-    auto row = [&](double v) {
-      return panel.y + (a.max - v) / std::max(a.max - a.min, 1e-30) * (kPanelHeight - 1);
-    };
+    const double span = std::max(a.max - a.min, 1e-30);
+    drawAxes(canvas, panel, "the first row",
+             {0, static_cast<double>(a.width - 1), false, "x (pixels)"},
+             {a.min, a.min + span, false, "value"}, true);
+    canvas.clip(panel.x, panel.y, panel.right(), panel.bottom());
+    auto row = [&](double v) { return panel.y + (a.max - v) / span * (kPanelHeight - 1); };
     for (int x = 1; x < a.width; ++x) {
       canvas.line(panel.x + (x - 1.0) / (a.width - 1) * (kPanelWidth - 1), row(frame[x - 1]),
                   panel.x + static_cast<double>(x) / (a.width - 1) * (kPanelWidth - 1),
                   row(frame[x]), kInk);
     }
+    canvas.unclip();
     return;
   }
   const int half = a.width / 2 + 1;
   const double top = *std::max_element(a.density_2d.begin(), a.density_2d.end());
   const int side = std::min(kPanelWidth, kPanelHeight);
-  const int ox = panel.x + (kPanelWidth - side) / 2, oy = panel.y + (kPanelHeight - side) / 2;
+  // A square of -0.5 .. 0.5 cycles a pixel on both axes, centred in the panel.
+  const Panel square{panel.x + (kPanelWidth - side) / 2, panel.y};
+  canvas.clip(panel.x, panel.y, panel.right(), panel.bottom());
   for (int py = 0; py < side; ++py) {
     for (int px = 0; px < side; ++px) {
-      // Frequencies -0.5 .. 0.5 cycles per pixel on both axes.
       const double fx = (px + 0.5) / side - 0.5, fy = 0.5 - (py + 0.5) / side;
       int kx = static_cast<int>(std::lround(fx * a.width)),
           ky = static_cast<int>(std::lround(fy * a.height));
@@ -382,14 +487,31 @@ void drawDensity(Canvas& canvas, Panel panel, const Analysis& a) {
       const double d = a.density_2d[static_cast<std::size_t>(ky) * half + kx];
       const double t = top > 0 && d > 0 ? 1.0 + std::log10(d / top) / 6.0 : 0.0;
       const float g = grey(t);
-      canvas.put(ox + px, oy + py, {g, g, g});
+      canvas.put(square.x + px, square.y + py, {g, g, g});
     }
   }
+  canvas.unclip();
+  canvas.text(panel.x, panel.y - 10, "2D power spectrum: 6 decades, black .. white",
+              Canvas::Anchor::kLeft, 12, {0.0f, 0.0f, 0.0f});
+  const Axis frequencies{-0.5, 0.5, false, ""};
+  for (const auto& [at, label] : axisTicks(frequencies, 4)) {
+    const double column = square.x + (at + 0.5) * (side - 1);
+    const double row = square.y + (0.5 - at) * (side - 1);
+    canvas.line(column, square.y + side, column, square.y + side + 4, kAxis);
+    canvas.text(column, square.y + side + 17, label, Canvas::Anchor::kCentre, 11, kLabel);
+    canvas.line(square.x - 5, row, square.x - 1, row, kAxis);
+    canvas.text(square.x - 8, row + 4, label, Canvas::Anchor::kRight, 11, kLabel);
+  }
+  canvas.frame(square.x - 1, square.y - 1, square.x + side + 1, square.y + side + 1, kAxis);
+  canvas.text(square.x + side / 2.0, panel.bottom() + 36, "fx (cycles per pixel)",
+              Canvas::Anchor::kCentre, 12, kLabel);
+  canvas.text(square.x - 40, square.y + side / 2.0, "fy", Canvas::Anchor::kCentre, 12, kLabel,
+              true);
 }
 
 // log S against log f: the fit range shaded, decade lines, the bins as dots, the fit as a line.
 void drawSpectrum(Canvas& canvas, Panel panel, const Analysis& a) {
-  canvas.fill(panel.x, panel.y, panel.x + kPanelWidth, panel.y + kPanelHeight, kPanel);
+  canvas.fill(panel.x, panel.y, panel.right(), panel.bottom(), kPanel);
   const RadialSpectrum& s = a.spectrum;
   double d0 = std::numeric_limits<double>::infinity(), d1 = -d0;
   for (double d : s.density) {
@@ -408,47 +530,45 @@ void drawSpectrum(Canvas& canvas, Panel panel, const Analysis& a) {
   auto row = [&](double log_density) {
     return panel.y + (d1 - log_density) / (d1 - d0) * (kPanelHeight - 1);
   };
-  canvas.fill(static_cast<int>(column(s.fit_range[0])), panel.y,
-              static_cast<int>(column(s.fit_range[1])) + 1, panel.y + kPanelHeight, kBand);
-  for (double decade = std::ceil(f0); decade <= f1; ++decade) {
-    const double x = column(std::pow(10.0, decade));
-    canvas.line(x, panel.y, x, panel.y + kPanelHeight - 1, kGrid);
-  }
-  for (double decade = d0; decade <= d1; ++decade) {
-    canvas.line(panel.x, row(decade), panel.x + kPanelWidth - 1, row(decade), kGrid);
-  }
+  canvas.fill(column(s.fit_range[0]), panel.y, column(s.fit_range[1]) + 1, panel.bottom(), kBand);
+  drawAxes(canvas, panel,
+           std::isfinite(s.slope)
+               ? fmt::format("radial power spectral density: slope {:.3g}", s.slope)
+               : std::string("radial power spectral density"),
+           {f0, f1, true, "frequency (cycles per pixel)"}, {d0, d1, true, "power density"}, true);
+  canvas.clip(panel.x, panel.y, panel.right(), panel.bottom());
   for (std::size_t b = 0; b < s.frequency.size(); ++b) {
     if (!(s.density[b] > 0)) continue;
-    const int x = static_cast<int>(std::lround(column(s.frequency[b])));
-    const int y = static_cast<int>(std::lround(row(std::log10(s.density[b]))));
-    canvas.fill(x - 1, y - 1, x + 2, y + 2, kInk);
+    canvas.dot(column(s.frequency[b]), row(std::log10(s.density[b])), 1.6, kInk);
   }
+  auto fitted = [&](double f) { return (s.intercept + s.slope * std::log(f)) / std::log(10.0); };
   if (std::isfinite(s.slope)) {
-    auto fitted = [&](double f) { return (s.intercept + s.slope * std::log(f)) / std::log(10.0); };
     canvas.line(column(s.fit_range[0]), row(fitted(s.fit_range[0])), column(s.fit_range[1]),
-                row(fitted(s.fit_range[1])), kFit);
+                row(fitted(s.fit_range[1])), kFit, 1.5);
   }
+  drawLegend(
+      canvas, panel,
+      {{[&](double x, double y) { canvas.dot(x + 9, y, 2, kInk); }, "radial bins"},
+       {[&](double x, double y) { canvas.line(x, y, x + 18, y, kFit, 1.5); }, "least-squares fit"},
+       {[&](double x, double y) { canvas.fill(x, y - 5, x + 18, y + 5, kBand); },
+        "frequencies fitted"}});
+  canvas.unclip();
 }
 
 // Top left the first frame, top right the histogram (the mean in red), bottom left the 2D power
 // spectrum, bottom right the radial spectrum with its fit.
 void writeFigure(const std::string& path, const Analysis& a) {
-  Canvas canvas(3 * kGap + 2 * kPanelWidth, 3 * kGap + 2 * kPanelHeight);
-  const Panel top_left{kGap, kGap}, top_right{2 * kGap + kPanelWidth, kGap};
-  const Panel bottom_left{kGap, 2 * kGap + kPanelHeight};
-  const Panel bottom_right{2 * kGap + kPanelWidth, 2 * kGap + kPanelHeight};
-  auto within = [&canvas](Panel panel) {
-    canvas.clip(panel.x, panel.y, panel.x + kPanelWidth, panel.y + kPanelHeight);
-  };
-  within(top_left);
+  constexpr int kCellWidth = kLeft + kPanelWidth + kRight,
+                kCellHeight = kTop + kPanelHeight + kBottom;
+  Canvas canvas(2 * kCellWidth, 2 * kCellHeight);
+  const Panel top_left{kLeft, kTop}, top_right{kCellWidth + kLeft, kTop};
+  const Panel bottom_left{kLeft, kCellHeight + kTop};
+  const Panel bottom_right{kCellWidth + kLeft, kCellHeight + kTop};
   drawFrame(canvas, top_left, a);
-  within(top_right);
   drawHistogram(canvas, top_right, a);
-  within(bottom_left);
   drawDensity(canvas, bottom_left, a);
-  within(bottom_right);
   drawSpectrum(canvas, bottom_right, a);
-  writePng(path, canvas.image());
+  writePng(path, canvas.image(), {.srgb = false});
 }
 
 int analyze(AnalyzeOptions& o, const GlobalOptions& global) {

@@ -1,10 +1,12 @@
 // `noisefarm plot`: draws 1D signals (the "x,value" CSV that `render --csv` writes for one-row
-// frames) as lines into a PNG, one colour each, for looking at 1D noise and turbulence.
+// frames) as lines into a PNG, one colour each, over ticked axes with a legend of their files,
+// for looking at 1D noise and turbulence.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "commands/canvas.h"
@@ -45,6 +47,70 @@ Signal readSignal(const std::string& path) {
 constexpr std::array<Colour, 4> kColours = {
     {{0.02f, 0.12f, 0.5f}, {0.6f, 0.05f, 0.02f}, {0.02f, 0.3f, 0.05f}, {0.4f, 0.2f, 0.0f}}};
 
+// The plot's margins: tick labels left and below, the legend above.
+constexpr int kLeft = 64, kRight = 16, kBottom = 40;
+constexpr Colour kAxis = {0.3f, 0.3f, 0.3f}, kGrid = {0.85f, 0.85f, 0.85f};
+constexpr Colour kLabel = {0.03f, 0.03f, 0.03f};
+
+// The signals as lines over x and value axes with ticks and grid lines, a legend of their
+// files above.
+void drawSignals(Canvas& canvas, const std::vector<Signal>& signals,
+                 const std::vector<std::string>& names) {
+  double x0 = signals[0].front().first, x1 = x0, v0 = signals[0].front().second, v1 = v0;
+  for (const Signal& signal : signals) {
+    for (const auto& [x, v] : signal) {
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      v0 = std::min(v0, v);
+      v1 = std::max(v1, v);
+    }
+  }
+  if (!(x1 > x0)) x1 = x0 + 1;
+  const double margin = 0.05 * std::max(v1 - v0, 1e-9);
+  v0 -= margin;
+  v1 += margin;
+  const int top = 12 + 16 * static_cast<int>(signals.size());
+  const int left = kLeft, right = canvas.width() - kRight, bottom = canvas.height() - kBottom;
+  auto column = [&](double x) { return left + (x - x0) / (x1 - x0) * (right - left - 1); };
+  auto row = [&](double v) { return top + (v1 - v) / (v1 - v0) * (bottom - top - 1); };
+
+  const std::vector<double> x_ticks = ticks(x0, x1, std::max(2, (right - left) / 90));
+  const std::vector<double> v_ticks = ticks(v0, v1, std::max(2, (bottom - top) / 50));
+  const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
+  const double v_step = v_ticks.size() > 1 ? v_ticks[1] - v_ticks[0] : 1.0;
+  for (const double x : x_ticks) {
+    canvas.line(column(x), top, column(x), bottom - 1, kGrid);
+    canvas.line(column(x), bottom, column(x), bottom + 4, kAxis);
+    canvas.text(column(x), bottom + 17, tickLabel(x, x_step), Canvas::Anchor::kCentre, 11, kLabel);
+  }
+  for (const double v : v_ticks) {
+    canvas.line(left, row(v), right - 1, row(v), v == 0 ? kAxis : kGrid);
+    canvas.line(left - 5, row(v), left - 1, row(v), kAxis);
+    canvas.text(left - 8, row(v) + 4, tickLabel(v, v_step), Canvas::Anchor::kRight, 11, kLabel);
+  }
+  canvas.frame(left, top, right, bottom, kAxis);
+  canvas.text((left + right) / 2.0, canvas.height() - 6, "x (noise space)", Canvas::Anchor::kCentre,
+              12, kLabel);
+  canvas.text(16, (top + bottom) / 2.0, "value", Canvas::Anchor::kCentre, 12, kLabel, true);
+
+  canvas.clip(left + 1, top + 1, right - 1, bottom - 1);
+  for (std::size_t s = 0; s < signals.size(); ++s) {
+    const Colour& colour = kColours[s % kColours.size()];
+    for (std::size_t i = 1; i < signals[s].size(); ++i) {
+      canvas.line(column(signals[s][i - 1].first), row(signals[s][i - 1].second),
+                  column(signals[s][i].first), row(signals[s][i].second), colour, 1.25);
+    }
+  }
+  canvas.unclip();
+  for (std::size_t s = 0; s < signals.size(); ++s) {
+    const double y = 8 + 16 * static_cast<double>(s) + 8;
+    const Colour& colour = kColours[s % kColours.size()];
+    canvas.line(left, y - 4, left + 24, y - 4, colour, 2);
+    canvas.text(left + 32, y, printable(std::filesystem::path(names[s]).filename().string()),
+                Canvas::Anchor::kLeft, 12, {0.0f, 0.0f, 0.0f});
+  }
+}
+
 }  // namespace
 
 Command addPlotCommand(CLI::App& parent, const GlobalOptions&) {
@@ -70,32 +136,9 @@ Command addPlotCommand(CLI::App& parent, const GlobalOptions&) {
   return {app, [options] {
             std::vector<Signal> signals;
             for (const std::string& input : options->inputs) signals.push_back(readSignal(input));
-            double x0 = signals[0].front().first, x1 = x0, v0 = signals[0].front().second, v1 = v0;
-            for (const Signal& signal : signals) {
-              for (const auto& [x, v] : signal) {
-                x0 = std::min(x0, x);
-                x1 = std::max(x1, x);
-                v0 = std::min(v0, v);
-                v1 = std::max(v1, v);
-              }
-            }
-            const double margin = 0.05 * std::max(v1 - v0, 1e-9);
-            v0 -= margin;
-            v1 += margin;
             Canvas canvas(options->width, options->height);
-            auto column = [&](double x) { return (x - x0) / (x1 - x0) * (canvas.width() - 1); };
-            auto row = [&](double v) { return (v1 - v) / (v1 - v0) * (canvas.height() - 1); };
-            if (v0 < 0 && v1 > 0) {  // the zero line
-              canvas.line(0, row(0), canvas.width() - 1, row(0), {0.6f, 0.6f, 0.6f});
-            }
-            for (std::size_t s = 0; s < signals.size(); ++s) {
-              const Colour& colour = kColours[s % kColours.size()];
-              for (std::size_t i = 1; i < signals[s].size(); ++i) {
-                canvas.line(column(signals[s][i - 1].first), row(signals[s][i - 1].second),
-                            column(signals[s][i].first), row(signals[s][i].second), colour);
-              }
-            }
-            writePng(options->output, canvas.image());
+            drawSignals(canvas, signals, options->inputs);
+            writePng(options->output, canvas.image(), {.srgb = false});
             return 0;
           }};
 }
