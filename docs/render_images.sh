@@ -129,8 +129,10 @@ animate clouds examples/clouds.toml 320 180
 animate fbm-loop examples/fbm-loop.toml 320 180
 
 # The lecture's 1D example: identity perturbed by 1D turbulence at two strengths, plotted.
-"$noisefarm" --quiet render examples/turbulence-1d.toml --csv --set output.path="$work/t1.exr"
+"$noisefarm" --quiet render examples/turbulence-1d.toml --csv \
+  --set output.path="$work/turbulence-1d.exr"
 "$noisefarm" --quiet render examples/turbulence-1d-strong.toml --csv \
-  --set output.path="$work/t3.exr"
-"$noisefarm" plot "$work/t1.csv" "$work/t3.csv" -o docs/images/turbulence-1d.png --width 640 \
+  --set output.path="$work/turbulence-1d-strong.exr"
+"$noisefarm" plot "$work/turbulence-1d.csv" "$work/turbulence-1d-strong.csv" \
+  -o docs/images/turbulence-1d.png --width 640 \
   --height 320

@@ -350,7 +350,7 @@ void drawAxes(Canvas& canvas, Panel panel, const std::string& title, const Axis&
   canvas.text(panel.x + kPanelWidth / 2.0, panel.bottom() + 36, x.label, Canvas::Anchor::kCentre,
               12, kLabel);
   canvas.text(panel.x - 48, panel.y + kPanelHeight / 2.0, y.label, Canvas::Anchor::kCentre, 12,
-              kAxis, true);
+              kLabel, true);
 }
 
 // A legend's entries in the panel's top right corner: a swatch drawn by `swatch` at (x, y)

@@ -89,8 +89,7 @@ void drawSignals(Canvas& canvas, const std::vector<Signal>& signals,
     canvas.text(left - 8, row(v) + 4, tickLabel(v, v_step), Canvas::Anchor::kRight, 11, kLabel);
   }
   canvas.frame(left, top, right, bottom, kAxis);
-  canvas.text((left + right) / 2.0, canvas.height() - 6, "x (noise space)", Canvas::Anchor::kCentre,
-              12, kLabel);
+  canvas.text((left + right) / 2.0, canvas.height() - 6, "x", Canvas::Anchor::kCentre, 12, kLabel);
   canvas.text(16, (top + bottom) / 2.0, "value", Canvas::Anchor::kCentre, 12, kLabel, true);
 
   canvas.clip(left + 1, top + 1, right - 1, bottom - 1);
