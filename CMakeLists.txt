@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # noisefarm: procedural noise and turbulence as OpenCL kernels, rendered to OpenEXR sequences.
 cmake_minimum_required(VERSION 3.25)
 project(noisefarm VERSION 0.1.0 LANGUAGES CXX

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmarks (Google Benchmark): kernel throughput per registered noise, EXR encoding cost, the
 # default job end to end, and start-up to the first kernel.
 # Figures and how to reproduce them: docs/performance.md.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // EXR encoding and writing of one 1920x1080 RGBA frame per compression and pixel type: the cost
 // that bounds a render when the kernels are fast.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Kernel throughput of every registered noise in every dimension, and of fractals of each: a
 // 1920x1080 frame on each OpenCL device, the pattern's evaluation timed by OpenCL profiling
 // events (shading the frame is not counted, as noise libraries only generate values).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The default job (looping fire) at 1920x1080, RGBA half, 48 frames end to end through
 // renderSequence and writeExr, per EXR compression, writer count and OpenEXR thread count:
 // frames/s, where the time went (kernel, read-back, encode, write, device idle) and how close

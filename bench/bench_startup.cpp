@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Start-up: from launching `noisefarm render` to its first kernel, with PoCL's kernel cache and
 // noisefarm's program cache empty (cold: the program is compiled), both filled by earlier runs
 // (warm), and PoCL's alone (warm, driver cache only: noisefarm's off, as before it had

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # A sequence of 1920x1080 frames of 8-octave simplex fBm written as EXR, two ways: GEGL (what an
 # image-processing user reaches for) scripted one process per frame, as such a user would, and
 # one `noisefarm render` with its defaults (RGBA half, ZIP; seed 0, Gustavson's simplex table),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The `noisefarm` command-line tool.
 add_executable(noisefarm
   main.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `noisefarm` executable: parses the command line and runs one subcommand. This is the only
 // place that catches every exception, printing `ERROR: <message>` with the documented code.
 #include <fmt/format.h>

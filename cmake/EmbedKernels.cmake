@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Turns every file under kernels/ into a generated C++ table, so an installed noisefarm needs no
 # source tree. noisefarm_embed_kernels(TARGET) adds the generated file to TARGET's sources.
 set(NOISEFARM_KERNEL_DIR ${CMAKE_CURRENT_LIST_DIR}/../kernels)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Script mode half of EmbedKernels.cmake: writes OUTPUT, a C++ file defining
 # noisefarm::detail::embeddedKernels(), from the FILES under KERNEL_DIR.
 set(entries "")

@@ -1,9 +1,12 @@
+# SPDX-License-Identifier: Apache-2.0
 # What `cmake --install` puts under the prefix, and the .deb CPack makes of it:
 #   bin/noisefarm, share/man/man1/noisefarm.1, share/bash-completion/completions/noisefarm,
 #   lib/libnoisefarm.so.*, include/noisefarm/*.h,
 #   lib/cmake/noisefarm/ (find_package(noisefarm) -> noisefarm::noisefarm),
-#   lib/pkgconfig/noisefarm.pc.
+#   lib/pkgconfig/noisefarm.pc, share/doc/noisefarm/LICENSE (Apache-2.0).
 include(CMakePackageConfigHelpers)
+
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 install(TARGETS noisefarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_BINARY_DIR}/cli/noisefarm.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
@@ -45,6 +48,7 @@ set(CPACK_PACKAGE_VENDOR "noisefarm maintainers")
 set(CPACK_PACKAGE_CONTACT
     "noisefarm maintainers <maintainers@users.noreply.noisefarm.example>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)

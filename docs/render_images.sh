@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Renders the pictures under docs/images/ with noisefarm itself.
 # Usage: docs/render_images.sh [path/to/noisefarm]   (default: build/release/bin/noisefarm)
 set -euo pipefail

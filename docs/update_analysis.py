@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Fills the measured blocks of docs/noise.md and docs/patterns.md from `noisefarm analyze`.
 
 A block is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Whole-frame passes every pattern ends with: from a frame of values to shaded pixels. The
 // program generator defines, before including this file:
 //   float  nf_normalize(float value)  -- the noise's documented range onto [-1, 1], if asked

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The entry points of pointwise patterns. The program generator defines, before including this
 // file, nf_value(cell, frac, gradient, context): the pattern at a split point and its
 // noise-space gradient in frame `frame` (`fps` a second), reading its input images' texels from

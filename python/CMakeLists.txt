@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The `noisefarm` Python module (pybind11, NumPy arrays): devices, sample, render_image, render.
 set(NOISEFARM_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
     "Where the Python module installs, under the prefix (Debian's layout by default)")

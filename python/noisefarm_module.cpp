@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `noisefarm` Python module: the library's devices, point sampling, single frames as NumPy
 // arrays and whole jobs, for pipelines scripted in Python (Houdini, Nuke, Blender). Bad input
 // raises ValueError with the message the CLI prints; device and I/O failures RuntimeError.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libnoisefarm: device discovery, program generation and caching, jobs, rendering and output.
 # A shared library whose public headers need only the C++ standard library: OpenCL, OpenEXR and
 # the rest stay private to it (cmake/Install.cmake installs and exports it).

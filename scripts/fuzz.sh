@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs each libFuzzer target (built by `cmake --preset asan && cmake --build --preset asan`)
 # for SECONDS (default 60): first over the inputs that once failed (tests/fuzz/regressions/),
 # then fuzzing from the seeds. Any

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs the Debian 12 packages noisefarm needs to build, test and render; installs only what is missing.
 # With --ci, also what CI runs beyond the build: Slurm and munge for the test that runs a
 # single-node Slurm cluster, clang and its libFuzzer runtime for the fuzz targets, clang-tidy and

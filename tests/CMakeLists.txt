@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The test suite: Catch2 v2 test cases, each one a CTest test, kernels run on an OpenCL device
 # (PoCL's CPU device in CI).
 find_package(Catch2 REQUIRED)

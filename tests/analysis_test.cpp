@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FieldAnalyzer (`noisefarm analyze`): its statistics against direct computations, its spectrum
 // against an independent windowed DFT written here, and what it measures of fields whose
 // answer is known: sinusoids, white, coloured and periodic noise, random walks.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `noisefarm` executable as users and scripts run it: help, devices, sample, validate and
 // render, exit codes, and that a rejected job creates no file.
 #include <ImfCompression.h>
@@ -462,6 +463,42 @@ TEST_CASE("every example job the help and README name exists", "[cli][docs]") {
     CHECK(std::filesystem::is_regular_file(test::sourceDir() / it->str()));
   }
   CHECK(named > 5);
+}
+
+TEST_CASE("every source file carries the licence's SPDX identifier, and LICENSE is Apache-2.0",
+          "[docs]") {
+  // Code, kernels, scripts, build files and example jobs: the identifier on the first line, or
+  // the second after a script's #! line.
+  const std::string identifier = "SPDX-License-Identifier: Apache-2.0";
+  const std::vector<std::string> extensions = {".cpp", ".h",  ".cl",    ".in",
+                                               ".sh",  ".py", ".cmake", ".toml"};
+  int checked = 0;
+  for (const char* folder : {"runtime", "kernels", "cli", "python", "tests", "bench", "scripts",
+                             "cmake", "docs", "examples", ".ci"}) {
+    for (const auto& entry :
+         std::filesystem::recursive_directory_iterator(test::sourceDir() / folder)) {
+      const std::filesystem::path& path = entry.path();
+      const bool source = std::find(extensions.begin(), extensions.end(),
+                                    path.extension().string()) != extensions.end() ||
+                          path.filename() == "CMakeLists.txt" || path.filename() == "run";
+      // The fuzzers' corpora and kept inputs are data.
+      const bool fuzz_data = path.string().find("/tests/fuzz/") != std::string::npos &&
+                             path.extension() != ".cpp" && path.filename() != "CMakeLists.txt";
+      if (!entry.is_regular_file() || !source || fuzz_data) continue;
+      std::ifstream in(path);
+      std::string first, second;
+      std::getline(in, first);
+      std::getline(in, second);
+      INFO(path.string());
+      CHECK((first.find(identifier) != std::string::npos ||
+             (first.rfind("#!", 0) == 0 && second.find(identifier) != std::string::npos)));
+      ++checked;
+    }
+  }
+  CHECK(checked > 250);
+  CHECK_THAT(test::readFile(test::sourceDir() / "LICENSE"),
+             Contains("Apache License") && Contains("Version 2.0, January 2004"));
+  CHECK_THAT(test::readFile(test::sourceDir() / "CMakeLists.txt"), Contains(identifier));
 }
 
 TEST_CASE("docs/jobs.md shows the schema noisefarm validates against", "[cli][docs]") {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // $NOISEFARM_DEVICE_FORM, through the CLI: every device in a discrete GPU's form (a pixel a
 // work-item, frames read back from device memory) or a CPU's (16 lanes), the same pixels as in
 // the device's own form, and no other value accepted. CTest also runs the rendering tests

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // EXR and PNG output: read back with OpenEXR and libpng, pixels, channels and attributes.
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>

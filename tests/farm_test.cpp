@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rendering as farm tasks do, through the CLI: frame ranges and chunks, --resume after damage
 // and after kill -9, the log lines farm software parses, and the Slurm script run task by task
 // (its tasks' commands, without a cluster; tests/farm/slurm_cluster_test.sh runs it on one), and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Isotropy of every 2D noise: the power spectrum along the axes against along the diagonals.
 // Run with -s to see each noise's ratio (docs/noise.md quotes them).
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Job parsing, overrides, validation messages, canonical text and hash; frame specifications.
 #include <catch2/catch.hpp>
 

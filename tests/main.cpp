@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The test runner: Catch2's session plus `--device ID`, the OpenCL device kernels are tested on.
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Colour ramps: pixels are the ramp at the value's place in the display range, linear or
 // smooth between stops, hard steps at repeated positions; bad stops are job errors.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Properties every registered noise must have, in every dimension and for every choice of each
 // enumerated parameter: repeatable, seeded, bounded, finite far away, stationary, periodic when
 // asked, with gradients that match central differences of its values, and with the same pixels

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rendering frames: repeatability, agreement with point sampling, and precision far from origin.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The multi-device scheduler, through the CLI on two PoCL CPU devices: every frame written
 // once and identical to a one-device render, the faster device rendering more, a failing
 // device's frames re-rendered elsewhere, every device failing, and measuring without output.

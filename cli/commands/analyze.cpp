@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm analyze`: measures a job's pattern (a noise, a fractal, a material) or rendered EXR
 // frames, prints the figures as a table, JSON or a Markdown row, and draws them into a PNG with
 // axes, ticks and legends.

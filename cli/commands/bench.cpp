@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm bench`: a short measure of this machine for noisefarm. Each device's throughput on
 // the common noises and a fractal (the pattern's evaluation, from OpenCL profiling events, as
 // bench/bench_noise measures it), and what encoding a frame costs with each EXR compression.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Canvas: a cairo image surface, drawn in sRGB (cairo does no colour management: the linear
 // colours are encoded first), read back as 8-bit sRGB values.
 #include "commands/canvas.h"

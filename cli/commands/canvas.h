@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drawing surface of the figures `plot` and `analyze` write as PNG, drawn by cairo:
 // antialiased lines, boxes, dots and text (axes, ticks and legends), raster panels pixel by
 // pixel, all clipped to the current panel.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The subcommands of `noisefarm`: each file under cli/commands/ adds one to the application.
 #pragma once
 

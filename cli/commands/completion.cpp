@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm completion bash`: a bash completion script made from the command line's own
 // definition (subcommands and their options, as --help lists them), the noise registry (for
 // --noise) and the job schema (for --set TABLE.KEY=VALUE), so it cannot drift from the program.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm devices`: every OpenCL device with its stable id, as a table or as JSON.
 #include <fmt/format.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm farm slurm`: a Slurm job-array script whose tasks render chunks of a job, and
 // optionally its submission with a dependent task that makes the sequence's previews.
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Loading a job from the command line: file or built-in default, `--set` and `--frames`.
 #include "commands/job_options.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The options `render`, `validate` and `farm` share: a job file, overrides of its keys and the
 // frames.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm manpage`: noisefarm(1) in roff, made from the command line's own definition (every
 // subcommand's description, options and examples, as --help prints them), so the installed man
 // page says what the program does. The build installs its output (cmake/Install.cmake).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm plot`: draws 1D signals (the "x,value" CSV that `render --csv` writes for one-row
 // frames) as lines into a PNG, one colour each, over ticked axes with a legend of their files,
 // for looking at 1D noise and turbulence.

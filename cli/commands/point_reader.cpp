@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Points for `noisefarm sample`: comma-separated coordinates, one point a line.
 #include "commands/point_reader.h"
 

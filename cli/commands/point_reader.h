@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Points for `noisefarm sample`, read from text as users and scripts write them.
 #pragma once
 

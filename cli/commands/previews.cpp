@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm preview`, a farm's final task: the sequence's previews from its EXR files.
 #include "commands/previews.h"
 

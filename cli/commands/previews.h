@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What `render` and `preview` say of a render session: warnings on stderr, each preview written
 // on stdout.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `render`'s progress: a bar on a terminal, plain lines in a log.
 #include "commands/progress.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What `render` prints as frames are written: a redrawn bar on a terminal, lines for farm
 // software in a log.
 #pragma once

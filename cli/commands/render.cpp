@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm render`: renders a job's frames to EXR on every chosen device, with its previews.
 #include <fmt/format.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `render`'s flags and their help.
 #include "commands/render_flags.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The flags of `render` beside the job's (JobOptions): what it writes, how it runs on the
 // farm, what it measures.
 #pragma once

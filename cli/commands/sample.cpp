@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm sample`: evaluates a noise at points read from stdin, one value per line.
 #include <fmt/format.h>
 

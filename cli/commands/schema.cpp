@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm schema`: every job key with its type, default and allowed values, from the same
 // tables the validator uses (docs/jobs.md is this command's Markdown output).
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stop signals' handler, async-signal-safe, so it only records the request; and the
 // deadline a clean stop has.
 #include "commands/stop_signal.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `noisefarm validate`: checks a job completely, without touching a device or a file.
 #include <fmt/format.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Lets the plain-C headers under kernels/common compile both as OpenCL C and as host C++.
 #ifndef NF_COMMON_COMPAT_H
 #define NF_COMMON_COMPAT_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What every node of a generated pattern reads besides its point: the frame (for nodes that
 // animate their children themselves) and the pattern's input images.
 #ifndef NF_COMMON_CONTEXT_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The affine map from a frame's pixels to noise space, which the host computes and the render
 // kernels receive one component per argument (NF_DOMAIN_ARGS in render.cl).
 //

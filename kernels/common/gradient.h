@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Gradient sets shared by the gradient noises, chosen by a hash.
 #ifndef NF_COMMON_GRADIENT_H
 #define NF_COMMON_GRADIENT_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Stateless integer hashes of (lattice coordinate, seed): the only source of randomness in every
 // kernel, so a result depends on neither the device nor the launch shape.
 #ifndef NF_COMMON_HASH_H

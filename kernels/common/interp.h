@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fade curves, their derivatives, and the multilinear blend of lattice-corner contributions
 // with exact gradients, shared by the lattice noises.
 #ifndef NF_COMMON_INTERP_H

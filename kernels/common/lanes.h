@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Lane types: the code of a lane-capable noise is written once over nf_lf/nf_li/nf_lu (nf_ll for
 // 64-bit integers), which a program built with -D NF_LANES=W (W = 2, 4, 8 or 16) makes W-wide
 // vectors, one pixel a lane, and any other program plain scalars. PoCL's implicit

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Lattice cells: the corners of a cell, wrapped by an optional period per axis (tileable
 // noise: f(x + period) = f(x), as RenderMan's pnoise), and their offsets from a point.
 #ifndef NF_COMMON_LATTICE_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Split points (an integer lattice cell and a float fraction) scaled and displaced exactly, so
 // fractal octaves and warps stay as precise far from the origin as near it.
 #ifndef NF_COMMON_POINT_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Colour ramps: what the generated nf_ramp_place and nf_shade (kernels/frame.cl says what they
 // are) call, with a job's ramp as literals.
 #ifndef NF_COMMON_RAMP_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fractal sums: octave i of a basis noise n at the point s_i x + o_i (s_i = lacunarity^i, o_i a
 // seeded offset, o_0 = 0), weighted by amplitude a_i = gain^i (the last octave scaled by the
 // fraction of a fractional octave count), combined by one of the accumulators below. A fractal

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Explicit functions of position, with their gradients: the sources warps distort and the f of
 // the modulating form f(alpha x + beta t(gamma x)). Position is taken as floats (exact up to
 // 2^24 cells); each returns f(p) and stores df/dp.

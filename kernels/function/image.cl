@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Input images sampled at noise-space points: bilinear between texel centres, with the
 // gradient, and beyond the image's edges by an edge rule the generated program fixes (so the
 // compiler folds the choice away).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Named materials: a formula of the position p and of their child field t (value and gradient),
 // with their own parameters; each returns the material's value and stores its gradient.
 #include "common/compat.h"

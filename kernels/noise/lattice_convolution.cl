@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Lattice convolution noise (Ebert et al., "Texturing and Modeling", ch. 2, vcnoise): the
 // random values of the lattice points (value noise's) convolved with the radially symmetric
 // Catmull-Rom filter k(r) = 1.5r^3 - 2.5r^2 + 1 (r < 1), -0.5r^3 + 2.5r^2 - 4r + 2

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Perlin gradient noise as materials use it by default: improved Perlin's mathematics (quintic
 // fade, his gradient sets) with an integer hash of (corner, seed) in place of his permutation
 // table, with its analytic gradient.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ken Perlin's original gradient noise ("An Image Synthesizer", SIGGRAPH 1985), in two forms.
 //
 // Both use a seeded table G of 256 random unit gradients, uniform on the sphere (the circle in

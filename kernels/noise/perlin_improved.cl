@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ken Perlin's improved noise (SIGGRAPH 2002, "Improving Noise"), with its analytic gradient.
 //
 // 3D is exactly his reference ImprovedNoise.java with the 2003 fix of grad(): quintic fade, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Simplex noise (Perlin 2001) as Stefan Gustavson explains it ("Simplex noise demystified",
 // 2005) and implements it in SimplexNoise.java (2012-03-09), with its analytic gradient.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Spot noise (J. J. van Wijk, "Spot Noise: Texture Synthesis for Data Visualization", SIGGRAPH
 // 1991), 1D and 2D: f(x) = sum a_i h(x - x_i), random intensities a_i in [-1, 1] at random
 // positions x_i, drawn per lattice cell exactly as sparse-convolution's impulses (a Poisson

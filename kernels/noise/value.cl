@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Value noise: the white-noise value of each lattice cell's corner, nf_hash_to_signed(
 // nf_hashN(corner, seed)), interpolated across the cell, 1D to 4D, with its gradient.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Value-gradient noise (Ebert et al., "Texturing and Modeling", ch. 2): the lattice carries both
 // a random value (value noise's) and a random gradient (perlin-classic's), 1D to 3D.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // White noise: one independent random value per lattice cell, 1D to 4D.
 //
 // With h = nf_hashN(cell, seed): distribution uniform is nf_hash_to_signed(h), in [-1, 1], mean

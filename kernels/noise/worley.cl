@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Worley (cellular, Voronoi) noise (S. Worley, "A Cellular Texture Basis Function", SIGGRAPH
 // 1996), 2D and 3D, with its gradient.
 //

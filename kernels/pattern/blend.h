@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Blending two nodes: (1 - w) a + w b, and its gradient likewise, for a constant weight w.
 #ifndef NF_PATTERN_BLEND_H
 #define NF_PATTERN_BLEND_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An animated material's field, moving: the child node at q = scale (p - drift t). Looping
 // every N frames, three phases of the drift, a third of a loop apart and at decorrelated places,
 // are blended: phase u = frac(frame / N + k / 3) moves its copy by drift u N / fps with weight

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The modulating form f(alpha p + beta t(gamma p)) of an explicit function f and a turbulence
 // node t; its gradient is alpha grad f + (grad f . beta) gamma grad t.
 #ifndef NF_PATTERN_MODULATE_H

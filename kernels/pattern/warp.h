@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Domain warping: the source node at p_depth, p_0 = p, p_(k+1) = p + strength t(scale p_k), each
 // axis of the displacement t the displacement node at its own offset. The Jacobian J of p_depth
 // is carried as rows r0..r3 (row a of J_(k+1) = e_a + strength_a scale (grad t_a . J_k)), so the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Coloured noise: gaussian white noise filtered in the frequency domain, its power spectral
 // density S(f) proportional to 1/f^alpha (0 white, 1 pink, 2 brown). A frame's white noise is
 // the gaussian white noise at cells (x, y, frame); it is transformed (rows alone in 1D, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Convolution ("averaged") noise: white noise on the pixel lattice, filtered by a kernel K
 // `iterations` times. Pixel (x, y) of frame t starts as white noise at lattice cell (x, y, t) of
 // the 3D white noise with the pattern's seed, so a frame is a window onto one infinite filtered

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Integral noise: the n-th integral of white noise. In 1D (every row of the frame its own
 // signal), with random(x) the uniform white noise at cell (x, row, frame):
 //   f^(n)(x) = random(x),  f^(i)(x) = f^(i)(x - 1) + f^(i+1)(x),  f^(i)(0) = random(-1 - i)

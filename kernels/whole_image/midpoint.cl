@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Midpoint displacement (diamond-square) fBm, by successive random additions (R. Voss, "Random
 // fractal forgeries", 1985). The frame is cropped from a grid of cells of 2^k pixels (the next
 // power of two at least the frame's shorter side) whose corners are gaussian white noise. Each

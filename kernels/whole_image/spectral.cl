@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fourier spectral synthesis: a random half spectrum, inverse-transformed on the device. Bin k
 // (f in cycles per pixel, radial in 2D) holds gain a f^(-beta/2) exp(i phi), a gaussian and the
 // phase phi uniform, both from the white noise at cells (kx, ky, 0) and (kx, ky, 1); the phase

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one place the OpenCL C++ bindings are included, with the version and error settings the
 // runtime relies on: OpenCL 1.2 everywhere, and failures as cl::Error exceptions.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Device discovery over every OpenCL platform, device selection, and the per-device program cache.
 #include <fmt/format.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What an opened Device holds: the OpenCL objects and the programs built for it.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // $NOISEFARM_FAULT, parsed once, and the failures it injects.
 #include "cl/fault_injection.h"
 

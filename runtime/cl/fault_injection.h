@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Faults injected for tests through $NOISEFARM_FAULT, so that every failure path of a device can
 // be exercised on healthy ones: "ID:KIND=VALUE", several comma-separated, where KIND is
 //   fail-after=N   device ID fails (CL_OUT_OF_RESOURCES) on its (N+1)th frame

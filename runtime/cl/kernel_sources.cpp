@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Kernel source lookup and #include resolution.
 #include "cl/kernel_sources.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The kernel sources: embedded at build time from kernels/, or read from $NOISEFARM_KERNEL_DIR
 // for development, and assembled into one translation unit for clCreateProgramWithSource.
 #pragma once

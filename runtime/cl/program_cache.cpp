@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The program cache's files: HASH.bin (HASH: FNV-1a 64 of the key) holds "noisefarm-program
 // 2\n", the sizes of the key and the payload and the payload's FNV-1a 64, then the key's text and
 // the payload, so that damage, or an entry copied over another's, is caught here rather than by a

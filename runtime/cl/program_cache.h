@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // noisefarm's own cache of built programs on disk: the binary a device's driver returns for a
 // program, so that a later process hands the driver that binary instead of the source and skips
 // its front end (PoCL preprocesses and parses the whole source just to find its own cache

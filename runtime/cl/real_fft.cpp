@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RealFft over VkFFT's OpenCL backend: the one translation unit that includes vkFFT.h.
 #include "cl/real_fft.h"
 

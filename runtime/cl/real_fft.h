@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Real <-> half-complex discrete Fourier transforms on a device, through VkFFT's OpenCL backend.
 // vkFFT.h is included by real_fft.cpp only: it is large and slow to compile.
 #pragma once

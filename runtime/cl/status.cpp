@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OpenCL status codes by name, and the message of ClError, which names them.
 #include <fmt/format.h>
 

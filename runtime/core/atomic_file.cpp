@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Temporary-file-and-rename writing with every POSIX call checked.
 #include "core/atomic_file.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A file written under a temporary name in its destination folder and renamed into place only
 // when complete, so readers never see a partial file under the final name.
 #pragma once

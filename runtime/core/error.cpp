@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Messages of the runtime's exceptions (ClError's, which names OpenCL codes, is in cl/status.cpp).
 #include "noisefarm/error.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Host float arrays of rendered frames: heap memory or blocks given by a device.
 #include "noisefarm/frame_buffer.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Parsing of frame specifications, and chunks of them.
 #include "noisefarm/frame_set.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formatting of content hashes.
 #include "core/hash.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FNV-1a 64: a small, stable content hash for job identities and program cache keys (not for
 // security: nothing here needs resistance to chosen inputs).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Formatting of key specifications and values for messages, help and docs.
 #include "noisefarm/schema.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Text outputs: the pattern's values for plotting ("x,value" lines for a one-row frame, a 1D
 // signal; else one line of comma-separated values per row, top to bottom), and whole text files
 // written and read.

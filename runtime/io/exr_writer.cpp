@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OpenEXR output, and frames read back (previews, --resume, analyze). Uncompressed, ZIP and ZIPS
 // frames are written through OpenEXRCore's chunk writer, ZIP's chunks deflated by libdeflate
 // (1.7-1.8x zlib's speed at OpenEXR's default level, for files no larger: docs/performance.md,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading input images: PNG through libpng's transforms (every colour type and bit depth to
 // 16-bit RGBA; the exact sRGB curve undone here, as the simplified API approximates it with a
 // 2.2 power), OpenEXR through readExr (OpenEXR's RGBA interface: Y, RGB and RGBA files alike).

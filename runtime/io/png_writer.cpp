@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // 8-bit previews (the tone curve and transfer all previews share) and PNGs of them through libpng's
 // simplified API, written into an AtomicFile.
 #include <png.h>

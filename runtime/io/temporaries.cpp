@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a killed run left of writing its files: the temporaries of AtomicFile whose writer is
 // gone.
 #include <fcntl.h>

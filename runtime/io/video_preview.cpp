@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // MP4 and GIF previews: frames piped to one ffmpeg process as raw 8-bit sRGB (the same tone
 // curve as the PNG preview), encoded to temporary files renamed into place when the sequence is
 // complete.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Job files read: TOML parsed with file:line locations, `--set` overrides, validation, and the
 // canonical text and hash that identify a job; the tables are job_schema.cpp's, the pattern
 // tree pattern_reader.cpp's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A job's frames as files: io's EXR writer and frame check with the job's format and provenance.
 #include "noisefarm/job.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The job schema: the tables of a job file with every key's type, default, range and meaning,
 // and the built-in default job.
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading the pattern tree: a node's table against its type's keys, then its children, then
 // the node from its kind.
 #include "job/pattern_reader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pattern tree read from [pattern] and its child tables: each node's keys, children and
 // settings decided by its type's kind (pattern/node_type.h).
 #pragma once

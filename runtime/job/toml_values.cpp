@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TOML values against typed keys: conversion, order, defaults, and where each was written.
 #include "job/toml_values.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TOML values read against typed keys (KeySpec), each error naming where the value was written
 // (file:line, or --set).
 #pragma once

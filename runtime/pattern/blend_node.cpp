@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Blend nodes: two child nodes mixed by a constant weight, (1 - w) a + w b (a pattern of one
 // noise fading into another, or a material over a noise).
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fractal nodes: octaves of a basis node, their scales, offsets and amplitudes as __constant
 // tables and one loop over them (kernels/fractal/fractal.cl accumulates).
 #include <fmt/format.h>

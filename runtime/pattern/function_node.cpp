@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Function nodes: an explicit function of position (kernels/function/functions.cl).
 #include <fmt/format.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Image nodes: an input image placed in noise space, bilinear between its texel centres.
 #include <fmt/format.h>
 

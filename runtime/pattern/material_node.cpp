@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Material nodes (marble, wood, clouds, fire): a registry material's shaping of its child,
 // fire's flow (the child's drift, blended into a loop) and its mask.
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Modulate nodes: the modulating form f(alpha p + beta t(gamma p)) of an explicit function f
 // and a turbulence node t.
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One kind of pattern node (noise, fractal, function, warp, modulate, material, image): all the
 // library knows of it beyond PatternNode's data, so that nothing else switches on a node's kind.
 // A new kind is one file here with its NodeType, its kernel file, one line of node_types.cpp's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // THE list of node kinds: a job's `type` finds its kind here, and what lists every kind (the
 // schema, `type`'s allowed values, the docs) lists them in this order.
 #include <fmt/format.h>

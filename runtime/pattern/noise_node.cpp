@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Noise nodes: a registry noise with its seed, period and parameters, called with them as
 // literals (and its seeded tables as __constant arrays).
 #include <fmt/format.h>

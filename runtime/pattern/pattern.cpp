@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pattern tree's nodes through their kinds (pattern/node_type.h), the seeded tables noises
 // read, and the program generated from a tree: the pattern becomes straight-line OpenCL calls
 // with its constants as literals, so the compiler folds them and no kernel branches on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pattern's source as its nodes write it, and the OpenCL literals they write it with.
 #include "pattern/source_writer.h"
 

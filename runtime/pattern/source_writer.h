@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The OpenCL source of a pattern as the node kinds write it: the includes (each once), then one
 // function a node, children first, its constants as literals and __constant tables. The
 // mathematics is in kernels/; the functions written here call it with those constants.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Warp nodes: a source node at a point moved by a displacement node, iterated.
 #include <fmt/format.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Convolution noise's filter on the host: the weights its parameters choose, and the range and
 // checks the registry states from them.
 #include "registries/convolution_filter.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Convolution noise's filter on the host, shared by its registry entry (range, checks) and its
 // stage (render/stages/convolution_stage.cpp), which uploads it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // THE table of fractals. Adding one: its accumulator in kernels/fractal/fractal.cl, one entry
 // here, its tests in tests/fractal_test.cpp and its section in docs/patterns.md.
 #include "noisefarm/fractal_registry.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // THE table of explicit functions. Adding one: its function in kernels/function/functions.cl,
 // one entry here, a check in tests/pattern/composition_test.cpp, a line in docs/patterns.md.
 #include "noisefarm/function_registry.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // THE table of materials. Adding one: its function in kernels/material/materials.cl, one entry
 // here, a check in tests/pattern/composition_test.cpp, a section in docs/patterns.md.
 #include "noisefarm/material_registry.h"

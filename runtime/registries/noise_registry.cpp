@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // THE table of noise types. Adding a noise: its kernel file, one entry here, its test file and
 // its section in docs/noise.md.
 #include "noisefarm/noise_registry.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The built-in colour ramps and the validation of a job's own.
 #include "noisefarm/ramp.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FieldAnalyzer: statistics on the host in double precision, the frames' Fourier transforms on
 // the device through RealFft.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Frame rendering and point sampling on one device.
 #include "noisefarm/renderer.h"
 

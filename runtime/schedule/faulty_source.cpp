@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A frame source that fails after some frames, or renders slower, as a test asks.
 #include "schedule/faulty_source.h"
 

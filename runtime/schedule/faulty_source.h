@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fault injection as a decorator of a device's frame source, so that the scheduler's loop holds
 // no test hooks: $NOISEFARM_FAULT's fail-after and slow faults (cl/fault_injection.h).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // renderSequence: a job's frames on devices, each through its FrameRenderer (with the faults
 // a test asks for), and the host memory that takes.
 #include "noisefarm/renderer.h"

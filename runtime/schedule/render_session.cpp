@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A render of a job's frames to its files: planning, writing each frame, previews; and the
 // host-memory check every render makes first.
 #include "noisefarm/render_session.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The multi-device frame scheduler and the writer pool behind it, over any frame sources.
 #include <fmt/format.h>
 

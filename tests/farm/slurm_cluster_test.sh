@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # A real single-node Slurm cluster on this machine renders a job through `noisefarm farm slurm
 # --submit`: 24 frames in 4 array tasks, then the dependent preview task. Every frame must equal
 # the same frame rendered locally in one process. Exits 77 (CTest: skipped), saying why, where

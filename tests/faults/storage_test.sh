@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Storage faults on a real file system: a 4 MiB tmpfs (mounted here, as root) fills up mid-
 # sequence, and a read-only one refuses the job. Disk full must exit 3 naming the path and the
 # cause, leave no temporary or truncated file under a final name, keep the frames written

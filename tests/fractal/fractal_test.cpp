@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fractal sums: one octave is the basis noise, perlin the default basis; turbulence against a
 // double-precision sum of the reference noise; auto octaves as defined; fractional octaves,
 // hurst; exact octave coordinates far from the origin; gradients against finite differences;

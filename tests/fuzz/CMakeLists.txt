@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets (clang: the `asan` preset, beside the sanitized suite). .ci/run runs each for a bounded time, seeded
 # from examples/ and job/ (jobs), points/ and cache/, with the dictionaries here; inputs that
 # once crashed stay in regressions/ and run first.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any text as a job file. It must be a validated job or a JobError/Error,
 // never a crash, a hang or a sanitizer report; and a job that validates must survive the round
 // trip through its canonical text (the text every frame stores) with the same hash, and

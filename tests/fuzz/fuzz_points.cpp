@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: any text as `noisefarm sample`'s points. It must be points (as many
 // coordinates as the dimensions, each finite) or a JobError, never a crash or a report.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // convolution: every filter equals a direct double-precision convolution of the same white
 // noise, iterated; the variance its filter implies; parameter errors.
 #include <catch2/catch.hpp>

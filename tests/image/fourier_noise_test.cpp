@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // colored and spectral: measured spectra (the log-log slope of the periodogram, radially
 // averaged in 2D, over the middle two thirds of the frequencies), unit variance, coloured noise
 // of alpha 0 being the white noise it filters, spectral synthesis against a direct inverse DFT

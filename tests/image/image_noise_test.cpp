@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What every whole-image noise shares: repeatable, seeded, finite and in its range for every
 // choice of its parameters; normalisation; derivatives as differences on the pixel lattice;
 // frames too large for the device either rendered in bands (convolution, pointwise noises) or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // integral: equal to the sequential recurrence within float rounding, in 1D and 2D, for every
 // order; de-trending leaves zero mean, zero slope and unit RMS; the spectrum of an n-th integral
 // falls as 1/f^(2n).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // midpoint: equal to a direct diamond-square by successive random additions on the power-of-two
 // grid, for any frame size and in 1D; deterministic per seed; the structure function grows as
 // distance^(2H) along both axes.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # `cmake --install` of the build tree into a fresh prefix, then a program outside the tree built
 # against it twice, through find_package(noisefarm) and through pkg-config; its samples must be
 # what the installed `noisefarm sample` prints. Usage: install_test.sh BUILD_DIR CXX CXXFLAGS
@@ -13,7 +14,8 @@ prefix=$work/prefix
 
 cmake --install "$build" --prefix "$prefix" > "$work/install.log" || fail "cmake --install: $(cat "$work/install.log")"
 for file in bin/noisefarm include/noisefarm/renderer.h include/noisefarm/version.h \
-  share/man/man1/noisefarm.1 share/bash-completion/completions/noisefarm; do
+  share/man/man1/noisefarm.1 share/bash-completion/completions/noisefarm \
+  share/doc/noisefarm/LICENSE; do
   [ -e "$prefix/$file" ] || fail "$file is not installed"
 done
 libdir=$(dirname "$(find "$prefix" -name 'libnoisefarm.so' | head -n 1)")

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # CPack's .deb of the build tree: its dependencies name Debian's packages (from dpkg-shlibdeps),
 # an OpenCL driver is recommended, and installed into a fresh root it runs `noisefarm devices`.
 # Usage: package_test.sh BUILD_DIR
@@ -33,6 +34,7 @@ grep -q './usr/include/noisefarm/renderer.h' <<< "$contents" || fail "the packag
 grep -q './usr/share/man/man1/noisefarm.1' <<< "$contents" || fail "the package lacks the man page"
 grep -q './usr/share/bash-completion/completions/noisefarm' <<< "$contents" ||
   fail "the package lacks the bash completion"
+grep -q './usr/share/doc/noisefarm/LICENSE' <<< "$contents" || fail "the package lacks its licence"
 dpkg-deb -x "$deb" "$work/root"
 "$work/root/usr/bin/noisefarm" devices > "$work/devices.txt" 2>&1 ||
   fail "noisefarm devices from the package: $(cat "$work/devices.txt")"

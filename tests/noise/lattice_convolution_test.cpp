@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // lattice-convolution: the reference, and that its filter does what it is for (isotropy).
 #include <catch2/catch.hpp>
 

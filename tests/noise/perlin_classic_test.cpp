@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // perlin-classic and perlin-wavelet: the reference, zeros at lattice points, unit gradients
 // uniform on the sphere, and the equality of the wavelet and interpolation forms.
 #include <catch2/catch.hpp>

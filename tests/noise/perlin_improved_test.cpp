@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // perlin-improved: Ken Perlin's reference values, the independent reference, and its properties.
 #include <catch2/catch.hpp>
 

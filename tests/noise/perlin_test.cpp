@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // perlin: improved Perlin noise with a hashed lattice, against a double-precision reference of
 // its documented formula (kernels/noise/perlin.cl), and its properties.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // simplex: Gustavson's reference values in 2D, 3D and 4D, rows near +-1000 included.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // sparse-convolution: the reference, and the unit variance its scaling promises.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // spot: every spot function, with fixed and flowing orientation, against the reference.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // value-gradient: the blend's end points are value and gradient noise, the Hermite mode meets
 // its lattice values and tangents, and both agree with the reference.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // value: the interpolation schemes' defining properties, continuity, and the reference.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // white: agreement with the reference hash, uniformity, and independence of neighbouring cells.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // worley: every output and metric against a brute-force search over all feature points in a
 // window, at jitter 1 (the hardest case) and below.
 #include <catch2/catch.hpp>

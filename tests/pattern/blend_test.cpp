@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Blend nodes against their definition evaluated from their children alone: (1 - w) a + w b and
 // its gradient likewise, a itself at w = 0, values within the documented range, and a weight
 // outside [0, 1] refused by its path.

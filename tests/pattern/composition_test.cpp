@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Composition nodes: explicit functions against their formulas; warps and modulations against
 // their definitions evaluated from their parts; zero strength returns the source exactly;
 // gradients through them; errors by path.

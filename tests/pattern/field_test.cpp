@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Whole-image noises below the root: each a field computed on the frame's pixel lattice and
 // sampled by its parent. Texel for texel its root rendering where a pixel is a texel, tiling
 // where its frames tile, mirrored where they do not, animated as at the root and inside loops

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fire material: its formula of the rising turbulence, determinism, exact loops, that it
 // rises at its speed, premultiplied HDR colour, a flame that fades with height, the two bases,
 // and what other tools read of its frames.

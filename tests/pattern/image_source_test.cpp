@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Input images as pattern nodes: texel for texel when a pixel is a texel, bilinear with the
 // three edge rules against a double-precision reference, PNG's transfer function undone, the
 // gradient, relative paths, and errors naming the key.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The noisefarm Python module against the CLI: the same samples, the same pixels as the EXR it
 writes, and the same errors as ValueError. Run by CTest with the module on PYTHONPATH and the CLI
 in $NOISEFARM_EXECUTABLE."""

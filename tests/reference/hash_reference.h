@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent double-precision reference of noisefarm's lattice hash and white noise, written
 // from the definitions in docs/noise.md (it shares no code with kernels/).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent double-precision references of value-gradient (Hermite mode) and lattice
 // convolution noise, from the formulas in docs/noise.md.
 #pragma once

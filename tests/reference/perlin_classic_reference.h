@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent double-precision reference of perlin-classic (Perlin 1985) with noisefarm's
 // documented seeded tables (docs/noise.md).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent double-precision reference of Ken Perlin's improved noise (ImprovedNoise.java,
 // 2002, with the 2003 grad fix), and of the seeded tables noisefarm documents for seed != 0.
 #pragma once

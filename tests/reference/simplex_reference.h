@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent double-precision reference of simplex noise, following Gustavson's
 // SimplexNoise.java (2012-03-09) at seed 0; other seeds pick gradients by noisefarm's corner
 // hash h: grad3[floor(12 floor(h / 16) / 2^28)] in 2D and 3D, grad4[floor(h / 2^27)] in 4D.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent double-precision reference of value noise, from the formulas in docs/noise.md.
 #pragma once
 

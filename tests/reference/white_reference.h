@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent double-precision reference of white noise at lattice cells, from its definition in
 // docs/noise.md: uniform is the hash mapped onto [-1, 1]; gaussian is Box-Muller of two hashes.
 #pragma once

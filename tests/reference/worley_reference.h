@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Independent double-precision reference of worley noise by brute force: every feature point
 // of the cells within 5 of the point's cell, from the definitions in docs/noise.md.
 #pragma once

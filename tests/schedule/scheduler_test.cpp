@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scheduler on its own, with fake frame sources of chosen speeds and failures (no OpenCL):
 // its batch policy, every frame written exactly once whatever fails, failing devices' frames
 // going to the others, errors, stops, two frames in flight and recycled frame memory. The same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Child-process plumbing for the CLI tests.
 #include "support/cli_runner.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs the built `noisefarm` executable as a user would and captures what it prints.
 #pragma once
 

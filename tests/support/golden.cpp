@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Golden CSV reading.
 #include "support/golden.h"
 

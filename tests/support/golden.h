@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reads the golden reference CSV files (see tests/golden/README.md).
 #pragma once
 

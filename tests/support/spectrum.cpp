@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Spectral analysis helpers for the tests.
 #include "support/spectrum.h"
 

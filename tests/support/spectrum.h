@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Power spectra of sampled noise for the spectral tests: a radix-2 FFT and angular statistics.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The device tests run on.
 #include "support/test_device.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The device tests run kernels on, and small helpers for running them.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Input images for tests, written with libpng directly (not through noisefarm's writers).
 #pragma once
 

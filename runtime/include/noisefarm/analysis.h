@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Measuring a field of values (a noise, a material, a rendered frame, a sequence of them): its
 // distribution, its radially averaged power spectrum and the spectrum's log-log slope,
 // anisotropy, how well it tiles and how much consecutive frames agree. What `noisefarm analyze`

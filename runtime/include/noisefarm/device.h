@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OpenCL device discovery and the devices a job runs on.
 #pragma once
 

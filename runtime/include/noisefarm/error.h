@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The exceptions the runtime throws; each maps to one of the CLI's documented exit codes.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The registry of fractals: each sums octaves of a basis noise (any pointwise noise) with one
 // accumulator of kernels/fractal/fractal.cl; job validation, program generation, docs and tests
 // read this table.

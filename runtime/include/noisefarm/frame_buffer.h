@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A rendered frame in host memory: linear-light RGBA floats, rows `pitch` pixels apart.
 #pragma once
 

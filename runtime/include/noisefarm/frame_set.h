@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Frame specifications as farms and renderers write them: "7", "1-48", "1-48x2", "1-48:2" and
 // comma lists of those; and the chunks a farm splits them into.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the scheduler renders a device's frames with: FrameRenderer, or in tests a fake of chosen
 // speed and failures, or a decorator of either (fault injection).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The registry of explicit functions of position (kernels/function/functions.cl): pattern nodes
 // of their own, the sources of warps, and the f of the modulating form.
 #pragma once

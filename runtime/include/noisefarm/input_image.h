@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Images a pattern reads (warp sources, emitter masks): one channel of a PNG or OpenEXR file as
 // linear-light floats, placed in noise space by the node that reads it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A render job: parsed from TOML, overridden with `--set key=value`, validated completely before
 // any device work or file creation, and reduced to a canonical text whose hash names the job.
 #pragma once

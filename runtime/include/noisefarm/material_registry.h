@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The registry of named materials (kernels/material/materials.cl): a formula of position and of
 // one child field, with parameters and defaults that make it look right.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The registry of noise types: each noise is an OpenCL function registered once, and this table
 // is what the CLI, job validation, program generation, tests, benchmarks and docs read.
 #pragma once

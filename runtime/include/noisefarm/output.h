@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing frames: OpenEXR through the general interface, 8-bit PNG, MP4 and GIF previews,
 // and CSV values, each to a temporary file in the destination folder renamed into place, so a
 // crash never leaves a truncated frame under its final name.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A pattern: the tree of nodes a job renders (basis noises, fractal sums of them), and the
 // OpenCL program generated from it, with the tree's structure and constants fixed at build
 // time: no kernel interprets the tree or branches on its parameters per pixel.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Colour ramps: what maps a pattern's value, its display range as 0..1, to linear-light RGBA.
 #pragma once
 

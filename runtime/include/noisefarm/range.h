@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The interval a pattern's values lie in, as every registry states it.
 #pragma once
 

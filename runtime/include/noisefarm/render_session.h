@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One render of a job's frames to its files, as `noisefarm render` and the Python module run it:
 // the frames planned (what a killed run left of them removed; with resume, those already written
 // whole skipped), each rendered frame written, and the sequence's previews made at the end.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Renders frames of a job on one device and evaluates noises at given points.
 #pragma once
 

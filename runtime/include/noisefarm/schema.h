@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Typed, documented keys: the one description of every job key and noise parameter that the
 // validator, `--help`, `noisefarm schema` and docs/jobs.md all read.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rendering a job's frames on several devices at once: one shared queue of frames handed out in
 // batches sized to each device's measured speed, and a bounded pool of writer threads, so the
 // devices render while earlier frames are encoded and written. A device that fails leaves the

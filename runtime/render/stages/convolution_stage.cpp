@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Convolution noise's stage: white noise with a halo, then `iterations` local-memory filter
 // passes ping-ponging between two scratch buffers, the last one into the frame. The white noise
 // is defined everywhere, so any band of rows is computed exactly from its own halo; as a field

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stages of the noises made in the frequency domain: coloured noise (white noise, forward
 // FFT, filter, inverse FFT) and spectral synthesis (a random spectrum, inverse FFT), both
 // through RealFft, both scaled to unit variance.

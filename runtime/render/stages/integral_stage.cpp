@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Integral noise's stage: white noise, then per order a seeded initial value and prefix scans
 // (rows, and columns in 2D), then optionally the de-trend and RMS passes.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Midpoint displacement's stage: the cell corners, then per level a diamond and a square pass
 // (2D) or a midpoint pass (1D), each followed by its random addition, then the crop to the frame.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The whole-image stages by the names their noises' registry entries give them.
 #include <fmt/format.h>
 

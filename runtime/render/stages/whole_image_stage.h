@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The host side of whole-image noises: each prepares, once per renderer, the buffers and kernels
 // (filters, scans, FFTs) that compute a whole frame of values on the frame's pixel lattice.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Uses the installed library as a user would: lists the devices and samples perlin noise at
 // two points on the first, printing "version devices value value".
 #include <noisefarm/device.h>
