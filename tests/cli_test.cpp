@@ -195,6 +195,12 @@ TEST_CASE("render writes the EXR sequence and its PNG, MP4 and GIF previews, not
                                    "stream=nb_read_frames,width,height", "-of", "csv=p=0",
                                    (dir.path() / "frames/n.mp4").string()});
   CHECK(probe.out == "48,32,3\n");
+  // Tagged BT.709 (matrix, primaries, transfer) in video range, as it was converted.
+  const test::CliResult tags =
+      test::runProgram("ffprobe", {"-v", "error", "-show_entries",
+                                   "stream=color_space,color_primaries,color_transfer,color_range",
+                                   "-of", "csv=p=0", (dir.path() / "frames/n.mp4").string()});
+  CHECK(tags.out == "tv,bt709,bt709,bt709\n");
 }
 
 TEST_CASE("bench measures every device's patterns and every EXR compression", "[cli]") {

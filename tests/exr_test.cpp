@@ -91,6 +91,13 @@ TEST_CASE("EXR round trip: pixels, channels and attributes", "[exr]") {
   CHECK(header.displayWindow() == window);
   REQUIRE(Imf::hasFramesPerSecond(header));
   CHECK(Imf::framesPerSecond(header) == Imf::Rational(25, 1));
+  // The colour space said in the file: Rec. 709 / sRGB primaries, D65 white.
+  REQUIRE(Imf::hasChromaticities(header));
+  const Imf::Chromaticities& primaries = Imf::chromaticities(header);
+  CHECK(primaries.red == Imath::V2f(0.64f, 0.33f));
+  CHECK(primaries.green == Imath::V2f(0.30f, 0.60f));
+  CHECK(primaries.blue == Imath::V2f(0.15f, 0.06f));
+  CHECK(primaries.white == Imath::V2f(0.3127f, 0.3290f));
   CHECK(Imf::hasCapDate(header));
   const std::string job_text = header.typedAttribute<Imf::StringAttribute>(kJobAttribute).value();
   CHECK(job_text.starts_with(job.canonical));

@@ -54,7 +54,11 @@ VideoPreview::VideoPreview(int width, int height, double fps, const std::filesys
   // by ffmpeg: it never writes through a link someone left at a name.
   if (!mp4.empty()) {
     outputs_.push_back(std::make_unique<detail::AtomicFile>(mp4));
-    graph += "[video]pad=ceil(iw/2)*2:ceil(ih/2)*2[mp4];";
+    // Y'CbCr by BT.709's matrix in video range, as its tags say: ffmpeg converts by BT.601's
+    // unless told, and players shift the colours of what is not tagged.
+    graph +=
+        "[video]pad=ceil(iw/2)*2:ceil(ih/2)*2,scale=out_color_matrix=bt709:out_range=tv,"
+        "format=yuv420p[mp4];";
   } else {
     graph += "[video]nullsink;";
   }
@@ -69,8 +73,12 @@ VideoPreview::VideoPreview(int width, int height, double fps, const std::filesys
   args.insert(args.end(), {"-filter_complex", graph});
   for (const auto& file : outputs_) {
     if (file->finalPath().extension() == ".mp4") {
-      args.insert(args.end(), {"-map", "[mp4]", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf",
-                               "18", "-movflags", "+faststart", "-f", "mp4"});
+      args.insert(
+          args.end(),
+          {"-map",       "[mp4]", "-c:v",         "libx264", "-pix_fmt",         "yuv420p",
+           "-crf",       "18",    "-colorspace",  "bt709",   "-color_primaries", "bt709",
+           "-color_trc", "bt709", "-color_range", "tv",      "-movflags",        "+faststart",
+           "-f",         "mp4"});
     } else {
       args.insert(args.end(), {"-map", "[out_gif]", "-loop", "0", "-f", "gif"});
     }
