@@ -2,9 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # Installs the Debian 12 packages noisefarm needs to build, test and render; installs only what is missing.
 # With --ci, also what CI runs beyond the build: Slurm and munge for the test that runs a
-# single-node Slurm cluster, clang and its libFuzzer runtime for the fuzz targets, clang-tidy and
-# cppcheck. A workstation need not (on a systemd machine the Slurm and munge packages start
-# daemons).
+# single-node Slurm cluster, clang and its libFuzzer runtime for the fuzz targets, clang-tidy,
+# cppcheck, and bash-completion for the completion test with it loaded. A workstation need not
+# (on a systemd machine the Slurm and munge packages start daemons).
 set -euo pipefail
 
 packages=(
@@ -17,7 +17,8 @@ packages=(
   python3-dev pybind11-dev python3-numpy python3-pytest python3-openimageio
 )
 if [ "${1:-}" = "--ci" ]; then
-  packages+=(slurm-wlm slurm-client munge clang libclang-rt-14-dev clang-tidy cppcheck)
+  packages+=(slurm-wlm slurm-client munge clang libclang-rt-14-dev clang-tidy cppcheck
+    bash-completion)
 fi
 
 missing=()

@@ -720,31 +720,61 @@ TEST_CASE("completion bash completes subcommands, options, noise names and job k
   const test::CliResult script = runCli({"completion", "bash"});
   REQUIRE(script.exit_code == 0);
   writeText(dir.path() / "noisefarm.bash", script.out);
-  // Each line: the words typed, the last one being completed; prints the completions.
+  // Each line: what is typed before Tab. Split into COMP_WORDS as bash does, at blanks and at
+  // '=' and ':' (COMP_WORDBREAKS: "a=b" is a, =, b); prints the line as the completions would
+  // make it, readline replacing only the last word's piece after its last break.
   writeText(dir.path() / "complete.sh",
+            "[[ -n $2 ]] && source \"$2\"\n"
             "source \"$1\"\n"
-            "while read -r -a words; do\n"
-            "  COMP_WORDS=(\"${words[@]}\"); COMP_CWORD=$(( ${#words[@]} - 1 )); COMPREPLY=()\n"
-            "  _noisefarm; echo \"${COMPREPLY[*]}\"\n"
+            "while IFS= read -r line; do\n"
+            "  read -r -a spaced <<< \"$line\"; COMP_WORDS=()\n"
+            "  for w in \"${spaced[@]}\"; do\n"
+            "    while [[ $w =~ ^([^=:]*)([=:])(.*)$ ]]; do\n"
+            "      [[ -n ${BASH_REMATCH[1]} ]] && COMP_WORDS+=(\"${BASH_REMATCH[1]}\")\n"
+            "      COMP_WORDS+=(\"${BASH_REMATCH[2]}\"); w=${BASH_REMATCH[3]}\n"
+            "    done\n"
+            "    [[ -n $w ]] && COMP_WORDS+=(\"$w\")\n"
+            "  done\n"
+            "  [[ $line == *' ' ]] && COMP_WORDS+=('')\n"
+            "  COMP_CWORD=$(( ${#COMP_WORDS[@]} - 1 )); COMP_LINE=$line; COMP_POINT=${#line}\n"
+            "  COMPREPLY=(); _noisefarm\n"
+            "  piece=${COMP_WORDS[COMP_CWORD]}; [[ $piece == [=:] ]] && piece=''\n"
+            "  out=(); for r in \"${COMPREPLY[@]}\"; do out+=(\"${line%\"$piece\"}$r\"); done\n"
+            "  echo \"${out[*]}\"\n"
             "done\n");
-  const test::CliResult completed = test::runProgram(
-      "bash", {(dir.path() / "complete.sh").string(), (dir.path() / "noisefarm.bash").string()},
+  const std::string typed =
       "noisefarm ren\n"
       "noisefarm sample --noise perlin-c\n"
       "noisefarm render --set pattern.octa\n"
       "noisefarm render --set output.compression=pi\n"
+      "noisefarm render --set output.pixel=\n"
       "noisefarm render --fa\n"
       "noisefarm farm slurm --chu\n"
-      "noisefarm --devi\n");
-  REQUIRE(completed.exit_code == 0);
-  CHECK(completed.out ==
-        "render\n"
-        "perlin-classic\n"
-        "pattern.octaves= pattern.octaves=auto\n"
-        "output.compression=piz\n"
-        "--fast\n"
-        "--chunks\n"
-        "--device --devices\n");
+      "noisefarm --devi\n";
+  const std::string expected =
+      "noisefarm render\n"
+      "noisefarm sample --noise perlin-classic\n"
+      "noisefarm render --set pattern.octaves= noisefarm render --set pattern.octaves=auto\n"
+      "noisefarm render --set output.compression=piz\n"
+      "noisefarm render --set output.pixel=float noisefarm render --set output.pixel=half\n"
+      "noisefarm render --fast\n"
+      "noisefarm farm slurm --chunks\n"
+      "noisefarm --device noisefarm --devices\n";
+  // Without bash-completion, and with it loaded first (Debian's default for interactive shells).
+  const std::string script_path = (dir.path() / "complete.sh").string();
+  const std::string completion_path = (dir.path() / "noisefarm.bash").string();
+  const test::CliResult plain = test::runProgram("bash", {script_path, completion_path}, typed);
+  REQUIRE(plain.exit_code == 0);
+  CHECK(plain.out == expected);
+  const std::filesystem::path bash_completion = "/usr/share/bash-completion/bash_completion";
+  if (std::filesystem::exists(bash_completion)) {
+    const test::CliResult loaded =
+        test::runProgram("bash", {script_path, completion_path, bash_completion.string()}, typed);
+    REQUIRE(loaded.exit_code == 0);
+    CHECK(loaded.out == expected);
+  } else {
+    WARN("bash-completion is not installed: completion checked without it only");
+  }
   CHECK(runCli({"completion", "zsh"}).exit_code == 2);
 }
 

@@ -83,25 +83,37 @@ std::string bashScript(const CLI::App& root) {
       R"bash(# bash completion for noisefarm, made by `noisefarm completion bash` (noisefarm {version}).
 # Install: noisefarm completion bash > ~/.local/share/bash-completion/completions/noisefarm
 _noisefarm() {{
-  local cur=${{COMP_WORDS[COMP_CWORD]}} prev=${{COMP_WORDS[COMP_CWORD-1]}}
-  # Whole words across '=' and ':' (TABLE.KEY=VALUE, device ids), with or without bash-completion.
-  if declare -F _get_comp_words_by_ref > /dev/null; then
-    _get_comp_words_by_ref -n =: cur prev
-  fi
+  # Bash splits words at '=' and ':' (COMP_WORDBREAKS): TABLE.KEY=VALUE arrives as three words
+  # and a device id as three. The whole word is joined back here, with or without
+  # bash-completion, and what readline replaces is only the piece after the last break: the
+  # completions lose what comes before it.
+  local i=$COMP_CWORD word=${{COMP_WORDS[COMP_CWORD]}}
+  local cur=$word
+  while ((i > 1)) && [[ ${{COMP_WORDS[i-1]}} == [=:] || $cur == [=:]* ]]; do
+    cur=${{COMP_WORDS[i-1]}}$cur
+    ((i--))
+  done
+  local prev=${{COMP_WORDS[i-1]}}
+  [[ $word == [=:] ]] && word=""
+  local before=${{cur%"$word"}}
+  local values=""
   case $prev in
-    --noise) COMPREPLY=($(compgen -W "{noises}" -- "$cur")); return ;;
-    --set)
-      COMPREPLY=($(compgen -W "{keys}" -- "$cur"))
-      [[ ${{#COMPREPLY[@]}} -eq 1 && ${{COMPREPLY[0]}} == *= ]] && compopt -o nospace 2> /dev/null
-      declare -F __ltrim_colon_completions > /dev/null && __ltrim_colon_completions "$cur"
-      return ;;
+    --noise) values="{noises}" ;;
+    --set) values="{keys}" ;;
     --device)
-      COMPREPLY=($(compgen -W "$(noisefarm devices --json 2> /dev/null |
-        sed -n 's/.*"id": "\([^"]*\)".*/\1/p')" -- "$cur"))
-      declare -F __ltrim_colon_completions > /dev/null && __ltrim_colon_completions "$cur"
-      return ;;
-    --devices) COMPREPLY=($(compgen -W "cpu gpu all" -- "$cur")); return ;;
+      values=$(noisefarm devices --json 2> /dev/null | sed -n 's/.*"id": "\([^"]*\)".*/\1/p') ;;
+    --devices) values="cpu gpu all" ;;
   esac
+  if [[ -n $values ]]; then
+    COMPREPLY=($(compgen -W "$values" -- "$cur"))
+    # A key alone ("pattern.octaves=") waits for its value.
+    [[ ${{#COMPREPLY[@]}} -eq 1 && ${{COMPREPLY[0]}} == *= ]] && compopt -o nospace 2> /dev/null
+    # What readline replaces, without what it keeps (nothing left: the key already typed).
+    local reply=() r
+    for r in "${{COMPREPLY[@]}}"; do [[ -n ${{r#"$before"}} ]] && reply+=("${{r#"$before"}}"); done
+    COMPREPLY=("${{reply[@]}}")
+    return
+  fi
   # The subcommand path typed so far: the words that name subcommands.
   local path="" word i
   for ((i = 1; i < COMP_CWORD; i++)); do
