@@ -3,10 +3,12 @@
 #   bin/noisefarm, share/man/man1/noisefarm.1, share/bash-completion/completions/noisefarm,
 #   lib/libnoisefarm.so.*, include/noisefarm/*.h,
 #   lib/cmake/noisefarm/ (find_package(noisefarm) -> noisefarm::noisefarm),
-#   lib/pkgconfig/noisefarm.pc, share/doc/noisefarm/LICENSE (Apache-2.0).
+#   lib/pkgconfig/noisefarm.pc, share/doc/noisefarm/{LICENSE,copyright} (Apache-2.0).
 include(CMakePackageConfigHelpers)
 
-install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The licence, and the machine-readable copyright file Debian's policy asks of a package.
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/cmake/debian/copyright
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 install(TARGETS noisefarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_BINARY_DIR}/cli/noisefarm.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

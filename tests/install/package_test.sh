@@ -35,6 +35,8 @@ grep -q './usr/share/man/man1/noisefarm.1' <<< "$contents" || fail "the package 
 grep -q './usr/share/bash-completion/completions/noisefarm' <<< "$contents" ||
   fail "the package lacks the bash completion"
 grep -q './usr/share/doc/noisefarm/LICENSE' <<< "$contents" || fail "the package lacks its licence"
+grep -q './usr/share/doc/noisefarm/copyright' <<< "$contents" ||
+  fail "the package lacks its Debian copyright file"
 dpkg-deb -x "$deb" "$work/root"
 "$work/root/usr/bin/noisefarm" devices > "$work/devices.txt" 2>&1 ||
   fail "noisefarm devices from the package: $(cat "$work/devices.txt")"
