@@ -317,8 +317,15 @@ TEST_CASE("farm slurm writes an array script whose tasks render the sequence chu
   CHECK(frames == reference.files());
   CHECK(sameFrames(dir, reference, range(1, 10)));
 
-  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
-           {"--chunks", "11"}, {"--chunks", "0"}, {"--chunks", "2", "--time", "soon"}}) {
+  for (const std::vector<std::string>& bad :
+       std::vector<std::vector<std::string>>{{"--chunks", "11"},
+                                             {"--chunks", "0"},
+                                             {"--chunks", "2", "--time", "soon"},
+                                             {"--chunks", "2", "--mem", "4 G"},
+                                             {"--chunks", "2", "--account", "a b"},
+                                             {"--chunks", "2", "--qos", "q#1"},
+                                             {"--chunks", "2", "--constraint", "a100'"},
+                                             {"--chunks", "2", "--gpus-per-task", "0"}}) {
     std::vector<std::string> refused = {"farm", "slurm", "--frames", "1-10", "-o", "x.sbatch"};
     refused.insert(refused.end(), bad.begin(), bad.end());
     test::TempDir empty;
@@ -359,6 +366,85 @@ std::string directive(const std::string& script, const std::string& name) {
 }
 
 }  // namespace
+
+namespace {
+
+// An executable shell script at `path`.
+void writeScript(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+}
+
+}  // namespace
+
+TEST_CASE("farm slurm asks for the tasks' resources and requeues what a retry can mend",
+          "[farm][cli]") {
+  test::TempDir dir;
+  // The noisefarm the nodes run: exits with $STATUS; scontrol records what it was asked.
+  const std::filesystem::path bin = dir.path() / "bin";
+  std::filesystem::create_directory(bin);
+  writeScript(bin / "noisefarm", "#!/bin/sh\nexit \"$STATUS\"\n");
+  writeScript(bin / "scontrol", "#!/bin/sh\necho \"$@\" >> scontrol.calls\n");
+  std::vector<std::string> args = {"farm",
+                                   "slurm",
+                                   "--chunks",
+                                   "2",
+                                   "--frames",
+                                   "1-4",
+                                   "--gpus-per-task",
+                                   "1",
+                                   "--cpus-per-task",
+                                   "8",
+                                   "--mem",
+                                   "16G",
+                                   "--account",
+                                   "vfx",
+                                   "--qos",
+                                   "high",
+                                   "--constraint",
+                                   "a100|h100",
+                                   "--partition",
+                                   "gpu",
+                                   "--executable",
+                                   (bin / "noisefarm").string(),
+                                   "-o",
+                                   "job.sbatch"};
+  const test::CliResult written = test::runCli(args, "", dir.path());
+  INFO(written.err);
+  REQUIRE(written.exit_code == 0);
+  const std::string script = test::readFile(dir.path() / "job.sbatch");
+  for (const char* line :
+       {"#SBATCH --gpus-per-task=1\n", "#SBATCH --cpus-per-task=8\n", "#SBATCH --mem=16G\n",
+        "#SBATCH --account=vfx\n", "#SBATCH --qos=high\n", "#SBATCH --constraint=a100|h100\n",
+        "#SBATCH --partition=gpu\n", "#SBATCH --requeue\n", "#SBATCH --open-mode=append\n"}) {
+    CHECK_THAT(script, Contains(line));
+  }
+  // Run as a task would: 1 and 143 are requeued while restarts are left, and the status is
+  // passed on; 2 and 3 fail at once; 0 is done.
+  const std::string path = "PATH=" + bin.string() + ":/usr/bin:/bin";
+  auto task = [&](int status, int restarts) {
+    std::filesystem::remove(dir.path() / "scontrol.calls");
+    const test::CliResult ran = test::runProgram(
+        "bash", {"job.sbatch"}, "", dir.path(),
+        {path, "SLURM_ARRAY_TASK_ID=1", "SLURM_JOB_ID=77",
+         fmt::format("SLURM_RESTART_COUNT={}", restarts), fmt::format("STATUS={}", status)});
+    CHECK(ran.exit_code == status);
+    return std::filesystem::exists(dir.path() / "scontrol.calls")
+               ? test::readFile(dir.path() / "scontrol.calls")
+               : std::string();
+  };
+  CHECK(task(1, 0) == "requeue 77\n");
+  CHECK(task(143, 1) == "requeue 77\n");
+  CHECK(task(1, 2).empty());  // the third run failed too: --retries 2 spent
+  CHECK(task(2, 0).empty());
+  CHECK(task(3, 0).empty());
+  CHECK(task(0, 0).empty());
+
+  args.insert(args.end() - 2, {"--retries", "0"});
+  REQUIRE(test::runCli(args, "", dir.path()).exit_code == 0);
+  CHECK_THAT(test::readFile(dir.path() / "job.sbatch"), !Contains("--requeue"));
+  CHECK(task(1, 0).empty());
+}
 
 TEST_CASE("a farm script carries any folder and job name safely, and refuses line breaks",
           "[farm][cli]") {

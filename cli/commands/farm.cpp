@@ -72,6 +72,11 @@ struct SlurmOptions {
   std::string partition;
   std::string time;  // Slurm's: minutes, M:S, H:M:S, D-H, D-H:M or D-H:M:S
   std::int64_t throttle = 0;
+  // What each task asks for (sbatch's options of the same names); empty or 0: the cluster's
+  // defaults.
+  std::int64_t gpus_per_task = 0, cpus_per_task = 0;
+  std::string mem, account, qos, constraint;
+  std::int64_t retries = 2;  // requeues of a task that failed in a way a retry can mend
   std::string script;
   std::string executable;  // the noisefarm the nodes run; default: this one
   bool submit = false;
@@ -99,6 +104,26 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
                   "at most this many tasks running at once (--array=1-N%K)")
       ->type_name("K")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 20));
+  app->add_option("--gpus-per-task", options->gpus_per_task, "GPUs each task gets")
+      ->type_name("N")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{64}));
+  app->add_option("--cpus-per-task", options->cpus_per_task, "CPUs each task gets")
+      ->type_name("N")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{4096}));
+  app->add_option("--mem", options->mem, "memory each task's node gives it (sbatch --mem: 16G)")
+      ->type_name("SIZE");
+  app->add_option("--account", options->account, "the account charged (sbatch --account)")
+      ->type_name("A");
+  app->add_option("--qos", options->qos, "the quality of service (sbatch --qos)")->type_name("Q");
+  app->add_option("--constraint", options->constraint,
+                  "node features the tasks need (sbatch --constraint: a100|h100, avx512&fast)")
+      ->type_name("FEATURES");
+  app->add_option("--retries", options->retries,
+                  "requeues of a task that exits 1 (a device or driver failed) or 143 (SIGTERM: "
+                  "preempted, a node going down); 0: none. 2 (bad input) and 3 (the output's "
+                  "fault) fail at once")
+      ->type_name("N")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{100}));
   app->add_option("-o,--script", options->script,
                   "write the script to this file (default: standard output; with --submit, "
                   "noisefarm-<job>.sbatch)")
@@ -137,10 +162,30 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
                                      "D-H:M or D-H:M:S, e.g. 0:30:00",
                                      o.time));
         }
-        if (!o.partition.empty() &&
-            !std::regex_match(o.partition, std::regex("[A-Za-z0-9_.,-]+"))) {
-          throw JobError("", "--partition",
-                         fmt::format("'{}' is not a partition name", o.partition));
+        // Names and sizes as Slurm spells them: nothing a directive or a shell would read
+        // otherwise (white space, '#', quotes).
+        const std::pair<const char*, std::string*> names[] = {
+            {"--partition", &o.partition}, {"--account", &o.account}, {"--qos", &o.qos}};
+        for (const auto& [flag, value] : names) {
+          if (!value->empty() && !std::regex_match(*value, std::regex("[A-Za-z0-9_.,-]+"))) {
+            throw JobError("", flag,
+                           fmt::format("'{}' is not a Slurm name: letters, digits, '_', '.', "
+                                       "',' and '-'",
+                                       printable(*value)));
+          }
+        }
+        if (!o.mem.empty() && !std::regex_match(o.mem, std::regex("[0-9]+[KMGT]?"))) {
+          throw JobError("", "--mem",
+                         fmt::format("'{}' is not a Slurm memory size: a number of megabytes, or "
+                                     "with K, M, G or T (16G)",
+                                     printable(o.mem)));
+        }
+        if (!o.constraint.empty() &&
+            !std::regex_match(o.constraint, std::regex("[A-Za-z0-9_.,:*&|\\[\\]()-]+"))) {
+          throw JobError("", "--constraint",
+                         fmt::format("'{}' is not a Slurm constraint: features joined by &, |, "
+                                     "',' and brackets (a100|h100)",
+                                     printable(o.constraint)));
         }
         std::filesystem::path executable = o.executable;
         if (executable.empty()) executable = std::filesystem::read_symlink("/proc/self/exe");
@@ -195,16 +240,41 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
         text += fmt::format("#SBATCH --job-name={}\n", name);
         text += fmt::format("#SBATCH --array=1-{}{}\n", o.chunks,
                             o.throttle > 0 ? fmt::format("%{}", o.throttle) : "");
-        if (!o.partition.empty()) text += fmt::format("#SBATCH --partition={}\n", o.partition);
-        if (!o.time.empty()) text += fmt::format("#SBATCH --time={}\n", o.time);
+        const std::vector<std::pair<std::string, std::string>> resources = {
+            {"partition", o.partition},
+            {"time", o.time},
+            {"account", o.account},
+            {"qos", o.qos},
+            {"gpus-per-task", o.gpus_per_task > 0 ? std::to_string(o.gpus_per_task) : ""},
+            {"cpus-per-task", o.cpus_per_task > 0 ? std::to_string(o.cpus_per_task) : ""},
+            {"mem", o.mem},
+            {"constraint", o.constraint}};
+        for (const auto& [option, value] : resources) {
+          if (!value.empty()) text += fmt::format("#SBATCH --{}={}\n", option, value);
+        }
         text += fmt::format("#SBATCH --chdir={}\n", directiveValue(directory));
-        text += "#SBATCH --output=%x-%A_%a.log\n";
+        // A requeued task appends to its log: both runs are read there.
+        text += "#SBATCH --output=%x-%A_%a.log\n#SBATCH --open-mode=append\n";
+        if (o.retries > 0) text += "#SBATCH --requeue\n";
         text += "set -euo pipefail\n";
-        // Exit codes go to Slurm as they are: 1 retryable, 2 never, 3 the output's fault.
         std::vector<std::string> task = render;
         task.insert(task.end(), {"--chunk"});
-        text += "exec " + commandLine(task) +
-                fmt::format(" \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume\n", o.chunks);
+        text += "status=0\n" + commandLine(task) +
+                fmt::format(" \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume || status=$?\n", o.chunks);
+        if (o.retries > 0) {
+          // 1 (a device or driver failed) and 143 (SIGTERM) may not happen again: the task goes
+          // back to the queue, and its next run renders only what is missing. 2 and 3 (the job
+          // or the output) would, and fail it.
+          text += fmt::format(
+              "if [[ ($status -eq 1 || $status -eq 143) && -n ${{SLURM_JOB_ID:-}} &&\n"
+              "      ${{SLURM_RESTART_COUNT:-0}} -lt {0} ]]; then\n"
+              "  echo \"noisefarm: exit status $status, which a retry may mend: requeued (run "
+              "$((${{SLURM_RESTART_COUNT:-0}} + 2)) of at most {1})\" >&2\n"
+              "  scontrol requeue \"$SLURM_JOB_ID\"\n"
+              "fi\n",
+              o.retries, o.retries + 1);
+        }
+        text += "exit \"$status\"\n";
 
         std::filesystem::path script = o.script;
         if (script.empty() && o.submit) script = name + ".sbatch";
@@ -220,10 +290,22 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
         const std::string array_id = submitted.substr(0, submitted.find(';'));
         std::printf("submitted %s\n", array_id.c_str());
         if (videos) {
-          const std::string preview_id =
-              run(commandLine({"sbatch", "--parsable", "--dependency=afterok:" + array_id,
-                               "--job-name=" + name + "-preview", "--chdir=" + directory,
-                               "--output=%x-%j.log", "--wrap", commandLine(preview)}));
+          // The previews on the tasks' partition and account, in a time of their own (ffmpeg
+          // encodes the whole sequence: as long as a task at most).
+          std::vector<std::string> submit = {"sbatch",
+                                             "--parsable",
+                                             "--dependency=afterok:" + array_id,
+                                             "--job-name=" + name + "-preview",
+                                             "--chdir=" + directory,
+                                             "--output=%x-%j.log"};
+          for (const auto& [option, value] : resources) {
+            if (!value.empty() && (option == "partition" || option == "time" ||
+                                   option == "account" || option == "qos")) {
+              submit.push_back(fmt::format("--{}={}", option, value));
+            }
+          }
+          submit.insert(submit.end(), {"--wrap", commandLine(preview)});
+          const std::string preview_id = run(commandLine(submit));
           std::printf("submitted %s (previews, after %s)\n", preview_id.c_str(), array_id.c_str());
         }
         return 0;

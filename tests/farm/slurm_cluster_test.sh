@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # A real single-node Slurm cluster on this machine renders a job through `noisefarm farm slurm
-# --submit`: 24 frames in 4 array tasks, then the dependent preview task. Every frame must equal
-# the same frame rendered locally in one process. Exits 77 (CTest: skipped), saying why, where
+# --submit`: 24 frames in 4 array tasks, one failing its first run with a retryable exit status
+# and requeued, then the dependent preview task. Every frame must equal the same frame rendered
+# locally in one process. Exits 77 (CTest: skipped), saying why, where
 # Slurm cannot run here; never passes without a cluster.
 #
 # Usage: slurm_cluster_test.sh NOISEFARM_EXECUTABLE
@@ -134,7 +135,20 @@ png = true
 mp4 = true
 gif = false
 EOF
-submitted=$("$noisefarm" farm slurm job.toml --frames 1-24 --chunks 4 --time 0:10:00 --submit)
+# The noisefarm the nodes run fails task 2's first run with exit status 1, as a device fault
+# would: the task must requeue itself and complete on its second run.
+cat > flaky-noisefarm << EOF
+#!/bin/bash
+if [[ \$1 == render && \$SLURM_ARRAY_TASK_ID == 2 && ! -e task-2-failed ]]; then
+  touch task-2-failed
+  echo "flaky-noisefarm: failing task 2's first run" >&2
+  exit 1
+fi
+exec "$noisefarm" "\$@"
+EOF
+chmod +x flaky-noisefarm
+submitted=$("$noisefarm" farm slurm job.toml --frames 1-24 --chunks 4 --time 0:10:00 \
+  --cpus-per-task 1 --executable "$tmp/work/flaky-noisefarm" --submit)
 echo "$submitted"
 ids=$(awk '/^submitted/ { print $2 }' <<< "$submitted")
 [ "$(wc -w <<< "$ids")" -eq 2 ] || fail "expected an array job and a preview job, got: $submitted"
@@ -150,12 +164,20 @@ grep -c "JobState=COMPLETED" "$tmp/jobcomp.txt" > /dev/null || {
   show_logs
   fail "no task completed (jobcomp: $(cat "$tmp/jobcomp.txt" 2> /dev/null))"
 }
-if grep -v "JobState=COMPLETED" "$tmp/jobcomp.txt" | grep -q JobState; then
+# Task 2's first run ends requeued (jobcomp records it as PENDING, Slurm 22's word for a run
+# that went back to the queue), every other run completed. Slurm holds a requeued task for
+# about two minutes before it runs again.
+if grep -v "JobState=COMPLETED" "$tmp/jobcomp.txt" | grep -Ev "JobState=(REQUEUED|PENDING)" |
+  grep -q JobState; then
   show_logs
   fail "a task did not complete: $(grep -v 'JobState=COMPLETED' "$tmp/jobcomp.txt")"
 fi
 tasks=$(grep -c "JobState=COMPLETED" "$tmp/jobcomp.txt")
 [ "$tasks" -eq 5 ] || fail "expected 4 array tasks and 1 preview task completed, got $tasks"
+[ -e task-2-failed ] || fail "task 2 never ran its failing first run"
+grep -q "requeued (run 2 of at most 3)" noisefarm-job-*_2.log ||
+  fail "task 2's log does not say it was requeued: $(cat noisefarm-job-*_2.log)"
+grep -q "Progress: 100%" noisefarm-job-*_2.log || fail "task 2's second run did not finish"
 
 # 6. Every frame is there and equals the same frame rendered locally in one process.
 mkdir local
@@ -168,4 +190,5 @@ done
 [ -f frames/n.mp4 ] || { show_logs; fail "the preview task made no frames/n.mp4"; }
 [ -f frames/n.0001.png ] || fail "no PNG preview of the first frame"
 grep -q "Progress: 100%" noisefarm-job-*_4.log || fail "the last task's log has no Progress: 100%"
-echo "PASSED: 24 frames in 4 Slurm array tasks equal one local render; preview task made the MP4"
+echo "PASSED: 24 frames in 4 Slurm array tasks (one requeued after exit 1) equal one local render;"
+echo "        the preview task made the MP4"
