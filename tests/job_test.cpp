@@ -53,6 +53,33 @@ TEST_CASE("defaults fill every key a job leaves out", "[job]") {
   CHECK_THAT(job.canonical, Contains("compression = \"zip\""));
 }
 
+TEST_CASE("the frame number's tokens of the field's tools: ####, @@@@, %04d, $F4, $F", "[job]") {
+  const auto path = [](const std::string& output) {
+    return parseJob(kMinimal, "job.toml", std::vector<std::string>{"output.path=" + output})
+        .output.framePath(12)
+        .string();
+  };
+  CHECK(path("out/x.####.exr") == "out/x.0012.exr");
+  CHECK(path("out/x.@@@@.exr") == "out/x.0012.exr");
+  CHECK(path("out/x.%04d.exr") == "out/x.0012.exr");
+  CHECK(path("out/x.$F4.exr") == "out/x.0012.exr");
+  CHECK(path("out/x.$F.exr") == "out/x.12.exr");
+  CHECK(path("out/x_@@@.exr") == "out/x_012.exr");
+  // '@' and '$' in a folder's name are characters ('#' there is refused, as before).
+  CHECK(path("out/v2@final/x.$F4.exr") == "out/v2@final/x.0012.exr");
+  CHECK(path("out/$FOLDER/x.@@@@.exr") == "out/$FOLDER/x.0012.exr");
+  // "$FOO" is another variable, not a token: a sequence needs one.
+  CHECK_THAT(errorOf(kMinimal, {"output.path=out/$FOO.exr", "output.frames=\"1-2\""}),
+             Contains("no frame placeholder"));
+  CHECK_THAT(errorOf(kMinimal, {"output.path=out/x.@@.$F4.exr"}),
+             Contains("more than one frame placeholder"));
+  // A width too long to hold is too wide, not a crash.
+  CHECK_THAT(errorOf(kMinimal, {"output.path=out/x.%99999999999d.exr"}),
+             Contains("output.path") && Contains("at most 12 digits"));
+  CHECK_THAT(errorOf(kMinimal, {"output.path=out/x.@@@@@@@@@@@@@.exr"}),
+             Contains("at most 12 digits"));
+}
+
 TEST_CASE("overrides from --set get the same validation", "[job]") {
   const Job job = parseJob(kMinimal, "job.toml",
                            std::vector<std::string>{"output.width=1920", "pattern.seed=7",

@@ -109,7 +109,11 @@ Compression compression(const std::string& name) {
   return kByName.at(name);
 }
 
-// Where the frame number goes in `path`: the position and width of "####" or "%0Nd".
+// Where the frame number goes in `path`: the position, length and digits of its token, as the
+// tools of the field write one: "####" (Nuke, OpenImageIO), "@@@@" (RV, Katana), "%04d"
+// (printf, ffmpeg) and "$F4" or "$F" (Houdini; "$FOO" is not one). '@' and '$' are common in
+// folders' names (v2@final), so those two count in the file's name only. Digits past 99 count
+// as 100, so that a width too long to hold is refused as too wide, never parsed.
 struct Placeholder {
   std::size_t position = std::string::npos;
   std::size_t length = 0;
@@ -119,23 +123,39 @@ struct Placeholder {
 Placeholder findPlaceholder(const std::string& path) {
   Placeholder found;
   int count = 0;
+  auto isDigit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  const std::size_t slash = path.rfind('/');
+  const std::size_t name = slash == std::string::npos ? 0 : slash + 1;
   for (std::size_t i = 0; i < path.size(); ++i) {
-    if (path[i] == '#') {
-      std::size_t end = path.find_first_not_of('#', i);
+    std::size_t end = i;
+    int digits = 0;
+    if (path[i] == '#' || (path[i] == '@' && i >= name)) {
+      end = path.find_first_not_of(path[i], i);
       if (end == std::string::npos) end = path.size();
-      found = {i, end - i, static_cast<int>(end - i)};
-      ++count;
-      i = end - 1;
+      digits = static_cast<int>(std::min<std::size_t>(end - i, 100));
     } else if (path[i] == '%') {
-      std::size_t end = i + 1;
-      while (end < path.size() && std::isdigit(static_cast<unsigned char>(path[end]))) ++end;
-      if (end < path.size() && path[end] == 'd') {
-        std::string width = path.substr(i + 1, end - i - 1);
-        found = {i, end - i + 1, width.empty() ? 1 : std::stoi(width)};
-        ++count;
-        i = end;
+      std::size_t last = i + 1;
+      int width = 0;
+      for (; last < path.size() && isDigit(path[last]); ++last) {
+        width = std::min(100, width * 10 + (path[last] - '0'));
       }
+      if (last == path.size() || path[last] != 'd') continue;
+      end = last + 1;
+      digits = last == i + 1 ? 1 : width;
+    } else if (i >= name && path.compare(i, 2, "$F") == 0) {
+      end = i + 2;
+      const bool width = end < path.size() && isDigit(path[end]);
+      if (!width && end < path.size() &&
+          (std::isalpha(static_cast<unsigned char>(path[end])) != 0 || path[end] == '_')) {
+        continue;  // another variable's name
+      }
+      digits = width ? std::max(1, path[end++] - '0') : 1;
+    } else {
+      continue;
     }
+    found = {i, end - i, digits};
+    ++count;
+    i = end - 1;
   }
   if (count > 1) found.digits = -1;
   return found;
@@ -150,8 +170,8 @@ void checkPath(const OutputSettings& output, const std::string& where) {
   }
   if (placeholder.position == std::string::npos && output.frames.size() > 1) {
     throw JobError(where, "output.path",
-                   fmt::format("renders {} frames but '{}' has no frame placeholder: add #### or "
-                               "%04d, e.g. out/noise.####.exr",
+                   fmt::format("renders {} frames but '{}' has no frame placeholder: add ####, "
+                               "@@@@, %04d or $F4, e.g. out/noise.####.exr",
                                output.frames.size(), output.path));
   }
   // One folder holds a sequence's frames and what goes with them (previews, the frames' lock).
