@@ -202,7 +202,11 @@ TEST_CASE("render --output none renders and reads back but writes no frame", "[s
   CHECK(dir.files() == std::vector<std::string>{"s.json"});
   const nlohmann::json stats = nlohmann::json::parse(std::ifstream(dir.path() / "s.json"));
   CHECK(stats["devices"][0]["frames"].get<int>() + stats["devices"][1]["frames"].get<int>() == 6);
-  CHECK(stats["devices"][0]["kernel_seconds"].get<double>() > 0);
+  // Each device that rendered frames timed its kernels (the scheduler may give one device all
+  // six, the other none).
+  for (const nlohmann::json& device : stats["devices"]) {
+    if (device["frames"].get<int>() > 0) CHECK(device["kernel_seconds"].get<double>() > 0);
+  }
   const noisefarm::test::CliResult bad =
       noisefarm::test::runCli({"render", "--output", "nowhere"}, "", dir.path());
   CHECK(bad.exit_code == 2);
