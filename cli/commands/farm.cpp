@@ -240,17 +240,25 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
         text += fmt::format("#SBATCH --job-name={}\n", name);
         text += fmt::format("#SBATCH --array=1-{}{}\n", o.chunks,
                             o.throttle > 0 ? fmt::format("%{}", o.throttle) : "");
-        const std::vector<std::pair<std::string, std::string>> resources = {
-            {"partition", o.partition},
-            {"time", o.time},
-            {"account", o.account},
-            {"qos", o.qos},
-            {"gpus-per-task", o.gpus_per_task > 0 ? std::to_string(o.gpus_per_task) : ""},
-            {"cpus-per-task", o.cpus_per_task > 0 ? std::to_string(o.cpus_per_task) : ""},
-            {"mem", o.mem},
-            {"constraint", o.constraint}};
-        for (const auto& [option, value] : resources) {
-          if (!value.empty()) text += fmt::format("#SBATCH --{}={}\n", option, value);
+        // sbatch's options as --NAME=VALUE, those given: where and how long the tasks run,
+        // which the preview task shares, then what each task needs.
+        using Pairs = std::vector<std::pair<std::string, std::string>>;
+        auto given = [](const Pairs& pairs) {
+          std::vector<std::string> flags;
+          for (const auto& [option, value] : pairs) {
+            if (!value.empty()) flags.push_back(fmt::format("--{}={}", option, value));
+          }
+          return flags;
+        };
+        const std::vector<std::string> placement = given(
+            {{"partition", o.partition}, {"time", o.time}, {"account", o.account}, {"qos", o.qos}});
+        const std::vector<std::string> resources =
+            given({{"gpus-per-task", o.gpus_per_task > 0 ? std::to_string(o.gpus_per_task) : ""},
+                   {"cpus-per-task", o.cpus_per_task > 0 ? std::to_string(o.cpus_per_task) : ""},
+                   {"mem", o.mem},
+                   {"constraint", o.constraint}});
+        for (const std::vector<std::string>* group : {&placement, &resources}) {
+          for (const std::string& flag : *group) text += "#SBATCH " + flag + "\n";
         }
         text += fmt::format("#SBATCH --chdir={}\n", directiveValue(directory));
         // A requeued task appends to its log: both runs are read there.
@@ -298,12 +306,7 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
                                              "--job-name=" + name + "-preview",
                                              "--chdir=" + directory,
                                              "--output=%x-%j.log"};
-          for (const auto& [option, value] : resources) {
-            if (!value.empty() && (option == "partition" || option == "time" ||
-                                   option == "account" || option == "qos")) {
-              submit.push_back(fmt::format("--{}={}", option, value));
-            }
-          }
+          submit.insert(submit.end(), placement.begin(), placement.end());
           submit.insert(submit.end(), {"--wrap", commandLine(preview)});
           const std::string preview_id = run(commandLine(submit));
           std::printf("submitted %s (previews, after %s)\n", preview_id.c_str(), array_id.c_str());
