@@ -62,6 +62,11 @@ endif()
 # VkFFT (Debian libvkfft-dev) is one header and ships no CMake config.
 find_path(NOISEFARM_VKFFT_INCLUDE_DIR vkFFT.h REQUIRED)
 
+# Debian's multiarch layout (lib/x86_64-linux-gnu) under any prefix, not only /usr, so that the
+# packages made from any tree are what Debian's cross-compilers and ld.so.conf expect.
+if(CMAKE_LIBRARY_ARCHITECTURE)
+  set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE} CACHE PATH "Object code libraries")
+endif()
 include(GNUInstallDirs)
 include(cmake/EmbedKernels.cmake)
 # Installed programs find libnoisefarm beside them, wherever the prefix is.

@@ -27,10 +27,12 @@ target_link_libraries(noisefarm PRIVATE noisefarm::runtime noisefarm_strict_warn
 
 # noisefarm(1) and the bash completion script, made by the built program from its own command
 # line definition (`noisefarm manpage`, `noisefarm completion bash`); cmake/Install.cmake
-# installs them.
+# installs them, the manual compressed as Debian's policy asks (gzip -9n: no name, no time).
 add_custom_command(
-  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/noisefarm.1 ${CMAKE_CURRENT_BINARY_DIR}/noisefarm.bash
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/noisefarm.1 ${CMAKE_CURRENT_BINARY_DIR}/noisefarm.1.gz
+         ${CMAKE_CURRENT_BINARY_DIR}/noisefarm.bash
   COMMAND sh -c "'$<TARGET_FILE:noisefarm>' manpage > noisefarm.1"
+  COMMAND gzip -9nkf noisefarm.1
   COMMAND sh -c "'$<TARGET_FILE:noisefarm>' completion bash > noisefarm.bash"
   DEPENDS noisefarm
   COMMENT "Writing noisefarm(1) and the bash completion from the program"

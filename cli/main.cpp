@@ -2,47 +2,37 @@
 // The `noisefarm` executable: parses the command line and runs one subcommand. This is the only
 // place that catches every exception, printing `ERROR: <message>` with the documented code.
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 
 #include "commands/commands.h"
+#include "noisefarm/device.h"
 #include "noisefarm/error.h"
-#include "noisefarm/fractal_registry.h"
-#include "noisefarm/noise_registry.h"
+#include "noisefarm/output.h"
 #include "noisefarm/version.h"
 
 namespace {
 
-std::string footer() {
-  std::string text =
-      "\nExamples:\n"
-      "  noisefarm render                                 48 looping frames of fire to ./out/\n"
-      "  noisefarm render examples/perlin.toml --set output.width=1920 --set pattern.seed=7\n"
-      "  noisefarm validate examples/perlin.toml          check a job without rendering\n"
-      "  noisefarm render --set pattern.type=fbm --set pattern.octaves=auto \\\n"
-      "      --set pattern.noise.type=simplex             fBm of simplex noise\n"
-      "  echo 0.5,1.25,3 | noisefarm sample --noise perlin-improved\n"
-      "  noisefarm devices --json                         list OpenCL devices for scripts\n"
-      "  noisefarm farm slurm job.toml --chunks 8 --submit   render on a Slurm cluster\n"
-      "  noisefarm bench                                  this machine's noise and EXR throughput\n"
-      "  noisefarm analyze --noise simplex                spectrum, histogram, seams: "
-      "analysis.png\n"
-      "\nExit codes: 0 success, 1 render failure (retryable), 2 bad arguments or job (not\n"
-      "retryable), 3 output I/O failure (disk full, permissions), 130/143 SIGINT/SIGTERM.\n"
-      "Errors are printed as `ERROR: ...` on stderr.\n"
-      "\nNoise types in this build:\n";
-  for (const noisefarm::NoiseInfo& noise : noisefarm::noiseRegistry()) {
-    text += fmt::format("  {:<20} {:<8} {}\n", noise.name,
-                        fmt::format("{}D", fmt::join(noise.dimensions, "/")), noise.summary);
+// What a bug report needs: the version and commit, the libraries as loaded, and every OpenCL
+// platform with its version (PoCL's names its own), one line each. The first line is
+// "noisefarm VERSION", which scripts read.
+std::string versionText() {
+  std::string text = fmt::format("noisefarm {}\ncommit {}\nOpenEXR {}", noisefarm::kVersion,
+                                 noisefarm::kCommit, noisefarm::openExrVersion());
+  std::vector<std::string> platforms;
+  for (const noisefarm::DeviceInfo& device : noisefarm::listDevices()) {
+    const std::string line = fmt::format(
+        "\nOpenCL platform {}: {} ({})", device.id.substr(0, device.id.find(':')),
+        noisefarm::printable(device.platform), noisefarm::printable(device.platform_version));
+    if (std::find(platforms.begin(), platforms.end(), line) == platforms.end()) {
+      platforms.push_back(line);
+      text += line;
+    }
   }
-  text += "\nFractals of any pointwise noise (its [pattern.noise] table):\n";
-  for (const noisefarm::FractalInfo& fractal : noisefarm::fractalRegistry()) {
-    text += fmt::format("  {:<20} {}\n", fractal.name, fractal.summary);
-  }
-  text += "\nDevices: run `noisefarm devices`. Job keys: run `noisefarm schema`.";
+  if (platforms.empty()) text += "\nOpenCL: no platform found";
   return text;
 }
 
@@ -56,8 +46,10 @@ int run(int argc, char** argv) {
                            "OpenCL device to OpenEXR sequences",
                            noisefarm::kVersion),
                "noisefarm"};
-  app.footer(footer());
-  app.set_version_flag("--version", noisefarm::kVersion);
+  app.footer(noisefarm::cli::rootFooter(/*environment=*/true));
+  app.set_version_flag("--version", versionText,
+                       "print the version, the commit, and the "
+                       "OpenEXR and OpenCL platforms it runs with");
   app.require_subcommand(1);
   app.fallthrough();
   app.add_option(

@@ -2,6 +2,13 @@
 # libnoisefarm: device discovery, program generation and caching, jobs, rendering and output.
 # A shared library whose public headers need only the C++ standard library: OpenCL, OpenEXR and
 # the rest stay private to it (cmake/Install.cmake installs and exports it).
+# The commit, for --version: a bug report names the build exactly.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --abbrev=12
+                OUTPUT_VARIABLE NOISEFARM_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE git_failed)
+if(git_failed OR NOT NOISEFARM_COMMIT)
+  set(NOISEFARM_COMMIT unknown)
+endif()
 configure_file(include/noisefarm/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/noisefarm/version.h)
 
 add_library(noisefarm_runtime SHARED
@@ -9,7 +16,7 @@ add_library(noisefarm_runtime SHARED
   # core: errors, hashing, typed keys, frame sets, atomic files, frame locks, host frames
   core/atomic_file.cpp core/bounded_read.cpp core/error.cpp core/frame_set.cpp core/hash.cpp
   core/frame_buffer.cpp core/frame_lock.cpp
-  core/schema.cpp
+  core/environment.cpp core/schema.cpp
   # cl: devices, kernel sources, program cache, FFTs
   cl/device.cpp cl/fault_injection.cpp cl/kernel_sources.cpp cl/program_cache.cpp cl/real_fft.cpp
   cl/status.cpp
@@ -45,7 +52,9 @@ target_include_directories(noisefarm_runtime
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE . ${NOISEFARM_KERNEL_DIR})
-target_compile_features(noisefarm_runtime PUBLIC cxx_std_20)
+# The library is C++20 (CMAKE_CXX_STANDARD); its headers ask only C++17 of their includers, the
+# VFX Reference Platform's standard that Nuke, Houdini and Maya plugins are built with.
+target_compile_features(noisefarm_runtime PUBLIC cxx_std_17)
 target_compile_definitions(noisefarm_runtime PRIVATE CL_TARGET_OPENCL_VERSION=120)
 # VkFFT's OpenCL backend, for cl/real_fft.cpp (the only file that includes vkFFT.h).
 add_library(noisefarm_vkfft INTERFACE)

@@ -3,8 +3,9 @@
 # Installs the Debian 12 packages noisefarm needs to build, test and render; installs only what is missing.
 # With --ci, also what CI runs beyond the build: Slurm and munge for the test that runs a
 # single-node Slurm cluster, clang and its libFuzzer runtime for the fuzz targets, clang-tidy,
-# cppcheck, and bash-completion for the completion test with it loaded. A workstation need not
-# (on a systemd machine the Slurm and munge packages start daemons).
+# cppcheck, bash-completion for the completion test with it loaded, and lintian for the test of
+# the Debian packages. A workstation need not (on a systemd machine the Slurm and munge packages
+# start daemons).
 set -euo pipefail
 
 packages=(
@@ -18,7 +19,7 @@ packages=(
 )
 if [ "${1:-}" = "--ci" ]; then
   packages+=(slurm-wlm slurm-client munge clang libclang-rt-14-dev clang-tidy cppcheck
-    bash-completion)
+    bash-completion lintian)
 fi
 
 missing=()

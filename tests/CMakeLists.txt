@@ -99,8 +99,9 @@ add_test(NAME "a full disk stops a render with exit code 3, frames whole, and --
 set_tests_properties("a full disk stops a render with exit code 3, frames whole, and --resume completes it"
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS faults)
 
-# The installed package: a program outside the tree builds against it (find_package and
-# pkg-config), and CPack's .deb installs into a fresh root and runs. A sanitized tree's consumer
+# The installed package: a C++17 program outside the tree builds against it (find_package and
+# pkg-config) and the prefix's Python imports it; CPack's four .debs pass lintian and, unpacked
+# into a fresh root, run. A sanitized tree's consumer
 # is built with the tree's own flags; its package is not made (a .deb comes from a plain build).
 add_test(NAME "an installed noisefarm serves find_package, pkg-config and its own tool"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
@@ -108,9 +109,9 @@ add_test(NAME "an installed noisefarm serves find_package, pkg-config and its ow
 set_tests_properties("an installed noisefarm serves find_package, pkg-config and its own tool"
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS install)
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  add_test(NAME "the .deb depends on Debian's packages, recommends PoCL, and runs from a fresh root"
+  add_test(NAME "the four Debian packages hold their parts, depend as Debian's do, pass lintian and run"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${PROJECT_BINARY_DIR})
-  set_tests_properties("the .deb depends on Debian's packages, recommends PoCL, and runs from a fresh root"
+  set_tests_properties("the four Debian packages hold their parts, depend as Debian's do, pass lintian and run"
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS install)
   # Every figure docs/noise.md quotes from `noisefarm analyze` is what it measures now (a plain
   # build's job: the numbers do not depend on the sanitizers).

@@ -14,7 +14,9 @@
 #include <regex>
 #include <sstream>
 
+#include "noisefarm/device.h"
 #include "noisefarm/noise_registry.h"
+#include "noisefarm/version.h"
 #include "support/cli_runner.h"
 #include "support/golden.h"
 
@@ -813,6 +815,65 @@ TEST_CASE("manpage documents every subcommand and every option --help lists", "[
     }
   }
   CHECK(subcommands >= 10);
+}
+
+TEST_CASE("every environment variable the sources read is in --help and the manual's ENVIRONMENT",
+          "[cli][docs]") {
+  const std::string help = runCli({"--help"}).out;
+  const std::string man = runCli({"manpage"}).out;
+  for (const char* section : {".SH EXIT STATUS", ".SH ENVIRONMENT", ".SH FILES"}) {
+    CHECK_THAT(man, Contains(section));
+  }
+  const std::size_t environment = man.find(".SH ENVIRONMENT");
+  const std::string man_environment =
+      man.substr(environment, man.find(".SH", environment + 1) - environment);
+  // Every getenv("NAME") of the library and the CLI (the sources, not the table, so a
+  // variable read without a line in the table fails here).
+  const std::regex getenv_call(R"re(getenv\("([A-Z_]+)"\))re");
+  int variables = 0;
+  for (const char* folder : {"runtime", "cli"}) {
+    for (const auto& entry :
+         std::filesystem::recursive_directory_iterator(test::sourceDir() / folder)) {
+      if (!entry.is_regular_file() || entry.path().extension() != ".cpp") continue;
+      std::ifstream in(entry.path());
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+      for (auto match = std::sregex_iterator(text.begin(), text.end(), getenv_call);
+           match != std::sregex_iterator(); ++match) {
+        const std::string name = (*match)[1];
+        CAPTURE(entry.path().string(), name);
+        CHECK_THAT(help.substr(help.find("Environment:")), Contains(name));
+        CHECK_THAT(man_environment, Contains(name));
+        ++variables;
+      }
+    }
+  }
+  CHECK(variables >= 10);
+  CHECK_THAT(help, Contains("Files:"));
+  CHECK_THAT(help, Contains(".nflock"));
+}
+
+TEST_CASE(
+    "noisefarm --version names the commit, OpenEXR and every OpenCL platform with its version",
+    "[cli]") {
+  const test::CliResult version = runCli({"--version"});
+  REQUIRE(version.exit_code == 0);
+  std::istringstream lines(version.out);
+  std::string line;
+  std::getline(lines, line);
+  CHECK(line == std::string("noisefarm ") + noisefarm::kVersion);
+  std::getline(lines, line);
+  CHECK(std::regex_match(line,
+                         std::regex("commit ([0-9a-f]{12}(-dirty)?|.+-g[0-9a-f]{12}.*|unknown)")));
+  std::getline(lines, line);
+  CHECK(std::regex_match(line, std::regex(R"(OpenEXR 3\.\d+\.\d+.*)")));
+  const std::vector<noisefarm::DeviceInfo> devices = noisefarm::listDevices();
+  if (devices.empty()) {
+    CHECK_THAT(version.out, Contains("OpenCL: no platform found"));
+  } else {
+    CHECK_THAT(version.out, Contains("OpenCL platform 0: " + devices.front().platform + " (" +
+                                     devices.front().platform_version + ")"));
+  }
 }
 
 TEST_CASE("analyze measures a job's frames or EXR files, as a table, JSON or Markdown, and draws",

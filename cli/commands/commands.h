@@ -15,6 +15,10 @@
 
 namespace noisefarm::cli {
 
+// The root command's --help footer: examples, the noise and fractal types, then (with
+// `environment`) the environment variables and files, which the manual has sections for.
+std::string rootFooter(bool environment);
+
 // Options that apply to every subcommand.
 struct GlobalOptions {
   std::vector<std::string> devices;  // --device, repeatable; empty: every device
@@ -37,15 +41,6 @@ struct Command {
   CLI::App* app = nullptr;
   std::function<int()> run;  // returns the exit code
 };
-
-// What `noisefarm schema` lists, section by section: a table's keys, or those of one pattern type
-// (`table` "pattern" for all of them), for the completion script too.
-struct SchemaSection {
-  std::string table;
-  std::string title;
-  std::vector<KeySpec> keys;
-};
-std::vector<SchemaSection> schemaSections();
 
 // The subcommands of `app` a user can type (CLI11 also keeps unnamed option groups there), for
 // the man page and the completion script.

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "commands/commands.h"
+#include "noisefarm/job.h"
 #include "noisefarm/noise_registry.h"
 #include "noisefarm/version.h"
 

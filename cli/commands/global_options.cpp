@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
-// Options shared by every subcommand.
+// Options shared by every subcommand, and the root command's help.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cstdio>
 
 #include "commands/commands.h"
+#include "noisefarm/environment.h"
 #include "noisefarm/error.h"
+#include "noisefarm/fractal_registry.h"
+#include "noisefarm/noise_registry.h"
 
 namespace noisefarm::cli {
 
@@ -76,6 +80,40 @@ void GlobalOptions::trace(const std::string& message) const {
 
 void GlobalOptions::warn(const std::string& message) {
   std::fprintf(stderr, "WARNING: %s\n", printable(message).c_str());
+}
+
+std::string rootFooter(bool environment) {
+  std::string text =
+      "\nExamples:\n"
+      "  noisefarm render                                 48 looping frames of fire to ./out/\n"
+      "  noisefarm render examples/perlin.toml --set output.width=1920 --set pattern.seed=7\n"
+      "  noisefarm validate examples/perlin.toml          check a job without rendering\n"
+      "  noisefarm render --set pattern.type=fbm --set pattern.octaves=auto \\\n"
+      "      --set pattern.noise.type=simplex             fBm of simplex noise\n"
+      "  echo 0.5,1.25,3 | noisefarm sample --noise perlin-improved\n"
+      "  noisefarm devices --json                         list OpenCL devices for scripts\n"
+      "  noisefarm farm slurm job.toml --chunks 8 --submit   render on a Slurm cluster\n"
+      "  noisefarm bench                                  this machine's noise and EXR throughput\n"
+      "  noisefarm analyze --noise simplex                spectrum, histogram, seams: "
+      "analysis.png\n"
+      "\nExit codes: 0 success, 1 render failure (retryable), 2 bad arguments or job (not\n"
+      "retryable), 3 output I/O failure (disk full, permissions), 130/143 SIGINT/SIGTERM.\n"
+      "Errors are printed as `ERROR: ...` on stderr.\n"
+      "\nNoise types in this build:\n";
+  for (const NoiseInfo& noise : noiseRegistry()) {
+    text += fmt::format("  {:<20} {:<8} {}\n", noise.name,
+                        fmt::format("{}D", fmt::join(noise.dimensions, "/")), noise.summary);
+  }
+  text += "\nFractals of any pointwise noise (its [pattern.noise] table):\n";
+  for (const FractalInfo& fractal : fractalRegistry()) {
+    text += fmt::format("  {:<20} {}\n", fractal.name, fractal.summary);
+  }
+  text += "\nDevices: run `noisefarm devices`. Job keys: run `noisefarm schema`.\n";
+  if (environment) {
+    text += "\nEnvironment:\n" + entriesText(environmentVariables()) + "\nFiles:\n" +
+            entriesText(keptFiles());
+  }
+  return text;
 }
 
 }  // namespace noisefarm::cli

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands/commands.h"
+#include "noisefarm/environment.h"
 #include "noisefarm/error.h"
 #include "noisefarm/version.h"
 
@@ -84,8 +85,12 @@ std::string manPage(const CLI::App& root) {
   }
   out << ".SH EXIT STATUS\n.nf\n"
       << roff(exitCodesText()) << ".fi\n"
+      << ".SH ENVIRONMENT\n.nf\n"
+      << roff(entriesText(environmentVariables())) << ".fi\n"
+      << ".SH FILES\n.nf\n"
+      << roff(entriesText(keptFiles())) << ".fi\n"
       << ".SH NOTES\n.nf\n"
-      << roff(root.get_footer()) << "\n.fi\n"
+      << roff(rootFooter(/*environment=*/false)) << "\n.fi\n"
       << ".SH SEE ALSO\nThe documentation under docs/ in the source tree: jobs.md (every job key, "
          "also `noisefarm schema`), patterns.md, noise.md, farm.md, performance.md.\n";
   return out.str();

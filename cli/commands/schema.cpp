@@ -46,17 +46,6 @@ void printTable(const std::string& title, const std::vector<KeySpec>& keys, bool
 
 }  // namespace
 
-std::vector<SchemaSection> schemaSections() {
-  std::vector<SchemaSection> sections;
-  for (const TableSpec& table : jobSchema()) {
-    sections.push_back(
-        {table.name, fmt::format("[{}]: {}", table.name, table.summary), table.keys});
-  }
-  for (const PatternKeys& keys : patternKeys())
-    sections.push_back({"pattern", keys.title, keys.keys});
-  return sections;
-}
-
 Command addSchemaCommand(CLI::App& parent, const GlobalOptions&) {
   auto markdown = std::make_shared<bool>(false);
   CLI::App* app = parent.add_subcommand("schema", "List every job key, its default and its values");

@@ -83,11 +83,13 @@ std::vector<Found> discover() {
       continue;  // a platform with no usable device (CL_DEVICE_NOT_FOUND)
     }
     const std::string platform_name = platforms[p].getInfo<CL_PLATFORM_NAME>();
+    const std::string platform_version = platforms[p].getInfo<CL_PLATFORM_VERSION>();
     for (std::size_t d = 0; d < devices.size(); ++d) {
       const cl::Device& device = devices[d];
       DeviceInfo info;
       info.id = fmt::format("{}:{}", p, d);
       info.platform = platform_name;
+      info.platform_version = platform_version;
       info.name = device.getInfo<CL_DEVICE_NAME>();
       info.type = typeName(device.getInfo<CL_DEVICE_TYPE>());
       info.vendor = device.getInfo<CL_DEVICE_VENDOR>();
@@ -108,8 +110,8 @@ std::vector<Found> discover() {
       applyFormFromEnvironment(info);
       (void)detail::cacheBytes();  // a bad $NOISEFARM_CACHE_MIB fails here, before any work
       // Some drivers pad names with spaces or NULs.
-      for (std::string* text : {&info.platform, &info.name, &info.vendor, &info.driver_version,
-                                &info.opencl_c_version}) {
+      for (std::string* text : {&info.platform, &info.platform_version, &info.name, &info.vendor,
+                                &info.driver_version, &info.opencl_c_version}) {
         while (!text->empty() && (text->back() == '\0' || text->back() == ' ')) text->pop_back();
       }
       found.push_back({std::move(info), device});
@@ -133,7 +135,7 @@ std::shared_ptr<Device::Impl> open(Found found) {
 
 const DeviceInfo& Device::info() const { return impl_->info; }
 
-std::string devicesJson(std::span<const DeviceInfo> devices) {
+std::string devicesJson(Span<const DeviceInfo> devices) {
   nlohmann::json list = nlohmann::json::array();
   for (const DeviceInfo& d : devices) {
     list.push_back({{"id", d.id},
@@ -161,7 +163,7 @@ std::vector<DeviceInfo> listDevices() {
   });
 }
 
-std::vector<Device> openDevices(std::span<const std::string> ids) {
+std::vector<Device> openDevices(Span<const std::string> ids) {
   std::vector<Found> found = cl_util::checked("listing OpenCL devices", discover);
   if (found.empty()) {
     throw Error(

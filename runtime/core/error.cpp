@@ -6,7 +6,7 @@
 
 namespace noisefarm {
 
-std::span<const ExitCodeMeaning> exitCodeMeanings() {
+Span<const ExitCodeMeaning> exitCodeMeanings() {
   static constexpr ExitCodeMeaning kMeanings[] = {
       {"0", "every requested frame is written (or was, with `--resume`)", "-"},
       {"1", "render failure: no device could render (an OpenCL error, a device out of memory)",

@@ -578,6 +578,15 @@ FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_
   }
 }
 
+std::string openExrVersion() {
+  int major = 0;
+  int minor = 0;
+  int patch = 0;
+  const char* extra = nullptr;
+  exr_get_library_version(&major, &minor, &patch, &extra);
+  return fmt::format("{}.{}.{}{}", major, minor, patch, extra != nullptr ? extra : "");
+}
+
 FrameBuffer readExr(const std::filesystem::path& path, std::int64_t max_pixels) {
   try {
     RegularFileStream stream(path);

@@ -32,7 +32,7 @@ bool removeIfOwnerGone(const std::filesystem::path& temporary) {
 
 }  // namespace
 
-std::size_t removeStaleTemporaries(std::span<const std::filesystem::path> finals) {
+std::size_t removeStaleTemporaries(Span<const std::filesystem::path> finals) {
   // Each folder is listed once, however many frames it holds.
   std::map<std::filesystem::path, std::set<std::string>> prefixes;
   for (const std::filesystem::path& final : finals) {

@@ -270,7 +270,7 @@ std::filesystem::path OutputSettings::lockPath() const {
 }
 
 Job parseJob(std::string_view toml_text, const std::string& source_name,
-             std::span<const std::string> overrides, const std::filesystem::path& folder,
+             Span<const std::string> overrides, const std::filesystem::path& folder,
              const JobLimits& limits) {
   checkUtf8(toml_text, source_name);
   detail::checkTomlBounds(toml_text, source_name);
@@ -440,7 +440,7 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   return job;
 }
 
-Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides,
+Job loadJob(const std::filesystem::path& file, Span<const std::string> overrides,
             const JobLimits& limits) {
   const detail::RegularFile job_file(file);
   if (!job_file.ok()) {

@@ -269,11 +269,22 @@ std::string_view defaultJobText() {
   return kText;
 }
 
-std::string_view defaultJobFor(std::span<const std::string> overrides) {
+std::string_view defaultJobFor(Span<const std::string> overrides) {
   const bool own_type = std::any_of(overrides.begin(), overrides.end(), [](const std::string& set) {
     return set.starts_with("pattern.type=");
   });
   return own_type ? std::string_view() : defaultJobText();
+}
+
+std::vector<SchemaSection> schemaSections() {
+  std::vector<SchemaSection> sections;
+  for (const TableSpec& table : jobSchema()) {
+    sections.push_back(
+        {table.name, fmt::format("[{}]: {}", table.name, table.summary), table.keys});
+  }
+  for (const PatternKeys& keys : patternKeys())
+    sections.push_back({"pattern", keys.title, keys.keys});
+  return sections;
 }
 
 }  // namespace noisefarm

@@ -31,7 +31,7 @@ Range scaled(Range r, double factor) {
 
 }  // namespace
 
-std::span<const FractalInfo> fractalRegistry() {
+Span<const FractalInfo> fractalRegistry() {
   static const std::vector<FractalInfo> kRegistry = {
       {
           .name = "fbm",

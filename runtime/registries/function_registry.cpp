@@ -7,7 +7,7 @@
 
 namespace noisefarm {
 
-std::span<const FunctionInfo> functionRegistry() {
+Span<const FunctionInfo> functionRegistry() {
   static const std::vector<FunctionInfo> kRegistry = {
       {"identity",
        "x: a linear ramp along x (shading shows [-2, 2])",

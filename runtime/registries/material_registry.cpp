@@ -40,7 +40,7 @@ int loopOf(const std::map<std::string, Value>& params) {
 
 }  // namespace
 
-std::span<const MaterialInfo> materialRegistry() {
+Span<const MaterialInfo> materialRegistry() {
   static const std::vector<MaterialInfo> kRegistry = {
       {.name = "marble",
        .summary = "sin(2 pi bands y + strength t): the lecture's sin(y) source plus turbulence",

@@ -130,7 +130,7 @@ double valueAxisBound(const Params& params) {
 
 }  // namespace
 
-std::span<const NoiseInfo> noiseRegistry() {
+Span<const NoiseInfo> noiseRegistry() {
   static const std::vector<NoiseInfo> kRegistry = {
       {
           .name = "white",

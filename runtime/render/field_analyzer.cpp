@@ -300,7 +300,7 @@ FieldAnalyzer::FieldAnalyzer(const Device& device, int width, int height, Analys
 
 FieldAnalyzer::~FieldAnalyzer() = default;
 
-void FieldAnalyzer::add(std::span<const float> values, int pitch) {
+void FieldAnalyzer::add(Span<const float> values, int pitch) {
   Impl& impl = *impl_;
   if (pitch < impl.width ||
       values.size() < static_cast<std::size_t>(impl.height - 1) * pitch + impl.width) {

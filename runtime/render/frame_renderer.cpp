@@ -641,12 +641,12 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
 }  // namespace
 
 std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
-                               std::span<const double> coordinates, std::vector<float>* gradients) {
+                               Span<const double> coordinates, std::vector<float>* gradients) {
   return samplePoints(device, noiseNode(spec), coordinates, gradients, "--noise", 0.0);
 }
 
 std::vector<float> samplePattern(const Device& device, const PatternNode& root,
-                                 std::span<const double> coordinates, std::vector<float>* gradients,
+                                 Span<const double> coordinates, std::vector<float>* gradients,
                                  double time) {
   return samplePoints(device, root, coordinates, gradients, root.path + ".type", time);
 }

@@ -7,8 +7,8 @@
 
 namespace noisefarm {
 
-SequenceStats renderSequence(std::span<const Device> devices, const Job& job,
-                             std::span<const std::int64_t> frames, const SequenceOptions& options) {
+SequenceStats renderSequence(Span<const Device> devices, const Job& job,
+                             Span<const std::int64_t> frames, const SequenceOptions& options) {
   std::vector<SequenceDevice> sources;
   for (const Device& device : devices) {
     sources.push_back({device.info().id, [&device, &job, &options] {

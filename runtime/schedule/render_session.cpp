@@ -61,7 +61,7 @@ std::uint64_t availableHostBytes() {
 
 }  // namespace
 
-RenderSession::RenderSession(const Job& job, std::span<const std::int64_t> frames,
+RenderSession::RenderSession(const Job& job, Span<const std::int64_t> frames,
                              SessionOptions options)
     : job_(job), options_(std::move(options)), frames_(frames.begin(), frames.end()) {
   if (!options_.files) return;

@@ -342,13 +342,12 @@ class Scheduler {
 
 }  // namespace
 
-SequenceStats renderFrames(std::span<const SequenceDevice> devices,
-                           std::span<const std::int64_t> frames, const SequenceOptions& options) {
+SequenceStats renderFrames(Span<const SequenceDevice> devices, Span<const std::int64_t> frames,
+                           const SequenceOptions& options) {
   return Scheduler(devices, frames, options).run();
 }
 
-std::size_t batchSize(double seconds_per_frame, std::span<const double> working,
-                      std::size_t remaining) {
+std::size_t batchSize(double seconds_per_frame, Span<const double> working, std::size_t remaining) {
   double total_speed = 0;
   for (const double seconds : working) {
     if (seconds <= 0) return 1;

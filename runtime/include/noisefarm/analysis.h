@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <span>
 #include <vector>
 
 #include "noisefarm/device.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
@@ -92,7 +92,7 @@ class FieldAnalyzer {
   FieldAnalyzer& operator=(const FieldAnalyzer&) = delete;
 
   // One frame's values, `pitch` floats from one row to the next.
-  void add(std::span<const float> values, int pitch);
+  void add(Span<const float> values, int pitch);
   // Throws Error (kBadInput) when no frame, or no finite value, was added.
   Analysis finish();
 

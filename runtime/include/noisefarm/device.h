@@ -4,15 +4,17 @@
 
 #include <cstdint>
 #include <memory>
-#include <span>
 #include <string>
 #include <vector>
+
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
 struct DeviceInfo {
   std::string id;  // "P:D", platform and device index: stable while the installed ICDs are
   std::string platform;
+  std::string platform_version;  // e.g. "OpenCL 3.0 PoCL 3.1+debian Linux, ..."
   std::string name;
   std::string type;  // "cpu", "gpu", "accelerator" or "other"
   std::string vendor;
@@ -36,7 +38,7 @@ std::vector<DeviceInfo> listDevices();
 
 // The devices as a JSON array of objects, one key a field ("global_memory_bytes", ...): what
 // `noisefarm devices --json` prints and the Python module's devices() returns.
-std::string devicesJson(std::span<const DeviceInfo> devices);
+std::string devicesJson(Span<const DeviceInfo> devices);
 
 // One opened device: its context, an in-order queue and the programs built for it. Cheap to
 // copy; copies share the device.
@@ -54,7 +56,7 @@ class Device {
 
 // Opens the devices with the given ids, or every device when `ids` is empty. Throws JobError
 // naming `--device` and the ids that exist when an id is unknown, Error when there is none.
-std::vector<Device> openDevices(std::span<const std::string> ids = {});
+std::vector<Device> openDevices(Span<const std::string> ids = {});
 
 // Replaces every CPU device of at least `units` compute units by sub-devices of `units` each
 // (clCreateSubDevices, partitioned equally; as many as fit), each with its own context and

@@ -2,10 +2,11 @@
 // The exceptions the runtime throws; each maps to one of the CLI's documented exit codes.
 #pragma once
 
-#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
@@ -25,7 +26,7 @@ struct ExitCodeMeaning {
   const char* meaning;
   const char* retry;
 };
-std::span<const ExitCodeMeaning> exitCodeMeanings();
+Span<const ExitCodeMeaning> exitCodeMeanings();
 // The table in Markdown, as the docs show it.
 std::string exitCodesMarkdown();
 // The table as plain lines ("  2    bad job ... (retry: no)"), for --help and the manual page.

@@ -6,13 +6,13 @@
 
 #include <functional>
 #include <map>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "noisefarm/range.h"
 #include "noisefarm/schema.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
@@ -25,16 +25,16 @@ struct FractalInfo {
   std::vector<KeySpec> params;
   // The range of the sum from the basis noise's range, the octaves' amplitudes and the
   // parameters (its own, filled in).
-  std::function<Range(Range basis, std::span<const double> amplitudes,
+  std::function<Range(Range basis, Span<const double> amplitudes,
                       const std::map<std::string, Value>& params)>
       range;
   // What shading maps onto black..white, from the basis noise's display range; empty: range.
-  std::function<Range(Range basis_display, std::span<const double> amplitudes,
+  std::function<Range(Range basis_display, Span<const double> amplitudes,
                       const std::map<std::string, Value>& params)>
       display_range;
 };
 
-std::span<const FractalInfo> fractalRegistry();
+Span<const FractalInfo> fractalRegistry();
 
 // The entry named `name`, or nullptr.
 const FractalInfo* findFractal(std::string_view name);

@@ -3,11 +3,11 @@
 // of their own, the sources of warps, and the f of the modulating form.
 #pragma once
 
-#include <span>
 #include <string>
 #include <string_view>
 
 #include "noisefarm/range.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
@@ -18,7 +18,7 @@ struct FunctionInfo {
   Range range;           // of its values, or (unbounded ones) what shading shows
 };
 
-std::span<const FunctionInfo> functionRegistry();
+Span<const FunctionInfo> functionRegistry();
 
 // The entry named `name`, or nullptr.
 const FunctionInfo* findFunction(std::string_view name);

@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +16,7 @@
 #include "noisefarm/pattern.h"
 #include "noisefarm/ramp.h"
 #include "noisefarm/schema.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
@@ -80,21 +80,31 @@ struct Job {
 // The tables and keys a job file accepts; `pattern` grows by the keys of its `type`.
 std::vector<TableSpec> jobSchema();
 
+// Every job key, section by section: a table's keys, or those of one pattern type (`table`
+// "pattern" for all of them), as `noisefarm schema`, the completion script and Python's
+// schema() list them.
+struct SchemaSection {
+  std::string table;
+  std::string title;
+  std::vector<KeySpec> keys;
+};
+std::vector<SchemaSection> schemaSections();
+
 // The TOML text of the built-in default job (looping fire).
 std::string_view defaultJobText();
 
 // What a job without a file starts from, before `overrides`: the built-in default job, unless
 // they set pattern.type, whose job then starts from the schema's defaults alone (nothing of the
 // fire's: seed 0, one frame, no motion), as a job file naming only that type would.
-std::string_view defaultJobFor(std::span<const std::string> overrides);
+std::string_view defaultJobFor(Span<const std::string> overrides);
 
 // Parses, overrides (each "table.key=value", the value a TOML literal or a bare string) and
 // validates, reading the pattern's input images (their paths relative to `folder`). Throws
 // JobError naming the key, the allowed values and, where known, file:line.
 Job parseJob(std::string_view toml_text, const std::string& source_name,
-             std::span<const std::string> overrides = {}, const std::filesystem::path& folder = {},
+             Span<const std::string> overrides = {}, const std::filesystem::path& folder = {},
              const JobLimits& limits = {});
-Job loadJob(const std::filesystem::path& file, std::span<const std::string> overrides = {},
+Job loadJob(const std::filesystem::path& file, Span<const std::string> overrides = {},
             const JobLimits& limits = {});
 
 // Checks that the output folder exists or can be created, and is writable; creates nothing.

@@ -6,13 +6,13 @@
 #include <array>
 #include <functional>
 #include <map>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "noisefarm/range.h"
 #include "noisefarm/schema.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
@@ -44,7 +44,7 @@ struct MaterialInfo {
   Matrix background;  // and the background
 };
 
-std::span<const MaterialInfo> materialRegistry();
+Span<const MaterialInfo> materialRegistry();
 
 // The entry named `name`, or nullptr.
 const MaterialInfo* findMaterial(std::string_view name);

@@ -5,13 +5,13 @@
 
 #include <functional>
 #include <map>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "noisefarm/range.h"
 #include "noisefarm/schema.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
@@ -67,7 +67,7 @@ struct NoiseInfo {
   std::string dimensionsText() const;  // "1, 2, 3, 4"
 };
 
-std::span<const NoiseInfo> noiseRegistry();
+Span<const NoiseInfo> noiseRegistry();
 
 // The entry named `name`, or nullptr.
 const NoiseInfo* findNoise(std::string_view name);

@@ -7,13 +7,13 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "noisefarm/frame_buffer.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 namespace detail {
@@ -71,6 +71,9 @@ OutOfRange writeExr(const std::filesystem::path& path, const FrameBuffer& image,
 // Reads an EXR file as RGBA (luminance as grey, no alpha as opaque), at most `max_pixels`.
 // Throws Error (exit code 3) saying why it cannot.
 FrameBuffer readExr(const std::filesystem::path& path, std::int64_t max_pixels = kMaxPixels);
+
+// The version of the OpenEXR library loaded ("3.1.5"), for --version.
+std::string openExrVersion();
 
 // What a frame's file holds, for --resume: nothing, this frame of this job complete, damage
 // (truncated or unreadable), or another job's or frame's pixels.
@@ -143,7 +146,7 @@ std::string readTextFile(const std::filesystem::path& path, std::size_t max_byte
 // beside each) whose writer is gone (a live one holds a lock on each), so that a second run of
 // the same frames never deletes the first's; and only these paths' own, so that other tasks
 // writing other frames into the same folder keep theirs. Returns how many were removed.
-std::size_t removeStaleTemporaries(std::span<const std::filesystem::path> finals);
+std::size_t removeStaleTemporaries(Span<const std::filesystem::path> finals);
 
 // Removes the temporary file of every output this process is writing, and of any it starts
 // writing from now on: for a process about to end at once (a stop's deadline passed), so that it

@@ -9,13 +9,13 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <span>
 #include <string>
 #include <vector>
 
 #include "noisefarm/frame_buffer.h"
 #include "noisefarm/job.h"
 #include "noisefarm/sequence.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 namespace detail {
@@ -39,7 +39,7 @@ class RenderSession {
  public:
   // Plans `frames` (some of `job`'s): removes what a killed run left of writing their files and,
   // with options.resume, leaves out those already written whole by this job.
-  RenderSession(const Job& job, std::span<const std::int64_t> frames, SessionOptions options);
+  RenderSession(const Job& job, Span<const std::int64_t> frames, SessionOptions options);
   ~RenderSession();  // releases the frames claimed
   RenderSession(const RenderSession&) = delete;
   RenderSession& operator=(const RenderSession&) = delete;

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -14,6 +13,7 @@
 #include "noisefarm/frame_source.h"
 #include "noisefarm/job.h"
 #include "noisefarm/pattern.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
@@ -66,13 +66,13 @@ std::string renderProgramSource(const Job& job);
 // point). The host splits each coordinate into a lattice cell and a float fraction. Throws
 // JobError for a whole-image noise, which has no values at single points.
 std::vector<float> sampleNoise(const Device& device, const NoiseSpec& spec,
-                               std::span<const double> coordinates,
+                               Span<const double> coordinates,
                                std::vector<float>* gradients = nullptr);
 
 // The same for a pattern tree at `time` seconds (what nodes that animate their children
 // read); a fractal with auto octaves has no pixel to follow here, so it is a JobError.
 std::vector<float> samplePattern(const Device& device, const PatternNode& root,
-                                 std::span<const double> coordinates,
+                                 Span<const double> coordinates,
                                  std::vector<float>* gradients = nullptr, double time = 0.0);
 
 }  // namespace noisefarm

@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -18,6 +17,7 @@
 #include "noisefarm/frame_source.h"
 #include "noisefarm/job.h"
 #include "noisefarm/renderer.h"
+#include "noisefarm/span.h"
 
 namespace noisefarm {
 
@@ -76,8 +76,8 @@ struct SequenceOptions {
 // sleeps F - 1 times each frame's render time); "ID:fail-at=build|allocate|enqueue|map|read"
 // fails that OpenCL call ("profile": the driver gives no timings, and the frame is rendered all
 // the same); several faults are separated by commas (runtime/cl/fault_injection.h).
-SequenceStats renderSequence(std::span<const Device> devices, const Job& job,
-                             std::span<const std::int64_t> frames, const SequenceOptions& options);
+SequenceStats renderSequence(Span<const Device> devices, const Job& job,
+                             Span<const std::int64_t> frames, const SequenceOptions& options);
 
 // A device as the scheduler sees it: its id (for stats and messages) and how to open its
 // frame source, which may throw Error: the device then leaves the job before any frame.
@@ -90,16 +90,15 @@ struct SequenceDevice {
 // sources (tests run it with fakes of chosen speeds and failures). The sources are opened one
 // after another before any frame; each is then driven by a thread of its own, two frames in
 // flight, and closed before this returns.
-SequenceStats renderFrames(std::span<const SequenceDevice> devices,
-                           std::span<const std::int64_t> frames, const SequenceOptions& options);
+SequenceStats renderFrames(Span<const SequenceDevice> devices, Span<const std::int64_t> frames,
+                           const SequenceOptions& options);
 
 // The scheduler's batch policy: the frames a device takes next, from its measured seconds a
 // frame and those of every device still rendering (itself among them; 0: not measured yet), with
 // `remaining` frames not yet taken. A quarter of its fair share by speed, so that batches shrink
 // towards the end and no device holds a long batch while another idles; at least one, and one
 // until every device has been measured.
-std::size_t batchSize(double seconds_per_frame, std::span<const double> working,
-                      std::size_t remaining);
+std::size_t batchSize(double seconds_per_frame, Span<const double> working, std::size_t remaining);
 
 // The most host memory, in bytes, a sequence of `job` holds on `devices` devices: the frames in
 // flight and queued for the writers (however long the sequence: the queue is bounded) and the
