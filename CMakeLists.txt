@@ -49,6 +49,10 @@ pkg_check_modules(libdeflate REQUIRED IMPORTED_TARGET libdeflate)
 # The figures of `plot` and `analyze`: their lines, axes and text (the command-line tool only).
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
+# Optional: output.colorspace and preview.view through a studio's OpenColorIO config ($OCIO).
+# Debian's package puts its CMake config straight in /usr/share/cmake, where find_package does
+# not look, so it is found through its pkg-config file.
+pkg_check_modules(OpenColorIO IMPORTED_TARGET OpenColorIO>=2.1)
 find_file(NOISEFARM_CLHPP CL/opencl.hpp REQUIRED)
 if(NOISEFARM_BUILD_PYTHON)
   # Debian's Python, whose packages (NumPy, pytest) setup.sh installs, rather than whichever

@@ -20,8 +20,10 @@ namespace {
 // platform with its version (PoCL's names its own), one line each. The first line is
 // "noisefarm VERSION", which scripts read.
 std::string versionText() {
-  std::string text = fmt::format("noisefarm {}\ncommit {}\nOpenEXR {}", noisefarm::kVersion,
-                                 noisefarm::kCommit, noisefarm::openExrVersion());
+  const std::string ocio = noisefarm::openColorIoVersion();
+  std::string text =
+      fmt::format("noisefarm {}\ncommit {}\nOpenEXR {}\nOpenColorIO {}", noisefarm::kVersion,
+                  noisefarm::kCommit, noisefarm::openExrVersion(), ocio.empty() ? "none" : ocio);
   std::vector<std::string> platforms;
   for (const noisefarm::DeviceInfo& device : noisefarm::listDevices()) {
     const std::string line = fmt::format(
@@ -46,10 +48,10 @@ int run(int argc, char** argv) {
                            "OpenCL device to OpenEXR sequences",
                            noisefarm::kVersion),
                "noisefarm"};
-  app.footer(noisefarm::cli::rootFooter(/*environment=*/true));
+  app.footer(noisefarm::cli::rootFooter(/*sections=*/true));
   app.set_version_flag("--version", versionText,
-                       "print the version, the commit, and the "
-                       "OpenEXR and OpenCL platforms it runs with");
+                       "print the version and commit, the OpenEXR and OpenColorIO libraries and "
+                       "the OpenCL platforms it runs with");
   app.require_subcommand(1);
   app.fallthrough();
   app.add_option(

@@ -21,8 +21,8 @@ add_library(noisefarm_runtime SHARED
   cl/device.cpp cl/fault_injection.cpp cl/kernel_sources.cpp cl/program_cache.cpp cl/real_fft.cpp
   cl/status.cpp
   # io: files in and out
-  io/csv_writer.cpp io/exr_writer.cpp io/input_image.cpp io/png_writer.cpp io/temporaries.cpp
-  io/video_preview.cpp
+  io/color_management.cpp io/csv_writer.cpp io/exr_writer.cpp io/input_image.cpp
+  io/png_writer.cpp io/temporaries.cpp io/video_preview.cpp
   # registries: what noises, fractals, functions, materials and ramps exist
   registries/convolution_filter.cpp registries/fractal_registry.cpp
   registries/function_registry.cpp registries/material_registry.cpp registries/noise_registry.cpp
@@ -56,6 +56,10 @@ target_include_directories(noisefarm_runtime
 # VFX Reference Platform's standard that Nuke, Houdini and Maya plugins are built with.
 target_compile_features(noisefarm_runtime PUBLIC cxx_std_17)
 target_compile_definitions(noisefarm_runtime PRIVATE CL_TARGET_OPENCL_VERSION=120)
+if(OpenColorIO_FOUND)
+  target_link_libraries(noisefarm_runtime PRIVATE PkgConfig::OpenColorIO)
+  target_compile_definitions(noisefarm_runtime PRIVATE NOISEFARM_HAS_OCIO)
+endif()
 # VkFFT's OpenCL backend, for cl/real_fft.cpp (the only file that includes vkFFT.h).
 add_library(noisefarm_vkfft INTERFACE)
 target_include_directories(noisefarm_vkfft SYSTEM INTERFACE ${NOISEFARM_VKFFT_INCLUDE_DIR})

@@ -14,7 +14,7 @@ packages=(
   libopenexr-dev libdeflate-dev openexr openimageio-tools ffmpeg
   catch2 libbenchmark-dev libnoise-dev
   libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev libpng-dev libvkfft-dev
-  libcairo2-dev fonts-dejavu-core
+  libcairo2-dev fonts-dejavu-core libopencolorio-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-openimageio
 )
 if [ "${1:-}" = "--ci" ]; then

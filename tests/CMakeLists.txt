@@ -13,6 +13,7 @@ add_executable(noisefarm_tests
   cli_test.cpp
   cross_device_test.cpp
   device_form_test.cpp
+  color_test.cpp
   exr_test.cpp
   farm_test.cpp
   hostile_test.cpp
@@ -46,6 +47,7 @@ add_executable(noisefarm_tests
   noise/white_test.cpp
   support/cli_runner.cpp
   support/golden.cpp
+  support/png_reader.cpp
   support/spectrum.cpp
   support/test_device.cpp)
 target_include_directories(noisefarm_tests PRIVATE .)

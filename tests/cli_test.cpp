@@ -6,7 +6,6 @@
 #include <ImfInputFile.h>
 #include <catch2/catch.hpp>
 
-#include <png.h>
 #include <algorithm>
 #include <chrono>
 #include <fstream>
@@ -19,6 +18,7 @@
 #include "noisefarm/version.h"
 #include "support/cli_runner.h"
 #include "support/golden.h"
+#include "support/png_reader.h"
 
 using namespace noisefarm;
 using Catch::Matchers::Contains;
@@ -36,22 +36,8 @@ type = "perlin-improved"
 seed = 4
 )";
 
-// A PNG's width, height and 8-bit RGB pixels; zero size when it cannot be read.
-struct Png {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;
-};
-
-Png readPng(const std::filesystem::path& path) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) return {};
-  png.format = PNG_FORMAT_RGB;
-  Png result{static_cast<int>(png.width), static_cast<int>(png.height),
-             std::vector<std::uint8_t>(PNG_IMAGE_SIZE(png))};
-  if (!png_image_finish_read(&png, nullptr, result.rgb.data(), 0, nullptr)) return {};
-  return result;
-}
+using test::Png;
+using test::readPng;
 
 // The runs of consecutive rows y0 <= y < y1 with ink (a channel below 160) in columns
 // x0 <= x < x1: the lines of text, or of ticks, a margin holds.
@@ -867,6 +853,8 @@ TEST_CASE(
                          std::regex("commit ([0-9a-f]{12}(-dirty)?|.+-g[0-9a-f]{12}.*|unknown)")));
   std::getline(lines, line);
   CHECK(std::regex_match(line, std::regex(R"(OpenEXR 3\.\d+\.\d+.*)")));
+  std::getline(lines, line);
+  CHECK(std::regex_match(line, std::regex(R"(OpenColorIO (2\.\d+\.\d+.*|none))")));
   const std::vector<noisefarm::DeviceInfo> devices = noisefarm::listDevices();
   if (devices.empty()) {
     CHECK_THAT(version.out, Contains("OpenCL: no platform found"));

@@ -15,9 +15,9 @@
 
 namespace noisefarm::cli {
 
-// The root command's --help footer: examples, the noise and fractal types, then (with
-// `environment`) the environment variables and files, which the manual has sections for.
-std::string rootFooter(bool environment);
+// The root command's --help footer: examples, the noise and fractal types and, with `sections`,
+// what the manual has sections of its own for: the exit codes, environment variables and files.
+std::string rootFooter(bool sections);
 
 // Options that apply to every subcommand.
 struct GlobalOptions {

@@ -82,7 +82,7 @@ void GlobalOptions::warn(const std::string& message) {
   std::fprintf(stderr, "WARNING: %s\n", printable(message).c_str());
 }
 
-std::string rootFooter(bool environment) {
+std::string rootFooter(bool sections) {
   std::string text =
       "\nExamples:\n"
       "  noisefarm render                                 48 looping frames of fire to ./out/\n"
@@ -96,10 +96,9 @@ std::string rootFooter(bool environment) {
       "  noisefarm bench                                  this machine's noise and EXR throughput\n"
       "  noisefarm analyze --noise simplex                spectrum, histogram, seams: "
       "analysis.png\n"
-      "\nExit codes: 0 success, 1 render failure (retryable), 2 bad arguments or job (not\n"
-      "retryable), 3 output I/O failure (disk full, permissions), 130/143 SIGINT/SIGTERM.\n"
-      "Errors are printed as `ERROR: ...` on stderr.\n"
-      "\nNoise types in this build:\n";
+      "\nErrors are printed as `ERROR: ...` on stderr.";
+  if (sections) text += " Exit codes:\n" + exitCodesText();
+  text += "\nNoise types in this build:\n";
   for (const NoiseInfo& noise : noiseRegistry()) {
     text += fmt::format("  {:<20} {:<8} {}\n", noise.name,
                         fmt::format("{}D", fmt::join(noise.dimensions, "/")), noise.summary);
@@ -109,7 +108,7 @@ std::string rootFooter(bool environment) {
     text += fmt::format("  {:<20} {}\n", fractal.name, fractal.summary);
   }
   text += "\nDevices: run `noisefarm devices`. Job keys: run `noisefarm schema`.\n";
-  if (environment) {
+  if (sections) {
     text += "\nEnvironment:\n" + entriesText(environmentVariables()) + "\nFiles:\n" +
             entriesText(keptFiles());
   }

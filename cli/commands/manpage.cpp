@@ -90,7 +90,7 @@ std::string manPage(const CLI::App& root) {
       << ".SH FILES\n.nf\n"
       << roff(entriesText(keptFiles())) << ".fi\n"
       << ".SH NOTES\n.nf\n"
-      << roff(rootFooter(/*environment=*/false)) << "\n.fi\n"
+      << roff(rootFooter(/*sections=*/false)) << "\n.fi\n"
       << ".SH SEE ALSO\nThe documentation under docs/ in the source tree: jobs.md (every job key, "
          "also `noisefarm schema`), patterns.md, noise.md, farm.md, performance.md.\n";
   return out.str();

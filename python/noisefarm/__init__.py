@@ -121,7 +121,8 @@ def sample_grid(noise: Noise, shape: Sequence[int], *,
 def render_image(job: Job = None, *, frame: int = 1, overrides: Sequence[str] = (),
                  device: Optional[str] = None) -> np.ndarray:
     """Renders one frame of ``job`` without writing anything: a ``(height, width, 4)`` float32
-    array of premultiplied linear RGBA (Rec. 709 primaries), row 0 at the top. ``overrides``:
+    array of premultiplied linear RGBA (Rec. 709 primaries, as rendered: ``output.colorspace``
+    converts the files only), row 0 at the top. ``overrides``:
     ``"table.key=value"`` texts, as ``--set`` takes them; ``device``: an id from
     :func:`devices` (default: the first)."""
     return _core.render_image(job, frame=frame, overrides=list(overrides), device=device)

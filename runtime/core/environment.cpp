@@ -34,6 +34,9 @@ Span<const EnvironmentEntry> environmentVariables() {
        "development)"},
       {"NOISEFARM_FAULT",
        "inject OpenCL faults, e.g. enqueue:3 (the tests of fault handling; never on a farm)"},
+      {"OCIO",
+       "the OpenColorIO config (config.ocio) that output.colorspace, preview.display and "
+       "preview.view name colour spaces, displays and views of"},
       {"OCL_ICD_VENDORS", "where the OpenCL ICD loader looks for drivers (ocl-icd's own)"},
   };
   return kVariables;

@@ -54,11 +54,6 @@
 namespace noisefarm {
 namespace {
 
-// The colour space of every frame: linear light with Rec. 709's (sRGB's) primaries and D65
-// white, said in the file as OpenEXR's chromaticities (red, green, blue, white: x, y each).
-constexpr exr_attr_chromaticities_t kRec709 = {0.6400f, 0.3300f, 0.3000f, 0.6000f,
-                                               0.1500f, 0.0600f, 0.3127f, 0.3290f};
-
 // "YYYY:MM:DD HH:MM:SS" local time, as capDate requires; SOURCE_DATE_EPOCH, when set, fixes it
 // so that rendering the same job twice can give byte-identical files.
 std::string captureDate() {
@@ -211,10 +206,11 @@ void writeWithImf(detail::AtomicFile& file, const FrameAttributes& attributes,
   header.compression() = compression;
   header.zipCompressionLevel() = format.zip_level;  // DWA deflates its lossless part
   Imf::addFramesPerSecond(header, attributes.fps);
-  Imf::addChromaticities(
-      header,
-      Imf::Chromaticities({kRec709.red_x, kRec709.red_y}, {kRec709.green_x, kRec709.green_y},
-                          {kRec709.blue_x, kRec709.blue_y}, {kRec709.white_x, kRec709.white_y}));
+  if (const std::optional<Chromaticities>& c = format.chromaticities) {
+    Imf::addChromaticities(header,
+                           Imf::Chromaticities({c->red_x, c->red_y}, {c->green_x, c->green_y},
+                                               {c->blue_x, c->blue_y}, {c->white_x, c->white_y}));
+  }
   for (const auto& [name, value] : attributes.strings) {
     header.insert(name, Imf::StringAttribute(value));
   }
@@ -373,7 +369,13 @@ void writeWithCore(detail::AtomicFile& file, const FrameAttributes& attributes,
          return exr_result_t{EXR_ERR_SUCCESS};
        }},
       {"chromaticities",
-       [&] { return exr_attr_set_chromaticities(context, part, "chromaticities", &kRec709); }},
+       [&] {
+         if (!format.chromaticities) return exr_result_t{EXR_ERR_SUCCESS};
+         const Chromaticities& c = *format.chromaticities;
+         const exr_attr_chromaticities_t said = {c.red_x,  c.red_y,  c.green_x, c.green_y,
+                                                 c.blue_x, c.blue_y, c.white_x, c.white_y};
+         return exr_attr_set_chromaticities(context, part, "chromaticities", &said);
+       }},
       {"compression", [&] { return exr_set_compression(context, part, compression); }},
       {"dataWindow", [&] { return exr_set_data_window(context, part, &window); }},
       {"displayWindow", [&] { return exr_set_display_window(context, part, &window); }},

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// 8-bit previews (the tone curve and transfer all previews share) and PNGs of them through libpng's
-// simplified API, written into an AtomicFile.
+// 8-bit previews (the tone curve and transfer all previews share, or OpenColorIO's view) and PNGs
+// of them through libpng's simplified API, written into an AtomicFile.
 #include <png.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/atomic_file.h"
+#include "io/color_management.h"
 #include "noisefarm/error.h"
 #include "noisefarm/output.h"
 
@@ -33,7 +34,23 @@ float shoulder(float c) {
 
 std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, PreviewTone tone) {
   const auto gain = static_cast<float>(std::exp2(tone.exposure));
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(image.width) * image.height * 3);
+  const auto count = static_cast<std::size_t>(image.width) * image.height;
+  std::vector<std::uint8_t> rgb(count * 3);
+  if (!tone.view.empty()) {
+    // OpenColorIO's view: display code values from the exposed colours.
+    std::vector<float> colours(count * 3);
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) {
+        const float* p = image.pixel(x, y);
+        float* out = &colours[(static_cast<std::size_t>(y) * image.width + x) * 3];
+        for (int c = 0; c < 3; ++c) out[c] = p[c] * gain;
+      }
+    }
+    detail::applyView(colours.data(), count, tone);
+    std::transform(colours.begin(), colours.end(), rgb.begin(),
+                   [](float code) { return toCode8(code, /*srgb=*/false); });
+    return rgb;
+  }
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const float* p = image.pixel(x, y);

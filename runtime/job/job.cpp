@@ -17,6 +17,7 @@
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
 #include "core/hash.h"
+#include "io/color_management.h"
 #include "job/pattern_reader.h"
 #include "job/toml_bounds.h"
 #include "job/toml_values.h"
@@ -326,6 +327,11 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
   job.output.compression = compression(std::get<std::string>(out.at("compression")));
   job.output.zip_level = static_cast<int>(std::get<std::int64_t>(out.at("zip_level")));
   job.output.derivatives = std::get<bool>(out.at("derivatives"));
+  job.output.colorspace = std::get<std::string>(out.at("colorspace"));
+  if (!job.output.colorspace.empty()) {
+    detail::checkColorSpace(job.output.colorspace, where("output", "colorspace"),
+                            "output.colorspace");
+  }
   if (job.output.pixels() > limits.max_pixels) {
     throw JobError(
         where("output", "width"), "output.width",
@@ -417,6 +423,17 @@ Job parseJob(std::string_view toml_text, const std::string& source_name,
        }));
   const std::string transfer = std::get<std::string>(preview.at("transfer"));
   job.preview.tone.srgb = transfer == "srgb" || (transfer == "auto" && !job.pattern.ramp.data);
+  // OpenColorIO's view, where one is named or the colours are in a config's colour space
+  // (which the built-in sRGB curve does not know).
+  job.preview.tone.view = std::get<std::string>(preview.at("view"));
+  const std::string display = std::get<std::string>(preview.at("display"));
+  if (!job.preview.tone.view.empty() || !display.empty() || !job.output.colorspace.empty()) {
+    job.preview.tone.display =
+        detail::checkDisplay(display, where("preview", "display"), "preview.display");
+    job.preview.tone.view = detail::checkView(job.preview.tone.display, job.preview.tone.view,
+                                              where("preview", "view"), "preview.view");
+    job.preview.tone.colorspace = job.output.colorspace;
+  }
 
   // The tables in the schema's order, the pattern's tree where [pattern] is.
   std::vector<NodeTable> all;

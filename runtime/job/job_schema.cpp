@@ -110,6 +110,12 @@ TableSpec outputTable() {
                .default_value = false,
                .summary = "add channels dx, dy[, dz[, dw]]: the pattern's analytic gradient in "
                           "noise space (per pixel: multiply by frequency / width)"},
+              {.name = "colorspace",
+               .type = ValueType::kString,
+               .default_value = std::string(),
+               .summary = "the OpenColorIO colour space of $OCIO's config the colours are "
+                          "written in, converted from its scene_linear role (empty: "
+                          "scene-linear Rec. 709, as rendered)"},
           }};
 }
 
@@ -245,6 +251,19 @@ TableSpec previewTable() {
                           "smoothly above 0.8 (shoulder); auto: shoulder when the ramp has "
                           "HDR colours",
                .choices = {"auto", "clip", "shoulder"},
+               .affects_image = false},
+              {.name = "display",
+               .type = ValueType::kString,
+               .default_value = std::string(),
+               .summary = "with $OCIO: the OpenColorIO display whose view previews go through "
+                          "(empty: the config's default display)",
+               .affects_image = false},
+              {.name = "view",
+               .type = ValueType::kString,
+               .default_value = std::string(),
+               .summary = "with $OCIO: the view of that display previews go through, instead "
+                          "of tonemap and transfer (empty: none, unless output.colorspace is "
+                          "set: then the display's default view)",
                .affects_image = false},
               {.name = "transfer",
                .type = ValueType::kString,

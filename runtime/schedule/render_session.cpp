@@ -130,7 +130,9 @@ void RenderSession::write(std::int64_t frame, const FrameBuffer& image) const {
   }
   if (options_.csv) writeCsv(besideFrame(path, ".csv"), image);
   if (frame == job_.output.frames.frames().front() && job_.preview.png) {
-    writePng(besideFrame(path, ".png"), image, job_.preview.tone);
+    PreviewTone tone = job_.preview.tone;
+    tone.colorspace.clear();  // the frame as rendered, not as written
+    writePng(besideFrame(path, ".png"), image, tone);
   }
 }
 

@@ -37,6 +37,9 @@ struct OutputSettings {
   Compression compression = Compression::kZip;
   int zip_level = 4;         // zlib's, 1..9, where the compression deflates
   bool derivatives = false;  // also write the noise-space gradient as channels dx, dy, ...
+  // The OpenColorIO colour space ($OCIO's config) the colours are written in; empty: the
+  // scene-linear Rec. 709 they are rendered in.
+  std::string colorspace;
 
   std::int64_t pixels() const { return std::int64_t{width} * height; }
   // The file of frame `frame`: the placeholder replaced by the zero-padded number.

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -27,6 +28,14 @@ enum class Compression { kNone, kZip, kZips, kPiz, kDwaa, kDwab };
 // How frames are stored: their pixel type, channels and compression (ZIP's deflate level where
 // it deflates), the sequence's frame rate, and the noise axes whose gradient channels (dx, dy,
 // ...) follow the colour when the image carries gradients.
+// A colour space's primaries and white point as CIE xy, as OpenEXR's chromaticities say them.
+struct Chromaticities {
+  float red_x, red_y, green_x, green_y, blue_x, blue_y, white_x, white_y;
+};
+// ITU-R BT.709 (sRGB's) primaries and D65 white: noisefarm's scene-linear colours.
+inline constexpr Chromaticities kRec709Chromaticities = {0.6400f, 0.3300f, 0.3000f, 0.6000f,
+                                                         0.1500f, 0.0600f, 0.3127f, 0.3290f};
+
 struct ExrFormat {
   PixelType pixel = PixelType::kHalf;
   Channels channels = Channels::kRgba;
@@ -34,6 +43,9 @@ struct ExrFormat {
   int zip_level = 4;
   double fps = 24.0;
   int gradient_axes = 0;
+  // What the file says its colours are; none where they are not known (a colour space of an
+  // OpenColorIO config without an XYZ interchange role).
+  std::optional<Chromaticities> chromaticities = kRec709Chromaticities;
 };
 
 // What a frame's header says of where it came from: string attributes (noisefarm's job text and
@@ -51,6 +63,11 @@ struct PreviewTone {
   double exposure = 0.0;
   bool shoulder = false;
   bool srgb = true;
+  // With a `view`, OpenColorIO's instead of the above (after the exposure): values in
+  // `colorspace` (empty: the config's scene_linear role) through `display`'s `view`.
+  std::string display;
+  std::string view;
+  std::string colorspace;
 };
 
 // What a frame's file could not hold as rendered: values beyond the pixel type's largest
@@ -74,6 +91,8 @@ FrameBuffer readExr(const std::filesystem::path& path, std::int64_t max_pixels =
 
 // The version of the OpenEXR library loaded ("3.1.5"), for --version.
 std::string openExrVersion();
+// The version of the OpenColorIO library loaded ("2.1.2"); empty where the build has none.
+std::string openColorIoVersion();
 
 // What a frame's file holds, for --resume: nothing, this frame of this job complete, damage
 // (truncated or unreadable), or another job's or frame's pixels.
