@@ -261,8 +261,11 @@ TEST_CASE("frame specs: single frames, ranges, steps and lists", "[job][frames]"
   CHECK(FrameSet::parse("3-5,4-6").frames() == Frames{3, 4, 5, 6});
   CHECK(FrameSet::parse("-2-1").frames() == Frames{-2, -1, 0, 1});
   CHECK(FrameSet::parse("1001-1003").frames() == Frames{1001, 1002, 1003});
-  for (const char* bad :
-       {"", "a", "5-1", "1-", "1-5x0", "1-5x-1", "1,,2", "1-2000000000", "0-1000000"}) {
+  // Blender's ranges: A..B, negative ends too.
+  CHECK(FrameSet::parse("1..5").frames() == Frames{1, 2, 3, 4, 5});
+  CHECK(FrameSet::parse("-3..-1, 10..14x2").frames() == Frames{-3, -2, -1, 10, 12, 14});
+  for (const char* bad : {"", "a", "5-1", "1-", "1-5x0", "1-5x-1", "1,,2", "1-2000000000",
+                          "0-1000000", "5..1", "1..", "..3", "1...3", "1..2..3"}) {
     INFO(bad);
     CHECK_THROWS_AS(FrameSet::parse(bad), std::invalid_argument);
   }

@@ -80,14 +80,17 @@ FrameSet FrameSet::parse(std::string_view spec) {
   while (true) {
     std::size_t comma = rest.find(',');
     std::string_view part = trim(rest.substr(0, comma));
-    // A leading '-' belongs to a negative first frame, not to the range.
-    std::size_t dash = part.find('-', 1);
+    // A range is A-B, or A..B as Blender writes it; a leading '-' belongs to a negative first
+    // frame, not to the range.
+    const std::size_t dots = part.find("..");
+    const std::size_t dash = dots != std::string_view::npos ? dots : part.find('-', 1);
+    const std::size_t separator = dots != std::string_view::npos ? 2 : 1;
     std::int64_t first = 0, last = 0, step = 1;
     if (dash == std::string_view::npos) {
       first = last = parseNumber(part, part);
     } else {
       first = parseNumber(trim(part.substr(0, dash)), part);
-      std::string_view tail = part.substr(dash + 1);
+      std::string_view tail = part.substr(dash + separator);
       std::size_t step_at = tail.find_first_of("x:");
       last = parseNumber(trim(tail.substr(0, step_at)), part);
       if (step_at != std::string_view::npos) {

@@ -69,7 +69,7 @@ std::string KeySpec::allowedText() const {
     case ValueType::kBoolean:
       return "true | false";
     case ValueType::kFrames:
-      return "a frame spec: N, A-B, A-BxS, A-B:S or a comma list of those";
+      return "a frame spec: N, A-B (or A..B), A-BxS, A-B:S or a comma list of those";
     case ValueType::kNumberList:
       return fmt::format("a list of {} finite numbers{}",
                          max_length ? fmt::format("at most {}", max_length) : "any",

@@ -32,7 +32,7 @@ float shoulder(float c) {
 
 }  // namespace
 
-std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, PreviewTone tone) {
+std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, const PreviewTone& tone) {
   const auto gain = static_cast<float>(std::exp2(tone.exposure));
   const auto count = static_cast<std::size_t>(image.width) * image.height;
   std::vector<std::uint8_t> rgb(count * 3);
@@ -64,7 +64,8 @@ std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, PreviewTone tone)
   return rgb;
 }
 
-void writePng(const std::filesystem::path& path, const FrameBuffer& image, PreviewTone tone) {
+void writePng(const std::filesystem::path& path, const FrameBuffer& image,
+              const PreviewTone& tone) {
   const std::vector<std::uint8_t> rgb = previewRgb(image, tone);
   png_image png{};
   png.version = PNG_IMAGE_VERSION;

@@ -35,7 +35,7 @@ std::string lastLine(const std::filesystem::path& log) {
 }  // namespace
 
 VideoPreview::VideoPreview(int width, int height, double fps, const std::filesystem::path& mp4,
-                           const std::filesystem::path& gif, PreviewTone tone)
+                           const std::filesystem::path& gif, const PreviewTone& tone)
     : tone_(tone) {
   if (mp4.empty() && gif.empty()) return;
   const char* program = std::getenv("NOISEFARM_FFMPEG");

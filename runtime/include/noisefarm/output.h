@@ -111,10 +111,11 @@ FrameCheck checkFrame(const std::filesystem::path& path, const std::string& job_
 
 // The 8-bit RGB pixels of `image` composited over black (its colour is premultiplied)
 // through `tone`, rows top to bottom: what PNG and video previews show.
-std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, PreviewTone tone);
+std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, const PreviewTone& tone);
 
 // Writes previewRgb(image, tone) as a PNG.
-void writePng(const std::filesystem::path& path, const FrameBuffer& image, PreviewTone tone = {});
+void writePng(const std::filesystem::path& path, const FrameBuffer& image,
+              const PreviewTone& tone = {});
 
 // MP4 (H.264) and animated GIF previews of a sequence, encoded by ffmpeg from frames given in
 // order, through the PNG preview's tone curve. Each file is written under a temporary name and
@@ -125,7 +126,7 @@ class VideoPreview {
   // Starts ffmpeg for frames of width x height at `fps`, writing the MP4 and GIF paths that are
   // not empty. When ffmpeg cannot be started, active() is false and nothing is written.
   VideoPreview(int width, int height, double fps, const std::filesystem::path& mp4,
-               const std::filesystem::path& gif, PreviewTone tone);
+               const std::filesystem::path& gif, const PreviewTone& tone);
   ~VideoPreview();  // without finish(): stops ffmpeg and removes its temporary files
   VideoPreview(const VideoPreview&) = delete;
   VideoPreview& operator=(const VideoPreview&) = delete;
