@@ -73,6 +73,7 @@ OCIO::ConstConfigRcPtr checkedConfig() { return configFor("", "$OCIO"); }
 
 std::vector<std::string> names(int count, const std::function<const char*(int)>& name) {
   std::vector<std::string> all;
+  all.reserve(static_cast<std::size_t>(std::max(count, 0)));
   for (int i = 0; i < count; ++i) all.emplace_back(name(i));
   return all;
 }
@@ -153,15 +154,16 @@ std::optional<Chromaticities> chromaticitiesOf(const std::string& colorspace) {
                  [&](const OCIO::ConstCPUProcessorRcPtr& cpu) {
                    // Red, green, blue and white in the colour space, as XYZ, then as xy.
                    float xyz[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
-                   float xy[8];
+                   float x[4];
+                   float y[4];
                    for (int i = 0; i < 4; ++i) {
                      cpu->applyRGB(xyz[i]);
                      const float sum = xyz[i][0] + xyz[i][1] + xyz[i][2];
                      if (!(sum > 0)) return;  // not a light-linear space: no primaries
-                     xy[2 * i] = xyz[i][0] / sum;
-                     xy[2 * i + 1] = xyz[i][1] / sum;
+                     x[i] = xyz[i][0] / sum;
+                     y[i] = xyz[i][1] / sum;
                    }
-                   result = Chromaticities{xy[0], xy[1], xy[2], xy[3], xy[4], xy[5], xy[6], xy[7]};
+                   result = Chromaticities{x[0], y[0], x[1], y[1], x[2], y[2], x[3], y[3]};
                  });
   return result;
 }

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <utility>
 
 #include "core/atomic_file.h"
 #include "noisefarm/error.h"
@@ -35,8 +36,8 @@ std::string lastLine(const std::filesystem::path& log) {
 }  // namespace
 
 VideoPreview::VideoPreview(int width, int height, double fps, const std::filesystem::path& mp4,
-                           const std::filesystem::path& gif, const PreviewTone& tone)
-    : tone_(tone) {
+                           const std::filesystem::path& gif, PreviewTone tone)
+    : tone_(std::move(tone)) {
   if (mp4.empty() && gif.empty()) return;
   const char* program = std::getenv("NOISEFARM_FFMPEG");
   const std::string ffmpeg = program != nullptr ? program : "ffmpeg";

@@ -126,7 +126,7 @@ class VideoPreview {
   // Starts ffmpeg for frames of width x height at `fps`, writing the MP4 and GIF paths that are
   // not empty. When ffmpeg cannot be started, active() is false and nothing is written.
   VideoPreview(int width, int height, double fps, const std::filesystem::path& mp4,
-               const std::filesystem::path& gif, const PreviewTone& tone);
+               const std::filesystem::path& gif, PreviewTone tone);
   ~VideoPreview();  // without finish(): stops ffmpeg and removes its temporary files
   VideoPreview(const VideoPreview&) = delete;
   VideoPreview& operator=(const VideoPreview&) = delete;
