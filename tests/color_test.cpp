@@ -110,9 +110,10 @@ class OcioFixture {
  public:
   OcioFixture() {
     std::ofstream(dir_.path() / "config.ocio") << configText();
-    std::ofstream(dir_.path() / "job.toml") << "[output]\npath = \"a/n.####.exr\"\nwidth = 24\n"
-                                               "height = 16\nframes = \"1\"\npixel = \"float\"\n"
-                                               "[pattern]\ntype = \"fbm\"\nseed = 5\nramp = \"terrain\"\n";
+    std::ofstream(dir_.path() / "job.toml")
+        << "[output]\npath = \"a/n.####.exr\"\nwidth = 24\n"
+           "height = 16\nframes = \"1\"\npixel = \"float\"\n"
+           "[pattern]\ntype = \"fbm\"\nseed = 5\nramp = \"terrain\"\n";
   }
   const std::filesystem::path& path() const { return dir_.path(); }
   std::string ocio() const { return "OCIO=" + (dir_.path() / "config.ocio").string(); }
