@@ -200,6 +200,7 @@ TEST_CASE("bench measures every device's patterns and every EXR compression", "[
   REQUIRE(result.exit_code == 0);
   const nlohmann::json bench = nlohmann::json::parse(result.out);
   CHECK(bench["width"] == 64);
+  CHECK(bench["seed"] == 1);  // a hashed variant, not seed 0's reference one
   const nlohmann::json devices = nlohmann::json::parse(runCli({"devices", "--json"}).out);
   REQUIRE(bench["devices"].size() == devices.size());
   for (const nlohmann::json& device : bench["devices"]) {

@@ -123,13 +123,18 @@ TEST_CASE("frames live in the device's host blocks, and a reused frame's memory 
   // Frame 4 rendered into frame 3's memory is frame 4, every array of it.
   const void* block = first.rgba.keeper().get();
   renderer.submit(4, std::move(first));
-  const FrameBuffer reused = renderer.finish();
+  FrameBuffer reused = renderer.finish();
   CHECK(reused.rgba.keeper().get() == block);
   const FrameBuffer fresh = FrameRenderer(test::testDevice(), job, {.values = true}).render(4);
   CHECK(sameBits(reused, fresh));
   CHECK(std::ranges::equal(reused.gradients, fresh.gradients));
   CHECK(std::ranges::equal(reused.values, fresh.values));
   CHECK(!sameBits(reused, copy));
+
+  // render() takes the caller's frame too: a library user's loop of renders allocates nothing.
+  const FrameBuffer fifth = renderer.render(5, std::move(reused));
+  CHECK(fifth.rgba.keeper().get() == block);
+  CHECK(sameBits(fifth, FrameRenderer(test::testDevice(), job, {.values = true}).render(5)));
 }
 
 TEST_CASE("host float arrays: copies are deep, resizing keeps and zero-fills", "[render]") {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // `noisefarm bench`: a short measure of this machine for noisefarm. Each device's throughput on
-// the common noises and a fractal (the pattern's evaluation, from OpenCL profiling events, as
-// bench/bench_noise measures it), and what encoding a frame costs with each EXR compression.
+// the common noises and a fractal at a hashed seed (the pattern's evaluation, from OpenCL
+// profiling events, as bench/bench_noise measures it), and what encoding a frame costs with each
+// EXR compression.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "commands/commands.h"
 #include "noisefarm/job.h"
@@ -37,13 +39,16 @@ struct BenchSettings {
   int width = 1920;
   int height = 1080;
   int frames = 5;
+  // A hashed variant, as users render: seed 0 is each noise's reference variant (Perlin's
+  // table, Gustavson's values), which runs at a speed of its own (fBm-8 +17%, simplex -35%).
+  std::int64_t seed = 1;
 };
 
 Job benchJob(const BenchSettings& settings, const std::string& pattern,
              const std::string& compression = "zip") {
   return parseJob(fmt::format("[output]\nwidth = {}\nheight = {}\ncompression = \"{}\"\n"
-                              "[pattern]\nfrequency = 16.0\nvelocity = [0, 0, 1, 1]\n{}",
-                              settings.width, settings.height, compression, pattern),
+                              "[pattern]\nfrequency = 16.0\nvelocity = [0, 0, 1, 1]\nseed = {}\n{}",
+                              settings.width, settings.height, compression, settings.seed, pattern),
                   "<bench>");
 }
 
@@ -70,7 +75,7 @@ nlohmann::json benchDevice(const Device& device, const BenchSettings& settings, 
     bool profiled = true;
     for (int frame = 1; frame <= settings.frames; ++frame) {
       const auto rendering = std::chrono::steady_clock::now();
-      last = renderer.render(frame);
+      last = renderer.render(frame, std::move(last));
       // The pattern's kernel by the device's clock; where the driver gives no profiling info,
       // the whole frame by the host's.
       const FrameTimings& timings = renderer.lastTimings();
@@ -131,6 +136,11 @@ Command addBenchCommand(CLI::App& parent, const GlobalOptions& global) {
   app->add_option("--height", settings->height, "frame height")
       ->check(CLI::Range(1, 65536))
       ->capture_default_str();
+  app->add_option("--seed", settings->seed,
+                  "the patterns' seed: any but 0 is a hashed variant, as users render; 0 is "
+                  "each noise's reference variant, which runs at a speed of its own")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}))
+      ->capture_default_str();
   app->footer(
       "\nThe pattern's evaluation is timed on the device (OpenCL profiling events), shading and "
       "read-back excluded; EXR encoding on one thread of this host, RGBA half.\n"
@@ -140,8 +150,10 @@ Command addBenchCommand(CLI::App& parent, const GlobalOptions& global) {
   return {
       app, [json, settings, &global] {
         const std::vector<Device> devices = global.openChosenDevices();
-        nlohmann::json result = {
-            {"width", settings->width}, {"height", settings->height}, {"frames", settings->frames}};
+        nlohmann::json result = {{"width", settings->width},
+                                 {"height", settings->height},
+                                 {"frames", settings->frames},
+                                 {"seed", settings->seed}};
         nlohmann::json device_results = nlohmann::json::array();
         FrameBuffer last;
         for (const Device& device : devices) {
@@ -157,8 +169,9 @@ Command addBenchCommand(CLI::App& parent, const GlobalOptions& global) {
           fmt::print("{}\n", result.dump(2));
           return 0;
         }
-        fmt::print("{}x{}, median of {} frames; the pattern's evaluation only\n", settings->width,
-                   settings->height, settings->frames);
+        fmt::print("{}x{}, median of {} frames; the pattern's evaluation only; seed {}{}\n",
+                   settings->width, settings->height, settings->frames, settings->seed,
+                   settings->seed == 0 ? " (each noise's reference variant)" : " (hashed)");
         for (const nlohmann::json& device : device_results) {
           fmt::print("\ndevice {} ({})\n", device["id"].get<std::string>(),
                      device["name"].get<std::string>());

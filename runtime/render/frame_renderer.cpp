@@ -556,8 +556,8 @@ FrameBuffer FrameRenderer::finish() {
   return std::move(slot.image);
 }
 
-FrameBuffer FrameRenderer::render(std::int64_t frame) {
-  submit(frame, {});
+FrameBuffer FrameRenderer::render(std::int64_t frame, FrameBuffer reuse) {
+  submit(frame, std::move(reuse));
   return finish();
 }
 

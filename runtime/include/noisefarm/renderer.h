@@ -37,8 +37,10 @@ class FrameRenderer final : public FrameSource {
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
-  // Renders `frame` and reads it back; blocks until done.
-  FrameBuffer render(std::int64_t frame);
+  // Renders `frame` and reads it back; blocks until done. `reuse`, a frame rendered before on
+  // this device, is read into: a loop of `image = renderer.render(f, std::move(image))`
+  // allocates and faults in no new memory (a fresh 1080p frame's 33 MB take 2.6-78 ms to).
+  FrameBuffer render(std::int64_t frame, FrameBuffer reuse = {});
 
   // The same in two halves (FrameSource): submit() enqueues a frame's kernels and its
   // non-blocking read-back and returns; finish() waits for the oldest. Beyond two frames in
