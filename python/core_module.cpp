@@ -16,6 +16,7 @@
 #include <chrono>
 #include <filesystem>
 #include <future>
+#include <limits>
 #include <optional>
 #include <toml.hpp>
 
@@ -118,6 +119,12 @@ toml::value tomlValue(const py::handle& value, const std::string& path) {
                              py::str(py::type::of(value).attr("__name__")).cast<std::string>()));
 }
 
+// A value as a one-line TOML literal, every double to the digits that give it back.
+std::string inlineToml(const toml::value& value) {
+  return toml::format(value, 0, std::numeric_limits<double>::max_digits10, /*no_comment=*/true,
+                      /*force_inline=*/true);
+}
+
 // {"output": {"width": 64}, "pattern": {"velocity": [1, 0, 0]}} as the CLI's --set overrides
 // "output.width=64", "pattern.velocity=[1, 0, 0]": tables become paths, every other value its
 // TOML literal, so a list stays a list and a string a string.
@@ -127,10 +134,7 @@ void flatten(const py::dict& tables, const std::string& prefix, std::vector<std:
     if (py::isinstance<py::dict>(value)) {
       flatten(value.cast<py::dict>(), path + ".", out);
     } else {
-      const int precision = std::numeric_limits<double>::max_digits10;
-      out.push_back(
-          path + "=" +
-          toml::format(tomlValue(value, path), 0, precision, true, /*force_inline=*/true));
+      out.push_back(path + "=" + inlineToml(tomlValue(value, path)));
     }
   }
 }
@@ -157,8 +161,7 @@ std::string paramText(const py::handle& value, const std::string& name) {
   if (!parsed.is_array()) return toml::format(parsed);
   std::string text;
   for (const toml::value& item : parsed.as_array()) {
-    text += (text.empty() ? "" : ",") +
-            (item.is_array() ? toml::format(item, 0, 17, true, true) : toml::format(item));
+    text += (text.empty() ? "" : ",") + (item.is_array() ? inlineToml(item) : toml::format(item));
   }
   return text;
 }
@@ -191,6 +194,9 @@ py::tuple sample(const py::object& what,
     if (!params.empty()) {
       throw JobError("", py::str(params.begin()->first).cast<std::string>(),
                      "parameters go with a noise's name; a pattern carries its own keys");
+    }
+    if (seed != 0) {
+      throw JobError("", "seed", "goes with a noise's name; a pattern carries its own seed key");
     }
     if (py::isinstance<py::dict>(what)) {
       py::dict pattern = what.attr("copy")();  // the caller's dict stays as it was

@@ -218,6 +218,8 @@ def test_a_pattern_samples_as_the_cli_samples_its_job(tmp_path):
         noisefarm.sample({"type": "fbm", "octaves": -1}, points)
     with pytest.raises(ValueError, match="parameters go with a noise's name"):
         noisefarm.sample(pattern, points, interp="linear")
+    with pytest.raises(ValueError, match="seed"):
+        noisefarm.sample(pattern, points, seed=3)
 
 
 def test_validate_and_schema_say_what_the_cli_says():
