@@ -18,7 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "noisefarm/output.h"
 #include "support/cli_runner.h"
 #include "support/png_reader.h"
 

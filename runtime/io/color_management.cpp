@@ -67,8 +67,7 @@ OCIO::ConstConfigRcPtr configFor(const std::string& where, const std::string& ke
   return loaded.config;
 }
 
-// Rendering goes on while the config is checked: every use after the checks is of names
-// known to be in it, so an exception here is a fault of the config itself.
+// The config for the conversions: parsing the job checked every name they use against it.
 OCIO::ConstConfigRcPtr checkedConfig() { return configFor("", "$OCIO"); }
 
 std::vector<std::string> names(int count, const std::function<const char*(int)>& name) {

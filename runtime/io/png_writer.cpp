@@ -35,31 +35,24 @@ float shoulder(float c) {
 std::vector<std::uint8_t> previewRgb(const FrameBuffer& image, const PreviewTone& tone) {
   const auto gain = static_cast<float>(std::exp2(tone.exposure));
   const auto count = static_cast<std::size_t>(image.width) * image.height;
-  std::vector<std::uint8_t> rgb(count * 3);
-  if (!tone.view.empty()) {
-    // OpenColorIO's view: display code values from the exposed colours.
-    std::vector<float> colours(count * 3);
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) {
-        const float* p = image.pixel(x, y);
-        float* out = &colours[(static_cast<std::size_t>(y) * image.width + x) * 3];
-        for (int c = 0; c < 3; ++c) out[c] = p[c] * gain;
-      }
-    }
-    detail::applyView(colours.data(), count, tone);
-    std::transform(colours.begin(), colours.end(), rgb.begin(),
-                   [](float code) { return toCode8(code, /*srgb=*/false); });
-    return rgb;
-  }
+  std::vector<float> exposed(count * 3);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const float* p = image.pixel(x, y);
-      std::uint8_t* out = &rgb[(static_cast<std::size_t>(y) * image.width + x) * 3];
-      for (int c = 0; c < 3; ++c) {
-        const float exposed = p[c] * gain;
-        out[c] = toCode8(tone.shoulder ? shoulder(exposed) : exposed, tone.srgb);
-      }
+      float* out = &exposed[(static_cast<std::size_t>(y) * image.width + x) * 3];
+      for (int c = 0; c < 3; ++c) out[c] = p[c] * gain;
     }
+  }
+  std::vector<std::uint8_t> rgb(count * 3);
+  if (!tone.view.empty()) {
+    // OpenColorIO's view makes display code values.
+    detail::applyView(exposed.data(), count, tone);
+    std::transform(exposed.begin(), exposed.end(), rgb.begin(),
+                   [](float code) { return toCode8(code, /*srgb=*/false); });
+  } else {
+    std::transform(exposed.begin(), exposed.end(), rgb.begin(), [&](float value) {
+      return toCode8(tone.shoulder ? shoulder(value) : value, tone.srgb);
+    });
   }
   return rgb;
 }

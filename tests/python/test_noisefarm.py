@@ -295,8 +295,7 @@ def test_every_function_is_documented_and_typed_as_its_stub_says():
     for name in noisefarm.__all__:
         function = getattr(noisefarm, name)
         assert function.__doc__ and len(function.__doc__) > 60, name
-        assert "return" in inspect.signature(function).return_annotation.__class__.__name__ or \
-            inspect.signature(function).return_annotation is not inspect.Signature.empty, name
+        assert inspect.signature(function).return_annotation is not inspect.Signature.empty, name
     package = os.path.dirname(noisefarm.__file__)
     assert os.path.exists(os.path.join(package, "py.typed"))
     stubs = ast.parse(open(os.path.join(package, "_core.pyi")).read())
