@@ -20,7 +20,8 @@ add_executable(noisefarm
   commands/sample.cpp
   commands/schema.cpp
   commands/stop_signal.cpp
-  commands/validate.cpp)
+  commands/validate.cpp
+  commands/warm.cpp)
 target_include_directories(noisefarm PRIVATE .)
 target_link_libraries(noisefarm PRIVATE noisefarm::runtime noisefarm_strict_warnings CLI11::CLI11
                       fmt::fmt nlohmann_json::nlohmann_json PkgConfig::Cairo)

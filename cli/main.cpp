@@ -71,12 +71,13 @@ int run(int argc, char** argv) {
   app.add_flag("-q,--quiet", global.quiet, "print nothing but errors");
 
   std::vector<noisefarm::cli::Command> commands = {
-      addRenderCommand(app, global),     addSampleCommand(app, global),
-      addAnalyzeCommand(app, global),    addValidateCommand(app, global),
-      addDevicesCommand(app, global),    addSchemaCommand(app, global),
-      addPlotCommand(app, global),       addPreviewCommand(app, global),
-      addFarmCommand(app, global),       addBenchCommand(app, global),
-      addCompletionCommand(app, global), addManpageCommand(app, global),
+      addRenderCommand(app, global),  addSampleCommand(app, global),
+      addAnalyzeCommand(app, global), addValidateCommand(app, global),
+      addDevicesCommand(app, global), addSchemaCommand(app, global),
+      addPlotCommand(app, global),    addPreviewCommand(app, global),
+      addFarmCommand(app, global),    addWarmCommand(app, global),
+      addBenchCommand(app, global),   addCompletionCommand(app, global),
+      addManpageCommand(app, global),
   };
 
   try {

@@ -36,7 +36,7 @@ add_library(noisefarm_runtime SHARED
   # render: frames on one device
   render/field_analyzer.cpp render/frame_renderer.cpp render/stages/convolution_stage.cpp
   render/stages/fourier_stages.cpp render/stages/integral_stage.cpp
-  render/stages/midpoint_stage.cpp render/stages/stage_list.cpp
+  render/stages/midpoint_stage.cpp render/stages/stage_list.cpp render/warm.cpp
   # schedule: sequences on many devices
   schedule/faulty_source.cpp schedule/render_sequence.cpp schedule/render_session.cpp
   schedule/scheduler.cpp)

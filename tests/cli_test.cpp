@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "noisefarm/device.h"
@@ -1022,4 +1023,53 @@ TEST_CASE("built programs are kept in noisefarm's cache; damaged entries are bui
   render({"XDG_CACHE_HOME=" + (dir.path() / "xdg").string()});
   std::filesystem::path mark = dir.path() / "xdg/noisefarm/programs" / entry.filename();
   CHECK(std::filesystem::exists(mark.replace_extension(".built")));
+}
+
+TEST_CASE("warm fills both caches so that a render compiles nothing and a bad job warms nothing",
+          "[cli][cache]") {
+  test::TempDir dir;
+  writeText(dir.path() / "job.toml", kSmallJob);
+  const std::filesystem::path ours = dir.path() / "cache", pocl = dir.path() / "pocl";
+  const std::vector<std::string> environment = {"NOISEFARM_CACHE_DIR=" + ours.string(),
+                                                "POCL_CACHE_DIR=" + pocl.string()};
+  // What the caches hold: every file but PoCL's per-process temporary and access times.
+  auto held = [&] {
+    std::set<std::string> files;
+    for (const std::filesystem::path& root : {ours, pocl}) {
+      if (!std::filesystem::exists(root)) continue;
+      for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+        const std::string name = entry.path().filename().string();
+        if (entry.is_regular_file() && !name.starts_with("tempfile_") && name != "last_accessed")
+          files.insert(std::filesystem::relative(entry.path(), dir.path()).string());
+      }
+    }
+    return files;
+  };
+  const test::CliResult refused = runCli(
+      {"warm", "job.toml", "--set", "pattern.type=perlin-improvd"}, "", dir.path(), environment);
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Contains("pattern.type"));
+  CHECK(held().empty());
+  CHECK_FALSE(std::filesystem::exists(ours));
+
+  const test::CliResult warmed = runCli({"warm", "job.toml"}, "", dir.path(), environment);
+  INFO(warmed.err);
+  REQUIRE(warmed.exit_code == 0);
+  CHECK_THAT(warmed.out, Contains("warmed job.toml on "));
+  const std::set<std::string> after_warm = held();
+  // The program stored at once, not merely marked for its second build; PoCL's kernels built.
+  auto any = [&](const std::string& ending) {
+    return std::any_of(after_warm.begin(), after_warm.end(),
+                       [&](const std::string& file) { return file.ends_with(ending); });
+  };
+  CHECK(any(".bin"));
+  CHECK_FALSE(any(".built"));
+  CHECK(any("nf_render.so"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "frames"));  // its frame went nowhere
+
+  const test::CliResult rendered =
+      runCli({"--quiet", "render", "job.toml", "--preview", "none"}, "", dir.path(), environment);
+  INFO(rendered.err);
+  REQUIRE(rendered.exit_code == 0);
+  CHECK(held() == after_warm);
 }

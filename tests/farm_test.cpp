@@ -305,6 +305,10 @@ TEST_CASE("farm slurm writes an array script whose tasks render the sequence chu
   CHECK_THAT(script, Contains("#SBATCH --array=1-4%2\n") && Contains("#SBATCH --time=0:10:00\n") &&
                          Contains("#SBATCH --partition=render\n") &&
                          Contains("--chunk \"${SLURM_ARRAY_TASK_ID}/4\" --resume"));
+  // Each task warms its node before it renders (`noisefarm warm` takes turns there).
+  const std::size_t warm = script.find(" warm "), rendering = script.find(" render ");
+  CHECK(warm != std::string::npos);
+  CHECK(warm < rendering);
   // Run as Slurm would, one array task after another (#SBATCH lines are comments to bash).
   for (int task = 1; task <= 4; ++task) {
     const test::CliResult ran = test::runProgram("bash", {"job.sbatch"}, "", dir.path(),

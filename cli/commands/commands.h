@@ -58,6 +58,7 @@ Command addPlotCommand(CLI::App& parent, const GlobalOptions& global);
 Command addPreviewCommand(CLI::App& parent, const GlobalOptions& global);
 Command addFarmCommand(CLI::App& parent, const GlobalOptions& global);
 Command addBenchCommand(CLI::App& parent, const GlobalOptions& global);
+Command addWarmCommand(CLI::App& parent, const GlobalOptions& global);
 Command addCompletionCommand(CLI::App& parent, const GlobalOptions& global);
 Command addManpageCommand(CLI::App& parent, const GlobalOptions& global);
 

@@ -201,14 +201,21 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
             },
             '_');
 
+        std::vector<std::string> device_args;
+        if (global.device_types != "all") device_args = {"--devices", global.device_types};
+        if (global.cpu_units > 0) {
+          device_args.insert(device_args.end(), {"--cpu-units", std::to_string(global.cpu_units)});
+        }
         std::vector<std::string> render = {executable.string(), "render"};
         const std::vector<std::string> job_args = o.job.arguments(job);
         render.insert(render.end(), job_args.begin(), job_args.end());
-        if (global.device_types != "all")
-          render.insert(render.end(), {"--devices", global.device_types});
-        if (global.cpu_units > 0) {
-          render.insert(render.end(), {"--cpu-units", std::to_string(global.cpu_units)});
-        }
+        render.insert(render.end(), device_args.begin(), device_args.end());
+        // Each task first warms its node: the first task there compiles the job's programs
+        // into the caches (seconds on a CPU), the others wait for it and find them.
+        std::vector<std::string> warm = {executable.string(), "--quiet", "warm"};
+        const std::vector<std::string> job_itself = o.job.jobArguments();
+        warm.insert(warm.end(), job_itself.begin(), job_itself.end());
+        warm.insert(warm.end(), device_args.begin(), device_args.end());
         std::vector<std::string> preview = render;
         preview[1] = "preview";
         const bool videos = frames >= 2 && (job.preview.mp4 || job.preview.gif);
@@ -267,7 +274,7 @@ Command addFarmCommand(CLI::App& parent, const GlobalOptions& global) {
         text += "set -euo pipefail\n";
         std::vector<std::string> task = render;
         task.insert(task.end(), {"--chunk"});
-        text += "status=0\n" + commandLine(task) +
+        text += "status=0\n" + commandLine(warm) + " &&\n  " + commandLine(task) +
                 fmt::format(" \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume || status=$?\n", o.chunks);
         if (o.retries > 0) {
           // 1 (a device or driver failed) and 143 (SIGTERM) may not happen again: the task goes

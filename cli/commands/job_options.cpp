@@ -64,16 +64,21 @@ std::string JobOptions::frameSpec() const {
   return fmt::format("{}-{}x{}", *start, *end, step.value_or(1));
 }
 
-std::vector<std::string> JobOptions::arguments(const Job& job) const {
+std::vector<std::string> JobOptions::jobArguments() const {
   std::vector<std::string> args;
   if (!file.empty()) args.push_back(std::filesystem::absolute(file).lexically_normal().string());
-  if (fast) args.emplace_back("--fast");
   for (const std::string& set : overrides) args.insert(args.end(), {"--set", set});
-  args.insert(args.end(), {"--frames", job.output.frames.spec()});
-  if (!previews.empty()) args.insert(args.end(), {"--preview", previews});
   if (limits.max_pixels != kMaxPixels) {
     args.insert(args.end(), {"--max-pixels", std::to_string(limits.max_pixels)});
   }
+  return args;
+}
+
+std::vector<std::string> JobOptions::arguments(const Job& job) const {
+  std::vector<std::string> args = jobArguments();
+  if (fast) args.emplace_back("--fast");
+  args.insert(args.end(), {"--frames", job.output.frames.spec()});
+  if (!previews.empty()) args.insert(args.end(), {"--preview", previews});
   return args;
 }
 

@@ -45,6 +45,9 @@ struct JobOptions {
   // These options as arguments of another noisefarm command (the job file's path absolute,
   // the frames `job`'s), for scripts that run it elsewhere.
   std::vector<std::string> arguments(const Job& job) const;
+  // Those of them that make the job what it is (its file, --set and --max-pixels), which
+  // `noisefarm warm` takes.
+  std::vector<std::string> jobArguments() const;
 };
 
 }  // namespace noisefarm::cli

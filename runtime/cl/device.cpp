@@ -273,6 +273,19 @@ cl::Buffer Device::Impl::buffer(cl_mem_flags flags, std::size_t bytes, const std
   return made;
 }
 
+namespace {
+
+// Asking a driver for a program's binary makes it compile every kernel for any work-group size
+// (PoCL: seconds for a large pattern): done only for programs worth keeping.
+void storeBinary(const std::string& context, const std::string& disk_key,
+                 const cl::Program& program) {
+  const std::vector<std::vector<unsigned char>> binaries =
+      cl_util::checked(context, [&] { return program.getInfo<CL_PROGRAM_BINARIES>(); });
+  if (!binaries.empty()) detail::storeProgramBinary(disk_key, binaries.front());
+}
+
+}  // namespace
+
 cl::Program Device::Impl::program(const std::string& source, const std::string& options) {
   const std::uint64_t key = detail::fnv1a64(options, detail::fnv1a64(source));
   std::lock_guard lock(programs_mutex_);
@@ -312,13 +325,20 @@ cl::Program Device::Impl::program(const std::string& source, const std::string& 
   if (!built) {
     built = cl_util::checked(context_text, [&] { return build(cl::Program(context, source)); });
     if (detail::programBuiltBefore(disk_key)) {
-      const std::vector<std::vector<unsigned char>> binaries =
-          cl_util::checked(context_text, [&] { return built->getInfo<CL_PROGRAM_BINARIES>(); });
-      if (!binaries.empty()) detail::storeProgramBinary(disk_key, binaries.front());
+      storeBinary(context_text, disk_key, *built);
+    } else {
+      unstored_.emplace_back(disk_key, *built);
     }
   }
   programs_.emplace(key, *built);
   return *built;
+}
+
+void Device::Impl::keepBuiltPrograms() {
+  std::lock_guard lock(programs_mutex_);
+  const std::string what = fmt::format("storing the programs built for device {}", info.id);
+  for (const auto& [disk_key, program] : unstored_) storeBinary(what, disk_key, program);
+  unstored_.clear();
 }
 
 }  // namespace noisefarm

@@ -8,6 +8,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cl/cl.h"
 #include "noisefarm/device.h"
@@ -22,6 +24,11 @@ struct Device::Impl {
 
   // Builds `source` with `options` once per device and process; throws BuildError with the log.
   cl::Program program(const std::string& source, const std::string& options);
+
+  // Stores every program built here from source, and not stored at its build, in noisefarm's
+  // program cache now rather than at its second build (`noisefarm warm`): after the frames that
+  // made the driver compile their kernels, so that the binary holds those too.
+  void keepBuiltPrograms();
 
   // Throws Error naming the device's limit when a buffer of `bytes` for `what` of a width x
   // height frame is more than one allocation may have.
@@ -38,6 +45,7 @@ struct Device::Impl {
  private:
   std::mutex programs_mutex_;
   std::map<std::uint64_t, cl::Program> programs_;
+  std::vector<std::pair<std::string, cl::Program>> unstored_;  // by their program cache keys
   // Shared with the buffers' destructor callbacks, which may run after the device is closed.
   std::shared_ptr<std::atomic<std::uint64_t>> buffer_bytes_ =
       std::make_shared<std::atomic<std::uint64_t>>(0);

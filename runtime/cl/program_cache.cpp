@@ -7,10 +7,12 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
@@ -202,6 +204,28 @@ void storeProgramBinary(const std::string& key, const std::vector<unsigned char>
   std::error_code ignored;
   std::filesystem::remove(markFor(*folder, key), ignored);
   pruneProgramCache(*folder);
+}
+
+CacheLock::CacheLock() {
+  const std::optional<std::filesystem::path> folder = programCacheFolder();
+  if (!folder) return;
+  std::error_code error;
+  std::filesystem::create_directories(*folder, error);
+  // Never through a link, and not waiting on a FIFO: a regular file or no lock.
+  fd_ = ::open((*folder / "warm.lock").c_str(),
+               O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+  struct stat status {};
+  if (fd_ >= 0 && (::fstat(fd_, &status) != 0 || !S_ISREG(status.st_mode))) {
+    ::close(fd_);
+    fd_ = -1;
+  }
+  // The lock is released when the holder's process ends, however it ends.
+  while (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+  }
+}
+
+CacheLock::~CacheLock() {
+  if (fd_ >= 0) ::close(fd_);
 }
 
 }  // namespace noisefarm::detail

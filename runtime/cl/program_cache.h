@@ -38,4 +38,19 @@ bool programBuiltBefore(const std::string& key);
 // A cache that cannot be written (read-only home, full disk) is skipped: it only saves time.
 void storeProgramBinary(const std::string& key, const std::vector<unsigned char>& binary);
 
+// An exclusive lock on the cache folder while it lives, for processes that fill the caches on
+// purpose (`noisefarm warm`): a farm node's tasks starting together take turns, so that the
+// first compiles and the others find its programs. Holds nothing where the cache is off or its
+// lock file cannot be opened (it only saves time).
+class CacheLock {
+ public:
+  CacheLock();
+  ~CacheLock();
+  CacheLock(const CacheLock&) = delete;
+  CacheLock& operator=(const CacheLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 }  // namespace noisefarm::detail

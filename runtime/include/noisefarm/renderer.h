@@ -59,6 +59,14 @@ class FrameRenderer final : public FrameSource {
   std::unique_ptr<Impl> impl_;
 };
 
+// Readies `device` to render `job` quickly in any later process (`noisefarm warm`, a farm
+// node's first step): builds the programs the job's frames use and renders its first frame,
+// nowhere, so that the driver compiles their kernels into its own cache (PoCL: ~/.cache/pocl),
+// then stores the programs in noisefarm's program cache at once rather than at their second
+// build. Processes warming on one machine at once take turns (a lock in noisefarm's cache
+// folder): the first compiles, the others find its work. Returns the seconds it took.
+double warmJob(const Device& device, const Job& job);
+
 // The whole OpenCL C program a device builds to render `job` (its headers included), for
 // reading what the generator made of a job.
 std::string renderProgramSource(const Job& job);
