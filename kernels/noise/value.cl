@@ -68,23 +68,57 @@ NF_INLINE void value_cubic_weights(int interp, nf_lf t, nf_lf* w, nf_lf* dw) {
   dw[3] = m3 + t * dm3;
 }
 
-// The values of corners x0 and x0 + 1 of a line along x, hx0 and hx1 their x, hyz the hash of
-// the rest: from a table of the line's values where the lanes' corners fit one
-// (common/lanes.h's nf_lane_table: half the hashes), else a hash a lane and corner.
-NF_INLINE void value_corners(nf_lu hx0, nf_lu hx1, uint hyz, nf_lane_table table, int period_x,
-                             nf_lf* n0, nf_lf* n1) {
+// The values of corners x0 and x0 + 1 (cell_x and the next) on `lines` lines along x (2 or 4),
+// line l's part of the hash in line_hash[l], into n0[l] and n1[l]. Over 16 lanes, where every
+// lane's two corners lie among 16 / lines consecutive ones from the first lane's (cells of more
+// than 8 pixels in 3D, 3 in 2D), one vector hashes them all, line l's in lanes l * 16 / lines
+// on, and each lane picks its corners from it (NF_LANE_PICK): one hash a work-item where a vector
+// a line took one a line (value 3D: 4 hashes of 12 instructions to 1; docs/performance.md);
+// where they lie among 16 corners, a vector a line (common/lanes.h's nf_lane_table); else a hash
+// a lane and corner.
+NF_INLINE void value_lines(nf_li cell_x, int period_x, const uint* line_hash, int lines, nf_lf* n0,
+                           nf_lf* n1) {
 #if NF_LANES == 16
+  const int per_line = NF_LANES / lines;
+  const int first = cell_x.s0;
+  const nf_li index = cell_x - first;
+  // One unsigned comparison: a lane before the first corner wraps to a large index.
+  if (!NF_LANE_ANY(NF_LANE_AS_UINT(index) > (uint)(per_line - 2))) {
+    const nf_li line_of = NF_LANE_INDEX / per_line;
+    nf_lu hashes = (nf_lu)(line_hash[0]);
+#pragma unroll
+    for (int l = 1; l < lines; ++l)
+      hashes = NF_LANE_SELECT(hashes, (nf_lu)(line_hash[l]), line_of == l);
+    const nf_lu corners = NF_LANE_AS_UINT(nf_lane_wrap(first + NF_LANE_INDEX % per_line, period_x));
+    const nf_lf values = nf_lane_hash_to_signed(nf_lane_hash_u32(corners + hashes));
+#pragma unroll
+    for (int l = 0; l < lines; ++l) {
+      const nf_lu at0 = NF_LANE_AS_UINT(index + l * per_line), at1 = at0 + 1u;
+      n0[l] = NF_LANE_PICK(float, values, at0);
+      n1[l] = NF_LANE_PICK(float, values, at1);
+    }
+    return;
+  }
+  const nf_lane_table table = nf_lane_table_for(cell_x, 0, 1);
   if (table.fits) {
-    nf_lf values = nf_lane_hash_to_signed(nf_lane_hash_u32(
-        NF_LANE_AS_UINT(nf_lane_wrap(table.first + NF_LANE_INDEX, period_x)) + hyz));
-    nf_lu at0 = NF_LANE_AS_UINT(table.index), at1 = at0 + 1u;
-    *n0 = NF_LANE_PICK(float, values, at0);
-    *n1 = NF_LANE_PICK(float, values, at1);
+    const nf_lu corners = NF_LANE_AS_UINT(nf_lane_wrap(table.first + NF_LANE_INDEX, period_x));
+    const nf_lu at0 = NF_LANE_AS_UINT(table.index), at1 = at0 + 1u;
+#pragma unroll
+    for (int l = 0; l < lines; ++l) {
+      const nf_lf values = nf_lane_hash_to_signed(nf_lane_hash_u32(corners + line_hash[l]));
+      n0[l] = NF_LANE_PICK(float, values, at0);
+      n1[l] = NF_LANE_PICK(float, values, at1);
+    }
     return;
   }
 #endif
-  *n0 = nf_lane_hash_to_signed(nf_lane_hash_u32(hx0 + hyz));
-  *n1 = nf_lane_hash_to_signed(nf_lane_hash_u32(hx1 + hyz));
+  const nf_lu hx0 = NF_LANE_AS_UINT(nf_lane_wrap(cell_x, period_x));
+  const nf_lu hx1 = NF_LANE_AS_UINT(nf_lane_wrap(cell_x + 1, period_x));
+#pragma unroll
+  for (int l = 0; l < lines; ++l) {
+    n0[l] = nf_lane_hash_to_signed(nf_lane_hash_u32(hx0 + line_hash[l]));
+    n1[l] = nf_lane_hash_to_signed(nf_lane_hash_u32(hx1 + line_hash[l]));
+  }
 }
 
 // 2D and 3D over lanes (common/lanes.h). A corner's value is H(x + H(y [+ H(z)] + H(seed))), as
@@ -112,10 +146,8 @@ NF_INLINE nf_lf value2_lanes(nf_li cell_x, int cell_y, nf_lf x, float y, uint se
     }
     return v;
   }
-  nf_lu hx0 = NF_LANE_AS_UINT(nf_lane_wrap(cell_x, period_x));
-  nf_lu hx1 = NF_LANE_AS_UINT(nf_lane_wrap(cell_x + 1, period_x));
-  uint hy0 = nf_hash_u32((uint)nf_wrap(cell_y, period_y) + seed_hash);
-  uint hy1 = nf_hash_u32((uint)nf_wrap(cell_y + 1, period_y) + seed_hash);
+  const uint hy[2] = {nf_hash_u32((uint)nf_wrap(cell_y, period_y) + seed_hash),
+                      nf_hash_u32((uint)nf_wrap(cell_y + 1, period_y) + seed_hash)};
   nf_lf dsx;
   float dsy;
   nf_lf sx = nf_fade(interp, x, &dsx);
@@ -123,12 +155,10 @@ NF_INLINE nf_lf value2_lanes(nf_li cell_x, int cell_y, nf_lf x, float y, uint se
   const nf_lf zero = (nf_lf)(0.0f);
   nf_lf gz = zero, bx = zero, by = zero, bz = zero, cx = zero, cy = zero, cz = zero;
   *gx = *gy = zero;
-  const nf_lane_table table = nf_lane_table_for(cell_x, 0, 1);
-  nf_lf a, b, c, d;
-  value_corners(hx0, hx1, hy0, table, period_x, &a, &b);
-  value_corners(hx0, hx1, hy1, table, period_x, &c, &d);
-  nf_lf ab = nf_lerp_gradient(a, b, sx, dsx, 0, gx, gy, &gz, bx, by, bz);
-  nf_lf cd = nf_lerp_gradient(c, d, sx, dsx, 0, &cx, &cy, &cz, bx, by, bz);
+  nf_lf n0[2], n1[2];
+  value_lines(cell_x, period_x, hy, 2, n0, n1);
+  nf_lf ab = nf_lerp_gradient(n0[0], n1[0], sx, dsx, 0, gx, gy, &gz, bx, by, bz);
+  nf_lf cd = nf_lerp_gradient(n0[1], n1[1], sx, dsx, 0, &cx, &cy, &cz, bx, by, bz);
   return nf_lerp_gradient(ab, cd, (nf_lf)(sy), (nf_lf)(dsy), 1, gx, gy, &gz, cx, cy, cz);
 }
 
@@ -160,32 +190,31 @@ NF_INLINE nf_lf value3_lanes(nf_li cell_x, int cell_y, int cell_z, nf_lf x, floa
     }
     return v;
   }
-  nf_lu hx[2];
-  uint hyz[2][2];
+  uint hyz[4];  // line j + 2 k's: corners y0 + j, z0 + k
   nf_lf sx, dsx;
   float sy, dsy, sz, dsz;
   sx = nf_fade(interp, x, &dsx);
   sy = nf_fade_uniform(interp, y, &dsy);
   sz = nf_fade_uniform(interp, z, &dsz);
 #pragma unroll
-  for (int c = 0; c < 2; ++c) {
-    hx[c] = NF_LANE_AS_UINT(nf_lane_wrap(cell_x + c, period_x));
-    uint hz = nf_hash_u32((uint)nf_wrap(cell_z + c, period_z) + seed_hash);
+  for (int k = 0; k < 2; ++k) {
+    uint hz = nf_hash_u32((uint)nf_wrap(cell_z + k, period_z) + seed_hash);
 #pragma unroll
-    for (int b = 0; b < 2; ++b) hyz[c][b] = nf_hash_u32((uint)nf_wrap(cell_y + b, period_y) + hz);
+    for (int j = 0; j < 2; ++j)
+      hyz[j + 2 * k] = nf_hash_u32((uint)nf_wrap(cell_y + j, period_y) + hz);
   }
+  nf_lf n0[4], n1[4];
+  value_lines(cell_x, period_x, hyz, 4, n0, n1);
   // Corners blended along x, then y, then z; each face's gradient in g*[k][j].
-  const nf_lane_table table = nf_lane_table_for(cell_x, 0, 1);
   nf_lf face[2], fx[2], fy[2], fz[2];
 #pragma unroll
   for (int k = 0; k < 2; ++k) {
     nf_lf edge[2], ex[2], ey[2], ez[2];
 #pragma unroll
     for (int j = 0; j < 2; ++j) {
-      nf_lf n0, n1;
-      value_corners(hx[0], hx[1], hyz[k][j], table, period_x, &n0, &n1);
       ex[j] = ey[j] = ez[j] = zero;
-      edge[j] = nf_lerp_gradient(n0, n1, sx, dsx, 0, &ex[j], &ey[j], &ez[j], zero, zero, zero);
+      edge[j] = nf_lerp_gradient(n0[j + 2 * k], n1[j + 2 * k], sx, dsx, 0, &ex[j], &ey[j], &ez[j],
+                                 zero, zero, zero);
     }
     face[k] = nf_lerp_gradient(edge[0], edge[1], (nf_lf)(sy), (nf_lf)(dsy), 1, &ex[0], &ey[0],
                                &ez[0], ex[1], ey[1], ez[1]);
