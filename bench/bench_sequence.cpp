@@ -149,19 +149,27 @@ void sequence(benchmark::State& state, const std::vector<noisefarm::Device>& dev
 }
 
 // The default fire at 480x270 over `devices`, frames shared by renderSequence, written
-// nowhere: how frames/s scales with sub-devices of one CPU.
+// nowhere: how frames/s scales with sub-devices of one CPU in the steady state. A call's
+// set-up (renderers, threads, the first frames in flight) took as long as 8 frames, so the time
+// counted is what 36 frames take beyond 4: the set-up cancels out.
 void shared(benchmark::State& state, const std::vector<noisefarm::Device>& devices) {
   const noisefarm::Job job =
       noisefarm::parseJob(noisefarm::defaultJobText(), "<bench>",
                           std::vector<std::string>{"output.width=480", "output.height=270"});
-  const std::vector<std::int64_t> frames = {1, 2, 3, 4, 5, 6, 7, 8};
-  noisefarm::renderSequence(devices, job, frames, {});  // builds, and PoCL's first launches
+  auto frames = [](std::int64_t count) {
+    std::vector<std::int64_t> numbers(static_cast<std::size_t>(count));
+    for (std::int64_t i = 0; i < count; ++i) numbers[static_cast<std::size_t>(i)] = i + 1;
+    return numbers;
+  };
+  constexpr std::int64_t kFew = 4, kMany = 36;
+  noisefarm::renderSequence(devices, job, frames(kFew), {});  // builds, and PoCL's first launches
   for (auto _ : state) {
-    const noisefarm::SequenceStats stats = noisefarm::renderSequence(devices, job, frames, {});
-    state.SetIterationTime(stats.wall_seconds);
+    const double few = noisefarm::renderSequence(devices, job, frames(kFew), {}).wall_seconds;
+    const double many = noisefarm::renderSequence(devices, job, frames(kMany), {}).wall_seconds;
+    state.SetIterationTime(many - few);
   }
   state.counters["frames_per_second"] = benchmark::Counter(
-      static_cast<double>(frames.size() * state.iterations()), benchmark::Counter::kIsRate);
+      static_cast<double>((kMany - kFew) * state.iterations()), benchmark::Counter::kIsRate);
 }
 
 }  // namespace
@@ -206,12 +214,18 @@ int main(int argc, char** argv) {
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
   }
-  // One CPU as sub-devices of one compute unit each: one of them alone, then all of them.
+  // One CPU as sub-devices of one compute unit each: one of them alone, then all of them, and
+  // the CPU undivided, which they should match.
   std::vector<noisefarm::Device> cpus;
   for (const noisefarm::Device& device : devices) {
     if (device.info().type == "cpu") cpus.push_back(device);
   }
   if (!cpus.empty() && cpus.front().info().compute_units >= 2) {
+    benchmark::RegisterBenchmark(
+        "sequence/default-fire/480x270/whole-cpu",
+        [cpu = std::vector{cpus.front()}](benchmark::State& state) { shared(state, cpu); })
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
     const std::vector<noisefarm::Device> units = noisefarm::splitCpuDevices({cpus.front()}, 1);
     for (std::size_t count : {std::size_t{1}, units.size()}) {
       benchmark::RegisterBenchmark(
