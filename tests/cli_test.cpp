@@ -1072,4 +1072,18 @@ TEST_CASE("warm fills both caches so that a render compiles nothing and a bad jo
   INFO(rendered.err);
   REQUIRE(rendered.exit_code == 0);
   CHECK(held() == after_warm);
+
+  // Warms take turns: one started while another process holds the cache's lock waits for it.
+  const std::string script =
+      "flock \"$1\" sleep 2 & sleep 0.3\n"
+      "start=$(date +%s%N); \"$0\" --quiet warm job.toml || exit 9; end=$(date +%s%N)\n"
+      "echo \"waited $(( (end - start) / 1000000 )) ms\"";
+  const test::CliResult waited = test::runProgram(
+      "bash", {"-c", script, test::executablePath(), (ours / "programs/warm.lock").string()}, "",
+      dir.path(), environment);
+  INFO(waited.err);
+  REQUIRE(waited.exit_code == 0);
+  const std::size_t at = waited.out.find("waited ");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stoi(waited.out.substr(at + 7)) >= 1500);
 }
