@@ -596,12 +596,16 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
   std::vector<float> values(padded);
   std::vector<cl_float4> gradient_values(gradients != nullptr ? padded : 0);
   cl_util::checked(fmt::format("sampling {} on device {}", root.path, d.info.id), [&] {
-    const cl_mem_flags input = CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR;
+    // The host's arrays themselves, which a CPU device reads and writes in place: copies of
+    // them, fresh pages each call, took a third of a call's time (docs/performance.md).
     const cl::Buffer cell_buffer =
-        d.buffer(input, padded * sizeof(cl_int4), "the points' lattice cells", cells.data());
+        d.buffer(CL_MEM_READ_ONLY | CL_MEM_USE_HOST_PTR, padded * sizeof(cl_int4),
+                 "the points' lattice cells", cells.data());
     const cl::Buffer frac_buffer =
-        d.buffer(input, padded * sizeof(cl_float4), "the points' offsets", fracs.data());
-    const cl::Buffer out = d.buffer(CL_MEM_WRITE_ONLY, padded * sizeof(float), "the values");
+        d.buffer(CL_MEM_READ_ONLY | CL_MEM_USE_HOST_PTR, padded * sizeof(cl_float4),
+                 "the points' offsets", fracs.data());
+    const cl::Buffer out = d.buffer(CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, padded * sizeof(float),
+                                    "the values", values.data());
     cl::Kernel kernel(program, gradients != nullptr ? "nf_sample_gradient" : "nf_sample");
     kernel.setArg(0, cell_buffer);
     kernel.setArg(1, frac_buffer);
@@ -609,7 +613,9 @@ std::vector<float> samplePoints(const Device& device, const PatternNode& root,
     cl_uint arg = 3;
     cl::Buffer gradient_buffer;
     if (gradients != nullptr) {
-      gradient_buffer = d.buffer(CL_MEM_WRITE_ONLY, padded * sizeof(cl_float4), "the gradients");
+      gradient_buffer =
+          d.buffer(CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR, padded * sizeof(cl_float4),
+                   "the gradients", gradient_values.data());
       kernel.setArg(arg++, gradient_buffer);
     }
     const cl::Buffer images = imageBuffer(d, root);
