@@ -54,9 +54,10 @@ noisefarm::Job sequenceJob(const std::string& pattern, const std::string& compre
   return noisefarm::parseJob(noisefarm::defaultJobFor(overrides), "<bench>", overrides);
 }
 
-std::vector<std::int64_t> sequenceFrames() {
-  std::vector<std::int64_t> frames(kFrames);
-  for (int i = 0; i < kFrames; ++i) frames[static_cast<std::size_t>(i)] = i + 1;
+// Frames 1 to `count`.
+std::vector<std::int64_t> sequenceFrames(std::int64_t count = kFrames) {
+  std::vector<std::int64_t> frames(static_cast<std::size_t>(count));
+  for (std::int64_t i = 0; i < count; ++i) frames[static_cast<std::size_t>(i)] = i + 1;
   return frames;
 }
 
@@ -156,16 +157,14 @@ void shared(benchmark::State& state, const std::vector<noisefarm::Device>& devic
   const noisefarm::Job job =
       noisefarm::parseJob(noisefarm::defaultJobText(), "<bench>",
                           std::vector<std::string>{"output.width=480", "output.height=270"});
-  auto frames = [](std::int64_t count) {
-    std::vector<std::int64_t> numbers(static_cast<std::size_t>(count));
-    for (std::int64_t i = 0; i < count; ++i) numbers[static_cast<std::size_t>(i)] = i + 1;
-    return numbers;
-  };
   constexpr std::int64_t kFew = 4, kMany = 36;
-  noisefarm::renderSequence(devices, job, frames(kFew), {});  // builds, and PoCL's first launches
+  // Builds the programs, and PoCL's first launches compile their kernels.
+  noisefarm::renderSequence(devices, job, sequenceFrames(kFew), {});
   for (auto _ : state) {
-    const double few = noisefarm::renderSequence(devices, job, frames(kFew), {}).wall_seconds;
-    const double many = noisefarm::renderSequence(devices, job, frames(kMany), {}).wall_seconds;
+    const double few =
+        noisefarm::renderSequence(devices, job, sequenceFrames(kFew), {}).wall_seconds;
+    const double many =
+        noisefarm::renderSequence(devices, job, sequenceFrames(kMany), {}).wall_seconds;
     state.SetIterationTime(many - few);
   }
   state.counters["frames_per_second"] = benchmark::Counter(

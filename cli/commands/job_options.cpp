@@ -27,8 +27,7 @@ void JobOptions::addTo(CLI::App& app) {
   addSetOption(app, overrides);
   app.add_option("--frames", frames,
                  "frames to render: N, A-B (or Blender's A..B), A-BxS or A-B:S (every S-th), and "
-                 "comma lists of "
-                 "those, e.g. 1-48, 1001-1100x2, 1,5,10-20")
+                 "comma lists of those, e.g. 1-48, 1001-1100x2, 1,5,10-20")
       ->type_name("SPEC");
   app.add_option("--start", start, "first frame (with --end; instead of --frames)")->type_name("N");
   app.add_option("--end", end, "last frame (with --start)")->type_name("N");

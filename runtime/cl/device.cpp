@@ -326,7 +326,7 @@ cl::Program Device::Impl::program(const std::string& source, const std::string& 
     built = cl_util::checked(context_text, [&] { return build(cl::Program(context, source)); });
     if (detail::programBuiltBefore(disk_key)) {
       storeBinary(context_text, disk_key, *built);
-    } else {
+    } else if (detail::programCacheOn()) {
       unstored_.emplace_back(disk_key, *built);
     }
   }

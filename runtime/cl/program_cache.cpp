@@ -166,6 +166,8 @@ std::optional<std::vector<unsigned char>> loadProgramBinary(const std::string& k
   return payload;
 }
 
+bool programCacheOn() { return programCacheFolder().has_value(); }
+
 bool programBuiltBefore(const std::string& key) {
   const std::optional<std::filesystem::path> folder = programCacheFolder();
   if (!folder) return false;

@@ -29,6 +29,10 @@ std::uintmax_t cacheBytes();
 // else may write: anything else (truncated, another key's, a FIFO, a link) reads as none.
 std::optional<std::vector<unsigned char>> loadProgramBinary(const std::string& key);
 
+// Whether there is a cache folder to keep programs in (not when NOISEFARM_CACHE_DIR is "off" or
+// no home is known): asking a driver for a binary no cache will keep costs it a compile.
+bool programCacheOn();
+
 // Whether the program under `key` was built from source before: true the second time on (until
 // its binary is stored), false the first, which leaves the mark that makes it true next time.
 bool programBuiltBefore(const std::string& key);
